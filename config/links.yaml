@@ -1,0 +1,15 @@
+# The LCM fast path. Each hot link has its own multicast port (ttl=0 keeps
+# traffic on this host); every channel name is prefixed by the vehicle name.
+# Latency is modelled here in simulation time, never left to scheduling.
+links:
+  imu:             {channel: imu,             url: "udpm://239.255.76.67:7611?ttl=0"}
+  mocap:           {channel: mocap,           url: "udpm://239.255.76.67:7612?ttl=0"}
+  rotor_feedback:  {channel: rotor_feedback,  url: "udpm://239.255.76.67:7613?ttl=0"}
+  predicted_state: {channel: predicted_state, url: "udpm://239.255.76.67:7614?ttl=0"}
+  attitude_setpoint: {channel: attitude_setpoint, url: "udpm://239.255.76.67:7615?ttl=0"}
+  rotor_thrust_setpoint: {channel: rotor_thrust_setpoint, url: "udpm://239.255.76.67:7616?ttl=0"}
+  motor_command:   {channel: motor_command,   url: "udpm://239.255.76.67:7617?ttl=0"}
+latency:
+  mocap_rate_hz: 200.0        # motion capture sample rate
+  mocap_delay_s: 0.010        # motion capture -> predictor
+  uplink_delay_s: 0.005       # position controller -> attitude controller (radio)

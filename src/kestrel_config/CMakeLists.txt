@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.10)
+project(kestrel_config CXX)
+
+find_package(catkin REQUIRED COMPONENTS kestrel_core)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES kestrel_config
+  CATKIN_DEPENDS kestrel_core
+)
+
+add_library(kestrel_config src/config.cpp)
+target_include_directories(kestrel_config PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(kestrel_config PUBLIC ${catkin_LIBRARIES} yaml-cpp Eigen3::Eigen)
+set_target_properties(kestrel_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Unit tests of the core library and the loaders: tests/unit/test_*.cpp
+# (gtest, no ROS). They read the real files under config/.
+if(CATKIN_ENABLE_TESTING)
+  set(KESTREL_UNIT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/unit)
+  file(GLOB KESTREL_UNIT_TESTS CONFIGURE_DEPENDS ${KESTREL_UNIT_DIR}/test_*.cpp)
+  foreach(t ${KESTREL_UNIT_TESTS})
+    get_filename_component(name ${t} NAME_WE)
+    catkin_add_gtest(${name} ${t})
+    if(TARGET ${name})
+      target_link_libraries(${name} kestrel_config gtest_main)
+      target_include_directories(${name} PRIVATE ${KESTREL_UNIT_DIR})
+      target_compile_definitions(${name} PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+    endif()
+  endforeach()
+endif()

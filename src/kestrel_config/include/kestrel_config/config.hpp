@@ -1,0 +1,64 @@
+// Loading of the YAML files under config/ into the core library's parameter
+// structs, in one place for every node and tool. Each loader validates what
+// it read and throws ConfigError naming the file, the field and the limit.
+#pragma once
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "kestrel/attitude_control.hpp"
+#include "kestrel/in_process_chain.hpp"
+#include "kestrel/attitude_estimator.hpp"
+#include "kestrel/esc_speed_loop.hpp"
+#include "kestrel/flight_supervisor.hpp"
+#include "kestrel/mission.hpp"
+#include "kestrel/motion_capture.hpp"
+#include "kestrel/position_control.hpp"
+#include "kestrel/predictor.hpp"
+#include "kestrel/vehicle_params.hpp"
+
+namespace kestrel_config {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ControllerConfig {
+  kestrel::ComplementaryFilterParams estimator;
+  kestrel::QuaternionAttitudeParams attitude;
+  kestrel::PdPositionParams position;
+  double position_rate_hz{100.0};
+  kestrel::EscSpeedParams esc;
+  kestrel::PredictorParams predictor;  // mass, gravity, delays filled from vehicle and links
+  kestrel::SupervisorParams supervisor;
+};
+
+struct Link {
+  std::string channel;  // without the vehicle prefix
+  std::string url;      // LCM provider URL
+};
+
+struct LinksConfig {
+  std::map<std::string, Link> links;
+  kestrel::MotionCaptureParams mocap;
+  double uplink_delay_s{0.005};
+  const Link& at(const std::string& name) const;
+};
+
+kestrel::VehicleParams loadVehicle(const std::string& path);
+// The vehicle supplies mass and gravity to the laws that need them.
+ControllerConfig loadControllers(const std::string& path, const kestrel::VehicleParams& vehicle,
+                                 const LinksConfig& links, double dt);
+LinksConfig loadLinks(const std::string& path, double dt);
+kestrel::MissionParams loadMission(const std::string& path);
+
+// Everything the in-process chain needs, from the three files (the truth
+// and the nominal vehicle are the same file here).
+kestrel::ChainConfig loadChain(const std::string& vehicle_file, const std::string& controllers_file,
+                               const std::string& links_file, double dt = 0.001);
+
+// Full LCM channel name: "<vehicle>/<channel>".
+std::string channelName(const std::string& vehicle, const Link& link);
+
+}  // namespace kestrel_config

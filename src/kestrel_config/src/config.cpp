@@ -1,0 +1,262 @@
+#include "kestrel_config/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+namespace kestrel_config {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+// Reads typed values from one YAML file, naming file and field on failure.
+class Reader {
+ public:
+  explicit Reader(const std::string& path) : path_(path) {
+    try {
+      root_ = YAML::LoadFile(path);
+    } catch (const std::exception& e) {
+      throw ConfigError(path + ": cannot read YAML: " + e.what());
+    }
+  }
+  const YAML::Node& root() const { return root_; }
+
+  YAML::Node node(const YAML::Node& parent, const std::string& key, const std::string& field) const {
+    if (!parent.IsMap() || !parent[key]) throw ConfigError(path_ + ": missing field '" + field + "'");
+    return parent[key];
+  }
+  double number(const YAML::Node& parent, const std::string& key, const std::string& field) const {
+    const YAML::Node n = node(parent, key, field);
+    try {
+      return n.as<double>();
+    } catch (const std::exception&) {
+      throw ConfigError(path_ + ": field '" + field + "' must be a number");
+    }
+  }
+  double number(const YAML::Node& parent, const std::string& key, const std::string& field, double fallback) const {
+    return parent.IsMap() && parent[key] ? number(parent, key, field) : fallback;
+  }
+  std::string text(const YAML::Node& parent, const std::string& key, const std::string& field) const {
+    const YAML::Node n = node(parent, key, field);
+    try {
+      return n.as<std::string>();
+    } catch (const std::exception&) {
+      throw ConfigError(path_ + ": field '" + field + "' must be a string");
+    }
+  }
+  Eigen::Vector3d vec3(const YAML::Node& parent, const std::string& key, const std::string& field) const {
+    const YAML::Node n = node(parent, key, field);
+    if (!n.IsSequence() || n.size() != 3) throw ConfigError(path_ + ": field '" + field + "' must be a list of 3 numbers");
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      try {
+        v[i] = n[i].as<double>();
+      } catch (const std::exception&) {
+        throw ConfigError(path_ + ": field '" + field + "[" + std::to_string(i) + "]' must be a number");
+      }
+    }
+    return v;
+  }
+  void check(const kestrel::ParamCheck& c) const {
+    if (!c.ok()) throw ConfigError(path_ + ": " + c.summary());
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  YAML::Node root_;
+};
+
+void readMotorMap(const Reader& r, const YAML::Node& n, const std::string& prefix, kestrel::MotorParams& m) {
+  m.speed_per_command = r.number(n, "speed_per_command", prefix + ".speed_per_command");
+  m.speed_at_zero_command = r.number(n, "speed_at_zero_command", prefix + ".speed_at_zero_command");
+  m.command_min = r.number(n, "command_min", prefix + ".command_min");
+  m.command_max = r.number(n, "command_max", prefix + ".command_max");
+  m.time_constant_up = r.number(n, "time_constant_up", prefix + ".time_constant_up", m.time_constant_up);
+  m.time_constant_down = r.number(n, "time_constant_down", prefix + ".time_constant_down", m.time_constant_down);
+}
+
+}  // namespace
+
+const Link& LinksConfig::at(const std::string& name) const {
+  auto it = links.find(name);
+  if (it == links.end()) throw ConfigError("links: no link named '" + name + "'");
+  return it->second;
+}
+
+std::string channelName(const std::string& vehicle, const Link& link) { return vehicle + "/" + link.channel; }
+
+kestrel::VehicleParams loadVehicle(const std::string& path) {
+  Reader r(path);
+  const YAML::Node& y = r.root();
+  kestrel::VehicleParams v;
+  v.name = r.text(y, "name", "name");
+  v.mass = r.number(y, "mass", "mass");
+  v.gravity = r.number(y, "gravity", "gravity", 9.81);
+  const YAML::Node in = r.node(y, "inertia", "inertia");
+  v.inertia_diag = {r.number(in, "xx", "inertia.xx"), r.number(in, "yy", "inertia.yy"), r.number(in, "zz", "inertia.zz")};
+  v.thrust_coefficient = r.number(y, "thrust_coefficient", "thrust_coefficient");
+  v.torque_coefficient = r.number(y, "torque_coefficient", "torque_coefficient");
+  v.rotor_inertia = r.number(y, "rotor_inertia", "rotor_inertia");
+  const YAML::Node rotors = r.node(y, "rotors", "rotors");
+  if (!rotors.IsSequence()) throw ConfigError(path + ": field 'rotors' must be a list");
+  for (size_t i = 0; i < rotors.size(); ++i) {
+    const std::string f = "rotors[" + std::to_string(i) + "]";
+    kestrel::RotorGeometry g;
+    g.position = r.vec3(rotors[i], "position", f + ".position");
+    const double spin = r.number(rotors[i], "spin", f + ".spin");
+    g.spin = spin > 0 ? 1 : -1;
+    if (spin != 1.0 && spin != -1.0) throw ConfigError(path + ": field '" + f + ".spin' must be +1 or -1");
+    v.rotors.push_back(g);
+  }
+  readMotorMap(r, r.node(y, "motor", "motor"), "motor", v.motor);
+  r.check(v.validate());
+  return v;
+}
+
+LinksConfig loadLinks(const std::string& path, double dt) {
+  Reader r(path);
+  LinksConfig c;
+  const YAML::Node links = r.node(r.root(), "links", "links");
+  for (auto it = links.begin(); it != links.end(); ++it) {
+    const std::string name = it->first.as<std::string>();
+    Link l;
+    l.channel = r.text(it->second, "channel", "links." + name + ".channel");
+    l.url = r.text(it->second, "url", "links." + name + ".url");
+    if (l.url.rfind("udpm://", 0) != 0 && l.url.rfind("memq://", 0) != 0)
+      throw ConfigError(path + ": field 'links." + name + ".url' must be an LCM udpm:// or memq:// URL");
+    c.links[name] = l;
+  }
+  const YAML::Node lat = r.node(r.root(), "latency", "latency");
+  c.mocap.rate_hz = r.number(lat, "mocap_rate_hz", "latency.mocap_rate_hz");
+  c.mocap.delay_s = r.number(lat, "mocap_delay_s", "latency.mocap_delay_s");
+  c.uplink_delay_s = r.number(lat, "uplink_delay_s", "latency.uplink_delay_s");
+  kestrel::ParamCheck chk;
+  c.mocap.validate(chk, dt);
+  chk.inRange("latency.uplink_delay_s", c.uplink_delay_s, 0.0, 1.0);
+  r.check(chk);
+  return c;
+}
+
+ControllerConfig loadControllers(const std::string& path, const kestrel::VehicleParams& vehicle,
+                                 const LinksConfig& links, double dt) {
+  Reader r(path);
+  const YAML::Node& y = r.root();
+  ControllerConfig c;
+  kestrel::ParamCheck chk;
+
+  const YAML::Node est = r.node(y, "estimator", "estimator");
+  c.estimator.k_p = r.number(est, "k_p", "estimator.k_p");
+  c.estimator.k_i = r.number(est, "k_i", "estimator.k_i");
+  c.estimator.accel_gate = r.number(est, "accel_gate", "estimator.accel_gate");
+  c.estimator.gravity = vehicle.gravity;
+  c.estimator.validate(chk);
+
+  const YAML::Node att = r.node(y, "attitude", "attitude");
+  c.attitude.natural_frequency = r.vec3(att, "natural_frequency", "attitude.natural_frequency");
+  c.attitude.damping = r.vec3(att, "damping", "attitude.damping");
+  c.attitude.max_rate = r.vec3(att, "max_rate", "attitude.max_rate");
+  c.attitude.validate(chk);
+
+  const YAML::Node pos = r.node(y, "position", "position");
+  c.position_rate_hz = r.number(pos, "rate_hz", "position.rate_hz");
+  chk.inRange("position.rate_hz", c.position_rate_hz, 1.0, 1.0 / dt);
+  c.position.natural_frequency = r.vec3(pos, "natural_frequency", "position.natural_frequency");
+  c.position.damping = r.vec3(pos, "damping", "position.damping");
+  c.position.max_horizontal_accel = r.number(pos, "max_horizontal_accel", "position.max_horizontal_accel");
+  c.position.max_up_accel = r.number(pos, "max_up_accel", "position.max_up_accel");
+  c.position.max_down_accel = r.number(pos, "max_down_accel", "position.max_down_accel");
+  c.position.max_tilt = r.number(pos, "max_tilt_deg", "position.max_tilt_deg") * kDegToRad;
+  c.position.validate(chk);
+
+  const YAML::Node esc = r.node(y, "esc", "esc");
+  c.esc.thrust_coefficient = r.number(esc, "thrust_coefficient", "esc.thrust_coefficient");
+  readMotorMap(r, esc, "esc", c.esc.command_map);
+  c.esc.kp = r.number(esc, "kp", "esc.kp");
+  c.esc.ki = r.number(esc, "ki", "esc.ki");
+  c.esc.idle_command = r.number(esc, "idle_command", "esc.idle_command");
+  c.esc.validate(chk);
+
+  const YAML::Node pred = r.node(y, "predictor", "predictor");
+  c.predictor.dt = dt;
+  c.predictor.uplink_delay_s = links.uplink_delay_s;
+  c.predictor.thrust_time_constant = r.number(pred, "thrust_time_constant", "predictor.thrust_time_constant");
+  c.predictor.attitude_time_constant = r.number(pred, "attitude_time_constant", "predictor.attitude_time_constant");
+  c.predictor.alpha = r.number(pred, "alpha", "predictor.alpha");
+  c.predictor.beta = r.number(pred, "beta", "predictor.beta");
+  c.predictor.max_horizon_s = r.number(pred, "max_horizon_s", "predictor.max_horizon_s");
+  c.predictor.mass = vehicle.mass;
+  c.predictor.gravity = vehicle.gravity;
+  c.predictor.validate(chk);
+
+  const YAML::Node sup = r.node(y, "supervisor", "supervisor");
+  c.supervisor.takeoff_height = r.number(sup, "takeoff_height", "supervisor.takeoff_height");
+  c.supervisor.climb_rate = r.number(sup, "climb_rate", "supervisor.climb_rate");
+  c.supervisor.descent_rate = r.number(sup, "descent_rate", "supervisor.descent_rate");
+  c.supervisor.arrival_tolerance = r.number(sup, "arrival_tolerance", "supervisor.arrival_tolerance");
+  c.supervisor.landed_height = r.number(sup, "landed_height", "supervisor.landed_height");
+  c.supervisor.landed_time = r.number(sup, "landed_time", "supervisor.landed_time");
+  c.supervisor.fence_min = r.vec3(sup, "fence_min", "supervisor.fence_min");
+  c.supervisor.fence_max = r.vec3(sup, "fence_max", "supervisor.fence_max");
+  c.supervisor.validate(chk);
+
+  r.check(chk);
+  return c;
+}
+
+kestrel::MissionParams loadMission(const std::string& path) {
+  Reader r(path);
+  kestrel::MissionParams m;
+  const YAML::Node mission = r.node(r.root(), "mission", "mission");
+  m.start_delay_s = r.number(mission, "start_delay_s", "mission.start_delay_s", m.start_delay_s);
+  const YAML::Node steps = r.node(mission, "steps", "mission.steps");
+  if (!steps.IsSequence()) throw ConfigError(path + ": field 'mission.steps' must be a list");
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const std::string f = "mission.steps[" + std::to_string(i) + "]";
+    kestrel::MissionStep s;
+    const std::string action = r.text(steps[i], "action", f + ".action");
+    if (action == "takeoff") {
+      s.action = kestrel::MissionStep::Action::kTakeoff;
+      s.height = r.number(steps[i], "height", f + ".height", 0.0);
+    } else if (action == "goto") {
+      s.action = kestrel::MissionStep::Action::kGoTo;
+      s.position = r.vec3(steps[i], "position", f + ".position");
+      s.yaw = r.number(steps[i], "yaw_deg", f + ".yaw_deg", 0.0) * kDegToRad;
+    } else if (action == "hold") {
+      s.action = kestrel::MissionStep::Action::kHold;
+    } else if (action == "land") {
+      s.action = kestrel::MissionStep::Action::kLand;
+    } else {
+      throw ConfigError(path + ": field '" + f + ".action' must be one of takeoff, goto, hold, land (got '" + action + "')");
+    }
+    s.hold_s = r.number(steps[i], "hold_s", f + ".hold_s", s.action == kestrel::MissionStep::Action::kLand ? 0.0 : 1.0);
+    s.timeout_s = r.number(steps[i], "timeout_s", f + ".timeout_s", 30.0);
+    m.steps.push_back(s);
+  }
+  kestrel::ParamCheck chk;
+  m.validate(chk);
+  r.check(chk);
+  return m;
+}
+
+kestrel::ChainConfig loadChain(const std::string& vehicle_file, const std::string& controllers_file,
+                               const std::string& links_file, double dt) {
+  kestrel::ChainConfig c;
+  c.truth = loadVehicle(vehicle_file);
+  c.nominal = c.truth;
+  c.sim.dt = dt;
+  const LinksConfig links = loadLinks(links_file, dt);
+  const ControllerConfig ctl = loadControllers(controllers_file, c.nominal, links, dt);
+  c.mocap = links.mocap;
+  c.uplink_delay_s = links.uplink_delay_s;
+  c.estimator = ctl.estimator;
+  c.attitude = ctl.attitude;
+  c.position = ctl.position;
+  c.position_rate_hz = ctl.position_rate_hz;
+  c.esc = ctl.esc;
+  c.predictor = ctl.predictor;
+  c.supervisor = ctl.supervisor;
+  return c;
+}
+
+}  // namespace kestrel_config

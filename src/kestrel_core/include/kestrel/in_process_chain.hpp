@@ -1,0 +1,60 @@
+// The whole hierarchy in one process, in the same tick order as the
+// lockstep multi-process chain:
+//   sim(k) -> predictor(k) -> position(k) -> uplink delay -> attitude(k)
+//   -> ESC(k) -> sim integrates k -> k+1.
+// Used by tests and, later, by the batch runner.
+#pragma once
+#include <optional>
+
+#include "kestrel/attitude_loop.hpp"
+#include "kestrel/delay_line.hpp"
+#include "kestrel/esc_bank.hpp"
+#include "kestrel/motion_capture.hpp"
+#include "kestrel/position_loop.hpp"
+#include "kestrel/predictor_loop.hpp"
+#include "kestrel/simulator.hpp"
+
+namespace kestrel {
+
+struct ChainConfig {
+  VehicleParams truth;
+  VehicleParams nominal;
+  SimulatorOptions sim;
+  MotionCaptureParams mocap;
+  double uplink_delay_s{0.0};
+  ComplementaryFilterParams estimator;
+  QuaternionAttitudeParams attitude;
+  PdPositionParams position;
+  double position_rate_hz{100.0};
+  EscSpeedParams esc;
+  PredictorParams predictor;
+  SupervisorParams supervisor;
+};
+
+class InProcessChain {
+ public:
+  explicit InProcessChain(const ChainConfig& c);
+
+  void step();  // one tick of the whole chain
+  const Simulator& sim() const { return sim_; }
+  PositionLoop& position() { return position_; }
+  const StateEstimate& estimate() const { return estimate_; }
+  const AttitudeSetpoint& attitudeSetpoint() const { return setpoint_; }
+  const RotorThrustSetpoint& thrustSetpoint() const { return thrusts_; }
+  const Eigen::VectorXd& motorCommands() const { return commands_; }
+
+ private:
+  Simulator sim_;
+  MotionCaptureSensor mocap_;
+  PredictorLoop predictor_;
+  PositionLoop position_;
+  DelayLine<AttitudeSetpoint> uplink_;
+  AttitudeLoop attitude_;
+  EscBank esc_;
+  StateEstimate estimate_;
+  AttitudeSetpoint setpoint_;
+  RotorThrustSetpoint thrusts_;
+  Eigen::VectorXd commands_;
+};
+
+}  // namespace kestrel

@@ -1,0 +1,41 @@
+// The offboard position loop: flight supervisor (and an optional scripted
+// mission) producing the reference, the PD law producing collective thrust
+// and attitude. Runs every `decimation` ticks and holds its output between.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "kestrel/flight_supervisor.hpp"
+#include "kestrel/loop_messages.hpp"
+#include "kestrel/mission.hpp"
+#include "kestrel/position_control.hpp"
+#include "kestrel/vehicle_params.hpp"
+
+namespace kestrel {
+
+class PositionLoop {
+ public:
+  PositionLoop(const VehicleParams& nominal, const PdPositionParams& law, const SupervisorParams& sup, double dt,
+               int decimation);
+
+  void setMission(const MissionParams& m) { mission_.emplace(m); }
+
+  // Called every tick with the (predicted) state for tick k.
+  AttitudeSetpoint update(int64_t tick, const StateEstimate& x);
+
+  FlightSupervisor& supervisor() { return supervisor_; }
+  const FlightSupervisor& supervisor() const { return supervisor_; }
+  const MissionSequencer* mission() const { return mission_ ? &*mission_ : nullptr; }
+  const ThrustCommand& lastCommand() const { return last_cmd_; }
+
+ private:
+  FlightSupervisor supervisor_;
+  PdPositionController law_;
+  std::optional<MissionSequencer> mission_;
+  double dt_;
+  int decimation_;
+  AttitudeSetpoint held_;
+  ThrustCommand last_cmd_;
+};
+
+}  // namespace kestrel

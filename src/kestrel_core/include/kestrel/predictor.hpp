@@ -1,0 +1,91 @@
+// Latency-compensating predictor (seed 000, after the Flying Machine Arena):
+// fuse each delayed pose measurement at its own time stamp with an
+// alpha-beta filter whose prediction step replays the commands that were
+// issued, then integrate forward to the moment the next command will act
+// on the vehicle (now + uplink delay).
+//
+// Vehicle response model used for the replay: a command issued at t acts
+// from t + uplink_delay; collective thrust follows it with a first-order lag
+// (rotor response) and attitude with a first-order lag (onboard attitude
+// loop, slerp); translation is m a = R e3 T - m g e3, with ground contact.
+// Noise model of the filter: constant-gain (alpha, beta) tracker on position,
+// i.e. white position noise and white acceleration disturbance; attitude is
+// taken from the measurement (motion capture attitude is precise).
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <deque>
+#include <optional>
+#include <string>
+
+#include "kestrel/motion_capture.hpp"
+#include "kestrel/param_check.hpp"
+
+namespace kestrel {
+
+struct PredictorParams {
+  double dt{0.001};                 // integration step [s]
+  double uplink_delay_s{0.005};     // command issue -> acting on the vehicle [s]
+  double thrust_time_constant{0.03};
+  double attitude_time_constant{0.06};
+  double alpha{0.6};                // position gain
+  double beta{0.3};                 // velocity gain
+  double max_horizon_s{0.5};        // longest forward integration allowed
+  double mass{1.0};
+  double gravity{9.81};
+  double ground_height{0.0};
+  void validate(ParamCheck& check) const;
+};
+
+struct IssuedCommand {
+  double stamp{0.0};  // time the command left the position controller [s]
+  double thrust{0.0};
+  Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
+};
+
+struct PredictedState {
+  double stamp{0.0};    // time the state is predicted for [s]
+  double horizon{0.0};  // stamp minus time of the newest fused measurement [s]
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
+  Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
+};
+
+enum class PredictorStatus { kOk, kNoMeasurement, kHorizonExceeded };
+
+class Predictor {
+ public:
+  explicit Predictor(const PredictorParams& p) : p_(p) {}
+
+  void addCommand(const IssuedCommand& c);
+  // Measurements older than the newest one already fused are dropped (and
+  // counted): the fused state cannot be rewound without the full history.
+  void addMeasurement(const PoseMeasurement& m);
+  // State at now + uplink delay.
+  PredictorStatus predict(double now, PredictedState& out) const;
+
+  int droppedMeasurements() const { return dropped_; }
+  bool initialised() const { return initialised_; }
+
+ private:
+  struct ModelState {
+    Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+    Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
+    Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
+    double thrust{0.0};
+    double stamp{0.0};
+  };
+  const IssuedCommand* commandActingAt(double t) const;
+  void propagate(ModelState& s, double until) const;
+  void pruneCommands();
+
+  PredictorParams p_;
+  std::deque<IssuedCommand> commands_;
+  ModelState fused_;
+  bool initialised_{false};
+  int dropped_{0};
+};
+
+const char* toString(PredictorStatus s);
+
+}  // namespace kestrel

@@ -1,0 +1,27 @@
+// The predictor as the node runs it: fuse the measurement of this tick (if
+// one arrived), then predict to the moment the next command will act.
+#pragma once
+#include <optional>
+
+#include "kestrel/loop_messages.hpp"
+#include "kestrel/motion_capture.hpp"
+#include "kestrel/predictor.hpp"
+
+namespace kestrel {
+
+class PredictorLoop {
+ public:
+  explicit PredictorLoop(const PredictorParams& p) : predictor_(p) {}
+
+  // Every command the position controller issued, in order.
+  void addCommand(const AttitudeSetpoint& sp);
+  StateEstimate update(double now, const std::optional<PoseMeasurement>& m);
+  PredictorStatus lastStatus() const { return status_; }
+  const Predictor& predictor() const { return predictor_; }
+
+ private:
+  Predictor predictor_;
+  PredictorStatus status_{PredictorStatus::kNoMeasurement};
+};
+
+}  // namespace kestrel

@@ -1,0 +1,147 @@
+#include "kestrel/flight_supervisor.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "kestrel/so3.hpp"
+
+namespace kestrel {
+
+const char* toString(FlightState s) {
+  switch (s) {
+    case FlightState::kLanded: return "landed";
+    case FlightState::kTakingOff: return "taking_off";
+    case FlightState::kFlying: return "flying";
+    case FlightState::kLanding: return "landing";
+    case FlightState::kEmergency: return "emergency";
+  }
+  return "?";
+}
+
+void SupervisorParams::validate(ParamCheck& check) const {
+  check.inRange("supervisor.takeoff_height", takeoff_height, 0.1, 100.0);
+  check.positive("supervisor.climb_rate", climb_rate);
+  check.positive("supervisor.descent_rate", descent_rate);
+  check.finite("supervisor.ground_height", ground_height);
+  check.positive("supervisor.arrival_tolerance", arrival_tolerance);
+  check.positive("supervisor.landed_height", landed_height);
+  check.positive("supervisor.landed_time", landed_time);
+  if (check.finite("supervisor.fence_min", fence_min) && check.finite("supervisor.fence_max", fence_max)) {
+    for (int i = 0; i < 3; ++i)
+      if (!(fence_max[i] > fence_min[i])) check.fail("supervisor.fence_max", "must exceed supervisor.fence_min on every axis");
+  }
+}
+
+bool FlightSupervisor::inFence(const Eigen::Vector3d& p) const {
+  return (p.array() >= p_.fence_min.array()).all() && (p.array() <= p_.fence_max.array()).all();
+}
+
+CommandResult FlightSupervisor::takeoff(double height) {
+  if (!std::isfinite(height)) return refuse("takeoff refused: height must be finite");
+  if (state_ != FlightState::kLanded && state_ != FlightState::kEmergency)
+    return refuse(std::string("takeoff refused: vehicle is ") + toString(state_) + ", not landed");
+  const double h = height > 0.0 ? height : p_.takeoff_height;
+  Eigen::Vector3d target = last_.position;
+  target.z() = p_.ground_height + h;
+  if (!inFence(target)) return refuse("takeoff refused: target height outside the geofence");
+  pending_takeoff_ = true;
+  goal_ = target;
+  goal_yaw_ = yawOf(last_.attitude);
+  std::ostringstream os;
+  os << "taking off to " << h << " m";
+  return {true, os.str()};
+}
+
+CommandResult FlightSupervisor::land() {
+  if (state_ != FlightState::kFlying && state_ != FlightState::kTakingOff)
+    return refuse(std::string("land refused: vehicle is ") + toString(state_));
+  pending_land_ = true;
+  return {true, "landing"};
+}
+
+CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) {
+  if (!target.allFinite() || !std::isfinite(yaw))
+    return refuse("goto refused: target and yaw must be finite numbers; goal unchanged");
+  if (!inFence(target)) {
+    std::ostringstream os;
+    os << "goto refused: target (" << target.transpose() << ") outside the geofence [" << p_.fence_min.transpose()
+       << "] .. [" << p_.fence_max.transpose() << "]; goal unchanged";
+    return refuse(os.str());
+  }
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("goto refused: vehicle is ") + toString(state_) + ", goto needs flying");
+  goal_ = target;
+  goal_yaw_ = yaw;
+  at_goal_ = false;
+  return {true, "goal accepted"};
+}
+
+CommandResult FlightSupervisor::emergencyStop() {
+  state_ = FlightState::kEmergency;
+  pending_takeoff_ = pending_land_ = false;
+  return {true, "emergency stop: motors cut"};
+}
+
+const PositionReference& FlightSupervisor::update(double /*t*/, const PositionEstimate& x, double dt) {
+  last_ = x;
+  const double height = x.position.z() - p_.ground_height;
+  const bool still = height < p_.landed_height && x.velocity.norm() < 0.1;
+  if (pending_takeoff_) {
+    pending_takeoff_ = false;
+    state_ = FlightState::kTakingOff;
+    ref_.position = x.position;
+    ref_.position.z() = std::max(x.position.z(), p_.ground_height);
+    ref_.yaw = goal_yaw_;
+  }
+  if (pending_land_) {
+    pending_land_ = false;
+    state_ = FlightState::kLanding;
+    ref_.position = x.position;
+    still_time_ = 0.0;
+  }
+  ref_.velocity.setZero();
+  ref_.acceleration.setZero();
+  switch (state_) {
+    case FlightState::kLanded:
+    case FlightState::kEmergency:
+      ref_.position = x.position;
+      ref_.yaw = yawOf(x.attitude);
+      break;
+    case FlightState::kTakingOff: {
+      const double remaining = goal_.z() - ref_.position.z();
+      const double step = p_.climb_rate * dt;
+      if (remaining > step) {
+        ref_.position.z() += step;
+        ref_.velocity.z() = p_.climb_rate;
+      } else {
+        ref_.position.z() = goal_.z();
+      }
+      if (remaining <= step && std::abs(x.position.z() - goal_.z()) < p_.arrival_tolerance &&
+          std::abs(x.velocity.z()) < 0.1) {
+        state_ = FlightState::kFlying;
+        ref_.position = goal_;
+      }
+      break;
+    }
+    case FlightState::kFlying:
+      ref_.position = goal_;
+      ref_.yaw = goal_yaw_;
+      break;
+    case FlightState::kLanding: {
+      // Descend at a fixed rate to slightly below the ground so the vehicle
+      // settles with thrust under its weight, then disarm once still.
+      const double floor = p_.ground_height - 0.1;
+      if (ref_.position.z() > floor) {
+        ref_.position.z() = std::max(floor, ref_.position.z() - p_.descent_rate * dt);
+        ref_.velocity.z() = ref_.position.z() > floor ? -p_.descent_rate : 0.0;
+      }
+      still_time_ = still ? still_time_ + dt : 0.0;
+      if (still_time_ >= p_.landed_time) state_ = FlightState::kLanded;
+      break;
+    }
+  }
+  at_goal_ = state_ == FlightState::kFlying && (x.position - goal_).norm() < p_.arrival_tolerance;
+  return ref_;
+}
+
+}  // namespace kestrel

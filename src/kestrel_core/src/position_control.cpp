@@ -1,0 +1,48 @@
+#include "kestrel/position_control.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kestrel/so3.hpp"
+
+namespace kestrel {
+
+void PdPositionParams::validate(ParamCheck& check) const {
+  const char* ax[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    check.inRange(std::string("position.natural_frequency.") + ax[i], natural_frequency[i], 0.05, 50.0);
+    check.inRange(std::string("position.damping.") + ax[i], damping[i], 0.1, 5.0);
+  }
+  check.positive("position.max_horizontal_accel", max_horizontal_accel);
+  check.positive("position.max_up_accel", max_up_accel);
+  check.positive("position.max_down_accel", max_down_accel);
+  check.inRange("position.max_tilt", max_tilt, 0.05, 1.4);
+}
+
+PdPositionController::PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                                           double max_thrust)
+    : p_(p), mass_(mass), gravity_(gravity), min_thrust_(min_thrust), max_thrust_(max_thrust) {
+  kp_ = p.natural_frequency.cwiseProduct(p.natural_frequency);
+  kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
+}
+
+ThrustCommand PdPositionController::update(const PositionEstimate& x, const PositionReference& ref) const {
+  Eigen::Vector3d a = kp_.cwiseProduct(ref.position - x.position) + kd_.cwiseProduct(ref.velocity - x.velocity) +
+                      ref.acceleration;
+  a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
+  // Horizontal limit from the acceleration bound and from the tilt bound
+  // at the vertical demand (vertical first).
+  const double vertical = a.z() + gravity_;
+  const double h_max = std::min(p_.max_horizontal_accel, vertical * std::tan(p_.max_tilt));
+  const double h = a.head<2>().norm();
+  if (h > h_max) a.head<2>() *= h_max / h;
+
+  ThrustCommand out;
+  const Eigen::Vector3d f = mass_ * (a + Eigen::Vector3d(0.0, 0.0, gravity_));
+  out.acceleration_cmd = a;
+  out.thrust = std::clamp(f.norm(), min_thrust_, max_thrust_);
+  out.attitude = attitudeFromThrustAndYaw(f, ref.yaw);
+  return out;
+}
+
+}  // namespace kestrel

@@ -1,0 +1,38 @@
+#include "kestrel/position_loop.hpp"
+
+namespace kestrel {
+
+PositionLoop::PositionLoop(const VehicleParams& nominal, const PdPositionParams& law, const SupervisorParams& sup,
+                           double dt, int decimation)
+    : supervisor_(sup),
+      law_(law, nominal.mass, nominal.gravity, nominal.minRotorThrust() * static_cast<double>(nominal.rotorCount()),
+           nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount())),
+      dt_(dt),
+      decimation_(decimation < 1 ? 1 : decimation) {}
+
+AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
+  const double t = static_cast<double>(tick) * dt_;
+  held_.stamp = t;
+  if (tick % decimation_ != 0) return held_;
+  if (!x.valid) {
+    // No estimate yet: stay disarmed (an armed vehicle keeps its last command).
+    if (!supervisor_.armed()) held_ = AttitudeSetpoint{t, false, 0.0, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
+    return held_;
+  }
+  PositionEstimate e{x.position, x.velocity, x.attitude};
+  if (mission_) mission_->update(t, supervisor_);
+  const PositionReference& ref = supervisor_.update(t, e, dt_ * decimation_);
+  held_.armed = supervisor_.armed();
+  if (held_.armed) {
+    last_cmd_ = law_.update(e, ref);
+    held_.thrust = last_cmd_.thrust;
+    held_.attitude = last_cmd_.attitude;
+  } else {
+    held_.thrust = 0.0;
+    held_.attitude = x.attitude;
+  }
+  held_.angular_velocity.setZero();
+  return held_;
+}
+
+}  // namespace kestrel

@@ -1,0 +1,27 @@
+#include "kestrel/predictor_loop.hpp"
+
+namespace kestrel {
+
+void PredictorLoop::addCommand(const AttitudeSetpoint& sp) {
+  IssuedCommand c;
+  c.stamp = sp.stamp;
+  c.thrust = sp.armed ? sp.thrust : 0.0;
+  c.attitude = sp.attitude;
+  predictor_.addCommand(c);
+}
+
+StateEstimate PredictorLoop::update(double now, const std::optional<PoseMeasurement>& m) {
+  if (m) predictor_.addMeasurement(*m);
+  PredictedState p;
+  status_ = predictor_.predict(now, p);
+  StateEstimate e;
+  e.valid = status_ == PredictorStatus::kOk;
+  e.stamp = p.stamp;
+  e.horizon = p.horizon;
+  e.position = p.position;
+  e.velocity = p.velocity;
+  e.attitude = p.attitude;
+  return e;
+}
+
+}  // namespace kestrel
