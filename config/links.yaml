@@ -5,7 +5,7 @@ links:
   imu:             {channel: imu,             url: "udpm://239.255.76.67:7611?ttl=0"}
   mocap:           {channel: mocap,           url: "udpm://239.255.76.67:7612?ttl=0"}
   rotor_feedback:  {channel: rotor_feedback,  url: "udpm://239.255.76.67:7613?ttl=0"}
-  predicted_state: {channel: predicted_state, url: "udpm://239.255.76.67:7614?ttl=0"}
+  state_estimate:  {channel: state_estimate,  url: "udpm://239.255.76.67:7614?ttl=0"}
   attitude_setpoint: {channel: attitude_setpoint, url: "udpm://239.255.76.67:7615?ttl=0"}
   rotor_thrust_setpoint: {channel: rotor_thrust_setpoint, url: "udpm://239.255.76.67:7616?ttl=0"}
   motor_command:   {channel: motor_command,   url: "udpm://239.255.76.67:7617?ttl=0"}

@@ -1,0 +1,40 @@
+<!-- The five nodes of the flight stack, wired over LCM (config/links.yaml).
+     mode: lockstep (the simulator is the clock, deterministic, faster than
+     real time) or realtime (simulator on the wall clock at 1 kHz). -->
+<launch>
+  <arg name="mode" default="lockstep"/>
+  <arg name="vehicle" default="ardrone"/>
+  <arg name="config_dir" default="$(dirname)/../config"/>
+  <arg name="vehicle_file" default="$(arg config_dir)/vehicles/$(arg vehicle).yaml"/>
+  <arg name="controllers_file" default="$(arg config_dir)/controllers/$(arg vehicle).yaml"/>
+  <arg name="links_file" default="$(arg config_dir)/links.yaml"/>
+  <arg name="mission_file" default=""/>
+  <arg name="result_file" default=""/>
+  <arg name="exit_when_mission_ends" default="false"/>
+  <arg name="sim_log" default=""/>
+  <arg name="duration" default="0"/>
+  <arg name="rviz" default="false"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="/kestrel/mode" value="$(arg mode)"/>
+  <param name="/kestrel/vehicle_file" value="$(arg vehicle_file)"/>
+  <param name="/kestrel/controllers_file" value="$(arg controllers_file)"/>
+  <param name="/kestrel/links_file" value="$(arg links_file)"/>
+
+  <group ns="$(arg vehicle)">
+    <node pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">
+      <param name="log_file" value="$(arg sim_log)"/>
+      <param name="duration" value="$(arg duration)"/>
+    </node>
+    <node pkg="kestrel_nodes" type="esc_node" name="esc" output="screen" required="true"/>
+    <node pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="true"/>
+    <node pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="true"/>
+    <node pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="true">
+      <param name="mission_file" value="$(arg mission_file)"/>
+      <param name="result_file" value="$(arg result_file)"/>
+      <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
+    </node>
+  </group>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/demo.rviz"/>
+</launch>

@@ -1,0 +1,18 @@
+<!-- The demo flight: take off to 1 m, visit three points, land
+     (config/scenarios/demo.yaml), in real time, with rviz. The launch ends
+     when the mission ends; result_file then says "completed" or why not. -->
+<launch>
+  <arg name="mode" default="realtime"/>
+  <arg name="rviz" default="true"/>
+  <arg name="scenario" default="$(dirname)/../config/scenarios/demo.yaml"/>
+  <arg name="result_file" default="/tmp/kestrel_demo_result.txt"/>
+  <arg name="sim_log" default=""/>
+  <include file="$(dirname)/chain.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="mission_file" value="$(arg scenario)"/>
+    <arg name="result_file" value="$(arg result_file)"/>
+    <arg name="exit_when_mission_ends" value="true"/>
+    <arg name="sim_log" value="$(arg sim_log)"/>
+  </include>
+</launch>

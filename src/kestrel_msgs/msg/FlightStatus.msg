@@ -1,0 +1,10 @@
+# State of the flight supervisor, published by the position controller.
+Header header
+string state                  # landed | taking_off | flying | landing | emergency
+bool armed
+bool at_goal
+geometry_msgs/Point goal      # current goal, world [m]
+float64 goal_yaw              # [rad]
+geometry_msgs/Point position  # predicted position, world [m]
+string mission                # idle | running | completed | failed (scripted mission, if any)
+string message                # result of the last command

@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.10)
+project(kestrel_nodes CXX)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2_ros
+  kestrel_core kestrel_config kestrel_lcm kestrel_msgs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED lcm)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+catkin_package()
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
+
+add_library(kestrel_node_common src/lcm_bus.cpp src/node_setup.cpp)
+target_link_libraries(kestrel_node_common ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen)
+add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
+
+foreach(node simulator esc attitude predictor position)
+  add_executable(${node}_node src/${node}_node.cpp)
+  target_link_libraries(${node}_node kestrel_node_common)
+  add_dependencies(${node}_node kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
+endforeach()
+
+# Integration tests: rostest files and their test nodes live in the
+# workspace's top-level tests/integration/.
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(KESTREL_IT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/integration)
+  file(GLOB KESTREL_IT_NODES CONFIGURE_DEPENDS ${KESTREL_IT_DIR}/*_test_node.cpp)
+  foreach(src ${KESTREL_IT_NODES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} EXCLUDE_FROM_ALL ${src})
+    target_link_libraries(${name} kestrel_node_common ${GTEST_LIBRARIES})
+    target_include_directories(${name} PRIVATE ${KESTREL_IT_DIR})
+    add_dependencies(${name} kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
+    add_dependencies(tests ${name})
+  endforeach()
+  file(GLOB KESTREL_IT_TESTS CONFIGURE_DEPENDS ${KESTREL_IT_DIR}/*.test)
+  foreach(t ${KESTREL_IT_TESTS})
+    add_rostest(${t})
+  endforeach()
+endif()

@@ -1,0 +1,29 @@
+// What every node reads at start: the time mode and the three config files
+// named by the global ROS parameters /kestrel/{mode, vehicle_file,
+// controllers_file, links_file}. Loading goes through kestrel_config, which
+// validates; a bad value stops the node with the field and the limit named.
+#pragma once
+#include <ros/ros.h>
+
+#include <string>
+
+#include "kestrel/in_process_chain.hpp"
+#include "kestrel_config/config.hpp"
+
+namespace kestrel_nodes {
+
+enum class TimeMode { kRealtime, kLockstep };
+
+struct NodeSetup {
+  TimeMode mode{TimeMode::kLockstep};
+  kestrel::ChainConfig chain;
+  kestrel_config::LinksConfig links;
+  std::string vehicle;  // name, prefix of every LCM channel and tf frame
+  double dt{0.001};
+  bool lockstep() const { return mode == TimeMode::kLockstep; }
+};
+
+// Exits the process with status 2 and a clear message on any error.
+NodeSetup loadNodeSetup(const std::string& node_name);
+
+}  // namespace kestrel_nodes

@@ -1,0 +1,48 @@
+#include "kestrel_nodes/lcm_bus.hpp"
+
+#include <poll.h>
+
+namespace kestrel_nodes {
+
+LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle)
+    : links_(links), vehicle_(vehicle) {}
+
+std::string LcmBus::channel(const std::string& link) const {
+  return kestrel_config::channelName(vehicle_, links_.at(link));
+}
+
+lcm::LCM& LcmBus::instance(const std::string& link) {
+  const std::string& url = links_.at(link).url;
+  auto it = by_url_.find(url);
+  if (it != by_url_.end()) return *it->second;
+  auto l = std::make_unique<lcm::LCM>(url);
+  if (!l->good()) throw std::runtime_error("LCM: cannot open provider " + url + " for link '" + link + "'");
+  lcm::LCM& ref = *l;
+  by_url_[url] = std::move(l);
+  return ref;
+}
+
+int LcmBus::poll(int timeout_ms) {
+  std::vector<pollfd> fds;
+  std::vector<lcm::LCM*> lcms;
+  for (auto& kv : by_url_) {
+    fds.push_back({kv.second->getFileno(), POLLIN, 0});
+    lcms.push_back(kv.second.get());
+  }
+  if (fds.empty()) return 0;
+  int delivered = 0;
+  int ready = ::poll(fds.data(), fds.size(), timeout_ms);
+  // Drain every instance until none has anything left.
+  while (ready > 0) {
+    for (size_t i = 0; i < fds.size(); ++i) {
+      if (fds[i].revents & POLLIN) {
+        lcms[i]->handle();
+        ++delivered;
+      }
+    }
+    ready = ::poll(fds.data(), fds.size(), 0);
+  }
+  return delivered;
+}
+
+}  // namespace kestrel_nodes

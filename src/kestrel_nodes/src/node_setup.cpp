@@ -1,0 +1,43 @@
+#include "kestrel_nodes/node_setup.hpp"
+
+#include <cstdlib>
+
+namespace kestrel_nodes {
+
+namespace {
+std::string requiredParam(const std::string& name) {
+  std::string v;
+  if (!ros::param::get(name, v) || v.empty()) {
+    ROS_FATAL("parameter %s is not set (a path to a YAML file under config/)", name.c_str());
+    std::exit(2);
+  }
+  return v;
+}
+}  // namespace
+
+NodeSetup loadNodeSetup(const std::string& node_name) {
+  NodeSetup s;
+  std::string mode = "lockstep";
+  ros::param::get("/kestrel/mode", mode);
+  if (mode == "lockstep") s.mode = TimeMode::kLockstep;
+  else if (mode == "realtime") s.mode = TimeMode::kRealtime;
+  else {
+    ROS_FATAL("%s: /kestrel/mode must be 'lockstep' or 'realtime' (got '%s')", node_name.c_str(), mode.c_str());
+    std::exit(2);
+  }
+  ros::param::get("/kestrel/dt", s.dt);
+  try {
+    const std::string links = requiredParam("/kestrel/links_file");
+    s.chain = kestrel_config::loadChain(requiredParam("/kestrel/vehicle_file"), requiredParam("/kestrel/controllers_file"),
+                                        links, s.dt);
+    s.links = kestrel_config::loadLinks(links, s.dt);
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: refusing to start: %s", node_name.c_str(), e.what());
+    std::exit(2);
+  }
+  s.vehicle = s.chain.truth.name;
+  ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle.c_str(), mode.c_str(), s.dt);
+  return s;
+}
+
+}  // namespace kestrel_nodes

@@ -1,0 +1,253 @@
+// Position controller and flight supervisor: predicted state in, collective
+// thrust and attitude setpoint out (over the uplink). Owns the ROS
+// supervisory interface: takeoff / land / emergency_stop (std_srvs/Trigger),
+// goto (kestrel_msgs/GoTo) and the goal topic (geometry_msgs/PoseStamped),
+// status (kestrel_msgs/FlightStatus) and reference markers for rviz.
+// Optionally flies a scripted mission (~mission_file) and writes its result.
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <fstream>
+#include <mutex>
+
+#include "kestrel/position_loop.hpp"
+#include "kestrel/so3.hpp"
+#include "kestrel_lcm/attitude_setpoint_t.hpp"
+#include "kestrel_lcm/state_estimate_t.hpp"
+#include "kestrel_msgs/FlightStatus.h"
+#include "kestrel_msgs/GoTo.h"
+#include "kestrel_nodes/convert.hpp"
+#include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/node_setup.hpp"
+#include "kestrel_nodes/tick_queue.hpp"
+
+using namespace kestrel_nodes;
+
+namespace {
+
+class PositionNode {
+ public:
+  PositionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSetup& s)
+      : setup_(s),
+        loop_(s.chain.nominal, s.chain.position, s.chain.supervisor, s.dt,
+              static_cast<int>(std::lround(1.0 / (s.chain.position_rate_hz * s.dt)))),
+        bus_(s.links, s.vehicle) {
+    std::string mission_file;
+    if (pnh.getParam("mission_file", mission_file) && !mission_file.empty()) {
+      try {
+        loop_.setMission(kestrel_config::loadMission(mission_file));
+        ROS_INFO("position_controller: flying mission %s", mission_file.c_str());
+      } catch (const std::exception& e) {
+        ROS_FATAL("position_controller: refusing to start: %s", e.what());
+        std::exit(2);
+      }
+    }
+    pnh.param("result_file", result_file_, std::string());
+    pnh.param("exit_when_mission_ends", exit_when_mission_ends_, false);
+    status_pub_ = nh.advertise<kestrel_msgs::FlightStatus>("status", 10, true);
+    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("reference_markers", 2, true);
+    services_.push_back(nh.advertiseService("takeoff", &PositionNode::onTakeoff, this));
+    services_.push_back(nh.advertiseService("land", &PositionNode::onLand, this));
+    services_.push_back(nh.advertiseService("emergency_stop", &PositionNode::onEmergency, this));
+    services_.push_back(nh.advertiseService("goto", &PositionNode::onGoTo, this));
+    goal_sub_ = nh.subscribe("goal", 10, &PositionNode::onGoal, this);
+    bus_.subscribe<kestrel_lcm::state_estimate_t>("state_estimate",
+                                                  [this](const auto& m) { estimates_.put(m, next_); fresh_ = true; });
+    status_every_ = static_cast<int>(0.1 / s.dt);  // 10 Hz
+  }
+
+  bool finished() const { return finished_; }
+
+  void spinOnce() {
+    bus_.poll(20);
+    if (setup_.lockstep()) {
+      if (next_ == 0 && !estimates_.empty()) next_ = estimates_.firstTick();
+      while (const auto* e = estimates_.at(next_)) {
+        compute(*e);
+        ++next_;
+        estimates_.dropBefore(next_);
+      }
+      if (estimates_.takeResendRequest() && have_out_) bus_.publish("attitude_setpoint", out_);
+    } else if (fresh_) {
+      fresh_ = false;
+      const auto* e = estimates_.latest();
+      compute(*e);
+      next_ = e->tick + 1;
+      estimates_.dropBefore(next_);
+    }
+  }
+
+ private:
+  void compute(const kestrel_lcm::state_estimate_t& m) {
+    kestrel::StateEstimate e;
+    e.valid = m.valid;
+    e.stamp = m.stamp;
+    e.horizon = m.horizon;
+    e.position = vec3(m.position);
+    e.velocity = vec3(m.velocity);
+    e.attitude = quat(m.attitude);
+    kestrel::AttitudeSetpoint sp;
+    kestrel::FlightState before, after;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      before = loop_.supervisor().state();
+      sp = loop_.update(m.tick, e);
+      after = loop_.supervisor().state();
+    }
+    out_.tick = m.tick;
+    out_.t = m.t;
+    out_.stamp = sp.stamp;
+    out_.armed = sp.armed;
+    out_.thrust = sp.thrust;
+    toArray(sp.attitude, out_.attitude);
+    toArray(sp.angular_velocity, out_.angular_velocity);
+    bus_.publish("attitude_setpoint", out_);
+    have_out_ = true;
+    last_position_ = e.position;
+    last_t_ = m.t;
+    if (before != after) ROS_INFO("flight state: %s -> %s", kestrel::toString(before), kestrel::toString(after));
+    if (before != after || m.tick % status_every_ == 0) publishStatus();
+    checkMission();
+  }
+
+  void checkMission() {
+    const kestrel::MissionSequencer* mission = loop_.mission();
+    if (!mission || finished_) return;
+    if (mission->status() != kestrel::MissionStatus::kCompleted && mission->status() != kestrel::MissionStatus::kFailed)
+      return;
+    const bool ok = mission->status() == kestrel::MissionStatus::kCompleted;
+    ROS_INFO("mission %s at t = %.3f s: %s", ok ? "completed" : "failed", last_t_, mission->message().c_str());
+    if (!result_file_.empty()) {
+      std::ofstream f(result_file_);
+      f << (ok ? "completed" : "failed: " + mission->message()) << "\n";
+    }
+    publishStatus();
+    finished_ = exit_when_mission_ends_;
+  }
+
+  void publishStatus() {
+    kestrel_msgs::FlightStatus s;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const kestrel::FlightSupervisor& sup = loop_.supervisor();
+      s.state = kestrel::toString(sup.state());
+      s.armed = sup.armed();
+      s.at_goal = sup.atGoal();
+      s.goal = toPoint(sup.goal());
+      s.goal_yaw = sup.goalYaw();
+      s.mission = loop_.mission() ? kestrel::toString(loop_.mission()->status()) : "none";
+      s.message = last_message_;
+    }
+    s.header.stamp = ros::Time(last_t_);
+    s.header.frame_id = "world";
+    s.position = toPoint(last_position_);
+    status_pub_.publish(s);
+    publishMarkers(s);
+  }
+
+  void publishMarkers(const kestrel_msgs::FlightStatus& s) {
+    visualization_msgs::MarkerArray a;
+    visualization_msgs::Marker goal;
+    goal.header = s.header;
+    goal.ns = "goal";
+    goal.id = 0;
+    goal.type = visualization_msgs::Marker::SPHERE;
+    goal.action = visualization_msgs::Marker::ADD;
+    goal.pose.position = s.goal;
+    goal.pose.orientation.w = 1.0;
+    goal.scale.x = goal.scale.y = goal.scale.z = 0.1;
+    goal.color.r = 0.2f; goal.color.g = 1.0f; goal.color.b = 0.3f; goal.color.a = 0.8f;
+    a.markers.push_back(goal);
+    visualization_msgs::Marker label = goal;
+    label.ns = "state";
+    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    label.pose.position.z += 0.25;
+    label.scale.z = 0.12;
+    label.color.r = label.color.g = label.color.b = 1.0f;
+    label.text = s.state + (s.mission != "none" ? " | mission " + s.mission : "");
+    a.markers.push_back(label);
+    markers_pub_.publish(a);
+  }
+
+  template <typename Flag>
+  bool answer(const kestrel::CommandResult& r, Flag& success, std::string& message) {
+    success = r.accepted;
+    message = r.message;
+    last_message_ = r.message;
+    if (r.accepted) ROS_INFO("%s", r.message.c_str());
+    else ROS_WARN("%s", r.message.c_str());
+    return true;
+  }
+
+  bool onTakeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().takeoff(0.0), res.success, res.message);
+  }
+  bool onLand(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().land(), res.success, res.message);
+  }
+  bool onEmergency(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().emergencyStop(), res.success, res.message);
+  }
+  bool onGoTo(kestrel_msgs::GoTo::Request& req, kestrel_msgs::GoTo::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().goTo(Eigen::Vector3d(req.position.x, req.position.y, req.position.z), req.yaw),
+                  res.accepted, res.message);
+  }
+  void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+    if (!msg->header.frame_id.empty() && msg->header.frame_id != "world") {
+      ROS_WARN("goal refused: frame_id must be 'world' (got '%s'); goal unchanged", msg->header.frame_id.c_str());
+      last_message_ = "goal refused: frame_id must be 'world'";
+      return;
+    }
+    const auto& o = msg->pose.orientation;
+    const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+    const double yaw = q.norm() > 1e-6 ? kestrel::yawOf(q.normalized()) : 0.0;
+    uint8_t ok;
+    std::string text;
+    std::lock_guard<std::mutex> lock(mutex_);
+    answer(loop_.supervisor().goTo(Eigen::Vector3d(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z),
+                                   std::isfinite(q.norm()) ? yaw : NAN),
+           ok, text);
+  }
+
+  const NodeSetup& setup_;
+  kestrel::PositionLoop loop_;
+  LcmBus bus_;
+  std::mutex mutex_;
+  TickQueue<kestrel_lcm::state_estimate_t> estimates_;
+  int64_t next_{0};
+  bool fresh_{false};
+  kestrel_lcm::attitude_setpoint_t out_{};
+  bool have_out_{false};
+  ros::Publisher status_pub_, markers_pub_;
+  std::vector<ros::ServiceServer> services_;
+  ros::Subscriber goal_sub_;
+  int status_every_{100};
+  Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};
+  double last_t_{0.0};
+  std::string last_message_;
+  std::string result_file_;
+  bool exit_when_mission_ends_{false};
+  bool finished_{false};
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "position_controller");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  const NodeSetup setup = loadNodeSetup("position_controller");
+  PositionNode node(nh, pnh, setup);
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  while (ros::ok() && !node.finished()) node.spinOnce();
+  ros::WallDuration(0.3).sleep();  // let the latched status reach subscribers
+  return 0;
+}

@@ -1,0 +1,138 @@
+// Latency-compensating predictor: delayed motion-capture poses and the
+// history of issued commands in, the state predicted to the moment the next
+// command acts on the vehicle out. Draws the estimate and the delayed
+// measurement on ROS.
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "kestrel/predictor_loop.hpp"
+#include "kestrel_lcm/attitude_setpoint_t.hpp"
+#include "kestrel_lcm/mocap_t.hpp"
+#include "kestrel_lcm/state_estimate_t.hpp"
+#include "kestrel_nodes/convert.hpp"
+#include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/node_setup.hpp"
+#include "kestrel_nodes/tick_queue.hpp"
+
+using namespace kestrel_nodes;
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "predictor");
+  ros::NodeHandle nh;
+  const NodeSetup setup = loadNodeSetup("predictor");
+  kestrel::PredictorLoop loop(setup.chain.predictor);
+  LcmBus bus(setup.links, setup.vehicle);
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("estimate/odometry", 10);
+  ros::Publisher meas_pub = nh.advertise<geometry_msgs::PoseStamped>("mocap/pose", 10);
+  tf2_ros::TransformBroadcaster tf;
+  const int viz_every = static_cast<int>(0.02 / setup.dt);  // 50 Hz
+
+  TickQueue<kestrel_lcm::mocap_t> mocaps;
+  TickQueue<kestrel_lcm::attitude_setpoint_t> commands;
+  int64_t next = 0;
+  int64_t commands_added_until = -1;
+  bool fresh_mocap = false;
+  kestrel_lcm::state_estimate_t out{};
+  bool have_out = false;
+  kestrel::PredictorStatus last_status = kestrel::PredictorStatus::kNoMeasurement;
+
+  bus.subscribe<kestrel_lcm::mocap_t>("mocap", [&](const auto& m) {
+    mocaps.put(m, next);
+    fresh_mocap = true;
+  });
+  bus.subscribe<kestrel_lcm::attitude_setpoint_t>("attitude_setpoint", [&](const auto& m) {
+    commands.put(m, commands_added_until + 1);
+  });
+
+  auto addCommand = [&](const kestrel_lcm::attitude_setpoint_t& c) {
+    kestrel::AttitudeSetpoint s;
+    s.stamp = c.stamp;
+    s.armed = c.armed;
+    s.thrust = c.thrust;
+    s.attitude = quat(c.attitude);
+    loop.addCommand(s);
+    commands_added_until = c.tick;
+  };
+
+  auto compute = [&](const kestrel_lcm::mocap_t& m) {
+    std::optional<kestrel::PoseMeasurement> meas;
+    if (m.has_measurement) meas = kestrel::PoseMeasurement{m.stamp, vec3(m.position), quat(m.attitude)};
+    const kestrel::StateEstimate e = loop.update(m.t, meas);
+    if (loop.lastStatus() != last_status) {
+      if (loop.lastStatus() == kestrel::PredictorStatus::kHorizonExceeded)
+        ROS_ERROR("predictor: %s (%.3f s > predictor.max_horizon_s)", kestrel::toString(loop.lastStatus()), e.horizon);
+      last_status = loop.lastStatus();
+    }
+    out.tick = m.tick;
+    out.t = m.t;
+    out.valid = e.valid;
+    out.stamp = e.stamp;
+    out.horizon = e.horizon;
+    toArray(e.position, out.position);
+    toArray(e.velocity, out.velocity);
+    toArray(e.attitude, out.attitude);
+    bus.publish("state_estimate", out);
+    have_out = true;
+    if (m.tick % viz_every == 0 && e.valid) {
+      const std::string frame = setup.vehicle + "/base_link_est";
+      odom_pub.publish(toOdometry(m.t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
+      geometry_msgs::TransformStamped t;
+      t.header.stamp = ros::Time(m.t);
+      t.header.frame_id = "world";
+      t.child_frame_id = frame;
+      t.transform.translation.x = e.position.x();
+      t.transform.translation.y = e.position.y();
+      t.transform.translation.z = e.position.z();
+      t.transform.rotation.w = e.attitude.w();
+      t.transform.rotation.x = e.attitude.x();
+      t.transform.rotation.y = e.attitude.y();
+      t.transform.rotation.z = e.attitude.z();
+      tf.sendTransform(t);
+    }
+    if (meas && meas_pub.getNumSubscribers() > 0) {
+      geometry_msgs::PoseStamped p;
+      p.header.stamp = ros::Time(meas->stamp);
+      p.header.frame_id = "world";
+      p.pose = toPose(meas->position, meas->attitude);
+      meas_pub.publish(p);
+    }
+  };
+
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  while (ros::ok()) {
+    bus.poll(20);
+    if (setup.lockstep()) {
+      // Tick k fuses mocap(k) after every command up to tick k-1 is known.
+      if (next == 0 && !mocaps.empty()) next = mocaps.firstTick();
+      while (const auto* m = mocaps.at(next)) {
+        while (!commands.empty() && commands.firstTick() <= next - 1) {
+          addCommand(*commands.at(commands.firstTick()));
+          commands.dropBefore(commands_added_until + 1);
+        }
+        if (next > 0 && commands_added_until < next - 1) break;
+        compute(*m);
+        ++next;
+        mocaps.dropBefore(next);
+      }
+      commands.takeResendRequest();
+      if (mocaps.takeResendRequest() && have_out) bus.publish("state_estimate", out);
+    } else {
+      while (!commands.empty()) {
+        addCommand(*commands.at(commands.firstTick()));
+        commands.dropBefore(commands_added_until + 1);
+      }
+      if (fresh_mocap) {
+        fresh_mocap = false;
+        const auto* m = mocaps.latest();
+        compute(*m);
+        next = m->tick + 1;
+        mocaps.dropBefore(next);
+      }
+    }
+  }
+  return 0;
+}
