@@ -44,7 +44,13 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(tests ${name})
   endforeach()
   file(GLOB KESTREL_IT_TESTS CONFIGURE_DEPENDS ${KESTREL_IT_DIR}/*.test)
+  list(SORT KESTREL_IT_TESTS)
+  # Registered like add_rostest does, but named after the file alone (the
+  # files live outside the package, so add_rostest would derive a name from
+  # the "../.." path).
   foreach(t ${KESTREL_IT_TESTS})
-    add_rostest(${t})
+    get_filename_component(name ${t} NAME_WE)
+    set(cmd "${PYTHON_EXECUTABLE} /usr/bin/rostest --pkgdir=${PROJECT_SOURCE_DIR} --package=${PROJECT_NAME} --results-filename ${name}.xml --results-base-dir \"${CATKIN_TEST_RESULTS_DIR}\" ${t}")
+    catkin_run_tests_target("rostest" ${name} "rostest-${name}.xml" COMMAND ${cmd} DEPENDENCIES tests)
   endforeach()
 endif()

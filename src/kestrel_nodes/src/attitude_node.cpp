@@ -42,14 +42,10 @@ int main(int argc, char** argv) {
   TickQueue<kestrel_lcm::imu_t> imus;
   TickQueue<kestrel_lcm::attitude_setpoint_t> setpoints;
   int64_t next = 0;
-  bool fresh_imu = false;
   kestrel_lcm::rotor_thrust_setpoint_t out{};
   bool have_out = false;
 
-  bus.subscribe<kestrel_lcm::imu_t>("imu", [&](const auto& m) {
-    imus.put(m, next);
-    fresh_imu = true;
-  });
+  bus.subscribe<kestrel_lcm::imu_t>("imu", [&](const auto& m) { imus.put(m, next); });
   bus.subscribe<kestrel_lcm::attitude_setpoint_t>("attitude_setpoint", [&](const auto& m) { setpoints.put(m, next); });
 
   auto compute = [&](const kestrel_lcm::imu_t& imu, const kestrel::AttitudeSetpoint& issued) {
@@ -84,13 +80,15 @@ int main(int argc, char** argv) {
       }
       if ((imus.takeResendRequest() | setpoints.takeResendRequest()) && have_out)
         bus.publish("rotor_thrust_setpoint", out);
-    } else if (fresh_imu) {
-      fresh_imu = false;
-      const auto* imu = imus.latest();
-      const auto* sp = setpoints.latest();
-      compute(*imu, sp ? fromLcm(*sp) : kestrel::AttitudeSetpoint{});
-      next = imu->tick + 1;
-      imus.dropBefore(next);
+    } else {
+      // Realtime: every IMU sample runs the loop once, with the newest setpoint.
+      while (!imus.empty()) {
+        const int64_t k = imus.firstTick();
+        const auto* sp = setpoints.latest();
+        compute(*imus.at(k), sp ? fromLcm(*sp) : kestrel::AttitudeSetpoint{});
+        next = k + 1;
+        imus.dropBefore(next);
+      }
       setpoints.dropBefore(next);
     }
   }

@@ -28,14 +28,11 @@ int main(int argc, char** argv) {
   TickQueue<kestrel_lcm::rotor_thrust_setpoint_t> setpoints;
   TickQueue<kestrel_lcm::rotor_feedback_t> feedback;
   int64_t next = 0;
-  bool fresh_setpoint = false;
   kestrel_lcm::motor_command_t out{};
   bool have_out = false;
 
-  bus.subscribe<kestrel_lcm::rotor_thrust_setpoint_t>("rotor_thrust_setpoint", [&](const auto& m) {
-    setpoints.put(m, next);
-    fresh_setpoint = true;
-  });
+  bus.subscribe<kestrel_lcm::rotor_thrust_setpoint_t>("rotor_thrust_setpoint",
+                                                      [&](const auto& m) { setpoints.put(m, next); });
   bus.subscribe<kestrel_lcm::rotor_feedback_t>("rotor_feedback", [&](const auto& m) { feedback.put(m, next); });
 
   auto compute = [&](const kestrel_lcm::rotor_thrust_setpoint_t& sp, const kestrel_lcm::rotor_feedback_t& fb) {
@@ -82,14 +79,15 @@ int main(int argc, char** argv) {
         feedback.dropBefore(next);
       }
       if ((setpoints.takeResendRequest() | feedback.takeResendRequest()) && have_out) bus.publish("motor_command", out);
-    } else if (fresh_setpoint) {
-      // Realtime: run on each setpoint with the newest feedback.
-      fresh_setpoint = false;
-      const auto* sp = setpoints.latest();
-      const auto* fb = feedback.latest();
-      if (sp && fb) compute(*sp, *fb);
-      next = sp ? sp->tick + 1 : next;
-      setpoints.dropBefore(next);
+    } else {
+      // Realtime: every setpoint runs the loops once, with the newest feedback.
+      while (!setpoints.empty()) {
+        const int64_t k = setpoints.firstTick();
+        const auto* fb = feedback.at(k) ? feedback.at(k) : feedback.latest();
+        if (fb) compute(*setpoints.at(k), *fb);
+        next = k + 1;
+        setpoints.dropBefore(next);
+      }
       feedback.dropBefore(next);
     }
   }

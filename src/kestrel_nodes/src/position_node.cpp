@@ -55,7 +55,7 @@ class PositionNode {
     services_.push_back(nh.advertiseService("goto", &PositionNode::onGoTo, this));
     goal_sub_ = nh.subscribe("goal", 10, &PositionNode::onGoal, this);
     bus_.subscribe<kestrel_lcm::state_estimate_t>("state_estimate",
-                                                  [this](const auto& m) { estimates_.put(m, next_); fresh_ = true; });
+                                                  [this](const auto& m) { estimates_.put(m, next_); });
     status_every_ = static_cast<int>(0.1 / s.dt);  // 10 Hz
   }
 
@@ -71,12 +71,13 @@ class PositionNode {
         estimates_.dropBefore(next_);
       }
       if (estimates_.takeResendRequest() && have_out_) bus_.publish("attitude_setpoint", out_);
-    } else if (fresh_) {
-      fresh_ = false;
-      const auto* e = estimates_.latest();
-      compute(*e);
-      next_ = e->tick + 1;
-      estimates_.dropBefore(next_);
+    } else {
+      while (!estimates_.empty()) {
+        const int64_t k = estimates_.firstTick();
+        compute(*estimates_.at(k));
+        next_ = k + 1;
+        estimates_.dropBefore(next_);
+      }
     }
   }
 
@@ -222,7 +223,6 @@ class PositionNode {
   std::mutex mutex_;
   TickQueue<kestrel_lcm::state_estimate_t> estimates_;
   int64_t next_{0};
-  bool fresh_{false};
   kestrel_lcm::attitude_setpoint_t out_{};
   bool have_out_{false};
   ros::Publisher status_pub_, markers_pub_;

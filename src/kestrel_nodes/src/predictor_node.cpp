@@ -34,15 +34,11 @@ int main(int argc, char** argv) {
   TickQueue<kestrel_lcm::attitude_setpoint_t> commands;
   int64_t next = 0;
   int64_t commands_added_until = -1;
-  bool fresh_mocap = false;
   kestrel_lcm::state_estimate_t out{};
   bool have_out = false;
   kestrel::PredictorStatus last_status = kestrel::PredictorStatus::kNoMeasurement;
 
-  bus.subscribe<kestrel_lcm::mocap_t>("mocap", [&](const auto& m) {
-    mocaps.put(m, next);
-    fresh_mocap = true;
-  });
+  bus.subscribe<kestrel_lcm::mocap_t>("mocap", [&](const auto& m) { mocaps.put(m, next); });
   bus.subscribe<kestrel_lcm::attitude_setpoint_t>("attitude_setpoint", [&](const auto& m) {
     commands.put(m, commands_added_until + 1);
   });
@@ -125,11 +121,10 @@ int main(int argc, char** argv) {
         addCommand(*commands.at(commands.firstTick()));
         commands.dropBefore(commands_added_until + 1);
       }
-      if (fresh_mocap) {
-        fresh_mocap = false;
-        const auto* m = mocaps.latest();
-        compute(*m);
-        next = m->tick + 1;
+      while (!mocaps.empty()) {
+        const int64_t k = mocaps.firstTick();
+        compute(*mocaps.at(k));
+        next = k + 1;
         mocaps.dropBefore(next);
       }
     }

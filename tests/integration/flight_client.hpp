@@ -1,0 +1,134 @@
+// Test-side client of the flight stack's ROS interface: calls the
+// supervisory services and records ground truth, rotor speeds and status,
+// waiting in simulation time (with a wall-clock guard so a stuck chain
+// fails the test instead of hanging it).
+#pragma once
+#include <gtest/gtest.h>
+#include <kestrel_msgs/FlightStatus.h>
+#include <kestrel_msgs/GoTo.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <std_msgs/Float64MultiArray.h>
+#include <std_srvs/Trigger.h>
+
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "kestrel/step_metrics.hpp"
+
+class FlightClient {
+ public:
+  explicit FlightClient(const std::string& ns = "/ardrone") : nh_(ns) {
+    status_sub_ = nh_.subscribe("status", 100, &FlightClient::onStatus, this);
+    odom_sub_ = nh_.subscribe("ground_truth/odometry", 1000, &FlightClient::onOdometry, this);
+    rotor_sub_ = nh_.subscribe("rotor_speeds", 100, &FlightClient::onRotors, this);
+  }
+
+  // Waits (sim time) until pred() holds; false after sim_timeout or 120 s wall.
+  bool waitFor(const std::function<bool()>& pred, double sim_timeout) {
+    const ros::WallTime wall_end = ros::WallTime::now() + ros::WallDuration(120.0);
+    ros::Time start = ros::Time::now();
+    while (ros::ok() && ros::WallTime::now() < wall_end) {
+      if (pred()) return true;
+      if (!start.isZero() && (ros::Time::now() - start).toSec() > sim_timeout) return false;
+      if (start.isZero()) start = ros::Time::now();
+      ros::WallDuration(0.001).sleep();
+    }
+    return false;
+  }
+  bool waitSim(double seconds) {
+    ros::Time start = ros::Time::now();
+    return waitFor([&] { return (ros::Time::now() - start).toSec() >= seconds; }, seconds + 1.0);
+  }
+  bool waitState(const std::string& state, double sim_timeout) {
+    return waitFor([&] { return this->state() == state; }, sim_timeout);
+  }
+
+  std_srvs::Trigger::Response trigger(const std::string& name) {
+    std_srvs::Trigger srv;
+    ros::ServiceClient c = nh_.serviceClient<std_srvs::Trigger>(name);
+    EXPECT_TRUE(c.waitForExistence(ros::Duration(30.0))) << "service " << name << " not available";
+    EXPECT_TRUE(c.call(srv)) << "service call " << name << " failed";
+    return srv.response;
+  }
+  kestrel_msgs::GoTo::Response goTo(double x, double y, double z, double yaw = 0.0) {
+    kestrel_msgs::GoTo srv;
+    srv.request.position.x = x;
+    srv.request.position.y = y;
+    srv.request.position.z = z;
+    srv.request.yaw = yaw;
+    ros::ServiceClient c = nh_.serviceClient<kestrel_msgs::GoTo>("goto");
+    EXPECT_TRUE(c.waitForExistence(ros::Duration(30.0)));
+    EXPECT_TRUE(c.call(srv));
+    return srv.response;
+  }
+
+  std::string state() {
+    std::lock_guard<std::mutex> l(m_);
+    return status_.state;
+  }
+  kestrel_msgs::FlightStatus status() {
+    std::lock_guard<std::mutex> l(m_);
+    return status_;
+  }
+  bool haveStatus() {
+    std::lock_guard<std::mutex> l(m_);
+    return have_status_;
+  }
+  std::vector<double> rotorSpeeds() {
+    std::lock_guard<std::mutex> l(m_);
+    return rotors_;
+  }
+  Eigen::Vector3d position() {
+    std::lock_guard<std::mutex> l(m_);
+    return samples_.empty() ? Eigen::Vector3d::Zero() : samples_.back().position;
+  }
+  // Ground-truth samples with t >= since.
+  std::vector<kestrel::TrajectorySample> samplesSince(double since) {
+    std::lock_guard<std::mutex> l(m_);
+    std::vector<kestrel::TrajectorySample> out;
+    for (const auto& s : samples_)
+      if (s.t >= since) out.push_back(s);
+    return out;
+  }
+  ros::NodeHandle& nh() { return nh_; }
+
+ private:
+  void onStatus(const kestrel_msgs::FlightStatus::ConstPtr& s) {
+    std::lock_guard<std::mutex> l(m_);
+    status_ = *s;
+    have_status_ = true;
+  }
+  void onOdometry(const nav_msgs::Odometry::ConstPtr& o) {
+    std::lock_guard<std::mutex> l(m_);
+    const auto& p = o->pose.pose.position;
+    samples_.push_back({o->header.stamp.toSec(), Eigen::Vector3d(p.x, p.y, p.z)});
+  }
+  void onRotors(const std_msgs::Float64MultiArray::ConstPtr& r) {
+    std::lock_guard<std::mutex> l(m_);
+    rotors_ = r->data;
+  }
+
+  ros::NodeHandle nh_;
+  ros::Subscriber status_sub_, odom_sub_, rotor_sub_;
+  std::mutex m_;
+  kestrel_msgs::FlightStatus status_;
+  bool have_status_{false};
+  std::vector<kestrel::TrajectorySample> samples_;
+  std::vector<double> rotors_;
+};
+
+// gtest main for a ROS test node: async spinner, waits for the chain.
+#define KESTREL_ROSTEST_MAIN(node_name)                  \
+  int main(int argc, char** argv) {                      \
+    testing::InitGoogleTest(&argc, argv);                \
+    ros::init(argc, argv, node_name);                    \
+    ros::NodeHandle nh;                                  \
+    ros::AsyncSpinner spinner(2);                        \
+    spinner.start();                                     \
+    const int r = RUN_ALL_TESTS();                       \
+    ros::shutdown();                                     \
+    return r;                                            \
+  }

@@ -1,0 +1,113 @@
+// Lockstep flight of the AR.Drone through the ROS interface: takeoff and
+// hover at 1 m, a 1 m go-to step, refusal of a non-finite goal, landing.
+// With ~report_file set, writes the measured figures as JSON (scripts/bench).
+#include <geometry_msgs/PoseStamped.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "flight_client.hpp"
+
+namespace {
+
+struct Figures {
+  double hover_max_error_m{-1};
+  double step_settling_s{-1};
+  double step_overshoot_pct{-1};
+  double step_final_error_m{-1};
+};
+Figures figures;
+
+class Flight : public ::testing::Test {
+ protected:
+  static FlightClient* client;
+  static void SetUpTestSuite() { client = new FlightClient(); }
+};
+FlightClient* Flight::client = nullptr;
+
+TEST_F(Flight, A_TakeoffAndHoldOneMetre) {
+  ASSERT_TRUE(client->waitFor([] { return client->haveStatus(); }, 30.0)) << "no status from position_controller";
+  EXPECT_EQ(client->state(), "landed");
+  const auto r = client->trigger("takeoff");
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_TRUE(client->waitState("flying", 15.0)) << "expected state flying after takeoff, got " << client->state();
+  ASSERT_TRUE(client->waitSim(1.0));
+  const double t0 = ros::Time::now().toSec();
+  ASSERT_TRUE(client->waitSim(5.0));
+  const auto samples = client->samplesSince(t0);
+  ASSERT_GT(samples.size(), 200u) << "too few ground-truth samples over 5 s";
+  figures.hover_max_error_m = kestrel::maxDeviation(samples, Eigen::Vector3d(0.0, 0.0, 1.0));
+  EXPECT_LT(figures.hover_max_error_m, 0.02) << "hover: max |p - (0,0,1)| over 5 s, expected < 0.02 m";
+}
+
+TEST_F(Flight, B_GoToStepSettles) {
+  ASSERT_EQ(client->state(), "flying");
+  const Eigen::Vector3d start(0.0, 0.0, 1.0), goal(1.0, 0.0, 1.0);
+  const double t0 = ros::Time::now().toSec();
+  const auto r = client->goTo(goal.x(), goal.y(), goal.z());
+  ASSERT_TRUE(r.accepted) << r.message;
+  ASSERT_TRUE(client->waitSim(5.0));
+  const kestrel::StepResponse s = kestrel::analyseStep(client->samplesSince(t0), t0, start, goal, 0.05);
+  figures.step_settling_s = s.settling_time;
+  figures.step_overshoot_pct = 100.0 * s.overshoot;
+  figures.step_final_error_m = s.final_error;
+  EXPECT_GE(s.settling_time, 0.0) << "never settled within 5 cm; final error " << s.final_error << " m";
+  EXPECT_LT(s.settling_time, 3.0) << "settling time into the 5 cm band, expected < 3 s";
+  EXPECT_LT(s.overshoot, 0.20) << "overshoot, expected < 20 %";
+}
+
+TEST_F(Flight, C_NonFiniteGoalRefusedGoalKept) {
+  const auto before = client->status().goal;
+  const auto r = client->goTo(std::numeric_limits<double>::quiet_NaN(), 0.0, 1.0);
+  EXPECT_FALSE(r.accepted) << "a NaN goal must be refused";
+  EXPECT_NE(r.message.find("finite"), std::string::npos) << "refusal message should say why: " << r.message;
+  const auto r2 = client->goTo(0.0, std::numeric_limits<double>::infinity(), 1.0);
+  EXPECT_FALSE(r2.accepted) << "an infinite goal must be refused";
+  // Same through the topic interface.
+  ros::Publisher pub = client->nh().advertise<geometry_msgs::PoseStamped>("goal", 1, true);
+  geometry_msgs::PoseStamped g;
+  g.header.frame_id = "world";
+  g.pose.position.x = std::numeric_limits<double>::quiet_NaN();
+  g.pose.position.z = 1.0;
+  g.pose.orientation.w = 1.0;
+  pub.publish(g);
+  ASSERT_TRUE(client->waitSim(1.0));
+  const auto after = client->status().goal;
+  EXPECT_DOUBLE_EQ(after.x, before.x);
+  EXPECT_DOUBLE_EQ(after.y, before.y);
+  EXPECT_DOUBLE_EQ(after.z, before.z);
+  EXPECT_EQ(client->state(), "flying");
+  EXPECT_LT((client->position() - Eigen::Vector3d(before.x, before.y, before.z)).norm(), 0.05)
+      << "vehicle left its goal after a refused command";
+}
+
+TEST_F(Flight, D_LandStopsMotorsOnGround) {
+  const auto r = client->trigger("land");
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_TRUE(client->waitState("landed", 15.0)) << "expected landed, got " << client->state();
+  ASSERT_TRUE(client->waitSim(1.0));
+  EXPECT_NEAR(client->position().z(), 0.0, 1e-6) << "vehicle must rest on the ground";
+  for (double w : client->rotorSpeeds()) EXPECT_LT(w, 1.0) << "rotor still turning after landing [rad/s]";
+  EXPECT_FALSE(client->status().armed);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "flight_test");
+  ros::NodeHandle pnh("~");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int r = RUN_ALL_TESTS();
+  std::string report;
+  if (pnh.getParam("report_file", report) && !report.empty()) {
+    std::ofstream f(report);
+    f << "{\"hover_max_error_m\": " << figures.hover_max_error_m << ", \"step_settling_s\": " << figures.step_settling_s
+      << ", \"step_overshoot_pct\": " << figures.step_overshoot_pct << ", \"step_final_error_m\": "
+      << figures.step_final_error_m << "}\n";
+  }
+  ros::shutdown();
+  return r;
+}
