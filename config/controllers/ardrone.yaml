@@ -34,7 +34,8 @@ predictor:                    # latency compensation (offboard)
   max_horizon_s: 0.5
 supervisor:
   takeoff_height: 1.0
-  climb_rate: 0.6
+  climb_rate: 0.6             # [m/s]
+  climb_accel: 1.0            # [m/s^2] takeoff reference acceleration/braking
   descent_rate: 0.4
   arrival_tolerance: 0.05
   landed_height: 0.03

@@ -192,6 +192,7 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   const YAML::Node sup = r.node(y, "supervisor", "supervisor");
   c.supervisor.takeoff_height = r.number(sup, "takeoff_height", "supervisor.takeoff_height");
   c.supervisor.climb_rate = r.number(sup, "climb_rate", "supervisor.climb_rate");
+  c.supervisor.climb_accel = r.number(sup, "climb_accel", "supervisor.climb_accel");
   c.supervisor.descent_rate = r.number(sup, "descent_rate", "supervisor.descent_rate");
   c.supervisor.arrival_tolerance = r.number(sup, "arrival_tolerance", "supervisor.arrival_tolerance");
   c.supervisor.landed_height = r.number(sup, "landed_height", "supervisor.landed_height");

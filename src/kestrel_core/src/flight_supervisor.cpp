@@ -1,5 +1,6 @@
 #include "kestrel/flight_supervisor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -21,6 +22,7 @@ const char* toString(FlightState s) {
 void SupervisorParams::validate(ParamCheck& check) const {
   check.inRange("supervisor.takeoff_height", takeoff_height, 0.1, 100.0);
   check.positive("supervisor.climb_rate", climb_rate);
+  check.positive("supervisor.climb_accel", climb_accel);
   check.positive("supervisor.descent_rate", descent_rate);
   check.finite("supervisor.ground_height", ground_height);
   check.positive("supervisor.arrival_tolerance", arrival_tolerance);
@@ -92,6 +94,7 @@ const PositionReference& FlightSupervisor::update(double /*t*/, const PositionEs
     ref_.position = x.position;
     ref_.position.z() = std::max(x.position.z(), p_.ground_height);
     ref_.yaw = goal_yaw_;
+    climb_speed_ = 0.0;
   }
   if (pending_land_) {
     pending_land_ = false;
@@ -108,13 +111,26 @@ const PositionReference& FlightSupervisor::update(double /*t*/, const PositionEs
       ref_.yaw = yawOf(x.attitude);
       break;
     case FlightState::kTakingOff: {
+      // Trapezoidal climb: accelerate and brake at climb_accel, cruise at
+      // climb_rate; position, velocity and acceleration go to the position
+      // loop so the vehicle follows without lag or overshoot.
       const double remaining = goal_.z() - ref_.position.z();
-      const double step = p_.climb_rate * dt;
-      if (remaining > step) {
+      double speed;
+      if (remaining > 0.0 && climb_speed_ * climb_speed_ >= 2.0 * p_.climb_accel * remaining) {
+        // Brake with exactly the deceleration that stops at the height.
+        speed = std::max(0.0, climb_speed_ - climb_speed_ * climb_speed_ / (2.0 * remaining) * dt);
+      } else {
+        speed = std::min(p_.climb_rate, climb_speed_ + p_.climb_accel * dt);
+      }
+      const double step = 0.5 * (speed + climb_speed_) * dt;
+      if (remaining > step && remaining > 1e-4) {
         ref_.position.z() += step;
-        ref_.velocity.z() = p_.climb_rate;
+        ref_.velocity.z() = speed;
+        ref_.acceleration.z() = (speed - climb_speed_) / dt;
+        climb_speed_ = speed;
       } else {
         ref_.position.z() = goal_.z();
+        climb_speed_ = 0.0;
       }
       if (remaining <= step && std::abs(x.position.z() - goal_.z()) < p_.arrival_tolerance &&
           std::abs(x.velocity.z()) < 0.1) {

@@ -21,6 +21,7 @@ const char* toString(FlightState s);
 struct SupervisorParams {
   double takeoff_height{1.0};     // [m] above ground
   double climb_rate{0.6};         // takeoff reference speed [m/s]
+  double climb_accel{1.0};        // acceleration and braking of the takeoff reference [m/s^2]
   double descent_rate{0.4};       // landing reference speed [m/s]
   double ground_height{0.0};
   double arrival_tolerance{0.05}; // [m] "at the goal"
@@ -70,6 +71,7 @@ class FlightSupervisor {
   bool pending_land_{false};
   bool at_goal_{false};
   double still_time_{0.0};
+  double climb_speed_{0.0};
   PositionEstimate last_;
 };
 
