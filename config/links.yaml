@@ -1,14 +1,16 @@
-# The LCM fast path. Each hot link has its own multicast port (ttl=0 keeps
-# traffic on this host); every channel name is prefixed by the vehicle name.
+# The LCM fast path. Each hot link has its own multicast port; ttl=0 keeps
+# traffic on this host; recv_buf_size (2 MB) gives each socket about a second
+# of 1 kHz messages of slack when a process is descheduled on a busy machine.
+# Every channel name is prefixed by the vehicle name.
 # Latency is modelled here in simulation time, never left to scheduling.
 links:
-  imu:             {channel: imu,             url: "udpm://239.255.76.67:7611?ttl=0"}
-  mocap:           {channel: mocap,           url: "udpm://239.255.76.67:7612?ttl=0"}
-  rotor_feedback:  {channel: rotor_feedback,  url: "udpm://239.255.76.67:7613?ttl=0"}
-  state_estimate:  {channel: state_estimate,  url: "udpm://239.255.76.67:7614?ttl=0"}
-  attitude_setpoint: {channel: attitude_setpoint, url: "udpm://239.255.76.67:7615?ttl=0"}
-  rotor_thrust_setpoint: {channel: rotor_thrust_setpoint, url: "udpm://239.255.76.67:7616?ttl=0"}
-  motor_command:   {channel: motor_command,   url: "udpm://239.255.76.67:7617?ttl=0"}
+  imu:             {channel: imu,             url: "udpm://239.255.76.67:7611?ttl=0&recv_buf_size=2097152"}
+  mocap:           {channel: mocap,           url: "udpm://239.255.76.67:7612?ttl=0&recv_buf_size=2097152"}
+  rotor_feedback:  {channel: rotor_feedback,  url: "udpm://239.255.76.67:7613?ttl=0&recv_buf_size=2097152"}
+  state_estimate:  {channel: state_estimate,  url: "udpm://239.255.76.67:7614?ttl=0&recv_buf_size=2097152"}
+  attitude_setpoint: {channel: attitude_setpoint, url: "udpm://239.255.76.67:7615?ttl=0&recv_buf_size=2097152"}
+  rotor_thrust_setpoint: {channel: rotor_thrust_setpoint, url: "udpm://239.255.76.67:7616?ttl=0&recv_buf_size=2097152"}
+  motor_command:   {channel: motor_command,   url: "udpm://239.255.76.67:7617?ttl=0&recv_buf_size=2097152"}
 latency:
   mocap_rate_hz: 200.0        # motion capture sample rate
   mocap_delay_s: 0.010        # motion capture -> predictor

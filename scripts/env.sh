@@ -1,0 +1,124 @@
+# shellcheck shell=bash
+# Common environment for the quadrotor workspace scripts.  Source it, do not run it:
+#     source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
+#
+# Defines:
+#   ROOT                    absolute path of the repository / catkin workspace root
+#   in_loopback_netns CMD…  runs CMD inside a fresh network namespace that only has
+#                           loopback (with a multicast route), when running as root;
+#                           otherwise runs CMD directly (with a notice)
+#   reexec_in_loopback_netns "$0" "$@"
+#                           re-runs the calling script inside that namespace unless
+#                           it already runs there; use as the first action of a script
+#   log MSG…                prints "[script] MSG" to stderr
+
+# --- workspace root --------------------------------------------------------
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)"
+export ROOT
+
+log() { printf '[%s] %s\n' "${QUAD_SCRIPT_NAME:-$(basename "$0")}" "$*" >&2; }
+
+# --- PATH: ROS tools need Debian's /usr/bin/python3, not a pyenv/venv python ---
+_quad_path_front() {   # /usr/bin first, then the rest of PATH without duplicates
+    local out="/usr/bin:/bin:/usr/sbin:/sbin" d parts
+    IFS=: read -ra parts <<<"$PATH"
+    for d in "${parts[@]}"; do
+        [ -n "$d" ] || continue
+        case ":$out:" in *":$d:"*) ;; *) out="$out:$d" ;; esac
+    done
+    export PATH="$out"
+}
+_quad_path_front
+unset PYTHONHOME VIRTUAL_ENV 2>/dev/null || true
+
+# --- ROS networking: everything stays on loopback -------------------------
+export ROS_HOSTNAME=localhost
+export ROS_MASTER_URI=http://localhost:11311
+unset ROS_IP 2>/dev/null || true
+# Keep ROS logs inside the workspace (ignored by git) unless the caller chose otherwise.
+export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROOT/logs/ros}"
+
+# --- catkin devel space ------------------------------------------------------
+if [ -f "$ROOT/devel/setup.bash" ]; then
+    # catkin's setup scripts are not 'set -u' clean
+    case $- in *u*) _quad_had_u=1; set +u ;; *) _quad_had_u=0 ;; esac
+    # source from inside a function so that the caller's arguments ("$@") are
+    # not handed on to catkin's setup script, which would parse them
+    _quad_source_devel() {
+        # shellcheck disable=SC1091
+        source "$ROOT/devel/setup.bash"
+    }
+    _quad_source_devel
+    unset -f _quad_source_devel
+    [ "$_quad_had_u" = 1 ] && set -u
+    unset _quad_had_u
+    # setup.bash may prepend things; /usr/bin must still win over pyenv shims
+    _quad_path_front
+fi
+
+# --- loopback-only network namespace ---------------------------------------
+# QUAD_NETNS is exported to the child: "loopback" inside the private namespace,
+# "host" when running in the host namespace (non-root, unshare failed, or disabled
+# with QUAD_NO_NETNS=1).  Scripts use it to avoid re-executing themselves twice.
+in_loopback_netns() {
+    if [ "$#" -eq 0 ]; then
+        echo "in_loopback_netns: no command given" >&2
+        return 2
+    fi
+    if [ -n "${QUAD_NETNS:-}" ]; then
+        "$@"               # already decided (nested call): just run it
+        return $?
+    fi
+    if [ "${QUAD_NO_NETNS:-0}" = 1 ]; then
+        log "QUAD_NO_NETNS=1: running in the host network namespace"
+    elif [ "$(id -u)" -ne 0 ]; then
+        log "not root: cannot create a loopback-only network namespace;" \
+            "running in the host namespace (LCM URLs use ttl=0, so LCM stays host-local)"
+    elif unshare -n -- true 2>/dev/null; then
+        QUAD_NETNS=loopback unshare -n -- /bin/bash -c '
+            set -e
+            ip link set lo up
+            ip link set lo multicast on
+            ip route add 224.0.0.0/4 dev lo
+            export QUAD_NETNS_PID=$$    # the command keeps this pid after exec
+            exec "$@"' in_loopback_netns "$@"
+        return $?
+    else
+        log "unshare -n failed (no CAP_SYS_ADMIN?): running in the host network namespace"
+    fi
+    QUAD_NETNS=host "$@"
+}
+
+reexec_in_loopback_netns() {
+    # usage: reexec_in_loopback_netns "$0" "$@"   (returns only when already inside)
+    local script="$1"; shift
+    if [ -z "${QUAD_NETNS:-}" ]; then
+        in_loopback_netns /bin/bash "$script" "$@"
+        exit $?
+    fi
+}
+
+# Ends every process left in our private loopback namespace (everything there was
+# started by this script tree), except the calling shell.  Acts only when called by
+# the namespace's first process (the command given to in_loopback_netns); no-op
+# elsewhere, e.g. in the host namespace or in a test script run inside.
+netns_cleanup() {
+    [ "${QUAD_NETNS:-}" = loopback ] && [ "${QUAD_NETNS_PID:-}" = "$$" ] || return 0
+    local sig p n pids
+    for sig in TERM TERM KILL; do
+        pids=()
+        for p in /proc/[0-9]*; do
+            p="${p#/proc/}"
+            [ "$p" = "$$" ] || [ "$p" = "$BASHPID" ] && continue
+            [[ /proc/$p/ns/net -ef /proc/$$/ns/net ]] && pids+=("$p")
+        done
+        [ "${#pids[@]}" -eq 0 ] && return 0
+        kill "-$sig" "${pids[@]}" 2>/dev/null || true
+        for n in 1 2 3 4 5 6 7 8 9 10; do      # up to 2 s for them to go
+            sleep 0.2
+            local alive=0
+            for p in "${pids[@]}"; do [ -e "/proc/$p" ] && alive=1 && break; done
+            [ "$alive" = 0 ] && return 0
+        done
+    done
+}
