@@ -12,23 +12,12 @@
 #include "kestrel_lcm/imu_t.hpp"
 #include "kestrel_lcm/rotor_thrust_setpoint_t.hpp"
 #include "kestrel_nodes/convert.hpp"
+#include "kestrel_nodes/lcm_convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/tick_queue.hpp"
 
 using namespace kestrel_nodes;
-
-namespace {
-kestrel::AttitudeSetpoint fromLcm(const kestrel_lcm::attitude_setpoint_t& m) {
-  kestrel::AttitudeSetpoint s;
-  s.stamp = m.stamp;
-  s.armed = m.armed;
-  s.thrust = m.thrust;
-  s.attitude = quat(m.attitude);
-  s.angular_velocity = vec3(m.angular_velocity);
-  return s;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "attitude_controller");

@@ -20,6 +20,7 @@
 #include "kestrel_msgs/FlightStatus.h"
 #include "kestrel_msgs/GoTo.h"
 #include "kestrel_nodes/convert.hpp"
+#include "kestrel_nodes/lcm_convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/tick_queue.hpp"
@@ -83,13 +84,7 @@ class PositionNode {
 
  private:
   void compute(const kestrel_lcm::state_estimate_t& m) {
-    kestrel::StateEstimate e;
-    e.valid = m.valid;
-    e.stamp = m.stamp;
-    e.horizon = m.horizon;
-    e.position = vec3(m.position);
-    e.velocity = vec3(m.velocity);
-    e.attitude = quat(m.attitude);
+    const kestrel::StateEstimate e = fromLcm(m);
     kestrel::AttitudeSetpoint sp;
     kestrel::FlightState before, after;
     {
@@ -98,13 +93,7 @@ class PositionNode {
       sp = loop_.update(m.tick, e);
       after = loop_.supervisor().state();
     }
-    out_.tick = m.tick;
-    out_.t = m.t;
-    out_.stamp = sp.stamp;
-    out_.armed = sp.armed;
-    out_.thrust = sp.thrust;
-    toArray(sp.attitude, out_.attitude);
-    toArray(sp.angular_velocity, out_.angular_velocity);
+    out_ = toLcm(m.tick, m.t, sp);
     bus_.publish("attitude_setpoint", out_);
     have_out_ = true;
     last_position_ = e.position;

@@ -13,6 +13,7 @@
 #include "kestrel_lcm/mocap_t.hpp"
 #include "kestrel_lcm/state_estimate_t.hpp"
 #include "kestrel_nodes/convert.hpp"
+#include "kestrel_nodes/lcm_convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/tick_queue.hpp"
@@ -44,12 +45,7 @@ int main(int argc, char** argv) {
   });
 
   auto addCommand = [&](const kestrel_lcm::attitude_setpoint_t& c) {
-    kestrel::AttitudeSetpoint s;
-    s.stamp = c.stamp;
-    s.armed = c.armed;
-    s.thrust = c.thrust;
-    s.attitude = quat(c.attitude);
-    loop.addCommand(s);
+    loop.addCommand(fromLcm(c));
     commands_added_until = c.tick;
   };
 
@@ -62,31 +58,13 @@ int main(int argc, char** argv) {
         ROS_ERROR("predictor: %s (%.3f s > predictor.max_horizon_s)", kestrel::toString(loop.lastStatus()), e.horizon);
       last_status = loop.lastStatus();
     }
-    out.tick = m.tick;
-    out.t = m.t;
-    out.valid = e.valid;
-    out.stamp = e.stamp;
-    out.horizon = e.horizon;
-    toArray(e.position, out.position);
-    toArray(e.velocity, out.velocity);
-    toArray(e.attitude, out.attitude);
+    out = toLcm(m.tick, m.t, e);
     bus.publish("state_estimate", out);
     have_out = true;
     if (m.tick % viz_every == 0 && e.valid) {
       const std::string frame = setup.vehicle + "/base_link_est";
       odom_pub.publish(toOdometry(m.t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
-      geometry_msgs::TransformStamped t;
-      t.header.stamp = ros::Time(m.t);
-      t.header.frame_id = "world";
-      t.child_frame_id = frame;
-      t.transform.translation.x = e.position.x();
-      t.transform.translation.y = e.position.y();
-      t.transform.translation.z = e.position.z();
-      t.transform.rotation.w = e.attitude.w();
-      t.transform.rotation.x = e.attitude.x();
-      t.transform.rotation.y = e.attitude.y();
-      t.transform.rotation.z = e.attitude.z();
-      tf.sendTransform(t);
+      tf.sendTransform(toTransform(m.t, frame, e.position, e.attitude));
     }
     if (meas && meas_pub.getNumSubscribers() > 0) {
       geometry_msgs::PoseStamped p;

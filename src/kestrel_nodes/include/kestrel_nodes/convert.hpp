@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <geometry_msgs/Point.h>
 #include <geometry_msgs/Pose.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 
 #include <vector>
@@ -34,6 +35,17 @@ inline geometry_msgs::Pose toPose(const Eigen::Vector3d& p, const Eigen::Quatern
   m.orientation.w = q.w(); m.orientation.x = q.x(); m.orientation.y = q.y(); m.orientation.z = q.z();
   return m;
 }
+inline geometry_msgs::TransformStamped toTransform(double t, const std::string& child, const Eigen::Vector3d& p,
+                                                  const Eigen::Quaterniond& q) {
+  geometry_msgs::TransformStamped m;
+  m.header.stamp = ros::Time(t);
+  m.header.frame_id = "world";
+  m.child_frame_id = child;
+  m.transform.translation.x = p.x(); m.transform.translation.y = p.y(); m.transform.translation.z = p.z();
+  m.transform.rotation.w = q.w(); m.transform.rotation.x = q.x(); m.transform.rotation.y = q.y(); m.transform.rotation.z = q.z();
+  return m;
+}
+
 // Odometry in the world frame; twist.linear in world, twist.angular in body
 // (as nav_msgs documents twist in child_frame_id we store body rates there
 // and world velocity rotated into the body).
