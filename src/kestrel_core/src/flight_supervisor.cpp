@@ -34,6 +34,10 @@ void SupervisorParams::validate(ParamCheck& check) const {
   }
 }
 
+bool FlightSupervisor::atRestOnGround() const {
+  return last_.position.z() - p_.ground_height < p_.landed_height && last_.velocity.norm() < 0.1;
+}
+
 bool FlightSupervisor::inFence(const Eigen::Vector3d& p) const {
   return (p.array() >= p_.fence_min.array()).all() && (p.array() <= p_.fence_max.array()).all();
 }
@@ -42,6 +46,8 @@ CommandResult FlightSupervisor::takeoff(double height) {
   if (!std::isfinite(height)) return refuse("takeoff refused: height must be finite");
   if (state_ != FlightState::kLanded && state_ != FlightState::kEmergency)
     return refuse(std::string("takeoff refused: vehicle is ") + toString(state_) + ", not landed");
+  if (state_ == FlightState::kEmergency && !atRestOnGround())
+    return refuse("takeoff refused: after an emergency stop the vehicle must first be at rest on the ground");
   const double h = height > 0.0 ? height : p_.takeoff_height;
   Eigen::Vector3d target = last_.position;
   target.z() = p_.ground_height + h;
@@ -86,8 +92,7 @@ CommandResult FlightSupervisor::emergencyStop() {
 
 const PositionReference& FlightSupervisor::update(double /*t*/, const PositionEstimate& x, double dt) {
   last_ = x;
-  const double height = x.position.z() - p_.ground_height;
-  const bool still = height < p_.landed_height && x.velocity.norm() < 0.1;
+  const bool still = atRestOnGround();
   if (pending_takeoff_) {
     pending_takeoff_ = false;
     state_ = FlightState::kTakingOff;

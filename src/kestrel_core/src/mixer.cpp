@@ -23,9 +23,9 @@ Mixer::Mixer(const VehicleParams& p, double min_rotor_thrust, double max_rotor_t
 
 AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
   const Eigen::Index n = A_.cols();
-  const Eigen::VectorXd c = A_pinv_.col(0);  // torque-free thrust direction
+  const Eigen::VectorXd c = A_pinv_.col(0);    // unit collective, torque-free
+  const Eigen::VectorXd yaw = A_pinv_.col(3);  // unit yaw torque
   const Eigen::VectorXd rp = A_pinv_.col(1) * u[1] + A_pinv_.col(2) * u[2];
-  const Eigen::VectorXd yaw = A_pinv_.col(3) * u[3];
 
   // 1. Roll/pitch: largest k in [0, 1] for which some collective fits k*rp
   //    between the limits (pairwise condition on the collective interval).
@@ -38,29 +38,65 @@ AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
     }
   const Eigen::VectorXd base = k * rp;
 
-  // 2. Collective: as close as possible to the demand within the interval left.
-  double f_lo = -std::numeric_limits<double>::infinity();
-  double f_hi = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    f_lo = std::max(f_lo, (lo_ - base[i]) / c[i]);
-    f_hi = std::min(f_hi, (hi_ - base[i]) / c[i]);
+  // 2. Collective: roll/pitch stay fixed; T = base + f c + s yaw must lie in
+  //    the box, a convex polygon in (f, s). Its f-range comes from its
+  //    vertices (intersections of the 2n constraint lines); yaw may be given
+  //    up to reach the demanded collective.
+  const double eps = 1e-9;
+  auto feasible = [&](double f, double s) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double t = base[i] + f * c[i] + s * yaw[i];
+      if (t < lo_ - eps || t > hi_ + eps) return false;
+    }
+    return true;
+  };
+  double f_lo = std::numeric_limits<double>::infinity();
+  double f_hi = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < 2 * n; ++i)
+    for (Eigen::Index j = i + 1; j < 2 * n; ++j) {
+      const Eigen::Index ri = i / 2, rj = j / 2;
+      const double bi = (i % 2 ? hi_ : lo_) - base[ri];
+      const double bj = (j % 2 ? hi_ : lo_) - base[rj];
+      const double det = c[ri] * yaw[rj] - c[rj] * yaw[ri];
+      if (std::abs(det) < 1e-12) continue;
+      const double f = (bi * yaw[rj] - bj * yaw[ri]) / det;
+      const double s = (c[ri] * bj - c[rj] * bi) / det;
+      if (feasible(f, s)) {
+        f_lo = std::min(f_lo, f);
+        f_hi = std::max(f_hi, f);
+      }
+    }
+  if (f_lo > f_hi) {  // degenerate polygon: fall back to the yaw-free interval
+    f_lo = -std::numeric_limits<double>::infinity();
+    f_hi = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      f_lo = std::max(f_lo, (lo_ - base[i]) / c[i]);
+      f_hi = std::min(f_hi, (hi_ - base[i]) / c[i]);
+    }
   }
-  const double f = f_lo <= f_hi ? std::clamp(u[0], f_lo, f_hi) : 0.5 * (f_lo + f_hi);
-  Eigen::VectorXd t = base + f * c;
+  const double f = std::clamp(u[0], std::min(f_lo, f_hi), std::max(f_lo, f_hi));
 
-  // 3. Yaw: the largest share of the demand that still fits.
-  double s = 1.0;
+  // 3. Yaw: the torque closest to the demand that the remaining room allows.
+  double s_lo = -std::numeric_limits<double>::infinity();
+  double s_hi = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (yaw[i] > 0.0) s = std::min(s, std::max(0.0, (hi_ - t[i]) / yaw[i]));
-    if (yaw[i] < 0.0) s = std::min(s, std::max(0.0, (lo_ - t[i]) / yaw[i]));
+    const double t = base[i] + f * c[i];
+    if (yaw[i] > 0.0) {
+      s_lo = std::max(s_lo, (lo_ - t) / yaw[i]);
+      s_hi = std::min(s_hi, (hi_ - t) / yaw[i]);
+    } else if (yaw[i] < 0.0) {
+      s_lo = std::max(s_lo, (hi_ - t) / yaw[i]);
+      s_hi = std::min(s_hi, (lo_ - t) / yaw[i]);
+    }
   }
-  t += s * yaw;
+  const double s = s_lo <= s_hi ? std::clamp(u[3], s_lo, s_hi) : 0.0;
+  const Eigen::VectorXd t = base + f * c + s * yaw;
 
   AllocationResult r;
   r.rotor_thrusts = t.cwiseMax(lo_).cwiseMin(hi_);
   r.achieved = A_ * r.rotor_thrusts;
   r.unallocated = u - r.achieved;
-  r.saturated = k < 1.0 || s < 1.0 || f != u[0];
+  r.saturated = r.unallocated.cwiseAbs().maxCoeff() > 1e-9;
   return r;
 }
 

@@ -37,9 +37,17 @@ ThrustCommand PdPositionController::update(const PositionEstimate& x, const Posi
   const double h = a.head<2>().norm();
   if (h > h_max) a.head<2>() *= h_max / h;
 
+  // Thrust saturation: keep the vertical component (up to the maximum) and
+  // give the horizontal one what is left.
+  Eigen::Vector3d f = mass_ * (a + Eigen::Vector3d(0.0, 0.0, gravity_));
+  if (f.norm() > max_thrust_) {
+    f.z() = std::min(f.z(), max_thrust_);
+    const double h_room = std::sqrt(std::max(0.0, max_thrust_ * max_thrust_ - f.z() * f.z()));
+    const double h_now = f.head<2>().norm();
+    if (h_now > h_room) f.head<2>() *= h_room / h_now;
+  }
   ThrustCommand out;
-  const Eigen::Vector3d f = mass_ * (a + Eigen::Vector3d(0.0, 0.0, gravity_));
-  out.acceleration_cmd = a;
+  out.acceleration_cmd = f / mass_ - Eigen::Vector3d(0.0, 0.0, gravity_);
   out.thrust = std::clamp(f.norm(), min_thrust_, max_thrust_);
   out.attitude = attitudeFromThrustAndYaw(f, ref.yaw);
   return out;

@@ -11,11 +11,14 @@ double yawOf(const Eigen::Quaterniond& q) {
 
 Eigen::Quaterniond attitudeFromThrustAndYaw(const Eigen::Vector3d& thrust_dir, double yaw) {
   const Eigen::Vector3d z = thrust_dir.normalized();
-  const Eigen::Vector3d x_heading(std::cos(yaw), std::sin(yaw), 0.0);
-  Eigen::Vector3d y = z.cross(x_heading);
-  if (y.norm() < 1e-6) y = z.cross(Eigen::Vector3d::UnitX());  // thrust horizontal along heading
-  y.normalize();
-  const Eigen::Vector3d x = y.cross(z);
+  // x = y_c x z with y_c the heading's left vector: the projection of body x
+  // on the horizontal plane then points exactly along the heading, so yawOf()
+  // returns the requested yaw whatever the tilt (Mellinger & Kumar 2011).
+  const Eigen::Vector3d y_c(-std::sin(yaw), std::cos(yaw), 0.0);
+  Eigen::Vector3d x = y_c.cross(z);
+  if (x.norm() < 1e-6) x = Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);  // thrust horizontal along y_c
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
   Eigen::Matrix3d R;
   R.col(0) = x;
   R.col(1) = y;

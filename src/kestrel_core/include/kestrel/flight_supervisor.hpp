@@ -61,6 +61,7 @@ class FlightSupervisor {
  private:
   CommandResult refuse(const std::string& why) const { return {false, why}; }
   bool inFence(const Eigen::Vector3d& p) const;
+  bool atRestOnGround() const;
 
   SupervisorParams p_;
   FlightState state_{FlightState::kLanded};

@@ -8,8 +8,8 @@ namespace kestrel {
 // Heading of the body x axis projected on the world xy plane [rad].
 double yawOf(const Eigen::Quaterniond& q);
 
-// Attitude whose body z axis is thrust_dir (unit, world) and whose body x
-// axis points as close as possible to heading yaw.
+// Attitude whose body z axis is thrust_dir (world) and whose heading (body x
+// projected on the horizontal plane) is exactly yaw.
 Eigen::Quaterniond attitudeFromThrustAndYaw(const Eigen::Vector3d& thrust_dir, double yaw);
 
 // Rotation vector (body frame) that takes `current` to `desired`, taken the

@@ -1,0 +1,272 @@
+// PD position controller (thrust vector, tilt and thrust limits) and the
+// per-rotor ESC speed loop on a first-order motor.
+//
+// AR.Drone numbers (config/): m = 0.335 kg, g = 9.81, max_tilt = 35 deg,
+// max_horizontal_accel = 6, max_up_accel = 6, max_down_accel = 5, kp = wn^2
+// = (4.84, 4.84, 9), collective limits 4 * 0.0960075 = 0.38403 N and
+// 4 * 1.3623634 = 5.44945 N.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "kestrel/esc_speed_loop.hpp"
+#include "kestrel/position_control.hpp"
+#include "kestrel/rotor_model.hpp"
+#include "kestrel/so3.hpp"
+#include "kestrel_config/config.hpp"
+
+namespace {
+
+using Eigen::Vector3d;
+using kestrel::PdPositionController;
+using kestrel::PositionEstimate;
+using kestrel::PositionReference;
+using kestrel::ThrustCommand;
+
+constexpr double kDeg = M_PI / 180.0;
+const std::string kConfigDir = KESTREL_CONFIG_DIR;
+
+kestrel::ChainConfig ardrone() {
+  return kestrel_config::loadChain(kConfigDir + "/vehicles/ardrone.yaml", kConfigDir + "/controllers/ardrone.yaml",
+                                   kConfigDir + "/links.yaml");
+}
+
+double minThrust(const kestrel::VehicleParams& v) { return 4.0 * v.minRotorThrust(); }
+double maxThrust(const kestrel::VehicleParams& v) { return 4.0 * v.maxRotorThrust(); }
+
+PdPositionController controller(const kestrel::ChainConfig& c, const kestrel::PdPositionParams& p) {
+  return PdPositionController(p, c.nominal.mass, c.nominal.gravity, minThrust(c.nominal), maxThrust(c.nominal));
+}
+
+Vector3d bodyZ(const ThrustCommand& cmd) { return cmd.attitude * Vector3d::UnitZ(); }
+double tiltOf(const ThrustCommand& cmd) { return std::acos(std::clamp(bodyZ(cmd).z(), -1.0, 1.0)); }
+double verticalThrust(const ThrustCommand& cmd) { return cmd.thrust * bodyZ(cmd).z(); }
+
+TEST(PdPositionController, HoverWithZeroErrorCommandsWeightAndLevel) {
+  const kestrel::ChainConfig c = ardrone();
+  const PdPositionController ctl = controller(c, c.position);
+  PositionEstimate x;
+  x.position = {1.0, -2.0, 1.5};
+  PositionReference ref;
+  ref.position = x.position;
+  ref.yaw = 0.7;
+  const ThrustCommand cmd = ctl.update(x, ref);
+  EXPECT_NEAR(cmd.thrust, 0.335 * 9.81, 1e-12);  // 3.28635 N
+  EXPECT_NEAR((bodyZ(cmd) - Vector3d::UnitZ()).norm(), 0.0, 1e-12) << "level";
+  EXPECT_NEAR(kestrel::yawOf(cmd.attitude), 0.7, 1e-12);
+  EXPECT_NEAR(cmd.acceleration_cmd.norm(), 0.0, 1e-12);
+  // The feed-forward acceleration is passed through: 1 m/s^2 up -> m (g + 1).
+  ref.acceleration = {0.0, 0.0, 1.0};
+  EXPECT_NEAR(ctl.update(x, ref).thrust, 0.335 * 10.81, 1e-12);
+}
+
+TEST(PdPositionController, HorizontalErrorIsLimitedVerticalFirst) {
+  const kestrel::ChainConfig c = ardrone();
+  const double m = c.nominal.mass, g = c.nominal.gravity, tilt_max = c.position.max_tilt;
+  ASSERT_NEAR(tilt_max, 35.0 * kDeg, 1e-12);
+  const PdPositionController ctl = controller(c, c.position);
+  PositionEstimate x;
+  x.position = {0.0, 0.0, 1.0};
+
+  // A: 10 m along x, no vertical error: kp 10 = 48.4 m/s^2 cut to the
+  // acceleration bound 6 (g tan 35 deg = 6.869 is looser): tilt atan(6 / 9.81) = 31.45 deg.
+  {
+    PositionReference ref;
+    ref.position = {10.0, 0.0, 1.0};
+    const ThrustCommand cmd = ctl.update(x, ref);
+    EXPECT_NEAR(cmd.acceleration_cmd.x(), 6.0, 1e-12);
+    EXPECT_NEAR(tiltOf(cmd), std::atan(6.0 / g), 1e-9);
+    EXPECT_LE(tiltOf(cmd), tilt_max + 1e-9);
+    EXPECT_NEAR(verticalThrust(cmd), m * g, 1e-9);
+    EXPECT_NEAR(cmd.thrust, m * std::sqrt(36.0 + g * g), 1e-9);  // 3.85229 N
+    EXPECT_GT(bodyZ(cmd).x(), 0.0) << "tilts towards the goal";
+    EXPECT_NEAR(bodyZ(cmd).y(), 0.0, 1e-12);
+  }
+  // B: (10, -10) m and 2 m too high: a_z = 9 * (-2) = -18 cut to -5; at the
+  // vertical demand g - 5 = 4.81 the tilt bound 4.81 tan 35 deg = 3.368 m/s^2
+  // is tighter than 6: tilt exactly 35 deg, vertical thrust m (g - 5) = 1.61135 N.
+  {
+    PositionReference ref;
+    ref.position = {10.0, -10.0, -1.0};
+    const ThrustCommand cmd = ctl.update(x, ref);
+    EXPECT_NEAR(cmd.acceleration_cmd.z(), -5.0, 1e-12);
+    EXPECT_NEAR(cmd.acceleration_cmd.head<2>().norm(), (g - 5.0) * std::tan(tilt_max), 1e-12);
+    EXPECT_LE(tiltOf(cmd), tilt_max + 1e-9);
+    EXPECT_NEAR(tiltOf(cmd), tilt_max, 1e-9);
+    EXPECT_NEAR(verticalThrust(cmd), m * (g - 5.0), 1e-9);
+    EXPECT_NEAR(cmd.thrust, m * (g - 5.0) / std::cos(tilt_max), 1e-9);
+    EXPECT_NEAR(bodyZ(cmd).x(), -bodyZ(cmd).y(), 1e-12) << "along the (1, -1) error";
+  }
+  // C: a looser acceleration bound leaves the tilt bound active at a_z = 0.
+  {
+    kestrel::PdPositionParams p = c.position;
+    p.max_horizontal_accel = 50.0;
+    const PdPositionController loose = controller(c, p);
+    PositionReference ref;
+    ref.position = {0.0, 8.0, 1.0};
+    const ThrustCommand cmd = loose.update(x, ref);
+    EXPECT_NEAR(tiltOf(cmd), tilt_max, 1e-9);
+    EXPECT_NEAR(verticalThrust(cmd), m * g, 1e-9);
+    EXPECT_NEAR(cmd.acceleration_cmd.y(), g * std::tan(tilt_max), 1e-12);  // 6.869 m/s^2
+  }
+  // D: pure climb demand cut to max_up_accel: m (g + 6) = 5.29635 N < 5.44945 N.
+  {
+    PositionReference ref;
+    ref.position = {0.0, 0.0, 3.0};
+    const ThrustCommand cmd = ctl.update(x, ref);
+    EXPECT_NEAR(cmd.thrust, m * (g + 6.0), 1e-12);
+    EXPECT_NEAR(tiltOf(cmd), 0.0, 1e-9);
+  }
+}
+
+TEST(PdPositionController, ThrustStaysWithinLimits) {
+  const kestrel::ChainConfig c = ardrone();
+  const PdPositionController ctl = controller(c, c.position);
+  const double lo = minThrust(c.nominal), hi = maxThrust(c.nominal);
+  uint64_t s = 12345;
+  auto uniform = [&s](double a, double b) {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return a + (b - a) * static_cast<double>(s >> 11) / 9007199254740992.0;
+  };
+  int at_max = 0;
+  for (int n = 0; n < 2000; ++n) {
+    PositionEstimate x;
+    x.position = {uniform(-5, 5), uniform(-5, 5), uniform(0, 3)};
+    x.velocity = {uniform(-4, 4), uniform(-4, 4), uniform(-4, 4)};
+    PositionReference ref;
+    ref.position = {uniform(-5, 5), uniform(-5, 5), uniform(0, 3)};
+    ref.acceleration = {uniform(-3, 3), uniform(-3, 3), uniform(-3, 3)};
+    ref.yaw = uniform(-M_PI, M_PI);
+    const ThrustCommand cmd = ctl.update(x, ref);
+    ASSERT_GE(cmd.thrust, lo) << "case " << n;
+    ASSERT_LE(cmd.thrust, hi) << "case " << n;
+    ASSERT_LE(tiltOf(cmd), c.position.max_tilt + 1e-9) << "case " << n;
+    if (cmd.thrust == hi) ++at_max;
+  }
+  EXPECT_GT(at_max, 0) << "the sample reaches the upper thrust limit";
+}
+
+TEST(PdPositionController, VerticalThrustKeptWhenCollectiveSaturates) {
+  const kestrel::ChainConfig c = ardrone();
+  const double m = c.nominal.mass, g = c.nominal.gravity, hi = maxThrust(c.nominal);
+  const PdPositionController ctl = controller(c, c.position);
+  PositionEstimate x;
+  x.position = {0.0, 0.0, 1.0};
+  PositionReference ref;
+  ref.position = {10.0, 0.0, 3.0};  // climb (a_z = 6) and a 10 m horizontal error (a_x = 6)
+  const ThrustCommand cmd = ctl.update(x, ref);
+  // m |(6, 0, 15.81)| = 5.6650 N > 5.44945 N. Vertical first (position_control.hpp)
+  // keeps m (g + 6) = 5.29635 N vertical and cuts the horizontal part to
+  // sqrt(5.44945^2 - 5.29635^2) = 1.2826 N.
+  EXPECT_NEAR(cmd.thrust, hi, 1e-12);
+  EXPECT_NEAR(verticalThrust(cmd), m * (g + 6.0), 1e-9);
+  EXPECT_NEAR(cmd.thrust * bodyZ(cmd).head<2>().norm(), std::sqrt(hi * hi - std::pow(m * (g + 6.0), 2)), 1e-9);
+}
+
+TEST(EscSpeedLoop, DisarmedStopsArmedIdles) {
+  const kestrel::ChainConfig c = ardrone();
+  kestrel::EscSpeedLoop esc(c.esc);
+  const kestrel::EscOutput off = esc.update(1.0, 300.0, false, 1e-3);
+  EXPECT_EQ(off.command, 0.0);
+  EXPECT_EQ(off.speed_setpoint, 0.0);
+  const kestrel::EscOutput idle = esc.update(0.0, 0.0, true, 1e-3);
+  EXPECT_EQ(idle.command, c.esc.idle_command);  // 5: feed-forward -125.9 / 0.724 = -173.9 clamped
+  EXPECT_TRUE(idle.saturated);
+  EXPECT_EQ(idle.speed_setpoint, 0.0);
+  // Negative thrust is treated as zero.
+  EXPECT_EQ(esc.update(-2.0, 0.0, true, 1e-3).command, c.esc.idle_command);
+  // Armed at a feasible thrust: speed setpoint sqrt(T / k_F).
+  EXPECT_NEAR(esc.update(0.9, 0.0, true, 1e-3).speed_setpoint, std::sqrt(0.9 / 5.7231e-6), 1e-9);
+}
+
+struct SpeedRun {
+  double overshoot{0.0};          // beyond the setpoint, fraction of the step size
+  double overshoot_of_sp{0.0};    // beyond the setpoint, fraction of the setpoint
+  double worst_after_200ms{0.0};  // |w - w_sp| / w_sp from 0.2 s on
+  double final_speed{0.0};
+};
+
+// Runs `seconds` of the ESC loop on the first-order rotor with a constant
+// thrust setpoint, starting from speed w (updated in place).
+SpeedRun runStep(kestrel::EscSpeedLoop& esc, const kestrel::RotorModel& rotor, double& w, double thrust,
+                 double seconds, double k_F) {
+  const double sp = std::sqrt(thrust / k_F);
+  const double from = w;
+  SpeedRun r;
+  const int n = static_cast<int>(std::lround(seconds / 1e-3));
+  for (int i = 1; i <= n; ++i) {
+    const kestrel::EscOutput out = esc.update(thrust, w, true, 1e-3);
+    w = rotor.step(w, out.command, 1e-3);
+    const double beyond = (w - sp) * (sp > from ? 1.0 : -1.0);
+    r.overshoot = std::max(r.overshoot, beyond / std::abs(sp - from));
+    r.overshoot_of_sp = std::max(r.overshoot_of_sp, beyond / sp);
+    if (i >= 200) r.worst_after_200ms = std::max(r.worst_after_200ms, std::abs(w - sp) / sp);
+  }
+  r.final_speed = w;
+  return r;
+}
+
+// With the exact feed-forward the speed error e obeys (continuous time)
+//   tau e'' + (1 + 0.724 kp) e' + 0.724 ki e = 0,  e(0) = D, e'(0) = -(1 + 0.724 kp) D / tau,
+// i.e. e'' + 100.68 e' + 2534 e = 0 for kp = 1.4, ki = 70, tau = 0.02 s:
+// critically damped, lambda = 50.34 /s, e(t) = D (1 - lambda t) exp(-lambda t).
+// The PI zero makes it pass the setpoint once, by e^-2 = 13.5 % of the step
+// at t = 2 / lambda = 40 ms (about 2.6 % of the 396.6 rad/s setpoint).
+constexpr double kPiOvershoot = 0.1353352832366127;  // exp(-2)
+
+TEST(EscSpeedLoop, ThrustStepOnFirstOrderMotor) {
+  const kestrel::ChainConfig c = ardrone();
+  ASSERT_DOUBLE_EQ(c.esc.kp, 1.4);
+  ASSERT_DOUBLE_EQ(c.esc.ki, 70.0);
+  kestrel::EscSpeedLoop esc(c.esc);
+  const kestrel::RotorModel rotor(c.truth.motor);
+  const double k_F = c.esc.thrust_coefficient;
+  double w = 0.0;
+  runStep(esc, rotor, w, 0.6, 1.0, k_F);  // settle at sqrt(0.6 / k_F) = 323.79 rad/s
+  ASSERT_NEAR(w, std::sqrt(0.6 / k_F), 1e-3 * std::sqrt(0.6 / k_F));
+  const SpeedRun r = runStep(esc, rotor, w, 0.9, 0.5, k_F);  // to 396.56 rad/s
+  EXPECT_LT(r.worst_after_200ms, 0.01) << "within 1 % of sqrt(0.9 / k_F) from 0.2 s on";
+  EXPECT_LT(r.overshoot_of_sp, 0.05) << "peak above the setpoint, fraction of the setpoint";
+  EXPECT_NEAR(r.overshoot, kPiOvershoot, 0.01) << "fraction of the 72.8 rad/s step (closed form e^-2)";
+  EXPECT_NEAR(r.final_speed, std::sqrt(0.9 / k_F), 1e-6 * std::sqrt(0.9 / k_F)) << "integral removes the offset";
+}
+
+TEST(EscSpeedLoop, AntiWindupAfterSaturation) {
+  const kestrel::ChainConfig c = ardrone();
+  const kestrel::RotorModel rotor(c.truth.motor);
+  const double k_F = c.esc.thrust_coefficient;
+  kestrel::EscSpeedLoop esc(c.esc);
+  double w = 0.0;
+  runStep(esc, rotor, w, 0.9, 1.0, k_F);
+  // 3 N per rotor needs 724 rad/s; the motor tops out at 487.9 rad/s.
+  for (int i = 0; i < 1000; ++i) {
+    const kestrel::EscOutput out = esc.update(3.0, w, true, 1e-3);
+    w = rotor.step(w, out.command, 1e-3);
+    if (i > 10) {
+      ASSERT_EQ(out.command, c.esc.command_map.command_max) << "tick " << i;
+      ASSERT_TRUE(out.saturated);
+    }
+  }
+  EXPECT_NEAR(w, c.truth.motor.maxSpeed(), 1e-6);
+  // Back in range: from 487.9 down to 396.56 rad/s. A wound-up integral
+  // (1 s x 236 rad/s x ki 70 = 16500 command units) would hold the motor at
+  // full speed for seconds; with conditional integration the response is the
+  // one of an unsaturated step of the same size.
+  const SpeedRun r = runStep(esc, rotor, w, 0.9, 0.5, k_F);
+  EXPECT_LT(r.overshoot_of_sp, 0.05) << "dip below the setpoint, fraction of the setpoint";
+  EXPECT_LT(r.worst_after_200ms, 0.01);
+  EXPECT_NEAR(r.overshoot, kPiOvershoot, 0.01) << "fraction of the 91.3 rad/s step, as without saturation";
+
+  // Reference: the same 487.9 -> 396.56 step from a loop that was never saturated
+  // (settled at the maximum speed through a feasible setpoint just below it).
+  kestrel::EscSpeedLoop fresh(c.esc);
+  double w2 = c.truth.motor.maxSpeed();
+  const double t_max = k_F * w2 * w2;
+  runStep(fresh, rotor, w2, t_max, 1.0, k_F);
+  const SpeedRun ref = runStep(fresh, rotor, w2, 0.9, 0.5, k_F);
+  EXPECT_NEAR(r.overshoot, ref.overshoot, 1e-3) << "saturation left no trace in the integral";
+}
+
+}  // namespace

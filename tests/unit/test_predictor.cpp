@@ -1,0 +1,251 @@
+// Predictor: latency compensation by replaying issued commands through the
+// documented response model (uplink delay, first-order thrust and attitude
+// lags, m a = R e3 T - m g e3, semi-implicit Euler at dt) and an alpha-beta
+// filter on delayed pose measurements.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <deque>
+#include <vector>
+
+#include "kestrel/predictor.hpp"
+
+namespace {
+
+using Eigen::AngleAxisd;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+using kestrel::IssuedCommand;
+using kestrel::PoseMeasurement;
+using kestrel::PredictedState;
+using kestrel::Predictor;
+using kestrel::PredictorParams;
+using kestrel::PredictorStatus;
+
+constexpr double kDt = 1e-3;
+
+PredictorParams params(double uplink) {
+  PredictorParams p;
+  p.dt = kDt;
+  p.uplink_delay_s = uplink;
+  p.mass = 0.335;
+  p.gravity = 9.81;
+  return p;
+}
+
+double tickTime(long k) { return static_cast<double>(k) * kDt; }
+
+// Reference integration of the predictor's documented vehicle model, written
+// out independently: thrust and attitude lags towards the acting command,
+// then v += a dt, p += v dt (semi-implicit Euler).
+struct ReferenceModel {
+  PredictorParams p;
+  Vector3d position{Vector3d::Zero()};
+  Vector3d velocity{Vector3d::Zero()};
+  Quaterniond attitude{Quaterniond::Identity()};
+  double thrust{0.0};
+  void step(const IssuedCommand& acting) {
+    thrust += (1.0 - std::exp(-p.dt / p.thrust_time_constant)) * (acting.thrust - thrust);
+    attitude = attitude.slerp(1.0 - std::exp(-p.dt / p.attitude_time_constant), acting.attitude).normalized();
+    const Vector3d a = attitude * Vector3d(0.0, 0.0, thrust / p.mass) - Vector3d(0.0, 0.0, p.gravity);
+    velocity += a * p.dt;
+    position += velocity * p.dt;
+  }
+};
+
+// The command acting at time t: the newest one issued at or before t - uplink.
+const IssuedCommand& actingAt(const std::vector<IssuedCommand>& issued, double t, double uplink) {
+  const IssuedCommand* c = &issued.front();
+  for (const IssuedCommand& i : issued)
+    if (i.stamp + uplink <= t + 1e-9) c = &i;
+  return *c;
+}
+
+TEST(Predictor, NoUplinkDelayMatchesReferenceIntegration) {
+  const PredictorParams p = params(0.0);
+  Predictor pred(p);
+  ReferenceModel truth{p};
+  truth.position = {0.5, -1.0, 3.0};
+  // Varying commands at 100 Hz: thrust around the weight, a slowly swinging tilt.
+  auto command = [&p](long k) {
+    const double t = tickTime(k);
+    IssuedCommand c;
+    c.stamp = t;
+    c.thrust = p.mass * p.gravity * (1.0 + 0.2 * std::sin(2.0 * M_PI * 0.5 * t));
+    c.attitude = Quaterniond(AngleAxisd(0.2 * std::sin(2.0 * M_PI * 0.3 * t), Vector3d::UnitX())) *
+                 Quaterniond(AngleAxisd(0.15 * std::cos(2.0 * M_PI * 0.4 * t), Vector3d::UnitY()));
+    return c;
+  };
+  std::vector<IssuedCommand> issued{command(0)};
+  truth.thrust = issued.front().thrust;  // consistent with the predictor's initialisation
+  std::vector<ReferenceModel> history;
+  const long meas_delay = 30;  // ticks; measurements at 100 Hz
+  double worst_p = 0.0, worst_v = 0.0;
+  int compared = 0;
+  for (long k = 0; k <= 3000; ++k) {
+    history.push_back(truth);  // truth at tick k
+    if (k % 10 == 0) {
+      if (k > 0) issued.push_back(command(k));
+      pred.addCommand(issued.back());
+    }
+    if (k >= meas_delay && (k - meas_delay) % 10 == 0) {
+      const ReferenceModel& s = history[static_cast<size_t>(k - meas_delay)];
+      pred.addMeasurement({tickTime(k - meas_delay), s.position, s.attitude});
+    }
+    PredictedState out;
+    const PredictorStatus st = pred.predict(tickTime(k), out);
+    if (k >= meas_delay) {
+      ASSERT_EQ(st, PredictorStatus::kOk) << "tick " << k;
+      worst_p = std::max(worst_p, (out.position - truth.position).norm());
+      worst_v = std::max(worst_v, (out.velocity - truth.velocity).norm());
+      ++compared;
+    }
+    truth.step(actingAt(issued, tickTime(k), p.uplink_delay_s));
+  }
+  EXPECT_LT(worst_p, 1e-6) << "m";
+  EXPECT_LT(worst_v, 1e-6) << "m/s";
+  EXPECT_EQ(compared, 2971);
+  EXPECT_GT((history.back().position - history.front().position).norm(), 0.5) << "the truth moved";
+}
+
+TEST(Predictor, PredictsToNowPlusUplinkUnderConstantAcceleration) {
+  const double uplink = 0.020;
+  const long meas_delay = 30;  // 30 ms
+  const PredictorParams p = params(uplink);
+  Predictor pred(p);
+  // Constant command: 10 deg roll, 5 % more than the thrust that holds height.
+  const double phi = 10.0 * M_PI / 180.0;
+  IssuedCommand cmd;
+  cmd.thrust = 1.05 * p.mass * p.gravity / std::cos(phi);
+  cmd.attitude = Quaterniond(AngleAxisd(phi, Vector3d::UnitX()));
+  // a = (T / m) R e3 - g e3 with R e3 = (0, -sin phi, cos phi):
+  // a = (0, -1.05 g tan phi, 0.05 g) = (0, -1.8163, 0.4905) m/s^2.
+  const Vector3d a(0.0, -cmd.thrust / p.mass * std::sin(phi), cmd.thrust / p.mass * std::cos(phi) - p.gravity);
+  // The vehicle has flown this command long enough for both lags to have
+  // settled; it is at rest at p0 at t_s = 0.1 s (the first measurement).
+  // Truth = closed form of the model's semi-implicit Euler recursion from
+  // rest, v_n = n a dt, p_n = p0 + a dt^2 n (n + 1) / 2 (it differs from the
+  // continuous p0 + a t^2 / 2 by a dt t / 2, which is not what is tested).
+  const Vector3d p0(1.0, 2.0, 1.5);
+  const long ks = 100;
+  auto truthAt = [&](long k) -> Vector3d {
+    const double n = static_cast<double>(k - ks);
+    return p0 + a * kDt * kDt * n * (n + 1.0) / 2.0;
+  };
+  double worst = 0.0;
+  for (long k = 0; k <= ks + 2000; ++k) {
+    if (k % 10 == 0) {
+      cmd.stamp = tickTime(k);
+      pred.addCommand(cmd);
+    }
+    const long sample = k - meas_delay;
+    if (sample >= ks && sample % 10 == 0) pred.addMeasurement({tickTime(sample), truthAt(sample), cmd.attitude});
+    if (k >= ks + 1000) {  // long after the start
+      PredictedState out;
+      ASSERT_EQ(pred.predict(tickTime(k), out), PredictorStatus::kOk);
+      EXPECT_NEAR(out.stamp, tickTime(k) + uplink, 1e-12);
+      const long since = (k - meas_delay) % 10;  // age of the newest measurement beyond 30 ms
+      EXPECT_NEAR(out.horizon, uplink + tickTime(meas_delay + since), 1e-9) << "tick " << k;
+      worst = std::max(worst, (out.position - truthAt(k + 20)).norm());
+      // Not the present position: 20 ms ahead of it.
+      ASSERT_GT((out.position - truthAt(k)).norm(), 0.03) << "tick " << k;
+    }
+  }
+  EXPECT_LT(worst, 1e-6) << "m, predicted position vs truth at now + 20 ms";
+  // The same against the continuous closed form, to the Euler bias a dt t / 2 (t = 2.02 s).
+  PredictedState out;
+  ASSERT_EQ(pred.predict(tickTime(ks + 2000), out), PredictorStatus::kOk);
+  const double t = 2.02;
+  EXPECT_NEAR((out.position - (p0 + 0.5 * a * t * t)).norm(), 0.5 * a.norm() * kDt * t, 1e-5);
+}
+
+TEST(Predictor, FilterConvergesFromWrongInitialVelocity) {
+  const PredictorParams p = params(0.005);
+  Predictor pred(p);
+  // Level hover thrust: the model predicts no acceleration; the vehicle
+  // actually drifts at v = (1, -0.5, 0.2) m/s. The first measurement
+  // initialises the filter with velocity 0.
+  IssuedCommand cmd;
+  cmd.thrust = p.mass * p.gravity;
+  const Vector3d v(1.0, -0.5, 0.2), p0(0.0, 0.0, 1.0);
+  auto truthAt = [&](double t) -> Vector3d { return p0 + v * t; };
+  const long meas_delay = 10;
+  PredictedState out;
+  for (long k = 0; k <= 1000 + meas_delay; ++k) {
+    if (k % 10 == 0) {
+      cmd.stamp = tickTime(k);
+      pred.addCommand(cmd);
+    }
+    const long sample = k - meas_delay;
+    if (sample >= 0 && sample % 10 == 0) pred.addMeasurement({tickTime(sample), truthAt(tickTime(sample)), cmd.attitude});
+    if (sample == 100) {  // after the first 10 measurements the error is still visible
+      ASSERT_EQ(pred.predict(tickTime(k), out), PredictorStatus::kOk);
+      EXPECT_GT((out.position - truthAt(tickTime(k) + 0.005)).norm(), 1e-6);
+    }
+  }
+  // 101 measurements (1 s at 100 Hz) fused. The alpha-beta error map per
+  // 10 ms has |eigenvalues| = sqrt(det [[0.4, 0.4], [-0.3, 0.7]]) = 0.632.
+  ASSERT_EQ(pred.predict(tickTime(1000 + meas_delay), out), PredictorStatus::kOk);
+  const Vector3d truth = truthAt(tickTime(1000 + meas_delay) + 0.005);
+  EXPECT_LT((out.position - truth).norm(), 1e-3) << out.position.transpose() << " vs " << truth.transpose();
+  EXPECT_LT((out.velocity - v).norm(), 1e-3) << out.velocity.transpose();
+}
+
+TEST(Predictor, OutOfOrderMeasurementIsDroppedAndCounted) {
+  const PredictorParams p = params(0.005);
+  Predictor pred(p);
+  IssuedCommand cmd;
+  cmd.thrust = p.mass * p.gravity;
+  for (long k = 0; k <= 100; k += 10) {
+    cmd.stamp = tickTime(k);
+    pred.addCommand(cmd);
+    pred.addMeasurement({tickTime(k), Vector3d(0.01 * k, 0.0, 1.0), Quaterniond::Identity()});
+  }
+  PredictedState before;
+  ASSERT_EQ(pred.predict(0.105, before), PredictorStatus::kOk);
+  EXPECT_EQ(pred.droppedMeasurements(), 0);
+  // Older than the newest fused one (0.1 s), and far off.
+  pred.addMeasurement({0.095, Vector3d(50.0, -50.0, 9.0), Quaterniond(AngleAxisd(1.0, Vector3d::UnitX()))});
+  EXPECT_EQ(pred.droppedMeasurements(), 1);
+  PredictedState after;
+  ASSERT_EQ(pred.predict(0.105, after), PredictorStatus::kOk);
+  EXPECT_EQ(after.position, before.position);
+  EXPECT_EQ(after.velocity, before.velocity);
+  EXPECT_EQ(after.attitude.coeffs(), before.attitude.coeffs());
+  EXPECT_EQ(after.horizon, before.horizon);
+}
+
+TEST(Predictor, HorizonLimit) {
+  const PredictorParams p = params(0.005);  // max_horizon_s = 0.5
+  ASSERT_DOUBLE_EQ(p.max_horizon_s, 0.5);
+  Predictor pred(p);
+  IssuedCommand cmd;
+  cmd.thrust = p.mass * p.gravity;
+  pred.addCommand(cmd);
+  const Vector3d at(1.0, 2.0, 3.0);
+  pred.addMeasurement({1.0, at, Quaterniond::Identity()});
+  PredictedState out;
+  EXPECT_EQ(pred.predict(1.49, out), PredictorStatus::kOk);  // horizon 0.495 s
+  EXPECT_NEAR(out.horizon, 0.495, 1e-12);
+  EXPECT_EQ(pred.predict(1.5, out), PredictorStatus::kHorizonExceeded);  // 0.505 s
+  EXPECT_NEAR(out.horizon, 0.505, 1e-12);
+  EXPECT_EQ(out.position, at) << "the last fused state is reported";
+  EXPECT_EQ(pred.predict(10.0, out), PredictorStatus::kHorizonExceeded);
+  EXPECT_STRNE(kestrel::toString(PredictorStatus::kHorizonExceeded), kestrel::toString(PredictorStatus::kOk));
+}
+
+TEST(Predictor, NoMeasurementYet) {
+  Predictor pred(params(0.005));
+  PredictedState out;
+  EXPECT_EQ(pred.predict(0.0, out), PredictorStatus::kNoMeasurement);
+  IssuedCommand cmd;
+  cmd.thrust = 3.0;
+  pred.addCommand(cmd);
+  EXPECT_EQ(pred.predict(1.0, out), PredictorStatus::kNoMeasurement) << "commands alone are not enough";
+  EXPECT_FALSE(pred.initialised());
+  pred.addMeasurement({0.9, Vector3d(0, 0, 1), Quaterniond::Identity()});
+  EXPECT_TRUE(pred.initialised());
+  EXPECT_EQ(pred.predict(1.0, out), PredictorStatus::kOk);
+}
+
+}  // namespace

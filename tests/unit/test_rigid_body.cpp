@@ -1,0 +1,146 @@
+// RigidBody: Newton-Euler in world ENU / body FLU with a unit quaternion,
+// classical RK4. Closed-form motions, conserved quantities and the order of
+// the integrator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "kestrel/rigid_body.hpp"
+#include "kestrel_config/config.hpp"
+
+namespace {
+
+using kestrel::BodyWrench;
+using kestrel::RigidBody;
+using kestrel::RigidBodyState;
+
+const std::string kConfigDir = KESTREL_CONFIG_DIR;
+
+kestrel::VehicleParams ardrone() { return kestrel_config::loadVehicle(kConfigDir + "/vehicles/ardrone.yaml"); }
+
+// An asymmetric body (all three moments distinct, triangle inequality holds).
+const Eigen::Matrix3d kAsymmetric = Eigen::Vector3d(0.010, 0.020, 0.025).asDiagonal();
+
+double kineticEnergy(const Eigen::Matrix3d& J, const RigidBodyState& s) {
+  return 0.5 * s.angular_velocity.dot(J * s.angular_velocity);
+}
+
+Eigen::Vector3d worldMomentum(const Eigen::Matrix3d& J, const RigidBodyState& s) {
+  return s.attitude * (J * s.angular_velocity);
+}
+
+RigidBodyState spin(const RigidBody& b, RigidBodyState s, double dt, int steps) {
+  const BodyWrench none;
+  for (int i = 0; i < steps; ++i) s = b.step(s, none, dt);
+  return s;
+}
+
+// Difference of two states: angular velocity and attitude (same hemisphere).
+double stateDistance(const RigidBodyState& a, const RigidBodyState& b) {
+  const double q = std::min((a.attitude.coeffs() - b.attitude.coeffs()).norm(), (a.attitude.coeffs() + b.attitude.coeffs()).norm());
+  return std::sqrt((a.angular_velocity - b.angular_velocity).squaredNorm() + q * q);
+}
+
+TEST(RigidBody, FreeFallFromRest) {
+  const kestrel::VehicleParams v = ardrone();
+  const RigidBody body(v.mass, v.inertia(), v.gravity);
+  RigidBodyState s;
+  s.position = {1.0, -2.0, 10.0};
+  const BodyWrench none;
+  for (int i = 0; i < 1000; ++i) s = body.step(s, none, 1e-3);
+  // z = z0 - g t^2 / 2 = 10 - 9.81 / 2 = 5.095 at t = 1 s; RK4 is exact on a quadratic.
+  EXPECT_NEAR(s.position.z(), 10.0 - 0.5 * 9.81, 1e-9);
+  EXPECT_NEAR(s.velocity.z(), -9.81, 1e-9);
+  EXPECT_NEAR(s.position.x(), 1.0, 1e-12);
+  EXPECT_NEAR(s.position.y(), -2.0, 1e-12);
+  EXPECT_NEAR(s.angular_velocity.norm(), 0.0, 1e-15);
+  EXPECT_NEAR(s.attitude.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-12);
+}
+
+TEST(RigidBody, HoverThrustHoldsPosition) {
+  const kestrel::VehicleParams v = ardrone();
+  const RigidBody body(v.mass, v.inertia(), v.gravity);
+  RigidBodyState s;
+  s.position = {0.5, 0.25, 1.0};
+  BodyWrench w;
+  w.force_body = {0.0, 0.0, v.mass * v.gravity};
+  for (int i = 0; i < 10000; ++i) s = body.step(s, w, 1e-3);  // 10 s
+  EXPECT_NEAR((s.position - Eigen::Vector3d(0.5, 0.25, 1.0)).norm(), 0.0, 1e-9) << s.position.transpose();
+  EXPECT_NEAR(s.velocity.norm(), 0.0, 1e-9) << s.velocity.transpose();
+  EXPECT_NEAR(s.attitude.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-12);
+}
+
+TEST(RigidBody, TorqueFreeSpinConservesEnergyAndWorldMomentum) {
+  const RigidBody body(1.0, kAsymmetric, 9.81);
+  RigidBodyState s;
+  s.angular_velocity = {1.0, 2.0, 3.0};
+  const double e0 = kineticEnergy(kAsymmetric, s);
+  const Eigen::Vector3d h0 = worldMomentum(kAsymmetric, s);
+  const BodyWrench none;
+  double worst_e = 0.0, worst_h = 0.0, worst_norm = 0.0;
+  for (int i = 0; i < 10000; ++i) {  // 10 s at 1 ms
+    s = body.step(s, none, 1e-3);
+    worst_e = std::max(worst_e, std::abs(kineticEnergy(kAsymmetric, s) - e0) / e0);
+    worst_h = std::max(worst_h, (worldMomentum(kAsymmetric, s) - h0).norm() / h0.norm());
+    worst_norm = std::max(worst_norm, std::abs(s.attitude.norm() - 1.0));
+  }
+  EXPECT_LT(worst_e, 1e-7) << "relative kinetic energy drift";
+  EXPECT_LT(worst_h, 1e-7) << "relative world angular momentum drift";
+  EXPECT_LT(worst_norm, 1e-12) << "quaternion norm";
+  // The spin is not trivial: the body rates have changed (intermediate-axis motion).
+  EXPECT_GT((s.angular_velocity - Eigen::Vector3d(1.0, 2.0, 3.0)).norm(), 0.1) << s.angular_velocity.transpose();
+}
+
+TEST(RigidBody, Rk4ErrorShrinksSixteenfoldPerHalvedStep) {
+  const RigidBody body(1.0, kAsymmetric, 9.81);
+  RigidBodyState s0;
+  s0.angular_velocity = {1.0, 2.0, 3.0};
+  const double dt = 0.02;
+  const RigidBodyState coarse = spin(body, s0, dt, 50);          // 1 s
+  const RigidBodyState half = spin(body, s0, dt / 2, 100);
+  const RigidBodyState ref = spin(body, s0, dt / 16, 800);
+  const double e1 = stateDistance(coarse, ref);
+  const double e2 = stateDistance(half, ref);
+  ASSERT_GT(e2, 1e-12) << "errors must stay above round-off for the ratio to mean anything";
+  const double ratio = e1 / e2;
+  EXPECT_GT(ratio, 12.0) << "e(dt) = " << e1 << ", e(dt/2) = " << e2;
+  EXPECT_LT(ratio, 20.0) << "e(dt) = " << e1 << ", e(dt/2) = " << e2;
+  std::printf("RK4 error ratio e(dt)/e(dt/2) = %.3f (e(dt) = %.3g)\n", ratio, e1);
+}
+
+TEST(RigidBody, YawTorqueStepFromRest) {
+  const kestrel::VehicleParams v = ardrone();
+  const RigidBody body(v.mass, v.inertia(), v.gravity);
+  RigidBodyState s;
+  BodyWrench w;
+  w.force_body = {0.0, 0.0, v.mass * v.gravity};
+  const double tau_z = 0.01;  // [N m]
+  w.torque_body = {0.0, 0.0, tau_z};
+  const double izz = v.inertia_diag.z();  // 3.2e-3
+  for (int i = 1; i <= 1000; ++i) {
+    s = body.step(s, w, 1e-3);
+    const double t = i * 1e-3;
+    // w_z = tau_z t / Izz = 3.125 t rad/s; yaw = tau_z t^2 / (2 Izz).
+    ASSERT_NEAR(s.angular_velocity.z(), tau_z * t / izz, 1e-9) << "t = " << t;
+    ASSERT_NEAR(s.angular_velocity.head<2>().norm(), 0.0, 1e-15) << "t = " << t;
+  }
+  EXPECT_NEAR(s.angular_velocity.z(), 3.125, 1e-9);
+  const Eigen::Vector3d x = s.attitude * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(std::atan2(x.y(), x.x()), tau_z / (2.0 * izz), 1e-9) << "yaw after 1 s";
+  EXPECT_NEAR((s.attitude * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12) << "stays level";
+}
+
+TEST(RigidBody, QuaternionStaysUnitUnderLargeRates) {
+  const RigidBody body(1.0, kAsymmetric, 9.81);
+  RigidBodyState s;
+  s.angular_velocity = {20.0, -15.0, 30.0};
+  BodyWrench w;
+  w.torque_body = {0.01, -0.02, 0.005};
+  for (int i = 0; i < 5000; ++i) {
+    s = body.step(s, w, 1e-3);
+    ASSERT_NEAR(s.attitude.norm(), 1.0, 1e-12) << "step " << i;
+  }
+}
+
+}  // namespace
