@@ -1,0 +1,46 @@
+# Control hierarchy of the 4.5 kg quadrotor of seed 003: gains and limits of every loop.
+# Attitude and position gains are natural frequencies (inertia- and
+# mass-normalised), so they carry over; the ESC map and gains are per motor.
+estimator:                    # onboard complementary filter on SO(3) (seed 004)
+  k_p: 0.2                    # accelerometer correction [rad/s]
+  k_i: 0.0                    # gyro-bias gain; IMU bias comes with the sensor models
+  accel_gate: 0.15
+attitude:                     # quaternion attitude loop (1 kHz, onboard)
+  natural_frequency: [8.0, 8.0, 3.0]   # roll, pitch, yaw [rad/s]
+  damping: [0.8, 0.8, 0.9]
+  max_rate: [6.0, 6.0, 3.0]              # [rad/s]
+position:                     # PD + gravity compensation (offboard)
+  rate_hz: 100.0
+  natural_frequency: [1.5, 1.5, 2.0]     # x, y, z [rad/s]
+  damping: [0.9, 0.9, 0.9]
+  max_horizontal_accel: 6.0
+  max_up_accel: 6.0
+  max_down_accel: 5.0
+  max_tilt_deg: 35.0
+esc:                          # per-rotor speed loop (1 kHz)
+  # The ESC's own identification (static thrust test); equal to the vehicle
+  # file for now: the simulator/nominal split comes with the fidelity work.
+  thrust_coefficient: 6.13e-05
+  speed_per_command: 600
+  speed_at_zero_command: 0
+  command_min: 0.05
+  command_max: 1
+  kp: 0.00166667                   # [command per rad/s]: speed_per_command * kp = 1
+  ki: 0.0333333                   # [command per rad]: kp / motor time constant
+  idle_command: 0.05
+predictor:                    # latency compensation (offboard)
+  thrust_time_constant: 0.03
+  attitude_time_constant: 0.06
+  alpha: 0.6
+  beta: 0.3
+  max_horizon_s: 0.5
+supervisor:
+  takeoff_height: 1.0
+  climb_rate: 0.6             # [m/s]
+  climb_accel: 1.0            # [m/s^2] takeoff reference acceleration/braking
+  descent_rate: 0.4
+  arrival_tolerance: 0.05
+  landed_height: 0.03
+  landed_time: 0.5
+  fence_min: [-5.0, -5.0, 0.0]
+  fence_max: [5.0, 5.0, 3.0]
