@@ -8,7 +8,10 @@
   <arg name="vehicle_file" default="$(arg config_dir)/vehicles/$(arg vehicle).yaml"/>
   <arg name="controllers_file" default="$(arg config_dir)/controllers/$(arg vehicle).yaml"/>
   <arg name="links_file" default="$(arg config_dir)/links.yaml"/>
-  <arg name="mission_file" default=""/>
+  <!-- A config/scenarios/*.yaml: vehicle, controllers, links, wind, sensor
+       noise, truth perturbation and (optionally) a mission. Empty: the three
+       files above with defaults, and no mission (fly it over ROS). -->
+  <arg name="scenario" default=""/>
   <arg name="result_file" default=""/>
   <arg name="exit_when_mission_ends" default="false"/>
   <arg name="sim_log" default=""/>
@@ -20,6 +23,7 @@
   <param name="/kestrel/vehicle_file" value="$(arg vehicle_file)"/>
   <param name="/kestrel/controllers_file" value="$(arg controllers_file)"/>
   <param name="/kestrel/links_file" value="$(arg links_file)"/>
+  <param name="/kestrel/scenario_file" value="$(arg scenario)"/>
 
   <group ns="$(arg vehicle)">
     <node pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">
@@ -30,7 +34,6 @@
     <node pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="true"/>
     <node pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="true"/>
     <node pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="true">
-      <param name="mission_file" value="$(arg mission_file)"/>
       <param name="result_file" value="$(arg result_file)"/>
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
     </node>

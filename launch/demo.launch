@@ -10,7 +10,7 @@
   <include file="$(dirname)/chain.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rviz" value="$(arg rviz)"/>
-    <arg name="mission_file" value="$(arg scenario)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
     <arg name="result_file" value="$(arg result_file)"/>
     <arg name="exit_when_mission_ends" value="true"/>
     <arg name="sim_log" value="$(arg sim_log)"/>

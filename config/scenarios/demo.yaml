@@ -1,4 +1,13 @@
 # The demo flight: take off to 1 m, visit three points, land.
+# Paths are relative to config/. Ideal sensors, no wind: see
+# full_stack.yaml for a run with every model on.
+scenario:
+  vehicle: vehicles/ardrone.yaml
+  controllers: controllers/ardrone.yaml
+  links: links.yaml
+  dt: 0.001
+  duration_s: 0            # until the mission ends
+  max_duration_s: 120
 mission:
   start_delay_s: 0.5
   steps:

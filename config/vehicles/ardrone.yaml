@@ -23,13 +23,86 @@ rotors:                         # position [m] in body FLU, spin +1 ccw / -1 cw 
   - {position: [-0.18, 0.0, 0.0], spin: -1}
   - {position: [0.0, 0.18, 0.0], spin: 1}
 motor:
+  # Motor model: ideal | first_order | electromechanical (motor_model.hpp).
+  # Change this one key to switch; the blocks of every type stay below.
+  type: first_order
   # Command n in [5, 500] -> w = 0.724 n + 125.9 rad/s (seed 002 eq. 3);
-  # n = 5 gives the seed's minimum thrust 0.096 N.
+  # n = 5 gives the seed's minimum thrust 0.096 N. Static map of `ideal` and
+  # `first_order`.
   speed_per_command: 0.724
   speed_at_zero_command: 125.9
   command_min: 5.0
   command_max: 500.0
-  # The seeds give no motor lag for the AR.Drone; 20 ms first-order (44 ms
+  # first_order: the seeds give no motor lag for the AR.Drone; 20 ms (44 ms
   # 10-90 % rise) is in line with seed 004's "rise times around 50 ms".
   time_constant_up: 0.020
   time_constant_down: 0.020
+  # electromechanical: DC motor referred to the rotor shaft (gearbox folded
+  # in), V = n * volts_per_command, i = (V - k_e w) / R,
+  # J_r w_dot = k_e i - k_M w^2 - b w, with this file's k_M and J_r.
+  # Not identified in the seeds; chosen as follows.
+  #  - 3S LiPo: voltage_max = 11.1 V, reached at n = 500:
+  #    volts_per_command = 11.1 / 500 = 0.0222 V.
+  #  - k_e = k_t = 0.0175 V s/rad (no-load speed 11.1 / 0.0175 = 634 rad/s).
+  #  - R from the seed's full-command point, static speed 0.724 * 500 + 125.9
+  #    = 487.9 rad/s at V = 11.1 V: k_e (V - k_e w) / R = k_M w^2 + b w gives
+  #    R = k_e (11.1 - k_e 487.9) / (k_M 487.9^2 + b 487.9)
+  #      = 0.0175 * 2.561750 / 0.0409190 = 1.0955949304 ohm (exact to 1e-10).
+  #  - b = 1e-7 N m s (friction 0.1 % of the aerodynamic load at 487.9 rad/s).
+  #  Consequences (computed, not from the seed): hover (w_h = 378.89 rad/s)
+  #  needs V = 8.176 V, n = 368.3 (the linear map says 349.4), i = 1.41 A,
+  #  11.5 W electrical per rotor for 9.3 W shaft power (81 %); speed/command
+  #  slope about 0.86 rad/s per unit near hover (0.724 in the seed's map);
+  #  mechanical time constant J_r / (k_e^2 / R + 2 k_M w_h + b) = 45 ms at
+  #  hover, close to seed 004's 50 ms rise time. n = 5 (0.111 V) turns the
+  #  rotor at only 6.3 rad/s: the seed's affine map (125.9 rad/s at n = 0)
+  #  is not the static map of a DC motor, and the two agree exactly only at
+  #  n = 500. (Fitting both n = 500 and the hover point instead gives
+  #  k_e = 0.012549 V s/rad, R = 1.5264 ohm, a 79 ms time constant.)
+  electromechanical:
+    volts_per_command: 0.0222   # [V per command unit] = 11.1 / 500
+    voltage_max: 11.1           # [V]
+    back_emf_constant: 0.0175   # k_e = k_t [V s/rad] = [N m/A]
+    resistance: 1.0955949304    # R [ohm]
+    friction: 1.0e-7            # b [N m s/rad]
+    speed_max: 500.0            # [rad/s] hard limit, just above 487.9
+
+# Secondary aerodynamics (aerodynamics.hpp, seed 004), all off: the seeds give
+# no numbers for them. The coefficients are estimates to start from, each
+# with its assumption; switch an effect on with `enabled: true`.
+# Propeller assumed for the AR.Drone: radius R = 0.1 m, 2 blades, tip chord
+# c = 0.01 m, lift slope C_la = 5.7 /rad. Consistency: C_T = k_F / (rho A R^2)
+# = 0.0149 (typical of small props), and seed 004's BEMT thrust
+# T = 1/4 N_b rho c R^3 w^2 C_la (2 theta_tip - 2 lambda) reproduces k_F with
+# a tip pitch of 9.6 deg at hover (lambda_i = v_i / (w R) = 0.086).
+aerodynamics:
+  rotor_drag:
+    enabled: false
+    # c_rd [N per (rad/s * m/s)]: F_i = -c_rd w_i v_horizontal. The RotorS
+    # simulator's value for its Parrot Bebop / 10-inch-prop models (props of
+    # the AR.Drone's size); at hover 4 c_rd w_h = 0.12 N/(m/s), i.e. a linear
+    # drag of 0.36 /s on the 0.335 kg vehicle.
+    coefficient: 8.06428e-5
+  body_drag:
+    enabled: false
+    # c = 1/2 rho C_d A per body axis [N/(m/s)^2]: C_d = 1 on about 0.05 m^2
+    # seen from the front and the side (indoor hull), C_d = 1.2 on about
+    # 0.03 m^2 of fuselage seen from above (the rotor discs are the inflow
+    # term's business).
+    coefficient: [0.031, 0.031, 0.022]
+  ground_effect:
+    enabled: false
+    rotor_radius: 0.1   # [m]
+    max_gain: 1.5       # cap; Cheeseman-Bennett reaches it at h = 0.043 m
+  axial_inflow:
+    enabled: false
+    # c_ax [N per (rad/s * m/s)]: T_i = k_F w_i^2 - c_ax w_i v_ax,i.
+    # Seed 004's BEMT at fixed induced velocity gives dT/dV_c = -K w with
+    # K = 1/2 N_b rho c R^2 C_la = 6.98e-4; the induced velocity also adapts
+    # (momentum theory T = 2 rho A v_i (v_i + V_c), v_i = 3.27 m/s at hover),
+    # which linearised at hover gives
+    #   dT/dV_c = -2 rho A v_i K w_h / (K w_h + 4 rho A v_i) = -0.0867 N/(m/s),
+    # c_ax = 0.0867 / w_h = 2.29e-4: a 2 m/s climb (updraft) changes the hover
+    # thrust by -/+ 0.17 N = 21 %. (1e-4, i.e. ~9 % at 2 m/s, needs K about a
+    # third of the above: a narrower chord or a lower lift slope.)
+    coefficient: 2.29e-4

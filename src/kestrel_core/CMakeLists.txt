@@ -23,10 +23,15 @@ add_library(kestrel_core
   src/param_check.cpp
   src/vehicle_params.cpp
   src/rigid_body.cpp
-  src/rotor_model.cpp
+  src/motor_model.cpp
+  src/aerodynamics.cpp
   src/rotor_forces.cpp
   src/simulator.cpp
   src/motion_capture.cpp
+  src/random.cpp
+  src/wind.cpp
+  src/imu_sensor.cpp
+  src/rotor_feedback_sensor.cpp
   src/so3.cpp
   src/mixer.cpp
   src/attitude_estimator.cpp
@@ -41,7 +46,10 @@ add_library(kestrel_core
   src/esc_bank.cpp
   src/position_loop.cpp
   src/predictor_loop.cpp
+  src/simulated_world.cpp
   src/in_process_chain.cpp
+  src/truth_perturbation.cpp
+  src/flight_metrics.cpp
 )
 target_include_directories(kestrel_core PUBLIC include)
 target_link_libraries(kestrel_core PUBLIC Eigen3::Eigen)

@@ -3,7 +3,7 @@ project(kestrel_nodes CXX)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2_ros
-  kestrel_core kestrel_config kestrel_lcm kestrel_msgs)
+  kestrel_core kestrel_config kestrel_runner kestrel_lcm kestrel_msgs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED lcm)
 find_package(Eigen3 REQUIRED NO_MODULE)

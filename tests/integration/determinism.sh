@@ -7,7 +7,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for run in 1 2; do
   timeout 300 roslaunch "$ROOT/launch/chain.launch" mode:=lockstep \
-    mission_file:="$ROOT/config/scenarios/demo.yaml" exit_when_mission_ends:=true \
+    scenario:="$ROOT/config/scenarios/demo.yaml" exit_when_mission_ends:=true \
     result_file:="$work/result$run.txt" sim_log:="$work/state$run.csv" > "$work/launch$run.log" 2>&1 || true
   if ! grep -q '^completed' "$work/result$run.txt" 2>/dev/null; then
     echo "run $run: mission did not complete (expected 'completed', got: $(cat "$work/result$run.txt" 2>/dev/null || echo nothing))"

@@ -46,7 +46,13 @@ struct ReferenceModel {
   double thrust{0.0};
   void step(const IssuedCommand& acting) {
     thrust += (1.0 - std::exp(-p.dt / p.thrust_time_constant)) * (acting.thrust - thrust);
-    attitude = attitude.slerp(1.0 - std::exp(-p.dt / p.attitude_time_constant), acting.attitude).normalized();
+    // First-order attitude lag as the predictor documents it: a normalised
+    // linear step towards the command, on the same hemisphere.
+    const double k_att = 1.0 - std::exp(-p.dt / p.attitude_time_constant);
+    Eigen::Vector4d target = acting.attitude.coeffs();
+    if (attitude.coeffs().dot(target) < 0.0) target = -target;
+    attitude.coeffs() += k_att * (target - attitude.coeffs());
+    attitude.normalize();
     const Vector3d a = attitude * Vector3d(0.0, 0.0, thrust / p.mass) - Vector3d(0.0, 0.0, p.gravity);
     velocity += a * p.dt;
     position += velocity * p.dt;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "kestrel/rigid_body.hpp"
 #include "kestrel_config/config.hpp"
@@ -90,6 +91,67 @@ TEST(RigidBody, TorqueFreeSpinConservesEnergyAndWorldMomentum) {
   EXPECT_LT(worst_norm, 1e-12) << "quaternion norm";
   // The spin is not trivial: the body rates have changed (intermediate-axis motion).
   EXPECT_GT((s.angular_velocity - Eigen::Vector3d(1.0, 2.0, 3.0)).norm(), 0.1) << s.angular_velocity.transpose();
+}
+
+// Torque-free spin about each principal axis of kAsymmetric (I1 < I2 < I3)
+// with a 1e-6 rad/s perturbation on the other two axes. Linearised Euler
+// equations: about the intermediate axis the perturbation grows as
+// exp(lambda t), lambda = w sqrt((I2 - I1)(I3 - I2) / (I1 I3)); about the
+// smallest and largest axes it only oscillates.
+struct SpinRun {
+  double max_deviation{0.0};  // max |w(t) - w(0)| [rad/s]
+  double max_transverse{0.0};  // max |w(t) components off the spin axis| [rad/s]
+  bool reversed{false};        // spin component changed sign (the body flipped)
+  std::vector<double> transverse;  // |off-axis rate| at t = 0, 1, 2, ... s
+};
+
+SpinRun spinAbout(int axis, double rate, double seconds) {
+  const RigidBody body(1.0, kAsymmetric, 9.81);
+  RigidBodyState s;
+  s.angular_velocity = Eigen::Vector3d::Constant(1e-6);
+  s.angular_velocity[axis] = rate;
+  const Eigen::Vector3d w0 = s.angular_velocity;
+  const BodyWrench none;
+  SpinRun r;
+  auto transverse = [&](const Eigen::Vector3d& w) {
+    Eigen::Vector3d t = w;
+    t[axis] = 0.0;
+    return t.norm();
+  };
+  r.transverse.push_back(transverse(w0));
+  const int steps = static_cast<int>(seconds * 1000.0 + 0.5);
+  for (int i = 1; i <= steps; ++i) {
+    s = body.step(s, none, 1e-3);
+    r.max_deviation = std::max(r.max_deviation, (s.angular_velocity - w0).norm());
+    r.max_transverse = std::max(r.max_transverse, transverse(s.angular_velocity));
+    r.reversed |= s.angular_velocity[axis] * rate < 0.0;
+    if (i % 1000 == 0) r.transverse.push_back(transverse(s.angular_velocity));
+  }
+  return r;
+}
+
+TEST(RigidBody, IntermediateAxisSpinIsUnstable) {
+  const double w = 10.0;  // [rad/s]
+  const double i1 = kAsymmetric(0, 0), i2 = kAsymmetric(1, 1), i3 = kAsymmetric(2, 2);
+  const double lambda = w * std::sqrt((i2 - i1) * (i3 - i2) / (i1 * i3));  // 4.47 1/s
+  const SpinRun mid = spinAbout(1, w, 6.0);
+  EXPECT_GT(mid.max_transverse, 0.5 * w) << "1e-6 rad/s grows to order 1 within 6 s (e-folding time "
+                                         << 1.0 / lambda << " s)";
+  EXPECT_TRUE(mid.reversed) << "the body flips over";
+  // Linear phase: one second multiplies the perturbation by exp(lambda) = 87.5.
+  ASSERT_GE(mid.transverse.size(), 3u);
+  const double growth = mid.transverse[2] / mid.transverse[1];
+  EXPECT_NEAR(growth, std::exp(lambda), 0.01 * std::exp(lambda))
+      << "growth from t = 1 s to 2 s: expected " << std::exp(lambda) << ", got " << growth;
+  // The largest and smallest axes are stable over the same time and longer.
+  const SpinRun smallest = spinAbout(0, w, 10.0), largest = spinAbout(2, w, 10.0);
+  EXPECT_LT(smallest.max_deviation, 1e-4) << "spin about the smallest axis";
+  EXPECT_LT(largest.max_deviation, 1e-4) << "spin about the largest axis";
+  EXPECT_FALSE(smallest.reversed);
+  EXPECT_FALSE(largest.reversed);
+  std::printf("intermediate axis: lambda = %.3f 1/s, growth per s %.2f (exp(lambda) = %.2f); stable axes max "
+              "deviation %.2g / %.2g rad/s\n",
+              lambda, growth, std::exp(lambda), smallest.max_deviation, largest.max_deviation);
 }
 
 TEST(RigidBody, Rk4ErrorShrinksSixteenfoldPerHalvedStep) {

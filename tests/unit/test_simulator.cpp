@@ -5,7 +5,9 @@
 #include <cmath>
 #include <vector>
 
+#include "kestrel/aerodynamics.hpp"
 #include "kestrel/motion_capture.hpp"
+#include "kestrel/motor_model.hpp"
 #include "kestrel/rotor_model.hpp"
 #include "kestrel/simulator.hpp"
 #include "kestrel_config/config.hpp"
@@ -175,6 +177,225 @@ TEST(RotorModel, SeparateUpAndDownTimeConstants) {
   // Below command_min the motor coasts to a stop.
   for (int i = 0; i < 2000; ++i) w = rotor.step(w, 0.0, 1e-3);
   EXPECT_NEAR(w, 0.0, 1e-9);
+}
+
+// ---- ideal motors, aerodynamics, wind, the constrained rig, motor feedback ----
+
+kestrel::VehicleParams idealArdrone() {
+  kestrel::VehicleParams v = ardrone();
+  v.motor.type = kestrel::MotorType::kIdeal;
+  return v;
+}
+
+// Commands that make ideal motors turn at the given speeds.
+Eigen::VectorXd commandsFor(const kestrel::VehicleParams& v, const Eigen::VectorXd& speeds) {
+  Eigen::VectorXd c(speeds.size());
+  for (Eigen::Index i = 0; i < speeds.size(); ++i) c[i] = v.motor.commandForSpeed(speeds[i]);
+  return c;
+}
+
+double yawOf(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+TEST(Simulator, IdealMotorsAtTheHoverSpeedHoldTheHoverFor10s) {
+  const kestrel::VehicleParams v = idealArdrone();
+  SimulatorOptions o;
+  o.initial_position = {0.5, -0.25, 1.0};
+  Simulator sim(v, o);
+  const double w_h = std::sqrt(v.mass * v.gravity / (4.0 * v.thrust_coefficient));  // 378.888 rad/s
+  const Eigen::VectorXd cmd = Eigen::VectorXd::Constant(4, v.motor.commandForSpeed(w_h));
+  double worst = 0.0;
+  for (int i = 0; i < 10000; ++i) {
+    sim.step(cmd);
+    worst = std::max(worst, (sim.state().position - o.initial_position).norm());
+  }
+  EXPECT_NEAR(sim.rotorSpeeds()[0], w_h, 1e-9) << "ideal motor at the hover speed";
+  EXPECT_LT(worst, 1e-9) << "largest position error over 10 s [m]";
+  EXPECT_LT(sim.state().velocity.norm(), 1e-9);
+  EXPECT_LT(sim.state().attitude.angularDistance(Eigen::Quaterniond::Identity()), 1e-12);
+  EXPECT_FALSE(sim.onGround());
+}
+
+TEST(Simulator, YawTorqueStepMatchesIzzTimesYawAcceleration) {
+  // Spin +1 rotors (2, 4) slower, spin -1 rotors (1, 3) faster, total thrust =
+  // weight: a pure yaw torque tau_z = -k_M sum(spin_i w_i^2) > 0 from the first tick.
+  const kestrel::VehicleParams v = idealArdrone();
+  SimulatorOptions o;
+  o.initial_position = {0.0, 0.0, 10.0};
+  Simulator sim(v, o);
+  const double w_h = v.hoverRotorSpeed(), eps = 0.05;
+  const double w_a = w_h * std::sqrt(1.0 - eps), w_b = w_h * std::sqrt(1.0 + eps);
+  Eigen::VectorXd target(4);
+  target << w_b, w_a, w_b, w_a;
+  const Eigen::VectorXd cmd = commandsFor(v, target);
+  sim.step(cmd);
+  const Eigen::VectorXd w = sim.rotorSpeeds();  // what the motors actually turn at
+  double tau_z = 0.0, spin_w = 0.0;
+  for (size_t i = 0; i < 4; ++i) {
+    tau_z -= v.rotors[i].spin * v.torque_coefficient * w[static_cast<Eigen::Index>(i)] * w[static_cast<Eigen::Index>(i)];
+    spin_w += v.rotors[i].spin * w[static_cast<Eigen::Index>(i)];
+  }
+  EXPECT_NEAR(tau_z, 4.0 * eps * v.torque_coefficient * w_h * w_h, 1e-9) << "tau_z = 4 eps k_M w_h^2 = 4.93e-3 N m";
+  // Spinning the rotors up from rest in the first tick: reaction impulse
+  // -J_r sum(spin_i w_i) on the body (angular momentum of body + rotors is
+  // conserved apart from the drag torque).
+  const double impulse = -v.rotor_inertia * spin_w;
+  const double izz = v.inertia_diag.z(), dt = o.dt;
+  double prev_rate = sim.state().angular_velocity.z();
+  for (int n = 1; n <= 1000; ++n) {
+    if (n > 1) sim.step(cmd);
+    const double t = n * dt;
+    const double rate = sim.state().angular_velocity.z();
+    ASSERT_NEAR(rate, (tau_z * t + impulse) / izz, 1e-9) << "t = " << t;
+    if (n > 1) {
+      ASSERT_NEAR((rate - prev_rate) / dt * izz, tau_z, 1e-9) << "J_zz psi_ddot = tau_z at t = " << t;
+    }
+    ASSERT_LT(sim.state().angular_velocity.head<2>().norm(), 1e-12) << "no roll or pitch, t = " << t;
+    prev_rate = rate;
+  }
+  const double t = 1000 * dt;
+  const double psi = (0.5 * tau_z * t * t + impulse * (t - 0.5 * dt)) / izz;
+  EXPECT_NEAR(yawOf(sim.state().attitude), psi, 1e-9) << "yaw after 1 s: expected " << psi;
+  EXPECT_NEAR(sim.rotorSpeedDerivatives().norm(), 0.0, 1e-9) << "no spin-up after the first tick";
+}
+
+TEST(Simulator, ConstrainedRigHoldsPositionExactlyWhileAttitudeResponds) {
+  // Seed 002's stand: translation fixed, rotation free. Rotor 4 (left) faster
+  // than rotor 2 (right) by the same amount 1 and 3 keep: a roll torque with
+  // sum(spin_i w_i) = 0 (no gyroscopic coupling).
+  const kestrel::VehicleParams v = idealArdrone();
+  SimulatorOptions o;
+  o.constrained_rig = true;
+  o.initial_position = {1.0, 2.0, 0.0};  // at ground level: no ground contact in the rig
+  Simulator sim(v, o);
+  EXPECT_FALSE(sim.onGround());
+  Eigen::VectorXd target(4);
+  target << 300.0, 290.0, 300.0, 310.0;
+  const Eigen::VectorXd cmd = commandsFor(v, target);
+  sim.step(cmd);
+  const Eigen::VectorXd w = sim.rotorSpeeds();
+  const double tau_x = 0.18 * v.thrust_coefficient * (w[3] * w[3] - w[1] * w[1]);
+  const double ixx = v.inertia_diag.x();
+  for (int n = 1; n <= 200; ++n) {
+    if (n > 1) sim.step(cmd);
+    ASSERT_EQ(sim.state().position, o.initial_position) << "tick " << n;
+    ASSERT_EQ(sim.state().velocity, Eigen::Vector3d::Zero()) << "tick " << n;
+    ASSERT_FALSE(sim.onGround());
+    // The accelerometer reads the rig's support: R^T (0, 0, g).
+    const Eigen::Vector3d f = sim.state().attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, v.gravity);
+    ASSERT_NEAR((sim.imu().specific_force - f).norm(), 0.0, 1e-12) << "tick " << n;
+  }
+  const double t = 0.2;
+  EXPECT_NEAR(sim.state().angular_velocity.x(), tau_x * t / ixx, 1e-5 * tau_x * t / ixx)
+      << "roll rate: tau_x t / Ixx = " << tau_x * t / ixx << " rad/s";
+  const double roll = 2.0 * std::asin(sim.state().attitude.x());
+  EXPECT_NEAR(roll, 0.5 * tau_x * t * t / ixx, 1e-4) << "roll angle: tau_x t^2 / (2 Ixx)";
+  EXPECT_GT(roll, 0.1) << "the attitude really moved";
+  // The same commands without the rig: the vehicle falls (thrust < weight) and moves.
+  SimulatorOptions free = o;
+  free.constrained_rig = false;
+  free.initial_position.z() = 5.0;
+  Simulator loose(v, free);
+  for (int n = 0; n < 200; ++n) loose.step(cmd);
+  EXPECT_GT((loose.state().position - free.initial_position).norm(), 0.01);
+}
+
+TEST(Simulator, WindWithoutAerodynamicsChangesNothing) {
+  const kestrel::VehicleParams v = idealArdrone();
+  SimulatorOptions o;
+  o.initial_position = {0.0, 0.0, 5.0};
+  Simulator still(v, o), windy(v, o);
+  Eigen::VectorXd cmd(4);
+  cmd << 330.0, 360.0, 340.0, 320.0;
+  for (int i = 0; i < 300; ++i) {
+    still.step(cmd);
+    windy.step(cmd, Eigen::Vector3d(5.0, -3.0, 2.0));
+  }
+  EXPECT_EQ(still.state().position, windy.state().position);
+  EXPECT_EQ(still.state().attitude.coeffs(), windy.state().attitude.coeffs());
+  EXPECT_EQ(still.imu().specific_force, windy.imu().specific_force);
+  EXPECT_EQ(windy.wind(), Eigen::Vector3d(5.0, -3.0, 2.0));
+}
+
+TEST(Simulator, ImuReadsTheBodyDragInWind) {
+  kestrel::VehicleParams v = idealArdrone();
+  v.aero.body_drag.enabled = true;
+  v.aero.body_drag.coefficient = {0.031, 0.031, 0.022};
+  SimulatorOptions o;
+  o.initial_position = {0.0, 0.0, 10.0};
+  Simulator sim(v, o);
+  const Eigen::VectorXd cmd = Eigen::VectorXd::Constant(4, v.motor.commandForSpeed(v.hoverRotorSpeed()));
+  const Eigen::Vector3d wind(3.0, 0.0, 0.0);
+  for (int i = 0; i < 1000; ++i) {
+    sim.step(cmd, wind);
+    // Specific force = (rotor thrust + drag at the state reached) / m.
+    const kestrel::AeroOutput a =
+        kestrel::computeAerodynamics(v.aero, v, sim.state(), sim.rotorSpeeds(), wind, o.ground_height);
+    const Eigen::Vector3d expected = (Eigen::Vector3d(0.0, 0.0, a.rotor_thrust.sum()) + a.force_body) / v.mass;
+    ASSERT_NEAR((sim.imu().specific_force - expected).norm(), 0.0, 1e-12)
+        << "tick " << i << ": " << sim.imu().specific_force.transpose() << " vs " << expected.transpose();
+    if (i == 0) {
+      // Still vehicle, 3 m/s wind along +x: c_x 3^2 / m = 0.833 m/s^2 along +x.
+      EXPECT_NEAR(sim.imu().specific_force.x(), 0.031 * 9.0 / v.mass, 1e-3 * 0.031 * 9.0 / v.mass);
+      EXPECT_GT(sim.aerodynamics().force_body.x(), 0.0) << "the drag applied pushes downwind";
+    }
+  }
+  EXPECT_GT(sim.state().velocity.x(), 0.5) << "blown downwind";
+  EXPECT_LT(sim.state().velocity.x(), 3.0) << "never faster than the wind";
+  EXPECT_LT(sim.imu().specific_force.x(), 0.031 * 9.0 / v.mass) << "less drag as it picks up speed";
+}
+
+TEST(Simulator, ElectromechanicalMotorsReportPowerCurrentAndVoltage) {
+  kestrel::VehicleParams v = ardrone();
+  v.motor.type = kestrel::MotorType::kElectromechanical;
+  v.motor.load_torque_coefficient = 0.0;  // stale copy: the simulator uses the vehicle's k_M, J_r
+  v.motor.rotor_inertia = 0.0;
+  Simulator sim(v, SimulatorOptions{});
+  const kestrel::MotorParams m = v.motorWithLoad();
+  const double w_h = v.hoverRotorSpeed();
+  const double cmd = m.commandForSpeed(w_h);  // 368.3 (the linear map would say 349.4)
+  const kestrel::MotorModel reference(m);
+  double w = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    sim.step(all(cmd));
+    const kestrel::MotorOutput out = reference.advance(w, cmd, 1e-3);
+    w = out.speed;
+    for (Eigen::Index r = 0; r < 4; ++r) {
+      ASSERT_EQ(sim.rotorSpeeds()[r], out.speed) << "tick " << i;
+      ASSERT_EQ(sim.rotorElectricalPower()[r], out.electrical_power) << "tick " << i;
+      ASSERT_EQ(sim.rotorCurrent()[r], out.current);
+      ASSERT_EQ(sim.rotorVoltage()[r], out.voltage);
+      ASSERT_EQ(sim.rotorSpeedDerivatives()[r], out.speed_derivative);
+    }
+    // Approaching the hover speed from below: the ground holds the vehicle.
+    ASSERT_TRUE(sim.onGround()) << "tick " << i;
+  }
+  EXPECT_NEAR(sim.rotorSpeeds()[0], w_h, 1e-6) << "commandForSpeed(w_h) settles at w_h";
+  EXPECT_NEAR(sim.rotorVoltage()[0], 8.176, 1e-3);
+  EXPECT_NEAR(sim.rotorElectricalPower()[0], sim.rotorVoltage()[0] * sim.rotorCurrent()[0], 1e-12);
+  EXPECT_NEAR(sim.rotorPower()[0], 11.533, 1e-2) << "W per rotor at hover";
+}
+
+TEST(Simulator, ThrustsComeFromTheAerodynamics) {
+  // Axial inflow on, hovering at the hover speed in a 2 m/s updraft: each rotor
+  // gives k_F w^2 + c_ax w 2, and the vehicle accelerates upwards by their excess.
+  kestrel::VehicleParams v = idealArdrone();
+  v.aero.axial_inflow.enabled = true;
+  v.aero.axial_inflow.coefficient = 2.29e-4;
+  SimulatorOptions o;
+  o.initial_position = {0.0, 0.0, 10.0};
+  Simulator sim(v, o);
+  const double w_h = v.hoverRotorSpeed();
+  sim.step(Eigen::VectorXd::Constant(4, v.motor.commandForSpeed(w_h)), Eigen::Vector3d(0.0, 0.0, 2.0));
+  const double extra = 2.29e-4 * sim.rotorSpeeds()[0] * 2.0;
+  for (Eigen::Index r = 0; r < 4; ++r)
+    EXPECT_NEAR(sim.rotorThrusts()[r], v.thrust_coefficient * w_h * w_h + extra, 1e-9) << "rotor " << r + 1;
+  EXPECT_NEAR(sim.wrench().force_body.z(), sim.rotorThrusts().sum(), 1e-15);
+  EXPECT_NEAR(sim.imu().specific_force.z(), (v.mass * v.gravity + 4.0 * extra) / v.mass, 1e-2)
+      << "the accelerometer sees the extra thrust (less as it starts to climb)";
+  EXPECT_GT(sim.state().velocity.z(), 0.0);
 }
 
 TEST(MotionCapture, RateDelayAndStamps) {

@@ -76,6 +76,103 @@ void readMotorMap(const Reader& r, const YAML::Node& n, const std::string& prefi
   m.time_constant_down = r.number(n, "time_constant_down", prefix + ".time_constant_down", m.time_constant_down);
 }
 
+// ---- loadVehicle helpers: motor type and electromechanical block, aerodynamics ----
+
+bool hasKey(const YAML::Node& parent, const std::string& key) { return parent.IsMap() && parent[key]; }
+
+bool readFlag(const Reader& r, const YAML::Node& parent, const std::string& key, const std::string& field) {
+  const YAML::Node n = r.node(parent, key, field);
+  try {
+    return n.as<bool>();
+  } catch (const std::exception&) {
+    throw ConfigError(r.path() + ": field '" + field + "' must be true or false");
+  }
+}
+
+// A map whose keys must all be known (catches misspelt optional keys, which
+// would otherwise silently mean "default").
+YAML::Node knownMap(const Reader& r, const YAML::Node& parent, const std::string& key, const std::string& field,
+                    const std::vector<std::string>& known) {
+  const YAML::Node n = r.node(parent, key, field);
+  if (!n.IsMap()) throw ConfigError(r.path() + ": field '" + field + "' must be a map");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    bool ok = false;
+    std::string list;
+    for (const std::string& name : known) {
+      ok |= k == name;
+      list += (list.empty() ? "" : ", ") + name;
+    }
+    if (!ok) throw ConfigError(r.path() + ": field '" + field + "." + k + "' is not known (expected one of " + list + ")");
+  }
+  return n;
+}
+
+void readVehicleMotor(const Reader& r, const YAML::Node& n, kestrel::MotorParams& m) {
+  readMotorMap(r, n, "motor", m);
+  if (hasKey(n, "type")) {
+    const std::string type = r.text(n, "type", "motor.type");
+    if (!kestrel::parseMotorType(type, m.type))
+      throw ConfigError(r.path() + ": field 'motor.type' must be one of ideal, first_order, electromechanical (got '" +
+                        type + "')");
+  }
+  const std::string f = "motor.electromechanical";
+  if (hasKey(n, "electromechanical")) {
+    const YAML::Node e = knownMap(r, n, "electromechanical", f,
+                                  {"volts_per_command", "voltage_max", "back_emf_constant", "resistance", "friction",
+                                   "speed_max"});
+    kestrel::ElectromechanicalParams& em = m.electromechanical;
+    em.volts_per_command = r.number(e, "volts_per_command", f + ".volts_per_command");
+    em.voltage_max = r.number(e, "voltage_max", f + ".voltage_max");
+    em.back_emf_constant = r.number(e, "back_emf_constant", f + ".back_emf_constant");
+    em.resistance = r.number(e, "resistance", f + ".resistance");
+    em.friction = r.number(e, "friction", f + ".friction", 0.0);
+    // Default limit: the no-load speed at full voltage.
+    em.speed_max = r.number(e, "speed_max", f + ".speed_max", em.voltage_max / em.back_emf_constant);
+    // Checked even while another type is selected, so that switching the type is one key.
+    kestrel::ParamCheck chk;
+    em.validate(chk, f);
+    r.check(chk);
+  } else if (m.type == kestrel::MotorType::kElectromechanical) {
+    throw ConfigError(r.path() + ": missing field '" + f + "' (needed by motor.type electromechanical)");
+  }
+}
+
+void readAerodynamics(const Reader& r, const YAML::Node& y, kestrel::AeroParams& a) {
+  if (!hasKey(y, "aerodynamics")) return;  // every effect off
+  const YAML::Node n =
+      knownMap(r, y, "aerodynamics", "aerodynamics", {"rotor_drag", "body_drag", "ground_effect", "axial_inflow"});
+  // In each block `enabled` is required; the coefficients are required when enabled.
+  if (hasKey(n, "rotor_drag")) {
+    const std::string f = "aerodynamics.rotor_drag";
+    const YAML::Node b = knownMap(r, n, "rotor_drag", f, {"enabled", "coefficient"});
+    a.rotor_drag.enabled = readFlag(r, b, "enabled", f + ".enabled");
+    if (a.rotor_drag.enabled || hasKey(b, "coefficient"))
+      a.rotor_drag.coefficient = r.number(b, "coefficient", f + ".coefficient");
+  }
+  if (hasKey(n, "body_drag")) {
+    const std::string f = "aerodynamics.body_drag";
+    const YAML::Node b = knownMap(r, n, "body_drag", f, {"enabled", "coefficient"});
+    a.body_drag.enabled = readFlag(r, b, "enabled", f + ".enabled");
+    if (a.body_drag.enabled || hasKey(b, "coefficient")) a.body_drag.coefficient = r.vec3(b, "coefficient", f + ".coefficient");
+  }
+  if (hasKey(n, "ground_effect")) {
+    const std::string f = "aerodynamics.ground_effect";
+    const YAML::Node b = knownMap(r, n, "ground_effect", f, {"enabled", "rotor_radius", "max_gain"});
+    a.ground_effect.enabled = readFlag(r, b, "enabled", f + ".enabled");
+    if (a.ground_effect.enabled || hasKey(b, "rotor_radius"))
+      a.ground_effect.rotor_radius = r.number(b, "rotor_radius", f + ".rotor_radius");
+    a.ground_effect.max_gain = r.number(b, "max_gain", f + ".max_gain", a.ground_effect.max_gain);
+  }
+  if (hasKey(n, "axial_inflow")) {
+    const std::string f = "aerodynamics.axial_inflow";
+    const YAML::Node b = knownMap(r, n, "axial_inflow", f, {"enabled", "coefficient"});
+    a.axial_inflow.enabled = readFlag(r, b, "enabled", f + ".enabled");
+    if (a.axial_inflow.enabled || hasKey(b, "coefficient"))
+      a.axial_inflow.coefficient = r.number(b, "coefficient", f + ".coefficient");
+  }
+}
+
 }  // namespace
 
 const Link& LinksConfig::at(const std::string& name) const {
@@ -109,7 +206,9 @@ kestrel::VehicleParams loadVehicle(const std::string& path) {
     if (spin != 1.0 && spin != -1.0) throw ConfigError(path + ": field '" + f + ".spin' must be +1 or -1");
     v.rotors.push_back(g);
   }
-  readMotorMap(r, r.node(y, "motor", "motor"), "motor", v.motor);
+  readVehicleMotor(r, r.node(y, "motor", "motor"), v.motor);
+  readAerodynamics(r, y, v.aero);
+  v.syncMotorLoad();
   r.check(v.validate());
   return v;
 }
@@ -232,6 +331,13 @@ kestrel::MissionParams loadMission(const std::string& path) {
     }
     s.hold_s = r.number(steps[i], "hold_s", f + ".hold_s", s.action == kestrel::MissionStep::Action::kLand ? 0.0 : 1.0);
     s.timeout_s = r.number(steps[i], "timeout_s", f + ".timeout_s", 30.0);
+    if (steps[i].IsMap() && steps[i]["wait"]) {
+      try {
+        s.wait_for_arrival = steps[i]["wait"].as<bool>();
+      } catch (const std::exception&) {
+        throw ConfigError(path + ": field '" + f + ".wait' must be true or false");
+      }
+    }
     m.steps.push_back(s);
   }
   kestrel::ParamCheck chk;

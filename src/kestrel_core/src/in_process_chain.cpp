@@ -4,9 +4,19 @@
 
 namespace kestrel {
 
+WorldConfig worldConfig(const ChainConfig& c) {
+  WorldConfig w;
+  w.truth = c.truth;
+  w.sim = c.sim;
+  w.wind = c.wind;
+  w.imu = c.imu;
+  w.mocap = c.mocap;
+  w.rotor_feedback = c.rotor_feedback;
+  return w;
+}
+
 InProcessChain::InProcessChain(const ChainConfig& c)
-    : sim_(c.truth, c.sim),
-      mocap_(c.mocap, c.sim.dt),
+    : world_(worldConfig(c)),
       predictor_(c.predictor),
       position_(c.nominal, c.position, c.supervisor, c.sim.dt,
                 static_cast<int>(std::lround(1.0 / (c.position_rate_hz * c.sim.dt)))),
@@ -15,15 +25,14 @@ InProcessChain::InProcessChain(const ChainConfig& c)
       esc_(c.esc, c.nominal.rotorCount(), c.sim.dt) {}
 
 void InProcessChain::step() {
-  const int64_t k = sim_.tick();
-  const std::optional<PoseMeasurement> m = mocap_.update(k, sim_.state());
-  estimate_ = predictor_.update(sim_.time(), m);
-  setpoint_ = position_.update(k, estimate_);
+  const SensorFrame& f = world_.sense();
+  estimate_ = predictor_.update(f.t, f.mocap);
+  setpoint_ = position_.update(f.tick, estimate_);
   predictor_.addCommand(setpoint_);
   const AttitudeSetpoint& arrived = uplink_.push(setpoint_);
-  thrusts_ = attitude_.update(sim_.imu(), arrived);
-  commands_ = esc_.update(thrusts_, sim_.rotorSpeeds());
-  sim_.step(commands_);
+  thrusts_ = attitude_.update(f.imu, arrived);
+  commands_ = esc_.update(thrusts_, f.rotor_speed);
+  world_.step(commands_);
 }
 
 }  // namespace kestrel

@@ -60,11 +60,11 @@ MissionStatus MissionSequencer::update(double t, FlightSupervisor& sup) {
   double needed = 0.0;
   switch (s.action) {
     case MissionStep::Action::kTakeoff:
-      condition = sup.state() == FlightState::kFlying && sup.atGoal();
+      condition = sup.state() == FlightState::kFlying && (sup.atGoal() || !s.wait_for_arrival);
       needed = s.hold_s;
       break;
     case MissionStep::Action::kGoTo:
-      condition = sup.atGoal();
+      condition = sup.atGoal() || !s.wait_for_arrival;
       needed = s.hold_s;
       break;
     case MissionStep::Action::kLand:

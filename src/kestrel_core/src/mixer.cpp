@@ -23,6 +23,14 @@ Mixer::Mixer(const VehicleParams& p, double min_rotor_thrust, double max_rotor_t
 
 AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
   const Eigen::Index n = A_.cols();
+  AllocationResult r;
+  // Fast path, the common case: the exact allocation fits the limits.
+  r.rotor_thrusts = A_pinv_ * u;
+  if (r.rotor_thrusts.minCoeff() >= lo_ && r.rotor_thrusts.maxCoeff() <= hi_) {
+    r.achieved = A_ * r.rotor_thrusts;
+    r.unallocated = u - r.achieved;
+    return r;
+  }
   const Eigen::VectorXd c = A_pinv_.col(0);    // unit collective, torque-free
   const Eigen::VectorXd yaw = A_pinv_.col(3);  // unit yaw torque
   const Eigen::VectorXd rp = A_pinv_.col(1) * u[1] + A_pinv_.col(2) * u[2];
@@ -92,7 +100,6 @@ AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
   const double s = s_lo <= s_hi ? std::clamp(u[3], s_lo, s_hi) : 0.0;
   const Eigen::VectorXd t = base + f * c + s * yaw;
 
-  AllocationResult r;
   r.rotor_thrusts = t.cwiseMax(lo_).cwiseMin(hi_);
   r.achieved = A_ * r.rotor_thrusts;
   r.unallocated = u - r.achieved;

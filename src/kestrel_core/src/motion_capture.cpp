@@ -2,17 +2,24 @@
 
 #include <cmath>
 
+#include "kestrel/so3.hpp"
+
 namespace kestrel {
 
 void MotionCaptureParams::validate(ParamCheck& check, double dt) const {
   check.inRange("mocap.rate_hz", rate_hz, 1.0, 1.0 / dt);
   check.inRange("mocap.delay_s", delay_s, 0.0, 1.0);
+  check.inRange("mocap.position_noise_sigma", position_noise_sigma, 0.0, 0.1);
+  check.inRange("mocap.attitude_noise_sigma", attitude_noise_sigma, 0.0, 0.2);
 }
 
 MotionCaptureSensor::MotionCaptureSensor(const MotionCaptureParams& p, double dt)
     : dt_(dt),
       period_ticks_(std::max<int64_t>(1, std::llround(1.0 / (p.rate_hz * dt)))),
-      delay_ticks_(std::llround(p.delay_s / dt)) {}
+      delay_ticks_(std::llround(p.delay_s / dt)),
+      position_sigma_(p.position_noise_sigma),
+      attitude_sigma_(p.attitude_noise_sigma),
+      rng_(p.seed) {}
 
 std::optional<PoseMeasurement> MotionCaptureSensor::update(int64_t tick, const RigidBodyState& truth) {
   if (tick % period_ticks_ == 0) {
@@ -20,6 +27,9 @@ std::optional<PoseMeasurement> MotionCaptureSensor::update(int64_t tick, const R
     m.stamp = static_cast<double>(tick) * dt_;
     m.position = truth.position;
     m.attitude = truth.attitude;
+    if (position_sigma_ > 0.0) m.position += position_sigma_ * rng_.gaussian3();
+    if (attitude_sigma_ > 0.0)
+      m.attitude = (truth.attitude * quaternionExp(attitude_sigma_ * rng_.gaussian3())).normalized();
     pending_.emplace_back(tick + delay_ticks_, m);
   }
   if (!pending_.empty() && pending_.front().first <= tick) {

@@ -30,6 +30,9 @@ void Predictor::addCommand(const IssuedCommand& c) {
   if (!commands_.empty() && c.stamp < commands_.back().stamp) return;  // keep time order
   if (!commands_.empty() && c.stamp == commands_.back().stamp) commands_.back() = c;
   else commands_.push_back(c);
+  // A command that arrives late (realtime mode) may act inside the span the
+  // cached prediction already covers: predict from the fused state again.
+  if (cache_valid_ && c.stamp + p_.uplink_delay_s < cached_.stamp - 1e-9) cache_valid_ = false;
   pruneCommands();
 }
 
@@ -52,12 +55,24 @@ void Predictor::propagate(ModelState& s, double until) const {
   const long steps = std::lround((until - s.stamp) / p_.dt);
   const double k_thrust = 1.0 - std::exp(-p_.dt / p_.thrust_time_constant);
   const double k_att = 1.0 - std::exp(-p_.dt / p_.attitude_time_constant);
+  // Time only moves forward here, so the acting command is found by walking
+  // the (time-ordered) history once instead of searching it every step.
+  const IssuedCommand* acting = nullptr;
+  size_t next = 0;
   for (long i = 0; i < steps; ++i) {
     // The command acting during (t, t+dt] is the one the vehicle holds at t.
-    const IssuedCommand* c = commandActingAt(s.stamp);
-    const double thrust_cmd = c ? c->thrust : 0.0;
+    while (next < commands_.size() && commands_[next].stamp + p_.uplink_delay_s <= s.stamp + 1e-9) acting = &commands_[next++];
+    const double thrust_cmd = acting ? acting->thrust : 0.0;
     s.thrust += k_thrust * (thrust_cmd - s.thrust);
-    if (c) s.attitude = s.attitude.slerp(k_att, c->attitude).normalized();
+    if (acting) {
+      // First-order attitude lag: normalised linear step towards the command
+      // (the same first-order response as slerp to O(k^2), far cheaper).
+      const Eigen::Vector4d target = s.attitude.coeffs().dot(acting->attitude.coeffs()) < 0.0
+                                         ? Eigen::Vector4d(-acting->attitude.coeffs())
+                                         : Eigen::Vector4d(acting->attitude.coeffs());
+      s.attitude.coeffs() += k_att * (target - s.attitude.coeffs());
+      s.attitude.normalize();
+    }
     Eigen::Vector3d a = s.attitude * Eigen::Vector3d(0.0, 0.0, s.thrust / p_.mass);
     a.z() -= p_.gravity;
     s.velocity += a * p_.dt;
@@ -80,6 +95,7 @@ void Predictor::addMeasurement(const PoseMeasurement& m) {
     fused_.thrust = c ? c->thrust : 0.0;
     fused_.stamp = m.stamp;
     initialised_ = true;
+    cache_valid_ = false;
     return;
   }
   if (m.stamp <= fused_.stamp) {
@@ -94,6 +110,7 @@ void Predictor::addMeasurement(const PoseMeasurement& m) {
   s.velocity += (p_.beta / interval) * innovation;
   s.attitude = m.attitude;
   fused_ = s;
+  cache_valid_ = false;
   pruneCommands();
 }
 
@@ -108,8 +125,11 @@ PredictorStatus Predictor::predict(double now, PredictedState& out) const {
     out.attitude = fused_.attitude;
     return PredictorStatus::kHorizonExceeded;
   }
-  ModelState s = fused_;
+  const bool reuse = cache_valid_ && cached_.stamp <= target + 1e-12 && cached_.stamp >= fused_.stamp;
+  ModelState s = reuse ? cached_ : fused_;
   propagate(s, target);
+  cached_ = s;
+  cache_valid_ = true;
   out.position = s.position;
   out.velocity = s.velocity;
   out.attitude = s.attitude;

@@ -1,6 +1,8 @@
 #include "kestrel/simulator.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "kestrel/rotor_forces.hpp"
 
@@ -11,44 +13,113 @@ void SimulatorOptions::validate(ParamCheck& check) const {
   check.finite("sim.ground_height", ground_height);
   check.finite("sim.initial_position", initial_position);
   check.finite("sim.initial_yaw", initial_yaw);
-  if (std::isfinite(initial_position.z()) && std::isfinite(ground_height) && initial_position.z() < ground_height)
-    check.fail("sim.initial_position", "z must be >= sim.ground_height");
+  if (!constrained_rig && std::isfinite(initial_position.z()) && std::isfinite(ground_height) &&
+      initial_position.z() < ground_height)
+    check.fail("sim.initial_position", "z must be >= sim.ground_height (unless sim.constrained_rig)");
 }
 
 Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options)
     : truth_(truth),
       options_(options),
       body_(truth.mass, truth.inertia(), truth.gravity),
-      rotor_model_(truth.motor),
-      rotor_speeds_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(truth.rotors.size()))) {
+      motor_(truth.motorWithLoad()) {
+  truth_.syncMotorLoad();
+  const Eigen::Index n = static_cast<Eigen::Index>(truth.rotors.size());
+  rotor_speeds_.setZero(n);
+  rotor_accel_.setZero(n);
+  rotor_power_.setZero(n);
+  rotor_current_.setZero(n);
+  rotor_voltage_.setZero(n);
   state_.position = options.initial_position;
   state_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(options.initial_yaw, Eigen::Vector3d::UnitZ()));
-  on_ground_ = options.initial_position.z() <= options.ground_height;
+  on_ground_ = !options.constrained_rig && options.initial_position.z() <= options.ground_height;
+  computeAerodynamics(truth_.aero, truth_, state_, rotor_speeds_, wind_, options_.ground_height, aero_);
   imu_.specific_force = state_.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, truth.gravity);
 }
 
-void Simulator::step(const Eigen::VectorXd& motor_commands) {
-  const double dt = options_.dt;
-  Eigen::VectorXd new_speeds(rotor_speeds_.size());
-  for (Eigen::Index i = 0; i < rotor_speeds_.size(); ++i)
-    new_speeds[i] = rotor_model_.step(rotor_speeds_[i], motor_commands[i], dt);
-  const Eigen::VectorXd rotor_accel = (new_speeds - rotor_speeds_) / dt;
-  // Rotor speeds are held at their end-of-tick value through the RK4 step;
-  // the motor lag (>= 10 ms) is far slower than the 1 ms tick.
-  rotor_speeds_ = new_speeds;
-  const BodyWrench wrench = rotorWrench(truth_, rotor_speeds_, rotor_accel);
+void Simulator::step(const Eigen::VectorXd& motor_commands) { step(motor_commands, Eigen::Vector3d::Zero()); }
 
-  const double weight = truth_.mass * truth_.gravity;
-  const double lift = (state_.attitude * wrench.force_body).z();
-  if (on_ground_ && lift <= weight) {
-    settleOnGround();
+void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3d& wind_world) {
+  if (motor_commands.size() != rotor_speeds_.size())
+    throw std::invalid_argument("Simulator::step: " + std::to_string(motor_commands.size()) + " motor commands for " +
+                                std::to_string(rotor_speeds_.size()) + " rotors");
+  const double dt = options_.dt;
+  for (Eigen::Index i = 0; i < rotor_speeds_.size(); ++i) {
+    const MotorOutput o = motor_.advance(rotor_speeds_[i], motor_commands[i], dt);
+    rotor_speeds_[i] = o.speed;
+    rotor_accel_[i] = o.speed_derivative;
+    rotor_power_[i] = o.electrical_power;
+    rotor_current_[i] = o.current;
+    rotor_voltage_[i] = o.voltage;
+  }
+  wind_ = wind_world;
+  // Rotor speeds are held at their end-of-tick value through the RK4 step
+  // (the motors' time constants, tens of ms, are far slower than the tick).
+  wrench_ = wrenchAt(state_, aero_);
+
+  if (options_.constrained_rig) {
+    state_ = integrate(dt);
+    state_.position = options_.initial_position;
+    state_.velocity.setZero();
   } else {
-    on_ground_ = false;
-    state_ = body_.step(state_, wrench, dt);
-    if (state_.position.z() <= options_.ground_height) settleOnGround();
+    const double weight = truth_.mass * truth_.gravity;
+    const double lift = (state_.attitude * wrench_.force_body).z();
+    if (on_ground_ && lift <= weight) {
+      settleOnGround();
+    } else {
+      on_ground_ = false;
+      state_ = integrate(dt);
+      if (state_.position.z() <= options_.ground_height) settleOnGround();
+    }
   }
   ++tick_;
-  updateImu(wrench);
+  updateImu();
+}
+
+BodyWrench Simulator::wrenchAt(const RigidBodyState& s, AeroOutput& aero) const {
+  computeAerodynamics(truth_.aero, truth_, s, rotor_speeds_, wind_, options_.ground_height, aero);
+  BodyWrench w = rotorWrench(truth_, aero.rotor_thrust, rotor_speeds_, rotor_accel_);
+  w.force_body += aero.force_body;
+  w.torque_body += aero.torque_body;
+  return w;
+}
+
+namespace {
+// s + h d, as RigidBody::step forms its RK4 stages (quaternion not renormalised).
+RigidBodyState advance(const RigidBodyState& s, const RigidBodyDerivative& d, double h) {
+  RigidBodyState r;
+  r.position = s.position + h * d.velocity;
+  r.velocity = s.velocity + h * d.acceleration;
+  r.attitude = Eigen::Quaterniond(s.attitude.w() + h * d.attitude_rate[0], s.attitude.x() + h * d.attitude_rate[1],
+                                  s.attitude.y() + h * d.attitude_rate[2], s.attitude.z() + h * d.attitude_rate[3]);
+  r.angular_velocity = s.angular_velocity + h * d.angular_acceleration;
+  return r;
+}
+}  // namespace
+
+RigidBodyState Simulator::integrate(double dt) {
+  // Without secondary aerodynamics the wrench does not depend on the state:
+  // the rigid body's own RK4 with the tick's wrench.
+  if (!truth_.aero.anyEnabled()) return body_.step(state_, wrench_, dt);
+  // Otherwise the aerodynamic forces follow the state through the RK4 stages
+  // (drag depends on velocity, ground effect on height), so the step stays
+  // fourth order instead of holding them at their start-of-tick values.
+  const RigidBodyDerivative k1 = body_.derivative(state_, wrench_);
+  const RigidBodyState s2 = advance(state_, k1, 0.5 * dt);
+  const RigidBodyDerivative k2 = body_.derivative(s2, wrenchAt(s2, stage_aero_));
+  const RigidBodyState s3 = advance(state_, k2, 0.5 * dt);
+  const RigidBodyDerivative k3 = body_.derivative(s3, wrenchAt(s3, stage_aero_));
+  const RigidBodyState s4 = advance(state_, k3, dt);
+  const RigidBodyDerivative k4 = body_.derivative(s4, wrenchAt(s4, stage_aero_));
+  RigidBodyDerivative sum;
+  sum.velocity = (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity) / 6.0;
+  sum.acceleration = (k1.acceleration + 2.0 * k2.acceleration + 2.0 * k3.acceleration + k4.acceleration) / 6.0;
+  sum.attitude_rate = (k1.attitude_rate + 2.0 * k2.attitude_rate + 2.0 * k3.attitude_rate + k4.attitude_rate) / 6.0;
+  sum.angular_acceleration = (k1.angular_acceleration + 2.0 * k2.angular_acceleration +
+                              2.0 * k3.angular_acceleration + k4.angular_acceleration) / 6.0;
+  RigidBodyState r = advance(state_, sum, dt);
+  r.attitude.normalize();
+  return r;
 }
 
 // Ground contact: the ground carries whatever the rotors do not, so a landed
@@ -63,13 +134,17 @@ void Simulator::settleOnGround() {
   state_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
 }
 
-void Simulator::updateImu(const BodyWrench& wrench) {
+void Simulator::updateImu() {
   imu_.gyro = state_.angular_velocity;
-  if (on_ground_) {
+  if (on_ground_ || options_.constrained_rig) {
+    // At rest on the ground or on the rig: the support carries the weight.
     imu_.specific_force = state_.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, truth_.gravity);
-  } else {
+  } else if (!truth_.aero.anyEnabled()) {
     // An accelerometer measures all non-gravitational force per unit mass.
-    imu_.specific_force = wrench.force_body / truth_.mass;
+    imu_.specific_force = wrench_.force_body / truth_.mass;
+  } else {
+    // Same, with the aerodynamics of the state just reached.
+    imu_.specific_force = wrenchAt(state_, stage_aero_).force_body / truth_.mass;
   }
 }
 

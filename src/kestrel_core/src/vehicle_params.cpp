@@ -5,37 +5,20 @@
 
 namespace kestrel {
 
-double MotorParams::steadySpeed(double command) const {
-  if (!(command >= command_min)) return 0.0;  // also catches NaN
-  const double c = std::min(command, command_max);
-  return speed_per_command * c + speed_at_zero_command;
-}
-
-double MotorParams::commandForSpeed(double speed) const {
-  const double c = (speed - speed_at_zero_command) / speed_per_command;
-  return std::clamp(c, command_min, command_max);
-}
-
-void MotorParams::validate(ParamCheck& check) const {
-  check.positive("motor.speed_per_command", speed_per_command);
-  check.finite("motor.speed_at_zero_command", speed_at_zero_command);
-  check.nonNegative("motor.command_min", command_min);
-  if (check.finite("motor.command_max", command_max) && !(command_max > command_min))
-    check.fail("motor.command_max", "must be > motor.command_min (" + std::to_string(command_min) + ")");
-  check.positive("motor.time_constant_up", time_constant_up);
-  check.positive("motor.time_constant_down", time_constant_down);
-  if (std::isfinite(speed_at_zero_command) && std::isfinite(command_min) && speed_per_command > 0 &&
-      steadySpeed(command_min) <= 0.0)
-    check.fail("motor.speed_at_zero_command", "speed at motor.command_min must be > 0 rad/s");
+MotorParams VehicleParams::motorWithLoad() const {
+  MotorParams m = motor;
+  m.load_torque_coefficient = torque_coefficient;
+  m.rotor_inertia = rotor_inertia;
+  return m;
 }
 
 double VehicleParams::maxRotorThrust() const {
-  const double w = motor.maxSpeed();
+  const double w = motorWithLoad().maxSpeed();
   return thrust_coefficient * w * w;
 }
 
 double VehicleParams::minRotorThrust() const {
-  const double w = motor.minSpeed();
+  const double w = motorWithLoad().minSpeed();
   return thrust_coefficient * w * w;
 }
 
@@ -72,7 +55,10 @@ ParamCheck VehicleParams::validate() const {
       c.fail(f + ".position", "must be at least 1 mm from the body z axis");
     if (rotors[i].spin != 1 && rotors[i].spin != -1) c.fail(f + ".spin", "must be +1 (ccw) or -1 (cw)");
   }
-  motor.validate(c);
+  // The motor is checked with its load taken from this vehicle (what the
+  // simulator runs), so a stale copy in motor.load_* does not matter here.
+  motorWithLoad().validate(c);
+  aero.validate(c);
   if (c.ok() && rotors.size() >= 4) {
     const double max_total = maxRotorThrust() * static_cast<double>(rotors.size());
     if (max_total <= mass * gravity)

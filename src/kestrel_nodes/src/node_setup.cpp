@@ -26,15 +26,23 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
     std::exit(2);
   }
   ros::param::get("/kestrel/dt", s.dt);
+  std::string scenario_file;
+  ros::param::get("/kestrel/scenario_file", scenario_file);
   try {
-    const std::string links = requiredParam("/kestrel/links_file");
-    s.chain = kestrel_config::loadChain(requiredParam("/kestrel/vehicle_file"), requiredParam("/kestrel/controllers_file"),
-                                        links, s.dt);
-    s.links = kestrel_config::loadLinks(links, s.dt);
+    if (!scenario_file.empty()) {
+      s.scenario = kestrel_config::loadScenario(scenario_file);
+    } else {
+      s.scenario = kestrel_config::defaultScenario(requiredParam("/kestrel/vehicle_file"),
+                                                   requiredParam("/kestrel/controllers_file"),
+                                                   requiredParam("/kestrel/links_file"), s.dt);
+    }
   } catch (const std::exception& e) {
     ROS_FATAL("%s: refusing to start: %s", node_name.c_str(), e.what());
     std::exit(2);
   }
+  s.chain = s.scenario.chain;
+  s.links = s.scenario.links;
+  s.dt = s.chain.sim.dt;
   s.vehicle = s.chain.truth.name;
   ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle.c_str(), mode.c_str(), s.dt);
   return s;

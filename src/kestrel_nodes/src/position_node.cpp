@@ -3,7 +3,7 @@
 // supervisory interface: takeoff / land / emergency_stop (std_srvs/Trigger),
 // goto (kestrel_msgs/GoTo) and the goal topic (geometry_msgs/PoseStamped),
 // status (kestrel_msgs/FlightStatus) and reference markers for rviz.
-// Optionally flies a scripted mission (~mission_file) and writes its result.
+// Flies the scenario's mission when it has one, and writes its result.
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -36,15 +36,9 @@ class PositionNode {
         loop_(s.chain.nominal, s.chain.position, s.chain.supervisor, s.dt,
               static_cast<int>(std::lround(1.0 / (s.chain.position_rate_hz * s.dt)))),
         bus_(s.links, s.vehicle) {
-    std::string mission_file;
-    if (pnh.getParam("mission_file", mission_file) && !mission_file.empty()) {
-      try {
-        loop_.setMission(kestrel_config::loadMission(mission_file));
-        ROS_INFO("position_controller: flying mission %s", mission_file.c_str());
-      } catch (const std::exception& e) {
-        ROS_FATAL("position_controller: refusing to start: %s", e.what());
-        std::exit(2);
-      }
+    if (s.scenario.mission) {
+      loop_.setMission(*s.scenario.mission);
+      ROS_INFO("position_controller: flying the mission of scenario %s", s.scenario.path.c_str());
     }
     pnh.param("result_file", result_file_, std::string());
     pnh.param("exit_when_mission_ends", exit_when_mission_ends_, false);

@@ -1,6 +1,6 @@
-// The simulator: integrates the vehicle one tick at a time and publishes the
-// sensors on LCM (IMU and rotor feedback every tick, delayed motion capture
-// at its own rate). It is the clock of the whole system: /clock on ROS, and
+// The simulator: integrates the vehicle (kestrel::SimulatedWorld: vehicle,
+// wind, sensors) one tick at a time and publishes the sensors on LCM (IMU
+// and rotor feedback every tick, delayed motion capture at its own rate). It is the clock of the whole system: /clock on ROS, and
 // in lockstep mode it integrates k -> k+1 only once the motor command for
 // tick k has arrived. Ground truth, tf, trail and vehicle markers on ROS.
 #include <geometry_msgs/TransformStamped.h>
@@ -15,10 +15,10 @@
 
 #include <cmath>
 #include <fstream>
-#include <iomanip>
+#include <memory>
 
-#include "kestrel/motion_capture.hpp"
-#include "kestrel/simulator.hpp"
+#include "kestrel/in_process_chain.hpp"
+#include "kestrel/simulated_world.hpp"
 #include "kestrel_lcm/imu_t.hpp"
 #include "kestrel_lcm/mocap_t.hpp"
 #include "kestrel_lcm/motor_command_t.hpp"
@@ -26,6 +26,7 @@
 #include "kestrel_nodes/convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/node_setup.hpp"
+#include "kestrel_runner/tick_log.hpp"
 
 using namespace kestrel_nodes;
 
@@ -43,8 +44,10 @@ timespec addNs(timespec t, int64_t ns) {
 class SimulatorNode {
  public:
   SimulatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSetup& s)
-      : setup_(s), sim_(s.chain.truth, s.chain.sim), mocap_(s.chain.mocap, s.dt), bus_(s.links, s.vehicle) {
+      : setup_(s), world_(kestrel::worldConfig(s.chain)), sim_(world_.sim()), bus_(s.links, s.vehicle) {
+    // ~duration > 0 overrides the scenario's duration_s (0: run until stopped).
     pnh.param("duration", duration_, 0.0);
+    if (!(duration_ > 0.0)) duration_ = s.scenario.duration_s;
     pnh.param("resend_timeout_ms", resend_timeout_ms_, 200);
     double viz_rate = 50.0, clock_rate = 250.0;
     pnh.param("viz_rate_hz", viz_rate, viz_rate);
@@ -57,12 +60,11 @@ class SimulatorNode {
     clock_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (clock_rate * s.dt))));
     std::string log_file;
     if (pnh.getParam("log_file", log_file) && !log_file.empty()) {
-      log_.open(log_file);
-      if (!log_) {
+      log_ = std::make_unique<kestrel_runner::TickLog>(log_file, s.chain.truth.rotorCount(), false);
+      if (!log_->good()) {
         ROS_FATAL("simulator: cannot write ~log_file %s", log_file.c_str());
         std::exit(2);
       }
-      writeLogHeader();
     }
     commands_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.chain.truth.rotorCount()));
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -78,7 +80,7 @@ class SimulatorNode {
     publishMarkers();
     if (setup_.lockstep()) runLockstep();
     else runRealtime();
-    if (log_) log_.flush();
+    if (log_) log_->flush();
   }
 
  private:
@@ -128,8 +130,20 @@ class SimulatorNode {
   }
 
   void advance() {
-    logTick();
-    sim_.step(commands_);
+    if (log_) {
+      kestrel_runner::TickRecord r;
+      r.tick = sim_.tick();
+      r.t = sim_.time();
+      r.position = sim_.state().position;
+      r.velocity = sim_.state().velocity;
+      r.attitude = sim_.state().attitude;
+      r.angular_velocity = sim_.state().angular_velocity;
+      r.rotor_speeds = sim_.rotorSpeeds();
+      r.motor_commands = commands_;
+      r.wind = world_.wind();
+      log_->write(r);
+    }
+    world_.step(commands_);
   }
 
   void publishTick() {
@@ -144,38 +158,34 @@ class SimulatorNode {
   }
 
   void publishSensors() {
-    const int64_t k = sim_.tick();
-    const double t = sim_.time();
+    // Sampled once per tick: a repeated tick republishes the same readings.
+    const kestrel::SensorFrame& f = world_.sense();
     kestrel_lcm::imu_t imu{};
-    imu.tick = k;
-    imu.t = t;
-    toArray(sim_.imu().gyro, imu.gyro);
-    toArray(sim_.imu().specific_force, imu.specific_force);
+    imu.tick = f.tick;
+    imu.t = f.t;
+    toArray(f.imu.gyro, imu.gyro);
+    toArray(f.imu.specific_force, imu.specific_force);
     bus_.publish("imu", imu);
 
     kestrel_lcm::rotor_feedback_t fb{};
-    fb.tick = k;
-    fb.t = t;
-    fb.n = static_cast<int32_t>(sim_.rotorSpeeds().size());
-    fb.speed = toStd(sim_.rotorSpeeds());
+    fb.tick = f.tick;
+    fb.t = f.t;
+    fb.n = static_cast<int32_t>(f.rotor_speed.size());
+    fb.speed = toStd(f.rotor_speed);
+    fb.power = toStd(f.rotor_power);
     bus_.publish("rotor_feedback", fb);
 
-    if (k != mocap_tick_) {  // sample the sensor once per tick, even when the tick is repeated
-      mocap_tick_ = k;
-      mocap_msg_ = kestrel_lcm::mocap_t{};
-      mocap_msg_.tick = k;
-      mocap_msg_.t = t;
-      const std::optional<kestrel::PoseMeasurement> m = mocap_.update(k, sim_.state());
-      mocap_msg_.has_measurement = m.has_value();
-      if (m) {
-        mocap_msg_.stamp = m->stamp;
-        toArray(m->position, mocap_msg_.position);
-        toArray(m->attitude, mocap_msg_.attitude);
-      } else {
-        mocap_msg_.attitude[0] = 1.0;
-      }
+    kestrel_lcm::mocap_t m{};
+    m.tick = f.tick;
+    m.t = f.t;
+    m.has_measurement = f.mocap.has_value();
+    m.attitude[0] = 1.0;
+    if (f.mocap) {
+      m.stamp = f.mocap->stamp;
+      toArray(f.mocap->position, m.position);
+      toArray(f.mocap->attitude, m.attitude);
     }
-    bus_.publish("mocap", mocap_msg_);
+    bus_.publish("mocap", m);
   }
 
   void publishViz() {
@@ -247,38 +257,17 @@ class SimulatorNode {
     markers_pub_.publish(a);
   }
 
-  void writeLogHeader() {
-    log_ << "tick,t,px,py,pz,vx,vy,vz,qw,qx,qy,qz,wx,wy,wz";
-    for (size_t i = 0; i < sim_.vehicle().rotorCount(); ++i) log_ << ",rotor_speed" << i;
-    for (size_t i = 0; i < sim_.vehicle().rotorCount(); ++i) log_ << ",motor_command" << i;
-    log_ << "\n" << std::setprecision(17);
-  }
-
-  void logTick() {
-    if (!log_) return;
-    const kestrel::RigidBodyState& x = sim_.state();
-    log_ << sim_.tick() << ',' << sim_.time() << ',' << x.position.x() << ',' << x.position.y() << ','
-         << x.position.z() << ',' << x.velocity.x() << ',' << x.velocity.y() << ',' << x.velocity.z() << ','
-         << x.attitude.w() << ',' << x.attitude.x() << ',' << x.attitude.y() << ',' << x.attitude.z() << ','
-         << x.angular_velocity.x() << ',' << x.angular_velocity.y() << ',' << x.angular_velocity.z();
-    for (Eigen::Index i = 0; i < sim_.rotorSpeeds().size(); ++i) log_ << ',' << sim_.rotorSpeeds()[i];
-    for (Eigen::Index i = 0; i < commands_.size(); ++i) log_ << ',' << commands_[i];
-    log_ << '\n';
-  }
-
   const NodeSetup& setup_;
-  kestrel::Simulator sim_;
-  kestrel::MotionCaptureSensor mocap_;
+  kestrel::SimulatedWorld world_;
+  const kestrel::Simulator& sim_;
   LcmBus bus_;
   Eigen::VectorXd commands_;
   int64_t command_tick_{-1};
-  int64_t mocap_tick_{-1};
-  kestrel_lcm::mocap_t mocap_msg_{};
   double duration_{0.0};
   int resend_timeout_ms_{200};
   int viz_every_{20};
   int clock_every_{4};
-  std::ofstream log_;
+  std::unique_ptr<kestrel_runner::TickLog> log_;
   ros::Publisher clock_pub_, odom_pub_, path_pub_, markers_pub_, rotor_pub_;
   tf2_ros::TransformBroadcaster tf_;
   nav_msgs::Path path_;

@@ -12,6 +12,7 @@
 #include "kestrel/motion_capture.hpp"
 #include "kestrel/position_loop.hpp"
 #include "kestrel/predictor_loop.hpp"
+#include "kestrel/simulated_world.hpp"
 #include "kestrel/simulator.hpp"
 
 namespace kestrel {
@@ -21,6 +22,9 @@ struct ChainConfig {
   VehicleParams nominal;
   SimulatorOptions sim;
   MotionCaptureParams mocap;
+  WindParams wind;
+  ImuNoiseParams imu;
+  RotorFeedbackParams rotor_feedback;
   double uplink_delay_s{0.0};
   ComplementaryFilterParams estimator;
   QuaternionAttitudeParams attitude;
@@ -31,21 +35,25 @@ struct ChainConfig {
   SupervisorParams supervisor;
 };
 
+// The world part of a chain configuration (what the simulator node runs).
+WorldConfig worldConfig(const ChainConfig& c);
+
 class InProcessChain {
  public:
   explicit InProcessChain(const ChainConfig& c);
 
   void step();  // one tick of the whole chain
-  const Simulator& sim() const { return sim_; }
+  const Simulator& sim() const { return world_.sim(); }
+  const SimulatedWorld& world() const { return world_; }
   PositionLoop& position() { return position_; }
   const StateEstimate& estimate() const { return estimate_; }
   const AttitudeSetpoint& attitudeSetpoint() const { return setpoint_; }
   const RotorThrustSetpoint& thrustSetpoint() const { return thrusts_; }
   const Eigen::VectorXd& motorCommands() const { return commands_; }
+  const Eigen::Vector3d& wind() const { return world_.wind(); }
 
  private:
-  Simulator sim_;
-  MotionCaptureSensor mocap_;
+  SimulatedWorld world_;
   PredictorLoop predictor_;
   PositionLoop position_;
   DelayLine<AttitudeSetpoint> uplink_;

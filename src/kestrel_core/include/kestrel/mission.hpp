@@ -17,6 +17,7 @@ struct MissionStep {
   double yaw{0.0};                                    // goto heading [rad]
   double height{0.0};                                 // takeoff height, <= 0: default
   double hold_s{1.0};                                 // time to stay at the goal / hold duration
+  bool wait_for_arrival{true};                        // goto/takeoff: false = move on after hold_s
   double timeout_s{30.0};                             // step fails after this long
 };
 

@@ -1,6 +1,14 @@
 // Motion-capture pose sensor: samples the true pose at a fixed rate and
 // releases each sample a fixed delay later, all in simulation ticks so that
 // the same run always sees the same measurements.
+//
+// Noise (seed 004: xi_meas = xi + eta): when a sample is taken, the position
+// gets independent N(0, position_noise_sigma^2) per world axis and the
+// attitude a small random body-frame rotation, q_meas = q_true * exp(eta) with
+// eta ~ N(0, attitude_noise_sigma^2 I3) (so attitudeError(q_true, q_meas) =
+// eta); the delay line then carries the noisy sample. Samples are independent
+// (no marker-geometry or correlated errors, no dropouts). Zero sigma: the
+// true pose exactly, and no random number is drawn for that part.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -9,6 +17,7 @@
 #include <optional>
 
 #include "kestrel/param_check.hpp"
+#include "kestrel/random.hpp"
 #include "kestrel/rigid_body.hpp"
 
 namespace kestrel {
@@ -16,6 +25,9 @@ namespace kestrel {
 struct MotionCaptureParams {
   double rate_hz{200.0};
   double delay_s{0.010};
+  double position_noise_sigma{0.0};  // per world axis [m], in [0, 0.1]
+  double attitude_noise_sigma{0.0};  // per body axis of the rotation vector [rad], in [0, 0.2]
+  uint64_t seed{3};
   void validate(ParamCheck& check, double dt) const;
 };
 
@@ -40,6 +52,9 @@ class MotionCaptureSensor {
   double dt_;
   int64_t period_ticks_;
   int64_t delay_ticks_;
+  double position_sigma_;
+  double attitude_sigma_;
+  GaussianSource rng_;
   std::deque<std::pair<int64_t, PoseMeasurement>> pending_;  // release tick, sample
 };
 

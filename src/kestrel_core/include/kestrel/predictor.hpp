@@ -7,7 +7,7 @@
 // Vehicle response model used for the replay: a command issued at t acts
 // from t + uplink_delay; collective thrust follows it with a first-order lag
 // (rotor response) and attitude with a first-order lag (onboard attitude
-// loop, slerp); translation is m a = R e3 T - m g e3, with ground contact.
+// loop, normalised-linear step towards the command); translation is m a = R e3 T - m g e3, with ground contact.
 // Noise model of the filter: constant-gain (alpha, beta) tracker on position,
 // i.e. white position noise and white acceleration disturbance; attitude is
 // taken from the measurement (motion capture attitude is precise).
@@ -82,6 +82,13 @@ class Predictor {
   PredictorParams p_;
   std::deque<IssuedCommand> commands_;
   ModelState fused_;
+  // The last prediction, continued from on the next tick instead of from the
+  // fused state: commands issued since act only after its time stamp (they
+  // are issued at >= now and act uplink later), so the result is the same
+  // state, step for step, at a fraction of the cost. A late command that
+  // would act inside the cached span invalidates it (addCommand).
+  mutable ModelState cached_;
+  mutable bool cache_valid_{false};
   bool initialised_{false};
   int dropped_{0};
 };

@@ -1,6 +1,8 @@
-// Per-rotor thrust k_F w^2 and drag torque k_M w^2 summed into a body wrench,
-// including the rotors' angular momentum (gyroscopic coupling) and the
-// reaction torque of spinning rotors up or down (seed 002 eq. 5-7).
+// Per-rotor thrusts along body +z and drag torques k_M w^2 summed into a body
+// wrench (seed 004's thrust/torque matrix Gamma for any rotor layout),
+// including the rotors' angular momentum J_r sum(spin_i w_i) along body z
+// (gyroscopic coupling, seed 002 eq. 5-7) and the reaction torque
+// -J_r sum(spin_i w_dot_i) of spinning rotors up or down.
 #pragma once
 #include <Eigen/Core>
 
@@ -9,7 +11,12 @@
 
 namespace kestrel {
 
-// speeds: rotor speeds during the step; accelerations: their rates of change.
+// thrusts: per-rotor thrust [N] (from computeAerodynamics, or k_F w^2);
+// speeds: rotor speeds during the step [rad/s]; accelerations: their rates of change [rad/s^2].
+BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& thrusts, const Eigen::VectorXd& speeds,
+                       const Eigen::VectorXd& accelerations);
+
+// Free-air thrust k_F w^2 per rotor.
 BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& speeds, const Eigen::VectorXd& accelerations);
 
 }  // namespace kestrel

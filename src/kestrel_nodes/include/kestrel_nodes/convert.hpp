@@ -18,7 +18,10 @@ inline void toArray(const Eigen::Quaterniond& q, double out[4]) {
   out[0] = q.w(); out[1] = q.x(); out[2] = q.y(); out[3] = q.z();
 }
 inline Eigen::Vector3d vec3(const double in[3]) { return Eigen::Vector3d(in[0], in[1], in[2]); }
-inline Eigen::Quaterniond quat(const double in[4]) { return Eigen::Quaterniond(in[0], in[1], in[2], in[3]).normalized(); }
+// Quaternions cross the LCM boundary as the sender computed them (already
+// unit): re-normalising here would change the last bits and break the
+// tick-for-tick equality of the multi-process and in-process chains.
+inline Eigen::Quaterniond quat(const double in[4]) { return Eigen::Quaterniond(in[0], in[1], in[2], in[3]); }
 inline std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 inline Eigen::VectorXd toEigen(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));

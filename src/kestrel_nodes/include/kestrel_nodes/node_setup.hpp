@@ -1,7 +1,9 @@
-// What every node reads at start: the time mode and the three config files
-// named by the global ROS parameters /kestrel/{mode, vehicle_file,
-// controllers_file, links_file}. Loading goes through kestrel_config, which
-// validates; a bad value stops the node with the field and the limit named.
+// What every node reads at start: the time mode (/kestrel/mode) and the
+// scenario: /kestrel/scenario_file when set (a config/scenarios/*.yaml, the
+// same file the batch runner takes), else the three files
+// /kestrel/{vehicle_file, controllers_file, links_file} with defaults for the
+// rest. Loading goes through kestrel_config, which validates; a bad value
+// stops the node with the field and the limit named.
 #pragma once
 #include <ros/ros.h>
 
@@ -9,6 +11,7 @@
 
 #include "kestrel/in_process_chain.hpp"
 #include "kestrel_config/config.hpp"
+#include "kestrel_config/scenario.hpp"
 
 namespace kestrel_nodes {
 
@@ -16,7 +19,8 @@ enum class TimeMode { kRealtime, kLockstep };
 
 struct NodeSetup {
   TimeMode mode{TimeMode::kLockstep};
-  kestrel::ChainConfig chain;
+  kestrel_config::Scenario scenario;
+  kestrel::ChainConfig chain;  // = scenario.chain
   kestrel_config::LinksConfig links;
   std::string vehicle;  // name, prefix of every LCM channel and tf frame
   double dt{0.001};

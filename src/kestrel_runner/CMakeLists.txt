@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.10)
+project(kestrel_runner CXX)
+
+find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES kestrel_runner
+  CATKIN_DEPENDS kestrel_core kestrel_config
+)
+
+add_library(kestrel_runner src/tick_log.cpp src/batch_run.cpp)
+target_include_directories(kestrel_runner PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(kestrel_runner PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen)
+set_target_properties(kestrel_runner PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(kestrel_batch src/batch_main.cpp)
+target_link_libraries(kestrel_batch kestrel_runner)
+
+# Unit tests of the batch runner (tests/unit/runner/, gtest, no ROS).
+if(CATKIN_ENABLE_TESTING)
+  set(KESTREL_RUNNER_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/unit/runner)
+  file(GLOB KESTREL_RUNNER_TESTS CONFIGURE_DEPENDS ${KESTREL_RUNNER_TEST_DIR}/test_*.cpp)
+  foreach(t ${KESTREL_RUNNER_TESTS})
+    get_filename_component(name ${t} NAME_WE)
+    catkin_add_gtest(${name} ${t})
+    if(TARGET ${name})
+      target_link_libraries(${name} kestrel_runner gtest_main)
+      target_compile_definitions(${name} PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+    endif()
+  endforeach()
+endif()

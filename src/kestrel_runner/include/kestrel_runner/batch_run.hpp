@@ -1,0 +1,36 @@
+// Running a scenario in one process: the same core classes and tick order as
+// the lockstep node chain, no ROS master, no LCM, as fast as the CPU allows.
+#pragma once
+#include <string>
+
+#include "kestrel/flight_metrics.hpp"
+#include "kestrel/vehicle_params.hpp"
+#include "kestrel_config/scenario.hpp"
+
+namespace kestrel_runner {
+
+struct BatchOptions {
+  std::string log_path;      // per-tick CSV; empty: no log
+  std::string metrics_path;  // metrics JSON; empty: none
+};
+
+struct BatchResult {
+  kestrel::FlightMetricsSummary metrics;
+  int64_t ticks{0};
+  double sim_time{0.0};
+  double wall_time{0.0};          // [s] of the run loop (logging included when on)
+  std::string mission{"none"};    // none | completed | failed: ...
+};
+
+BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o);
+
+// Open-loop replay: a CSV with a header and rows "t, w_1 .. w_N" (rotor speed
+// commands, rad/s, zero-order hold) drives the simulator alone; every tick's
+// state is logged. Speed commands are turned into motor commands through the
+// vehicle's own command map, so with ideal motors this is the rigid body alone.
+BatchResult replay(const kestrel::VehicleParams& vehicle, const kestrel::SimulatorOptions& sim,
+                   const std::string& speed_csv, double duration, const BatchOptions& o);
+
+void writeMetricsJson(const std::string& path, const std::string& scenario, const BatchResult& r);
+
+}  // namespace kestrel_runner

@@ -1,0 +1,174 @@
+#include "kestrel_runner/batch_run.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "kestrel/in_process_chain.hpp"
+#include "kestrel/simulator.hpp"
+#include "kestrel_runner/tick_log.hpp"
+
+namespace kestrel_runner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+TickRecord simRecord(const kestrel::Simulator& sim, const Eigen::VectorXd& commands, const Eigen::Vector3d& wind) {
+  TickRecord r;
+  r.tick = sim.tick();
+  r.t = sim.time();
+  r.position = sim.state().position;
+  r.velocity = sim.state().velocity;
+  r.attitude = sim.state().attitude;
+  r.angular_velocity = sim.state().angular_velocity;
+  r.rotor_speeds = sim.rotorSpeeds();
+  r.motor_commands = commands;
+  r.wind = wind;
+  return r;
+}
+
+}  // namespace
+
+BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o) {
+  kestrel::InProcessChain chain(s.chain);
+  if (s.mission) chain.position().setMission(*s.mission);
+  std::unique_ptr<TickLog> log;
+  const size_t rotors = s.chain.truth.rotorCount();
+  if (!o.log_path.empty()) {
+    log = std::make_unique<TickLog>(o.log_path, rotors, true);
+    if (!log->good()) throw std::runtime_error("cannot write log " + o.log_path);
+  }
+  const double dt = s.chain.sim.dt;
+  const double end = s.duration_s > 0.0 ? std::min(s.duration_s, s.max_duration_s) : s.max_duration_s;
+  const int64_t last_tick = static_cast<int64_t>(std::llround(end / dt));
+  const double hover_share = s.chain.nominal.mass * s.chain.nominal.gravity / static_cast<double>(rotors);
+  kestrel::FlightMetrics metrics;
+  BatchResult result;
+  TickRecord rec;
+  const auto t0 = Clock::now();
+  while (chain.sim().tick() < last_tick) {
+    const kestrel::Simulator& sim = chain.sim();
+    const kestrel::RigidBodyState before = sim.state();
+    const int64_t tick = sim.tick();
+    const double t = sim.time();
+    if (log) rec = simRecord(sim, Eigen::VectorXd(), chain.wind());
+    chain.step();
+    const kestrel::PositionReference& ref = chain.position().supervisor().reference();
+    const kestrel::AttitudeSetpoint& sp = chain.attitudeSetpoint();
+    metrics.add(t, dt, sp.armed, before.position, ref.position, before.attitude, sp.attitude,
+                chain.thrustSetpoint().thrust, hover_share, chain.thrustSetpoint().unallocated.norm() > 1e-6);
+    if (log) {
+      rec.tick = tick;
+      rec.motor_commands = chain.motorCommands();
+      rec.armed = sp.armed;
+      rec.estimate_position = chain.estimate().position;
+      rec.estimate_velocity = chain.estimate().velocity;
+      rec.reference_position = ref.position;
+      rec.reference_yaw = ref.yaw;
+      rec.thrust_setpoints = chain.thrustSetpoint().thrust;
+      log->write(rec);
+    }
+    if (s.duration_s <= 0.0 && chain.position().mission()) {
+      const kestrel::MissionStatus st = chain.position().mission()->status();
+      if (st == kestrel::MissionStatus::kCompleted || st == kestrel::MissionStatus::kFailed) break;
+    }
+  }
+  if (log) log->flush();
+  result.wall_time = seconds(t0, Clock::now());
+  result.ticks = chain.sim().tick();
+  result.sim_time = chain.sim().time();
+  result.metrics = metrics.summary();
+  if (const kestrel::MissionSequencer* m = chain.position().mission()) {
+    result.mission = m->status() == kestrel::MissionStatus::kCompleted ? "completed"
+                     : m->status() == kestrel::MissionStatus::kFailed  ? "failed: " + m->message()
+                                                                        : std::string("unfinished (") + kestrel::toString(m->status()) + ")";
+  }
+  if (!o.metrics_path.empty()) writeMetricsJson(o.metrics_path, s.name, result);
+  return result;
+}
+
+BatchResult replay(const kestrel::VehicleParams& vehicle, const kestrel::SimulatorOptions& sim_options,
+                   const std::string& speed_csv, double duration, const BatchOptions& o) {
+  std::ifstream in(speed_csv);
+  if (!in) throw std::runtime_error("cannot read replay file " + speed_csv);
+  const size_t n = vehicle.rotorCount();
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> speeds;
+  std::string line;
+  std::getline(in, line);  // header
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(ss, cell, ',')) {
+      try {
+        v.push_back(std::stod(cell));
+      } catch (const std::exception&) {
+        throw std::runtime_error(speed_csv + ":" + std::to_string(line_no) + ": '" + cell + "' is not a number");
+      }
+    }
+    if (v.size() != n + 1)
+      throw std::runtime_error(speed_csv + ":" + std::to_string(line_no) + ": expected t and " + std::to_string(n) +
+                               " rotor speeds, got " + std::to_string(v.size()) + " values");
+    if (!times.empty() && v[0] < times.back())
+      throw std::runtime_error(speed_csv + ":" + std::to_string(line_no) + ": time must not decrease");
+    times.push_back(v[0]);
+    speeds.push_back(Eigen::Map<Eigen::VectorXd>(v.data() + 1, static_cast<Eigen::Index>(n)));
+    if (!speeds.back().allFinite() || speeds.back().minCoeff() < 0.0)
+      throw std::runtime_error(speed_csv + ":" + std::to_string(line_no) + ": rotor speeds must be finite and >= 0");
+  }
+  if (times.empty()) throw std::runtime_error(speed_csv + ": no rows");
+  kestrel::Simulator sim(vehicle, sim_options);
+  std::unique_ptr<TickLog> log;
+  if (!o.log_path.empty()) {
+    log = std::make_unique<TickLog>(o.log_path, n, false);
+    if (!log->good()) throw std::runtime_error("cannot write log " + o.log_path);
+  }
+  const double end = duration > 0.0 ? duration : times.back();
+  const int64_t last_tick = static_cast<int64_t>(std::llround(end / sim_options.dt));
+  Eigen::VectorXd commands(static_cast<Eigen::Index>(n));
+  size_t row = 0;
+  BatchResult result;
+  const auto t0 = Clock::now();
+  while (sim.tick() < last_tick) {
+    while (row + 1 < times.size() && times[row + 1] <= sim.time() + 1e-12) ++row;
+    for (size_t i = 0; i < n; ++i)
+      commands[static_cast<Eigen::Index>(i)] = vehicle.motor.commandForSpeed(speeds[row][static_cast<Eigen::Index>(i)]);
+    if (log) log->write(simRecord(sim, commands, Eigen::Vector3d::Zero()));
+    sim.step(commands);
+  }
+  if (log) log->flush();
+  result.wall_time = seconds(t0, Clock::now());
+  result.ticks = sim.tick();
+  result.sim_time = sim.time();
+  return result;
+}
+
+void writeMetricsJson(const std::string& path, const std::string& scenario, const BatchResult& r) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write metrics " + path);
+  const kestrel::FlightMetricsSummary& m = r.metrics;
+  f << std::setprecision(10);
+  auto v3 = [&](const Eigen::Vector3d& v) { f << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]"; };
+  f << "{\n  \"scenario\": \"" << scenario << "\",\n  \"mission\": \"" << r.mission << "\",\n";
+  f << "  \"ticks\": " << r.ticks << ",\n  \"sim_time_s\": " << r.sim_time << ",\n  \"wall_time_s\": " << r.wall_time
+    << ",\n  \"realtime_factor\": " << (r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0) << ",\n";
+  f << "  \"armed_time_s\": " << m.duration << ",\n  \"position_rmse_m\": " << m.rmse << ",\n  \"position_rmse_axis_m\": ";
+  v3(m.rmse_axis);
+  f << ",\n  \"position_max_error_m\": " << m.max_error << ",\n  \"position_max_error_axis_m\": ";
+  v3(m.max_axis);
+  f << ",\n  \"attitude_rmse_deg\": " << m.attitude_rmse_deg << ",\n  \"attitude_max_error_deg\": " << m.attitude_max_deg
+    << ",\n  \"settling_time_s\": " << m.settling_time << ",\n  \"control_effort_n\": " << m.control_effort
+    << ",\n  \"saturation_ticks\": " << m.saturation_ticks << "\n}\n";
+}
+
+}  // namespace kestrel_runner

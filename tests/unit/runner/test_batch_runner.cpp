@@ -1,0 +1,99 @@
+// The batch runner: an open-loop replay with ideal motors is the rigid body
+// alone (closed form), the per-tick log and the metrics JSON are written, a
+// malformed replay file is refused with its line named, and a scenario run
+// gives the same numbers every time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "kestrel_config/config.hpp"
+#include "kestrel_runner/batch_run.hpp"
+
+namespace {
+
+const std::string kConfig = KESTREL_CONFIG_DIR;
+
+std::vector<std::vector<double>> readCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string c;
+    std::vector<double> r;
+    while (std::getline(ss, c, ',')) r.push_back(std::stod(c));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(Replay, IdealMotorsClimbIsTheClosedFormRigidBody) {
+  kestrel::VehicleParams v = kestrel_config::loadVehicle(kConfig + "/vehicles/ardrone.yaml");
+  v.motor.type = kestrel::MotorType::kIdeal;
+  const double w = 420.0;  // rad/s on all rotors: constant upward acceleration
+  const double a = 4.0 * v.thrust_coefficient * w * w / v.mass - v.gravity;
+  ASSERT_GT(a, 0.0);
+  const std::string csv = "/tmp/kestrel_test_replay.csv", log = "/tmp/kestrel_test_replay_log.csv";
+  {
+    std::ofstream f(csv);
+    f << "t,w1,w2,w3,w4\n0," << w << "," << w << "," << w << "," << w << "\n";
+  }
+  kestrel::SimulatorOptions sim;
+  const kestrel_runner::BatchResult r = kestrel_runner::replay(v, sim, csv, 2.0, {log, ""});
+  EXPECT_EQ(r.ticks, 2000);
+  const auto rows = readCsv(log);
+  ASSERT_EQ(rows.size(), 2000u);
+  for (size_t k = 0; k < rows.size(); k += 250) {
+    const double t = rows[k][1];
+    // Row k holds the state at tick k. The rotors are at w from tick 0 on
+    // (ideal), so z(t) = a t^2 / 2 exactly (RK4 is exact for constant a),
+    // except tick 0 which is still on the ground.
+    EXPECT_NEAR(rows[k][4], k == 0 ? 0.0 : 0.5 * a * t * t, 1e-9) << "z at t = " << t;
+    EXPECT_NEAR(rows[k][2], 0.0, 1e-12);
+    if (k > 0) EXPECT_NEAR(rows[k][15], w, 1e-9) << "rotor speed follows the command exactly";
+  }
+  std::remove(csv.c_str());
+  std::remove(log.c_str());
+}
+
+TEST(Replay, MalformedFileIsRefusedWithTheLine) {
+  const kestrel::VehicleParams v = kestrel_config::loadVehicle(kConfig + "/vehicles/ardrone.yaml");
+  const std::string csv = "/tmp/kestrel_test_replay_bad.csv";
+  {
+    std::ofstream f(csv);
+    f << "t,w1,w2,w3,w4\n0,100,100,100,100\n0.1,100,100,100\n";
+  }
+  try {
+    kestrel_runner::replay(v, kestrel::SimulatorOptions{}, csv, 1.0, {});
+    FAIL() << "expected a refusal";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("4 rotor speeds"), std::string::npos) << e.what();
+  }
+  std::remove(csv.c_str());
+}
+
+TEST(Batch, DemoScenarioCompletesAndIsDeterministic) {
+  const kestrel_config::Scenario s = kestrel_config::loadScenario(kConfig + "/scenarios/demo.yaml");
+  const std::string metrics = "/tmp/kestrel_test_metrics.json";
+  const kestrel_runner::BatchResult a = kestrel_runner::runScenario(s, {"", metrics});
+  const kestrel_runner::BatchResult b = kestrel_runner::runScenario(s, {});
+  EXPECT_EQ(a.mission, "completed");
+  EXPECT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.metrics.rmse, b.metrics.rmse) << "same scenario, same numbers";
+  EXPECT_GT(a.metrics.duration, 5.0);
+  EXPECT_LT(a.metrics.max_error, 1.5) << "the demo's largest step is about 1.1 m";
+  std::ifstream f(metrics);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  for (const char* key : {"position_rmse_m", "position_rmse_axis_m", "position_max_error_m", "attitude_rmse_deg",
+                          "settling_time_s", "control_effort_n", "saturation_ticks", "realtime_factor"})
+    EXPECT_NE(ss.str().find(key), std::string::npos) << "metrics JSON lacks " << key;
+  std::remove(metrics.c_str());
+}
+
+}  // namespace
