@@ -254,3 +254,40 @@ TEST(Mixer, XFrameComesFromGeometry) {
 }
 
 }  // namespace
+
+// Seed 004's thrust/torque matrix Gamma, written in its body frame (z down,
+// FRD) and in rotor speeds squared:
+//   T0  = cT sum w_i^2
+//   tau_x = -cT sum d_i sin(Phi_i) w_i^2,  tau_y = cT sum d_i cos(Phi_i) w_i^2,
+//   tau_z = cQ sum sigma_i w_i^2
+// with Phi_i the arm angle from body x towards body y (FRD) and sigma_i the
+// rotor's torque sign. Kestrel works in FLU (y and z flipped), so
+// Gamma = diag(1, 1, -1, -1) * A_FLU * cT, with rotor i at
+// (d cos Phi_i, -d sin Phi_i) in FLU and spin_i = sigma_i.
+TEST(Mixer, AllocationMatrixEqualsSeed004GammaForPlusAndXFrames) {
+  kestrel::VehicleParams v = ardrone();
+  const double cT = v.thrust_coefficient, cQ = v.torque_coefficient, d = 0.18;
+  for (const double offset : {0.0, M_PI / 4.0}) {  // "+" (Phi = 0, 90, 180, 270 deg) and "x" (45, 135, ...)
+    Eigen::Matrix4d gamma;
+    v.rotors.clear();
+    for (int i = 0; i < 4; ++i) {
+      const double phi = offset + i * M_PI / 2.0;
+      const int sigma = (i % 2 == 0) ? 1 : -1;
+      gamma.col(i) << cT, -cT * d * std::sin(phi), cT * d * std::cos(phi), cQ * sigma;
+      v.rotors.push_back({Eigen::Vector3d(d * std::cos(phi), -d * std::sin(phi), 0.0), sigma});
+    }
+    ASSERT_TRUE(v.validate().ok()) << v.validate().summary();
+    const Mixer m(v, v.minRotorThrust(), v.maxRotorThrust());
+    const Eigen::Matrix4d frd = Eigen::Vector4d(1.0, 1.0, -1.0, -1.0).asDiagonal();
+    const Eigen::Matrix4d ours = frd * m.allocationMatrix() * cT;
+    EXPECT_LT((ours - gamma).cwiseAbs().maxCoeff(), 1e-18 + 1e-12 * gamma.cwiseAbs().maxCoeff())
+        << (offset == 0.0 ? "+ frame" : "x frame") << "\nexpected (seed 004 Gamma)\n" << gamma << "\ngot\n" << ours;
+    // For "+", with rotors 1 front, 2 at Phi = 90 deg, ... this is seed 004's
+    // printed matrix [cT cT cT cT; 0 -d cT 0 d cT; d cT 0 -d cT 0; cQ -cQ cQ -cQ].
+    if (offset == 0.0) {
+      Eigen::Matrix4d printed;
+      printed << cT, cT, cT, cT, 0, -d * cT, 0, d * cT, d * cT, 0, -d * cT, 0, cQ, -cQ, cQ, -cQ;
+      EXPECT_LT((gamma - printed).cwiseAbs().maxCoeff(), 1e-18) << "the general formula reproduces the printed matrix";
+    }
+  }
+}
