@@ -1,6 +1,6 @@
 #include "kestrel_runner/tick_log.hpp"
 
-#include <iomanip>
+#include <charconv>
 
 namespace kestrel_runner {
 
@@ -15,31 +15,66 @@ TickLog::TickLog(const std::string& path, size_t rotors, bool controller_columns
     out_ << ",armed,est_px,est_py,est_pz,est_vx,est_vy,est_vz,ref_px,ref_py,ref_pz,ref_yaw";
     for (size_t i = 0; i < rotors_; ++i) out_ << ",thrust_sp" << i;
   }
-  out_ << '\n' << std::setprecision(17);
+  out_ << '\n';
 }
 
-void TickLog::write(const TickRecord& r) {
-  auto vec = [this](const Eigen::Vector3d& v) { out_ << ',' << v.x() << ',' << v.y() << ',' << v.z(); };
-  auto list = [this](const Eigen::VectorXd& v) {
-    for (size_t i = 0; i < rotors_; ++i) out_ << ',' << (static_cast<Eigen::Index>(i) < v.size() ? v[static_cast<Eigen::Index>(i)] : 0.0);
-  };
-  out_ << r.tick << ',' << r.t;
-  vec(r.position);
-  vec(r.velocity);
-  out_ << ',' << r.attitude.w() << ',' << r.attitude.x() << ',' << r.attitude.y() << ',' << r.attitude.z();
-  vec(r.angular_velocity);
-  list(r.rotor_speeds);
-  list(r.motor_commands);
-  vec(r.wind);
-  if (controller_) {
-    out_ << ',' << (r.armed ? 1 : 0);
-    vec(r.estimate_position);
-    vec(r.estimate_velocity);
-    vec(r.reference_position);
-    out_ << ',' << r.reference_yaw;
-    list(r.thrust_setpoints);
+namespace {
+
+// Shortest text that reads back to the same double (std::to_chars): exact,
+// and several times faster than iostream formatting at 17 digits.
+class Line {
+ public:
+  void add(double v) {
+    buf_[n_++] = ',';
+    n_ = static_cast<size_t>(std::to_chars(buf_ + n_, buf_ + sizeof(buf_), v).ptr - buf_);
   }
-  out_ << '\n';
+  void add(int64_t v) {
+    n_ = static_cast<size_t>(std::to_chars(buf_ + n_, buf_ + sizeof(buf_), v).ptr - buf_);
+  }
+  void add(const Eigen::Vector3d& v) {
+    add(v.x());
+    add(v.y());
+    add(v.z());
+  }
+  void add(const Eigen::VectorXd& v, size_t count) {
+    for (size_t i = 0; i < count; ++i) add(static_cast<Eigen::Index>(i) < v.size() ? v[static_cast<Eigen::Index>(i)] : 0.0);
+  }
+  void end(std::ofstream& out) {
+    buf_[n_++] = '\n';
+    out.write(buf_, static_cast<std::streamsize>(n_));
+    n_ = 0;
+  }
+
+ private:
+  char buf_[4096];
+  size_t n_{0};
+};
+
+}  // namespace
+
+void TickLog::write(const TickRecord& r) {
+  Line l;
+  l.add(r.tick);
+  l.add(r.t);
+  l.add(r.position);
+  l.add(r.velocity);
+  l.add(r.attitude.w());
+  l.add(r.attitude.x());
+  l.add(r.attitude.y());
+  l.add(r.attitude.z());
+  l.add(r.angular_velocity);
+  l.add(r.rotor_speeds, rotors_);
+  l.add(r.motor_commands, rotors_);
+  l.add(r.wind);
+  if (controller_) {
+    l.add(r.armed ? 1.0 : 0.0);
+    l.add(r.estimate_position);
+    l.add(r.estimate_velocity);
+    l.add(r.reference_position);
+    l.add(r.reference_yaw);
+    l.add(r.thrust_setpoints, rotors_);
+  }
+  l.end(out_);
 }
 
 }  // namespace kestrel_runner
