@@ -4,68 +4,14 @@
 
 #include <cmath>
 
+#include "yaml_reader.hpp"
+
 namespace kestrel_config {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-// Reads typed values from one YAML file, naming file and field on failure.
-class Reader {
- public:
-  explicit Reader(const std::string& path) : path_(path) {
-    try {
-      root_ = YAML::LoadFile(path);
-    } catch (const std::exception& e) {
-      throw ConfigError(path + ": cannot read YAML: " + e.what());
-    }
-  }
-  const YAML::Node& root() const { return root_; }
-
-  YAML::Node node(const YAML::Node& parent, const std::string& key, const std::string& field) const {
-    if (!parent.IsMap() || !parent[key]) throw ConfigError(path_ + ": missing field '" + field + "'");
-    return parent[key];
-  }
-  double number(const YAML::Node& parent, const std::string& key, const std::string& field) const {
-    const YAML::Node n = node(parent, key, field);
-    try {
-      return n.as<double>();
-    } catch (const std::exception&) {
-      throw ConfigError(path_ + ": field '" + field + "' must be a number");
-    }
-  }
-  double number(const YAML::Node& parent, const std::string& key, const std::string& field, double fallback) const {
-    return parent.IsMap() && parent[key] ? number(parent, key, field) : fallback;
-  }
-  std::string text(const YAML::Node& parent, const std::string& key, const std::string& field) const {
-    const YAML::Node n = node(parent, key, field);
-    try {
-      return n.as<std::string>();
-    } catch (const std::exception&) {
-      throw ConfigError(path_ + ": field '" + field + "' must be a string");
-    }
-  }
-  Eigen::Vector3d vec3(const YAML::Node& parent, const std::string& key, const std::string& field) const {
-    const YAML::Node n = node(parent, key, field);
-    if (!n.IsSequence() || n.size() != 3) throw ConfigError(path_ + ": field '" + field + "' must be a list of 3 numbers");
-    Eigen::Vector3d v;
-    for (int i = 0; i < 3; ++i) {
-      try {
-        v[i] = n[i].as<double>();
-      } catch (const std::exception&) {
-        throw ConfigError(path_ + ": field '" + field + "[" + std::to_string(i) + "]' must be a number");
-      }
-    }
-    return v;
-  }
-  void check(const kestrel::ParamCheck& c) const {
-    if (!c.ok()) throw ConfigError(path_ + ": " + c.summary());
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-  YAML::Node root_;
-};
+using Reader = YamlReader;
 
 void readMotorMap(const Reader& r, const YAML::Node& n, const std::string& prefix, kestrel::MotorParams& m) {
   m.speed_per_command = r.number(n, "speed_per_command", prefix + ".speed_per_command");

@@ -19,8 +19,7 @@ RigidBodyDerivative RigidBody::derivative(const RigidBodyState& s, const BodyWre
   return d;
 }
 
-namespace {
-RigidBodyState advance(const RigidBodyState& s, const RigidBodyDerivative& d, double h) {
+RigidBodyState RigidBody::advance(const RigidBodyState& s, const RigidBodyDerivative& d, double h) {
   RigidBodyState r;
   r.position = s.position + h * d.velocity;
   r.velocity = s.velocity + h * d.acceleration;
@@ -29,13 +28,9 @@ RigidBodyState advance(const RigidBodyState& s, const RigidBodyDerivative& d, do
   r.angular_velocity = s.angular_velocity + h * d.angular_acceleration;
   return r;
 }
-}  // namespace
 
-RigidBodyState RigidBody::step(const RigidBodyState& s, const BodyWrench& w, double dt) const {
-  const RigidBodyDerivative k1 = derivative(s, w);
-  const RigidBodyDerivative k2 = derivative(advance(s, k1, 0.5 * dt), w);
-  const RigidBodyDerivative k3 = derivative(advance(s, k2, 0.5 * dt), w);
-  const RigidBodyDerivative k4 = derivative(advance(s, k3, dt), w);
+RigidBodyState RigidBody::finish(const RigidBodyState& s, const RigidBodyDerivative& k1, const RigidBodyDerivative& k2,
+                                 const RigidBodyDerivative& k3, const RigidBodyDerivative& k4, double dt) {
   RigidBodyDerivative sum;
   sum.velocity = (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity) / 6.0;
   sum.acceleration = (k1.acceleration + 2.0 * k2.acceleration + 2.0 * k3.acceleration + k4.acceleration) / 6.0;
@@ -45,6 +40,10 @@ RigidBodyState RigidBody::step(const RigidBodyState& s, const BodyWrench& w, dou
   RigidBodyState r = advance(s, sum, dt);
   r.attitude.normalize();
   return r;
+}
+
+RigidBodyState RigidBody::step(const RigidBodyState& s, const BodyWrench& w, double dt) const {
+  return step(s, w, [&w](const RigidBodyState&) -> const BodyWrench& { return w; }, dt);
 }
 
 }  // namespace kestrel

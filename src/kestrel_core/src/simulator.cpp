@@ -84,19 +84,6 @@ BodyWrench Simulator::wrenchAt(const RigidBodyState& s, AeroOutput& aero) const 
   return w;
 }
 
-namespace {
-// s + h d, as RigidBody::step forms its RK4 stages (quaternion not renormalised).
-RigidBodyState advance(const RigidBodyState& s, const RigidBodyDerivative& d, double h) {
-  RigidBodyState r;
-  r.position = s.position + h * d.velocity;
-  r.velocity = s.velocity + h * d.acceleration;
-  r.attitude = Eigen::Quaterniond(s.attitude.w() + h * d.attitude_rate[0], s.attitude.x() + h * d.attitude_rate[1],
-                                  s.attitude.y() + h * d.attitude_rate[2], s.attitude.z() + h * d.attitude_rate[3]);
-  r.angular_velocity = s.angular_velocity + h * d.angular_acceleration;
-  return r;
-}
-}  // namespace
-
 RigidBodyState Simulator::integrate(double dt) {
   // Without secondary aerodynamics the wrench does not depend on the state:
   // the rigid body's own RK4 with the tick's wrench.
@@ -104,22 +91,7 @@ RigidBodyState Simulator::integrate(double dt) {
   // Otherwise the aerodynamic forces follow the state through the RK4 stages
   // (drag depends on velocity, ground effect on height), so the step stays
   // fourth order instead of holding them at their start-of-tick values.
-  const RigidBodyDerivative k1 = body_.derivative(state_, wrench_);
-  const RigidBodyState s2 = advance(state_, k1, 0.5 * dt);
-  const RigidBodyDerivative k2 = body_.derivative(s2, wrenchAt(s2, stage_aero_));
-  const RigidBodyState s3 = advance(state_, k2, 0.5 * dt);
-  const RigidBodyDerivative k3 = body_.derivative(s3, wrenchAt(s3, stage_aero_));
-  const RigidBodyState s4 = advance(state_, k3, dt);
-  const RigidBodyDerivative k4 = body_.derivative(s4, wrenchAt(s4, stage_aero_));
-  RigidBodyDerivative sum;
-  sum.velocity = (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity) / 6.0;
-  sum.acceleration = (k1.acceleration + 2.0 * k2.acceleration + 2.0 * k3.acceleration + k4.acceleration) / 6.0;
-  sum.attitude_rate = (k1.attitude_rate + 2.0 * k2.attitude_rate + 2.0 * k3.attitude_rate + k4.attitude_rate) / 6.0;
-  sum.angular_acceleration = (k1.angular_acceleration + 2.0 * k2.angular_acceleration +
-                              2.0 * k3.angular_acceleration + k4.angular_acceleration) / 6.0;
-  RigidBodyState r = advance(state_, sum, dt);
-  r.attitude.normalize();
-  return r;
+  return body_.step(state_, wrench_, [this](const RigidBodyState& x) { return wrenchAt(x, stage_aero_); }, dt);
 }
 
 // Ground contact: the ground carries whatever the rotors do not, so a landed

@@ -34,13 +34,34 @@ class RigidBody {
   RigidBody(double mass, const Eigen::Matrix3d& inertia, double gravity);
 
   RigidBodyDerivative derivative(const RigidBodyState& s, const BodyWrench& w) const;
-  // One RK4 step of length dt; the quaternion is renormalised afterwards.
+  // One RK4 step of length dt with the wrench held; the quaternion is
+  // renormalised afterwards.
   RigidBodyState step(const RigidBodyState& s, const BodyWrench& w, double dt) const;
+  // The same RK4 step with a state-dependent wrench: w1 at s itself, and
+  // wrench_at(stage state) for the three later stages (aerodynamic forces
+  // that follow velocity and height through the step).
+  template <typename WrenchAt>
+  RigidBodyState step(const RigidBodyState& s, const BodyWrench& w1, WrenchAt&& wrench_at, double dt) const {
+    const RigidBodyDerivative k1 = derivative(s, w1);
+    const RigidBodyState s2 = advance(s, k1, 0.5 * dt);
+    const RigidBodyDerivative k2 = derivative(s2, wrench_at(s2));
+    const RigidBodyState s3 = advance(s, k2, 0.5 * dt);
+    const RigidBodyDerivative k3 = derivative(s3, wrench_at(s3));
+    const RigidBodyState s4 = advance(s, k3, dt);
+    const RigidBodyDerivative k4 = derivative(s4, wrench_at(s4));
+    return finish(s, k1, k2, k3, k4, dt);
+  }
 
   double mass() const { return mass_; }
   double gravity() const { return gravity_; }
 
  private:
+  // s + h d (quaternion not renormalised: intermediate RK4 stage).
+  static RigidBodyState advance(const RigidBodyState& s, const RigidBodyDerivative& d, double h);
+  // s + dt (k1 + 2 k2 + 2 k3 + k4) / 6, quaternion renormalised.
+  static RigidBodyState finish(const RigidBodyState& s, const RigidBodyDerivative& k1, const RigidBodyDerivative& k2,
+                               const RigidBodyDerivative& k3, const RigidBodyDerivative& k4, double dt);
+
   double mass_;
   Eigen::Matrix3d inertia_;
   Eigen::Matrix3d inertia_inv_;
