@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "vehicle_yaml_fixture.hpp"
 #include "kestrel/aerodynamics.hpp"
 #include "kestrel/simulator.hpp"
 #include "kestrel/vehicle_params.hpp"
@@ -17,11 +18,12 @@
 
 namespace {
 
+using namespace vehicle_yaml;
+
 using kestrel::AeroOutput;
 using kestrel::AeroParams;
 using kestrel::RigidBodyState;
 
-const std::string kVehicleFile = std::string(KESTREL_CONFIG_DIR) + "/vehicles/ardrone.yaml";
 
 kestrel::VehicleParams ardrone() { return kestrel_config::loadVehicle(kVehicleFile); }
 
@@ -329,39 +331,9 @@ TEST(Aerodynamics, GroundEffectLetsTheVehicleHoverLowerOnLessThrust) {
 
 // ---- the aerodynamics keys of the vehicle YAML ----
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
-struct TempYaml {
-  explicit TempYaml(const std::string& tag, const std::string& text)
-      : path("/tmp/kestrel_aero_" + tag + "_" + std::to_string(::getpid()) + ".yaml") {
-    std::ofstream(path) << text;
-  }
-  ~TempYaml() { std::remove(path.c_str()); }
-  std::string path;
-};
 
-std::string shippedWith(const std::string& from, const std::string& to) {
-  std::string text = readFile(kVehicleFile);
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' not found";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
-std::string loadError(const std::string& text) {
-  TempYaml f("err", text);
-  try {
-    kestrel_config::loadVehicle(f.path);
-  } catch (const kestrel_config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(AeroConfig, ShippedCoefficientsLoadAllOff) {
   const kestrel::VehicleParams v = ardrone();

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "vehicle_yaml_fixture.hpp"
 #include "kestrel/motor_model.hpp"
 #include "kestrel/rotor_model.hpp"
 #include "kestrel/vehicle_params.hpp"
@@ -19,12 +20,13 @@
 
 namespace {
 
+using namespace vehicle_yaml;
+
 using kestrel::MotorModel;
 using kestrel::MotorOutput;
 using kestrel::MotorParams;
 using kestrel::MotorType;
 
-const std::string kVehicleFile = std::string(KESTREL_CONFIG_DIR) + "/vehicles/ardrone.yaml";
 constexpr double kDt = 1e-3;
 
 kestrel::VehicleParams ardrone() { return kestrel_config::loadVehicle(kVehicleFile); }
@@ -326,39 +328,9 @@ TEST(MotorModel, ValidationNamesFieldAndLimit) {
 
 // ---- the motor keys of the vehicle YAML ----
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
-struct TempYaml {
-  explicit TempYaml(const std::string& tag, const std::string& text)
-      : path("/tmp/kestrel_motor_" + tag + "_" + std::to_string(::getpid()) + ".yaml") {
-    std::ofstream(path) << text;
-  }
-  ~TempYaml() { std::remove(path.c_str()); }
-  std::string path;
-};
 
-std::string shippedWith(const std::string& from, const std::string& to) {
-  std::string text = readFile(kVehicleFile);
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' not found";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
-std::string loadError(const std::string& text) {
-  TempYaml f("err", text);
-  try {
-    kestrel_config::loadVehicle(f.path);
-  } catch (const kestrel_config::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(MotorConfig, ShippedFileIsFirstOrderAndCarriesTheElectromechanicalBlock) {
   const kestrel::VehicleParams v = ardrone();

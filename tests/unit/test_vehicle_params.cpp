@@ -12,13 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "vehicle_yaml_fixture.hpp"
 #include "kestrel/vehicle_params.hpp"
 #include "kestrel_config/config.hpp"
 
 namespace {
 
+using namespace vehicle_yaml;
+
 const std::string kConfigDir = KESTREL_CONFIG_DIR;
-const std::string kVehicleFile = kConfigDir + "/vehicles/ardrone.yaml";
 
 kestrel::VehicleParams ardrone() { return kestrel_config::loadVehicle(kVehicleFile); }
 
@@ -38,31 +40,8 @@ kestrel::VehicleParams ardrone() { return kestrel_config::loadVehicle(kVehicleFi
                                        << "; errors were: " << c.summary();
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
-// Writes `text` to a fresh file under /tmp and removes it on destruction.
-struct TempYaml {
-  explicit TempYaml(const std::string& tag, const std::string& text)
-      : path("/tmp/kestrel_test_" + tag + "_" + std::to_string(::getpid()) + ".yaml") {
-    std::ofstream(path) << text;
-  }
-  ~TempYaml() { std::remove(path.c_str()); }
-  std::string path;
-};
 
-// The shipped file with one substring replaced (the substring must exist).
-std::string shippedWith(const std::string& from, const std::string& to) {
-  std::string text = readFile(kVehicleFile);
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' not found in " << kVehicleFile;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
 TEST(VehicleParams, ShippedArDroneLoadsAndValidates) {
   const kestrel::VehicleParams v = ardrone();

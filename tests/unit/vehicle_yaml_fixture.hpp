@@ -1,0 +1,55 @@
+// Test helpers for the vehicle loader: the shipped AR.Drone file with one
+// substring replaced, written to a temporary file, and the refusal text.
+#pragma once
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "kestrel_config/config.hpp"
+
+namespace vehicle_yaml {
+
+inline const std::string kVehicleFile = std::string(KESTREL_CONFIG_DIR) + "/vehicles/ardrone.yaml";
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Writes `text` to a fresh file under /tmp and removes it on destruction.
+struct TempYaml {
+  explicit TempYaml(const std::string& tag, const std::string& text)
+      : path("/tmp/kestrel_test_" + tag + "_" + std::to_string(::getpid()) + ".yaml") {
+    std::ofstream(path) << text;
+  }
+  ~TempYaml() { std::remove(path.c_str()); }
+  std::string path;
+};
+
+// The shipped file with one substring replaced (the substring must exist).
+inline std::string shippedWith(const std::string& from, const std::string& to) {
+  std::string text = readFile(kVehicleFile);
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' not found in " << kVehicleFile;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The ConfigError text loadVehicle gives for `text`, empty when it loads.
+inline std::string loadError(const std::string& text) {
+  TempYaml f("err", text);
+  try {
+    kestrel_config::loadVehicle(f.path);
+  } catch (const kestrel_config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace vehicle_yaml
