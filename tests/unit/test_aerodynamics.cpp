@@ -279,6 +279,55 @@ TEST(Aerodynamics, AxialInflowUpdraftRaisesAndClimbLowersThrustByCOmegaV) {
   for (Eigen::Index i = 0; i < 4; ++i) EXPECT_EQ(o.rotor_thrust[i], 0.0);
 }
 
+// Power balance of axial inflow: a rotor climbing at v_ax relative to the air
+// does work T v_ax on it, so its aerodynamic torque grows by T v_ax / w (and
+// shrinks in an updraft). That is what lets an ESC see an updraft in the
+// electrical power at constant rotor speed.
+TEST(Aerodynamics, AxialInflowTorqueIsThrustTimesInflowOverSpeed) {
+  kestrel::VehicleParams v = ardrone();
+  const Eigen::VectorXd speeds = Eigen::VectorXd::Constant(4, 380.0);
+  kestrel::RigidBodyState s;
+  s.position = {0, 0, 5};
+  s.velocity = {0, 0, 1.5};  // climbing
+  kestrel::AeroOutput off = kestrel::computeAerodynamics(v.aero, v, s, speeds, Eigen::Vector3d::Zero(), 0.0);
+  EXPECT_EQ(off.rotor_inflow_torque.cwiseAbs().maxCoeff(), 0.0) << "axial inflow off: no extra torque";
+  v.aero.axial_inflow.enabled = true;
+  for (const double wind_z : {0.0, 3.5}) {  // climb 1.5 m/s in still air; 2 m/s updraft relative
+    const kestrel::AeroOutput on = kestrel::computeAerodynamics(v.aero, v, s, speeds, Eigen::Vector3d(0, 0, wind_z), 0.0);
+    const double v_ax = 1.5 - wind_z;
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(on.rotor_inflow_torque[i], on.rotor_thrust[i] * v_ax / 380.0, 1e-15) << "rotor " << i;
+      EXPECT_EQ(on.rotor_inflow_torque[i] > 0.0, v_ax > 0.0) << "climb: more torque; updraft: less";
+    }
+  }
+}
+
+TEST(Aerodynamics, UpdraftLowersElectricalPowerAndEnergyBalances) {
+  // Electromechanical motors at a constant command on the rig (translation
+  // locked, so the vehicle is held in the updraft). Steady state:
+  //   P_elec = i^2 R + b w^2 + k_M w^3 + T v_ax   (per rotor).
+  kestrel::VehicleParams v = ardrone();
+  v.motor.type = kestrel::MotorType::kElectromechanical;
+  v.aero.axial_inflow.enabled = true;
+  v.syncMotorLoad();
+  kestrel::SimulatorOptions o;
+  o.constrained_rig = true;
+  o.initial_position = {0, 0, 1};
+  const Eigen::VectorXd cmd = Eigen::VectorXd::Constant(4, 368.0);  // about hover
+  double power_still = 0.0;
+  for (const double updraft : {0.0, 2.0}) {
+    kestrel::Simulator sim(v, o);
+    for (int k = 0; k < 3000; ++k) sim.step(cmd, Eigen::Vector3d(0, 0, updraft));
+    const double w = sim.rotorSpeeds()[0], i = sim.rotorCurrent()[0], p = sim.rotorElectricalPower()[0];
+    const double t = sim.rotorThrusts()[0];
+    const auto& e = v.motor.electromechanical;
+    const double balance = i * i * e.resistance + e.friction * w * w + v.torque_coefficient * w * w * w + t * (-updraft);
+    EXPECT_NEAR(p, balance, 1e-6 * p) << "energy balance in a " << updraft << " m/s updraft";
+    if (updraft == 0.0) power_still = p;
+    else EXPECT_LT(p, 0.95 * power_still) << "the updraft must show in the electrical power";
+  }
+}
+
 TEST(Aerodynamics, GroundEffectLetsTheVehicleHoverLowerOnLessThrust) {
   // Ideal motors, no controller. Near the ground the gain g(h) decreases with
   // height, so a rotor speed below the free-air hover speed has an

@@ -28,6 +28,7 @@ void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, c
   const Eigen::Index n = static_cast<Eigen::Index>(vehicle.rotors.size());
   out.rotor_thrust.resize(n);
   out.ground_effect_gain.setOnes(n);
+  out.rotor_inflow_torque.setZero(n);
   out.force_body.setZero();
   out.torque_body.setZero();
   const Eigen::Matrix3d rot = state.attitude.toRotationMatrix();  // body -> world
@@ -41,7 +42,10 @@ void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, c
       continue;
     }
     const Eigen::Vector3d v_hub = out.air_velocity_body + state.angular_velocity.cross(r);
-    if (aero.axial_inflow.enabled) thrust = std::max(0.0, thrust - aero.axial_inflow.coefficient * w * v_hub.z());
+    if (aero.axial_inflow.enabled) {
+      thrust = std::max(0.0, thrust - aero.axial_inflow.coefficient * w * v_hub.z());
+      if (w > 1e-6) out.rotor_inflow_torque[i] = thrust * v_hub.z() / w;
+    }
     if (aero.ground_effect.enabled) {
       const double h = (state.position + rot * r).z() - ground_height;
       out.ground_effect_gain[i] = groundEffectGain(aero.ground_effect, h);

@@ -119,10 +119,11 @@ MotorModel::MotorModel(const MotorParams& p) : p_(p) {
   }
 }
 
-double MotorModel::acceleration(double speed, double voltage) const {
+double MotorModel::acceleration(double speed, double voltage, double extra_load) const {
   const ElectromechanicalParams& e = p_.electromechanical;
   const double current = (voltage - e.back_emf_constant * speed) / e.resistance;
-  return (e.back_emf_constant * current - p_.load_torque_coefficient * speed * speed - e.friction * speed) /
+  return (e.back_emf_constant * current - p_.load_torque_coefficient * speed * speed - e.friction * speed -
+          extra_load) /
          p_.rotor_inertia;
 }
 
@@ -132,7 +133,7 @@ int MotorModel::substeps(double dt) const {
   return static_cast<int>(std::clamp(n, 4.0, 100000.0));
 }
 
-MotorOutput MotorModel::advance(double speed, double command, double dt) const {
+MotorOutput MotorModel::advance(double speed, double command, double dt, double extra_load) const {
   MotorOutput o;
   switch (p_.type) {
     case MotorType::kIdeal:
@@ -151,10 +152,10 @@ MotorOutput MotorModel::advance(double speed, double command, double dt) const {
       const double h = dt / n;
       double w = std::clamp(speed, 0.0, e.speed_max);
       for (int k = 0; k < n; ++k) {
-        const double k1 = acceleration(w, v);
-        const double k2 = acceleration(w + 0.5 * h * k1, v);
-        const double k3 = acceleration(w + 0.5 * h * k2, v);
-        const double k4 = acceleration(w + h * k3, v);
+        const double k1 = acceleration(w, v, extra_load);
+        const double k2 = acceleration(w + 0.5 * h * k1, v, extra_load);
+        const double k3 = acceleration(w + 0.5 * h * k2, v, extra_load);
+        const double k4 = acceleration(w + h * k3, v, extra_load);
         w = std::clamp(w + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), 0.0, e.speed_max);
       }
       o.speed = w;
@@ -168,7 +169,7 @@ MotorOutput MotorModel::advance(double speed, double command, double dt) const {
   if (p_.type != MotorType::kElectromechanical) {
     const double w1 = o.speed;
     o.electrical_power =
-        p_.load_torque_coefficient * w1 * w1 * w1 + p_.rotor_inertia * (w1 * w1 - speed * speed) / (2.0 * dt);
+        (p_.load_torque_coefficient * w1 * w1 + extra_load) * w1 + p_.rotor_inertia * (w1 * w1 - speed * speed) / (2.0 * dt);
   }
   return o;
 }

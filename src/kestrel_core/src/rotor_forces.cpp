@@ -3,7 +3,7 @@
 namespace kestrel {
 
 BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& thrusts, const Eigen::VectorXd& speeds,
-                       const Eigen::VectorXd& accelerations) {
+                       const Eigen::VectorXd& accelerations, const Eigen::VectorXd* extra_drag_torque) {
   BodyWrench w;
   double spin_momentum = 0.0;
   double spin_accel = 0.0;
@@ -16,6 +16,7 @@ BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& thrusts, c
     w.torque_body += r.position.cross(f);
     // Air drag on a rotor spinning about +z (spin = +1) pushes the body about -z.
     w.torque_body.z() -= r.spin * p.torque_coefficient * wi * wi;
+    if (extra_drag_torque) w.torque_body.z() -= r.spin * (*extra_drag_torque)[k];
     spin_momentum += r.spin * wi;
     spin_accel += r.spin * accelerations[k];
   }

@@ -45,7 +45,9 @@ void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3
                                 std::to_string(rotor_speeds_.size()) + " rotors");
   const double dt = options_.dt;
   for (Eigen::Index i = 0; i < rotor_speeds_.size(); ++i) {
-    const MotorOutput o = motor_.advance(rotor_speeds_[i], motor_commands[i], dt);
+    // The inflow torque of the previous tick's state loads the motor (one
+    // tick of lag; the motor's own time constant is tens of ms).
+    const MotorOutput o = motor_.advance(rotor_speeds_[i], motor_commands[i], dt, aero_.rotor_inflow_torque[i]);
     rotor_speeds_[i] = o.speed;
     rotor_accel_[i] = o.speed_derivative;
     rotor_power_[i] = o.electrical_power;
@@ -78,7 +80,7 @@ void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3
 
 BodyWrench Simulator::wrenchAt(const RigidBodyState& s, AeroOutput& aero) const {
   computeAerodynamics(truth_.aero, truth_, s, rotor_speeds_, wind_, options_.ground_height, aero);
-  BodyWrench w = rotorWrench(truth_, aero.rotor_thrust, rotor_speeds_, rotor_accel_);
+  BodyWrench w = rotorWrench(truth_, aero.rotor_thrust, rotor_speeds_, rotor_accel_, &aero.rotor_inflow_torque);
   w.force_body += aero.force_body;
   w.torque_body += aero.torque_body;
   return w;

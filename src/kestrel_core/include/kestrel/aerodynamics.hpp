@@ -66,6 +66,11 @@ double groundEffectGain(const GroundEffectParams& p, double height);
 struct AeroOutput {
   Eigen::VectorXd rotor_thrust;        // T_i along body +z [N]
   Eigen::VectorXd ground_effect_gain;  // g_i (1 when off)
+  // Axial inflow's extra aerodynamic torque on each rotor, T_i v_ax,i / w_i:
+  // climbing relative to the air, a rotor does work T v on it (power
+  // balance of momentum theory), so it needs more shaft power; in an
+  // updraft, less. Zero when axial inflow is off. [N m]
+  Eigen::VectorXd rotor_inflow_torque;
   Eigen::Vector3d force_body{Eigen::Vector3d::Zero()};   // rotor drag + body drag [N]
   Eigen::Vector3d torque_body{Eigen::Vector3d::Zero()};  // moments of the rotor drag forces [N m]
   Eigen::Vector3d air_velocity_body{Eigen::Vector3d::Zero()};  // v_rel at the centre of mass [m/s]

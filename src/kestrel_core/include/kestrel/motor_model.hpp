@@ -103,12 +103,14 @@ class MotorModel {
   explicit MotorModel(const MotorParams& p);
 
   // Advances one rotor from `speed` over dt under a constant command.
-  MotorOutput advance(double speed, double command, double dt) const;
+  // extra_load: aerodynamic torque on the rotor beyond k_M w^2 (axial
+  // inflow), held over the step [N m].
+  MotorOutput advance(double speed, double command, double dt, double extra_load = 0.0) const;
   // Speed only (the historical RotorModel interface).
   double step(double speed, double command, double dt) const { return advance(speed, command, dt).speed; }
 
   // Electromechanical right-hand side w_dot(w, V) [rad/s^2] (no limits applied).
-  double acceleration(double speed, double voltage) const;
+  double acceleration(double speed, double voltage, double extra_load = 0.0) const;
   // RK4 substeps the electromechanical type uses for a step of length dt.
   int substeps(double dt) const;
 

@@ -14,7 +14,7 @@ namespace kestrel {
 // thrusts: per-rotor thrust [N] (from computeAerodynamics, or k_F w^2);
 // speeds: rotor speeds during the step [rad/s]; accelerations: their rates of change [rad/s^2].
 BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& thrusts, const Eigen::VectorXd& speeds,
-                       const Eigen::VectorXd& accelerations);
+                       const Eigen::VectorXd& accelerations, const Eigen::VectorXd* extra_drag_torque = nullptr);
 
 // Free-air thrust k_F w^2 per rotor.
 BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& speeds, const Eigen::VectorXd& accelerations);
