@@ -87,7 +87,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   if (const kestrel::MissionSequencer* m = chain.position().mission()) {
     result.mission = m->status() == kestrel::MissionStatus::kCompleted ? "completed"
                      : m->status() == kestrel::MissionStatus::kFailed  ? "failed: " + m->message()
-                                                                        : std::string("unfinished (") + kestrel::toString(m->status()) + ")";
+                                                                        : "still " + std::string(kestrel::toString(m->status())) + " when the duration ended";
   }
   if (!o.metrics_path.empty()) writeMetricsJson(o.metrics_path, s.name, result);
   return result;
