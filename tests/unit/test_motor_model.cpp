@@ -221,7 +221,7 @@ TEST(MotorModel, ElectromechanicalLimitsAndStop) {
 TEST(MotorModel, ElectromechanicalRk4IsStableAndAccurateAtOneMillisecond) {
   const MotorParams m = ardroneMotor(MotorType::kElectromechanical);
   const MotorModel motor(m);
-  EXPECT_GE(motor.substeps(kDt), 4);
+  EXPECT_GE(motor.substeps(kDt), 2);
   // Against a 100x finer integration of the same ODE.
   double coarse = 0.0, fine = 0.0;
   for (int k = 0; k < 200; ++k) {

@@ -128,9 +128,11 @@ double MotorModel::acceleration(double speed, double voltage, double extra_load)
 }
 
 int MotorModel::substeps(double dt) const {
-  // RK4 is stable for |lambda| h < 2.78; |lambda| h <= 0.5 also keeps it accurate.
+  // RK4 is stable for |lambda| h < 2.78; |lambda| h <= 0.5 also keeps it
+  // accurate. At least two substeps: the local error (lambda h)^5 / 120 is
+  // then below 1e-11 for the AR.Drone motor (lambda dt = 0.024 at 1 ms).
   const double n = std::ceil(fastest_rate_ * dt / 0.5);
-  return static_cast<int>(std::clamp(n, 4.0, 100000.0));
+  return static_cast<int>(std::clamp(n, 2.0, 100000.0));
 }
 
 MotorOutput MotorModel::advance(double speed, double command, double dt, double extra_load) const {

@@ -30,6 +30,7 @@ Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options
   rotor_power_.setZero(n);
   rotor_current_.setZero(n);
   rotor_voltage_.setZero(n);
+  stage_thrust_.setZero(n);
   state_.position = options.initial_position;
   state_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(options.initial_yaw, Eigen::Vector3d::UnitZ()));
   on_ground_ = !options.constrained_rig && options.initial_position.z() <= options.ground_height;
@@ -87,13 +88,26 @@ BodyWrench Simulator::wrenchAt(const RigidBodyState& s, AeroOutput& aero) const 
 }
 
 RigidBodyState Simulator::integrate(double dt) {
-  // Without secondary aerodynamics the wrench does not depend on the state:
-  // the rigid body's own RK4 with the tick's wrench.
-  if (!truth_.aero.anyEnabled()) return body_.step(state_, wrench_, dt);
-  // Otherwise the aerodynamic forces follow the state through the RK4 stages
-  // (drag depends on velocity, ground effect on height), so the step stays
-  // fourth order instead of holding them at their start-of-tick values.
-  return body_.step(state_, wrench_, [this](const RigidBodyState& x) { return wrenchAt(x, stage_aero_); }, dt);
+  // Ground effect is the aerodynamic force that changes fast with the state
+  // (a stiff spring in height near the ground): it follows the RK4 stages,
+  // so an undamped hover over the ground does not gain energy. Drag and
+  // axial inflow, smooth in velocity, are held at their start-of-tick value
+  // through the step, like the rotor speeds.
+  if (!truth_.aero.ground_effect.enabled) return body_.step(state_, wrench_, dt);
+  return body_.step(state_, wrench_, [this](const RigidBodyState& x) { return groundEffectWrenchAt(x); }, dt);
+}
+
+BodyWrench Simulator::groundEffectWrenchAt(const RigidBodyState& x) const {
+  const Eigen::Matrix3d rot = x.attitude.toRotationMatrix();
+  for (Eigen::Index i = 0; i < stage_thrust_.size(); ++i) {
+    const Eigen::Vector3d& r = truth_.rotors[static_cast<size_t>(i)].position;
+    const double gain = groundEffectGain(truth_.aero.ground_effect, (x.position + rot * r).z() - options_.ground_height);
+    stage_thrust_[i] = aero_.rotor_thrust[i] * gain / aero_.ground_effect_gain[i];
+  }
+  BodyWrench w = rotorWrench(truth_, stage_thrust_, rotor_speeds_, rotor_accel_, &aero_.rotor_inflow_torque);
+  w.force_body += aero_.force_body;
+  w.torque_body += aero_.torque_body;
+  return w;
 }
 
 // Ground contact: the ground carries whatever the rotors do not, so a landed

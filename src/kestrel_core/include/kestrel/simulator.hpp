@@ -80,6 +80,8 @@ class Simulator {
  private:
   // Total wrench at state s with the current rotor speeds and wind; fills `aero`.
   BodyWrench wrenchAt(const RigidBodyState& s, AeroOutput& aero) const;
+  // The tick's wrench with only the ground-effect gains re-evaluated at x.
+  BodyWrench groundEffectWrenchAt(const RigidBodyState& x) const;
   RigidBodyState integrate(double dt);  // RK4 of the rigid body over one tick
   void settleOnGround();
   void updateImu();
@@ -95,7 +97,8 @@ class Simulator {
   Eigen::VectorXd rotor_current_;
   Eigen::VectorXd rotor_voltage_;
   AeroOutput aero_;
-  AeroOutput stage_aero_;  // scratch: aerodynamics at RK4 stages and for the IMU
+  mutable Eigen::VectorXd stage_thrust_;  // scratch: per-rotor thrust at RK4 stages
+  AeroOutput stage_aero_;  // scratch: aerodynamics of the end-of-tick state, for the IMU
   BodyWrench wrench_;
   Eigen::Vector3d wind_{Eigen::Vector3d::Zero()};
   ImuReading imu_;
