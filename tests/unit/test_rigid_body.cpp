@@ -74,23 +74,27 @@ TEST(RigidBody, HoverThrustHoldsPosition) {
 
 TEST(RigidBody, TorqueFreeSpinConservesEnergyAndWorldMomentum) {
   const RigidBody body(1.0, kAsymmetric, 9.81);
-  RigidBodyState s;
-  s.angular_velocity = {1.0, 2.0, 3.0};
-  const double e0 = kineticEnergy(kAsymmetric, s);
-  const Eigen::Vector3d h0 = worldMomentum(kAsymmetric, s);
-  const BodyWrench none;
-  double worst_e = 0.0, worst_h = 0.0, worst_norm = 0.0;
-  for (int i = 0; i < 10000; ++i) {  // 10 s at 1 ms
-    s = body.step(s, none, 1e-3);
-    worst_e = std::max(worst_e, std::abs(kineticEnergy(kAsymmetric, s) - e0) / e0);
-    worst_h = std::max(worst_h, (worldMomentum(kAsymmetric, s) - h0).norm() / h0.norm());
-    worst_norm = std::max(worst_norm, std::abs(s.attitude.norm() - 1.0));
+  // Body rates up to 5 rad/s per axis, in several directions.
+  for (const Eigen::Vector3d& w0 : {Eigen::Vector3d(1.0, 2.0, 3.0), Eigen::Vector3d(5.0, -4.0, 2.0),
+                                    Eigen::Vector3d(-3.0, 5.0, 5.0), Eigen::Vector3d(0.5, 5.0, -0.5)}) {
+    RigidBodyState s;
+    s.angular_velocity = w0;
+    const double e0 = kineticEnergy(kAsymmetric, s);
+    const Eigen::Vector3d h0 = worldMomentum(kAsymmetric, s);
+    const BodyWrench none;
+    double worst_e = 0.0, worst_h = 0.0, worst_norm = 0.0;
+    for (int i = 0; i < 10000; ++i) {  // 10 s at 1 ms
+      s = body.step(s, none, 1e-3);
+      worst_e = std::max(worst_e, std::abs(kineticEnergy(kAsymmetric, s) - e0) / e0);
+      worst_h = std::max(worst_h, (worldMomentum(kAsymmetric, s) - h0).norm() / h0.norm());
+      worst_norm = std::max(worst_norm, std::abs(s.attitude.norm() - 1.0));
+    }
+    EXPECT_LT(worst_e, 1e-7) << "relative kinetic energy drift, w0 = " << w0.transpose();
+    EXPECT_LT(worst_h, 1e-7) << "relative world angular momentum drift, w0 = " << w0.transpose();
+    EXPECT_LT(worst_norm, 1e-12) << "quaternion norm, w0 = " << w0.transpose();
+    // The spin is not trivial: the body rates have changed.
+    EXPECT_GT((s.angular_velocity - w0).norm(), 0.1) << s.angular_velocity.transpose();
   }
-  EXPECT_LT(worst_e, 1e-7) << "relative kinetic energy drift";
-  EXPECT_LT(worst_h, 1e-7) << "relative world angular momentum drift";
-  EXPECT_LT(worst_norm, 1e-12) << "quaternion norm";
-  // The spin is not trivial: the body rates have changed (intermediate-axis motion).
-  EXPECT_GT((s.angular_velocity - Eigen::Vector3d(1.0, 2.0, 3.0)).norm(), 0.1) << s.angular_velocity.transpose();
 }
 
 // Torque-free spin about each principal axis of kAsymmetric (I1 < I2 < I3)
