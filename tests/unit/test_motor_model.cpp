@@ -14,7 +14,7 @@
 
 #include "vehicle_yaml_fixture.hpp"
 #include "kestrel/motor_model.hpp"
-#include "kestrel/rotor_model.hpp"
+#include "kestrel/motor_model.hpp"
 #include "kestrel/vehicle_params.hpp"
 #include "kestrel_config/config.hpp"
 
@@ -98,7 +98,7 @@ TEST(MotorModel, FirstOrderReaches63PercentAfterOneTimeConstantEachWay) {
   // Exact at any step size: one 40 ms step equals 40 steps of 1 ms.
   EXPECT_NEAR(motor.step(hi, 100.0, 0.040), run(motor, hi, 100.0, 40), 1e-9);
   // The historical name still works.
-  const kestrel::RotorModel rotor(m);
+  const kestrel::MotorModel rotor(m);
   EXPECT_EQ(rotor.step(lo, 300.0, kDt), motor.advance(lo, 300.0, kDt).speed);
 }
 

@@ -13,7 +13,7 @@
 
 #include "kestrel/esc_speed_loop.hpp"
 #include "kestrel/position_control.hpp"
-#include "kestrel/rotor_model.hpp"
+#include "kestrel/motor_model.hpp"
 #include "kestrel/so3.hpp"
 #include "kestrel_config/config.hpp"
 
@@ -190,7 +190,7 @@ struct SpeedRun {
 
 // Runs `seconds` of the ESC loop on the first-order rotor with a constant
 // thrust setpoint, starting from speed w (updated in place).
-SpeedRun runStep(kestrel::EscSpeedLoop& esc, const kestrel::RotorModel& rotor, double& w, double thrust,
+SpeedRun runStep(kestrel::EscSpeedLoop& esc, const kestrel::MotorModel& rotor, double& w, double thrust,
                  double seconds, double k_F) {
   const double sp = std::sqrt(thrust / k_F);
   const double from = w;
@@ -221,7 +221,7 @@ TEST(EscSpeedLoop, ThrustStepOnFirstOrderMotor) {
   ASSERT_DOUBLE_EQ(c.esc.kp, 1.4);
   ASSERT_DOUBLE_EQ(c.esc.ki, 70.0);
   kestrel::EscSpeedLoop esc(c.esc);
-  const kestrel::RotorModel rotor(c.truth.motor);
+  const kestrel::MotorModel rotor(c.truth.motor);
   const double k_F = c.esc.thrust_coefficient;
   double w = 0.0;
   runStep(esc, rotor, w, 0.6, 1.0, k_F);  // settle at sqrt(0.6 / k_F) = 323.79 rad/s
@@ -235,7 +235,7 @@ TEST(EscSpeedLoop, ThrustStepOnFirstOrderMotor) {
 
 TEST(EscSpeedLoop, AntiWindupAfterSaturation) {
   const kestrel::ChainConfig c = ardrone();
-  const kestrel::RotorModel rotor(c.truth.motor);
+  const kestrel::MotorModel rotor(c.truth.motor);
   const double k_F = c.esc.thrust_coefficient;
   kestrel::EscSpeedLoop esc(c.esc);
   double w = 0.0;

@@ -8,7 +8,7 @@
 #include "kestrel/aerodynamics.hpp"
 #include "kestrel/motion_capture.hpp"
 #include "kestrel/motor_model.hpp"
-#include "kestrel/rotor_model.hpp"
+#include "kestrel/motor_model.hpp"
 #include "kestrel/simulator.hpp"
 #include "kestrel_config/config.hpp"
 
@@ -167,7 +167,7 @@ TEST(Simulator, RotorFollowsFirstOrderStep) {
 TEST(RotorModel, SeparateUpAndDownTimeConstants) {
   kestrel::MotorParams m = ardrone().motor;
   m.time_constant_down = 0.04;
-  const kestrel::RotorModel rotor(m);
+  const kestrel::MotorModel rotor(m);
   const double w0 = m.steadySpeed(300.0), w1 = m.steadySpeed(100.0);
   double w = w0;
   for (int i = 0; i < 40; ++i) w = rotor.step(w, 100.0, 1e-3);  // one down time constant

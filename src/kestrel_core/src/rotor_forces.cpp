@@ -26,10 +26,5 @@ BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& thrusts, c
   return w;
 }
 
-BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& speeds, const Eigen::VectorXd& accelerations) {
-  Eigen::VectorXd thrusts(speeds.size());
-  for (Eigen::Index i = 0; i < speeds.size(); ++i) thrusts[i] = p.thrust_coefficient * speeds[i] * speeds[i];
-  return rotorWrench(p, thrusts, speeds, accelerations);
-}
 
 }  // namespace kestrel

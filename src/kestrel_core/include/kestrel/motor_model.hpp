@@ -106,7 +106,7 @@ class MotorModel {
   // extra_load: aerodynamic torque on the rotor beyond k_M w^2 (axial
   // inflow), held over the step [N m].
   MotorOutput advance(double speed, double command, double dt, double extra_load = 0.0) const;
-  // Speed only (the historical RotorModel interface).
+  // Speed only.
   double step(double speed, double command, double dt) const { return advance(speed, command, dt).speed; }
 
   // Electromechanical right-hand side w_dot(w, V) [rad/s^2] (no limits applied).

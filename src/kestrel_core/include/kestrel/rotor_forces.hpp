@@ -12,11 +12,9 @@
 namespace kestrel {
 
 // thrusts: per-rotor thrust [N] (from computeAerodynamics, or k_F w^2);
+// extra_drag_torque: aerodynamic torque per rotor beyond k_M w^2 (axial inflow);
 // speeds: rotor speeds during the step [rad/s]; accelerations: their rates of change [rad/s^2].
 BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& thrusts, const Eigen::VectorXd& speeds,
                        const Eigen::VectorXd& accelerations, const Eigen::VectorXd* extra_drag_torque = nullptr);
-
-// Free-air thrust k_F w^2 per rotor.
-BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& speeds, const Eigen::VectorXd& accelerations);
 
 }  // namespace kestrel
