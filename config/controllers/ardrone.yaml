@@ -16,8 +16,12 @@ position:                     # PD + gravity compensation (offboard)
   max_down_accel: 5.0
   max_tilt_deg: 35.0
 esc:                          # per-rotor speed loop (1 kHz)
-  # The ESC's own identification (static thrust test); equal to the vehicle
-  # file for now: the simulator/nominal split comes with the fidelity work.
+  mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed)
+  watchdog_timeout_s: 0.05    # no thrust setpoint for this long -> failsafe
+  failsafe: stop              # stop (motors off) | idle
+  # The ESC's own identification (static thrust test). It never reads the
+  # simulator's truth; a scenario's `truth:` factors move the simulator away
+  # from it.
   thrust_coefficient: 5.7231e-6
   speed_per_command: 0.724
   speed_at_zero_command: 125.9

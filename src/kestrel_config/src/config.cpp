@@ -221,6 +221,19 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   c.esc.ki = r.number(esc, "ki", "esc.ki");
   c.esc.idle_command = r.number(esc, "idle_command", "esc.idle_command");
   c.esc.validate(chk);
+  if (esc.IsMap() && esc["mode"]) {
+    const std::string mode = r.text(esc, "mode", "esc.mode");
+    if (!kestrel::parseEscMode(mode, c.esc_bank.mode))
+      throw ConfigError(path + ": field 'esc.mode' must be open_loop or speed (got '" + mode + "')");
+  }
+  if (esc.IsMap() && esc["failsafe"]) {
+    const std::string fs = r.text(esc, "failsafe", "esc.failsafe");
+    if (!kestrel::parseEscFailsafe(fs, c.esc_bank.failsafe))
+      throw ConfigError(path + ": field 'esc.failsafe' must be stop or idle (got '" + fs + "')");
+  }
+  c.esc_bank.watchdog_timeout_s =
+      r.number(esc, "watchdog_timeout_s", "esc.watchdog_timeout_s", c.esc_bank.watchdog_timeout_s);
+  c.esc_bank.validate(chk);
 
   const YAML::Node pred = r.node(y, "predictor", "predictor");
   c.predictor.dt = dt;
@@ -307,6 +320,7 @@ kestrel::ChainConfig loadChain(const std::string& vehicle_file, const std::strin
   c.position = ctl.position;
   c.position_rate_hz = ctl.position_rate_hz;
   c.esc = ctl.esc;
+  c.esc_bank = ctl.esc_bank;
   c.predictor = ctl.predictor;
   c.supervisor = ctl.supervisor;
   return c;

@@ -1,16 +1,62 @@
 #include "kestrel/esc_bank.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace kestrel {
 
-Eigen::VectorXd EscBank::update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& speeds) {
+const char* toString(EscMode m) { return m == EscMode::kOpenLoop ? "open_loop" : "speed"; }
+const char* toString(EscFailsafe f) { return f == EscFailsafe::kStop ? "stop" : "idle"; }
+
+bool parseEscMode(const std::string& s, EscMode& m) {
+  if (s == "open_loop") m = EscMode::kOpenLoop;
+  else if (s == "speed") m = EscMode::kSpeed;
+  else return false;
+  return true;
+}
+
+bool parseEscFailsafe(const std::string& s, EscFailsafe& f) {
+  if (s == "stop") f = EscFailsafe::kStop;
+  else if (s == "idle") f = EscFailsafe::kIdle;
+  else return false;
+  return true;
+}
+
+void EscBankParams::validate(ParamCheck& check) const {
+  check.inRange("esc.watchdog_timeout_s", watchdog_timeout_s, 0.002, 1.0);
+}
+
+EscBank::EscBank(const EscSpeedParams& loop, const EscBankParams& bank, size_t rotors, double dt)
+    : loop_params_(loop), bank_(bank), loops_(rotors, EscSpeedLoop(loop)), last_(rotors), dt_(dt) {}
+
+EscOutput EscBank::openLoop(double thrust, bool armed) const {
+  EscOutput o;
+  if (!armed) return o;
+  o.speed_setpoint = std::sqrt(std::max(thrust, 0.0) / loop_params_.thrust_coefficient);
+  const double c = loop_params_.command_map.commandForSpeed(o.speed_setpoint);
+  o.command = std::max(c, loop_params_.idle_command);
+  o.saturated = c >= loop_params_.command_map.command_max;
+  return o;
+}
+
+Eigen::VectorXd EscBank::update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& speeds, double setpoint_age) {
   const Eigen::Index n = static_cast<Eigen::Index>(loops_.size());
   Eigen::VectorXd cmd(n);
-  last_.resize(loops_.size());
+  tripped_ = setpoint_age > bank_.watchdog_timeout_s;
+  const bool have = sp.thrust.size() == n;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const bool have = sp.thrust.size() == n;
-    last_[static_cast<size_t>(i)] =
-        loops_[static_cast<size_t>(i)].update(have ? sp.thrust[i] : 0.0, speeds[i], sp.armed && have, dt_);
-    cmd[i] = last_[static_cast<size_t>(i)].command;
+    EscOutput& o = last_[static_cast<size_t>(i)];
+    if (tripped_) {
+      // Failsafe: no stale setpoint reaches the motor; the loop restarts clean.
+      loops_[static_cast<size_t>(i)].reset();
+      o = EscOutput{};
+      if (bank_.failsafe == EscFailsafe::kIdle && sp.armed) o.command = loop_params_.idle_command;
+    } else if (bank_.mode == EscMode::kOpenLoop) {
+      o = openLoop(have ? sp.thrust[i] : 0.0, sp.armed && have);
+    } else {
+      o = loops_[static_cast<size_t>(i)].update(have ? sp.thrust[i] : 0.0, speeds[i], sp.armed && have, dt_);
+    }
+    cmd[i] = o.command;
   }
   return cmd;
 }

@@ -1,8 +1,15 @@
-// Motor/ESC thrust-control loop: per-rotor thrust setpoints (from the
-// attitude controller) and measured rotor speeds (from the vehicle) in,
-// motor commands out, one speed loop per rotor. Telemetry on ROS.
+// Motor/ESC loop: per-rotor thrust setpoints (from the attitude controller)
+// and measured rotor speeds (from the vehicle) in, motor commands out, one
+// loop per rotor in the configured mode (kestrel::EscBank). A watchdog cuts
+// to the failsafe when setpoints stop arriving (realtime mode; in lockstep
+// the chain cannot advance without them) and says so on ROS (esc/status).
+// Telemetry on ROS.
 #include <ros/ros.h>
+
+#include <algorithm>
+#include <cmath>
 #include <std_msgs/Float64MultiArray.h>
+#include <std_msgs/String.h>
 
 #include "kestrel/esc_bank.hpp"
 #include "kestrel_lcm/motor_command_t.hpp"
@@ -20,9 +27,19 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   const NodeSetup setup = loadNodeSetup("esc");
   const size_t n = setup.chain.nominal.rotorCount();
-  kestrel::EscBank bank(setup.chain.esc, n, setup.dt);
+  kestrel::EscBank bank(setup.chain.esc, setup.chain.esc_bank, n, setup.dt);
   LcmBus bus(setup.links, setup.vehicle);
   ros::Publisher telemetry = nh.advertise<std_msgs::Float64MultiArray>("esc/telemetry", 10);
+  ros::Publisher status = nh.advertise<std_msgs::String>("esc/status", 1, true);
+  auto say = [&](const std::string& text, bool warn) {
+    std_msgs::String m;
+    m.data = text;
+    status.publish(m);
+    if (warn) ROS_WARN("esc: %s", text.c_str());
+    else ROS_INFO("esc: %s", text.c_str());
+  };
+  say(std::string("ok, mode ") + kestrel::toString(setup.chain.esc_bank.mode), false);
+  bool tripped = false;
   int telemetry_every = static_cast<int>(0.02 / setup.dt);  // 50 Hz
 
   TickQueue<kestrel_lcm::rotor_thrust_setpoint_t> setpoints;
@@ -35,15 +52,29 @@ int main(int argc, char** argv) {
                                                       [&](const auto& m) { setpoints.put(m, next); });
   bus.subscribe<kestrel_lcm::rotor_feedback_t>("rotor_feedback", [&](const auto& m) { feedback.put(m, next); });
 
-  auto compute = [&](const kestrel_lcm::rotor_thrust_setpoint_t& sp, const kestrel_lcm::rotor_feedback_t& fb) {
+  // tick/t of the output: the setpoint's, or the feedback's when the watchdog
+  // runs the loops without a fresh setpoint.
+  auto compute = [&](const kestrel_lcm::rotor_thrust_setpoint_t& sp, const kestrel_lcm::rotor_feedback_t& fb,
+                     int64_t tick, double t) {
+    const double age = std::max(0.0, fb.t - sp.t);
     kestrel::RotorThrustSetpoint s;
     s.armed = sp.armed;
     s.thrust = toEigen(sp.thrust);
     Eigen::VectorXd speeds = toEigen(fb.speed);
     if (speeds.size() != static_cast<Eigen::Index>(n)) speeds = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-    const Eigen::VectorXd cmd = bank.update(s, speeds);
-    out.tick = sp.tick;
-    out.t = sp.t;
+    const Eigen::VectorXd cmd = bank.update(s, speeds, age);
+    if (bank.watchdogTripped() != tripped) {
+      tripped = bank.watchdogTripped();
+      if (tripped)
+        say("watchdog: no thrust setpoint for " + std::to_string(static_cast<int>(std::lround(age * 1000.0))) + " ms (timeout " +
+                std::to_string(static_cast<int>(setup.chain.esc_bank.watchdog_timeout_s * 1000.0)) + " ms), failsafe " +
+                kestrel::toString(setup.chain.esc_bank.failsafe),
+            true);
+      else
+        say("setpoints back, watchdog released", false);
+    }
+    out.tick = tick;
+    out.t = t;
     out.n = static_cast<int32_t>(n);
     out.command = toStd(cmd);
     out.speed_setpoint.resize(n);
@@ -73,7 +104,7 @@ int main(int argc, char** argv) {
       while (const auto* sp = setpoints.at(next)) {
         const auto* fb = feedback.at(next);
         if (!fb) break;
-        compute(*sp, *fb);
+        compute(*sp, *fb, sp->tick, sp->t);
         ++next;
         setpoints.dropBefore(next);
         feedback.dropBefore(next);
@@ -84,9 +115,19 @@ int main(int argc, char** argv) {
       while (!setpoints.empty()) {
         const int64_t k = setpoints.firstTick();
         const auto* fb = feedback.at(k) ? feedback.at(k) : feedback.latest();
-        if (fb) compute(*setpoints.at(k), *fb);
+        if (fb) compute(*setpoints.at(k), *fb, k, setpoints.at(k)->t);
         next = k + 1;
         setpoints.dropBefore(next);
+      }
+      // Watchdog: feedback keeps coming at 1 kHz; if the newest setpoint is
+      // older than the timeout, run the loops on it so the failsafe acts.
+      const auto* fb = feedback.latest();
+      const auto* sp = setpoints.latest();
+      if (fb && (!sp || fb->t - sp->t > setup.chain.esc_bank.watchdog_timeout_s) && fb->tick >= next) {
+        kestrel_lcm::rotor_thrust_setpoint_t none{};
+        const kestrel_lcm::rotor_thrust_setpoint_t& last = sp ? *sp : none;
+        compute(last, *fb, fb->tick, fb->t);
+        next = fb->tick + 1;
       }
       feedback.dropBefore(next);
     }

@@ -9,6 +9,7 @@
 #include "kestrel/attitude_control.hpp"
 #include "kestrel/in_process_chain.hpp"
 #include "kestrel/attitude_estimator.hpp"
+#include "kestrel/esc_bank.hpp"
 #include "kestrel/esc_speed_loop.hpp"
 #include "kestrel/flight_supervisor.hpp"
 #include "kestrel/mission.hpp"
@@ -30,6 +31,7 @@ struct ControllerConfig {
   kestrel::PdPositionParams position;
   double position_rate_hz{100.0};
   kestrel::EscSpeedParams esc;
+  kestrel::EscBankParams esc_bank;
   kestrel::PredictorParams predictor;  // mass, gravity, delays filled from vehicle and links
   kestrel::SupervisorParams supervisor;
 };

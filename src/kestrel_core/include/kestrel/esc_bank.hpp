@@ -1,6 +1,13 @@
-// One ESC speed loop per rotor: per-rotor thrust setpoints and measured
-// rotor speeds in, motor commands out.
+// The ESCs of a vehicle: one loop per rotor, per-rotor thrust setpoints and
+// measured rotor speeds in, motor commands out. Modes:
+//   open_loop: thrust -> command through the identified static map
+//              (w = sqrt(T / k_F), then the command map), as a stock ESC;
+//   speed:     the PI speed loop of EscSpeedLoop.
+// A watchdog cuts to the configured failsafe (motors stopped, or idle) when
+// the thrust setpoint is older than its timeout, and releases as soon as a
+// fresh setpoint arrives.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "kestrel/esc_speed_loop.hpp"
@@ -8,17 +15,39 @@
 
 namespace kestrel {
 
+enum class EscMode { kOpenLoop, kSpeed };
+enum class EscFailsafe { kStop, kIdle };
+const char* toString(EscMode m);
+const char* toString(EscFailsafe f);
+bool parseEscMode(const std::string& s, EscMode& m);
+bool parseEscFailsafe(const std::string& s, EscFailsafe& f);
+
+struct EscBankParams {
+  EscMode mode{EscMode::kSpeed};
+  double watchdog_timeout_s{0.05};
+  EscFailsafe failsafe{EscFailsafe::kStop};
+  void validate(ParamCheck& check) const;
+};
+
 class EscBank {
  public:
-  EscBank(const EscSpeedParams& p, size_t rotors, double dt) : loops_(rotors, EscSpeedLoop(p)), dt_(dt) {}
+  EscBank(const EscSpeedParams& loop, const EscBankParams& bank, size_t rotors, double dt);
 
-  Eigen::VectorXd update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& rotor_speeds);
+  // setpoint_age: how long ago the thrust setpoint was issued [s].
+  Eigen::VectorXd update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& rotor_speeds, double setpoint_age = 0.0);
   const std::vector<EscOutput>& outputs() const { return last_; }
+  bool watchdogTripped() const { return tripped_; }
+  const EscBankParams& params() const { return bank_; }
 
  private:
+  EscOutput openLoop(double thrust, bool armed) const;
+
+  EscSpeedParams loop_params_;
+  EscBankParams bank_;
   std::vector<EscSpeedLoop> loops_;
   std::vector<EscOutput> last_;
   double dt_;
+  bool tripped_{false};
 };
 
 }  // namespace kestrel

@@ -31,6 +31,7 @@ struct ChainConfig {
   PdPositionParams position;
   double position_rate_hz{100.0};
   EscSpeedParams esc;
+  EscBankParams esc_bank;
   PredictorParams predictor;
   SupervisorParams supervisor;
 };
