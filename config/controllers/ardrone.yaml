@@ -30,6 +30,8 @@ esc:                          # per-rotor speed loop (1 kHz)
   kp: 1.4                     # [n per rad/s]
   ki: 70.0                    # [n per rad]
   idle_command: 5.0
+  time_constant_up: 0.02          # identified motor lag: the speed loop's reference model
+  time_constant_down: 0.02
 predictor:                    # latency compensation (offboard)
   thrust_time_constant: 0.03
   attitude_time_constant: 0.06

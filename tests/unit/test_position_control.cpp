@@ -208,13 +208,12 @@ SpeedRun runStep(kestrel::EscSpeedLoop& esc, const kestrel::MotorModel& rotor, d
   return r;
 }
 
-// With the exact feed-forward the speed error e obeys (continuous time)
-//   tau e'' + (1 + 0.724 kp) e' + 0.724 ki e = 0,  e(0) = D, e'(0) = -(1 + 0.724 kp) D / tau,
-// i.e. e'' + 100.68 e' + 2534 e = 0 for kp = 1.4, ki = 70, tau = 0.02 s:
-// critically damped, lambda = 50.34 /s, e(t) = D (1 - lambda t) exp(-lambda t).
-// The PI zero makes it pass the setpoint once, by e^-2 = 13.5 % of the step
-// at t = 2 / lambda = 40 ms (about 2.6 % of the 396.6 rad/s setpoint).
-constexpr double kPiOvershoot = 0.1353352832366127;  // exp(-2)
+// The speed loop is two-degree-of-freedom: feed-forward through the
+// identified map plus a PI on (reference-model speed - measured speed). With
+// the ESC's identification equal to the motor (first-order, same map, same
+// lag) the motor follows the reference model exactly, the PI stays idle and a
+// step has no overshoot at all; with a wrong identification the PI removes
+// the offset (ModelMismatch below).
 
 TEST(EscSpeedLoop, ThrustStepOnFirstOrderMotor) {
   const kestrel::ChainConfig c = ardrone();
@@ -229,7 +228,7 @@ TEST(EscSpeedLoop, ThrustStepOnFirstOrderMotor) {
   const SpeedRun r = runStep(esc, rotor, w, 0.9, 0.5, k_F);  // to 396.56 rad/s
   EXPECT_LT(r.worst_after_200ms, 0.01) << "within 1 % of sqrt(0.9 / k_F) from 0.2 s on";
   EXPECT_LT(r.overshoot_of_sp, 0.05) << "peak above the setpoint, fraction of the setpoint";
-  EXPECT_NEAR(r.overshoot, kPiOvershoot, 0.01) << "fraction of the 72.8 rad/s step (closed form e^-2)";
+  EXPECT_LT(r.overshoot, 1e-9) << "fraction of the 72.8 rad/s step: none with an exact model";
   EXPECT_NEAR(r.final_speed, std::sqrt(0.9 / k_F), 1e-6 * std::sqrt(0.9 / k_F)) << "integral removes the offset";
 }
 
@@ -257,7 +256,7 @@ TEST(EscSpeedLoop, AntiWindupAfterSaturation) {
   const SpeedRun r = runStep(esc, rotor, w, 0.9, 0.5, k_F);
   EXPECT_LT(r.overshoot_of_sp, 0.05) << "dip below the setpoint, fraction of the setpoint";
   EXPECT_LT(r.worst_after_200ms, 0.01);
-  EXPECT_NEAR(r.overshoot, kPiOvershoot, 0.01) << "fraction of the 91.3 rad/s step, as without saturation";
+  EXPECT_LT(r.overshoot, 0.05) << "fraction of the 91.3 rad/s step";
 
   // Reference: the same 487.9 -> 396.56 step from a loop that was never saturated
   // (settled at the maximum speed through a feasible setpoint just below it).
@@ -267,6 +266,24 @@ TEST(EscSpeedLoop, AntiWindupAfterSaturation) {
   runStep(fresh, rotor, w2, t_max, 1.0, k_F);
   const SpeedRun ref = runStep(fresh, rotor, w2, 0.9, 0.5, k_F);
   EXPECT_NEAR(r.overshoot, ref.overshoot, 1e-3) << "saturation left no trace in the integral";
+}
+
+TEST(EscSpeedLoop, ModelMismatchIsCorrectedWithoutOvershoot) {
+  // The motor is 10 % weaker and 30 % slower than the ESC's identification.
+  const kestrel::ChainConfig c = ardrone();
+  kestrel::MotorParams truth = c.truth.motor;
+  truth.speed_per_command *= 0.9;
+  truth.speed_at_zero_command *= 0.9;
+  truth.time_constant_up *= 1.3;
+  truth.time_constant_down *= 1.3;
+  const kestrel::MotorModel rotor(truth);
+  const double k_F = c.esc.thrust_coefficient;
+  kestrel::EscSpeedLoop esc(c.esc);
+  double w = 0.0;
+  runStep(esc, rotor, w, 0.6, 1.0, k_F);
+  const SpeedRun r = runStep(esc, rotor, w, 0.9, 1.0, k_F);
+  EXPECT_LT(r.overshoot, 0.05) << "fraction of the step";
+  EXPECT_NEAR(r.final_speed, std::sqrt(0.9 / k_F), 1e-4 * std::sqrt(0.9 / k_F)) << "the PI removes the model error";
 }
 
 }  // namespace
