@@ -130,19 +130,7 @@ class SimulatorNode {
   }
 
   void advance() {
-    if (log_) {
-      kestrel_runner::TickRecord r;
-      r.tick = sim_.tick();
-      r.t = sim_.time();
-      r.position = sim_.state().position;
-      r.velocity = sim_.state().velocity;
-      r.attitude = sim_.state().attitude;
-      r.angular_velocity = sim_.state().angular_velocity;
-      r.rotor_speeds = sim_.rotorSpeeds();
-      r.motor_commands = commands_;
-      r.wind = world_.wind();
-      log_->write(r);
-    }
+    if (log_) log_->write(kestrel_runner::simulatorRecord(sim_, commands_, world_.wind()));
     world_.step(commands_);
   }
 

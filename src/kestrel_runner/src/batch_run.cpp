@@ -19,19 +19,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-TickRecord simRecord(const kestrel::Simulator& sim, const Eigen::VectorXd& commands, const Eigen::Vector3d& wind) {
-  TickRecord r;
-  r.tick = sim.tick();
-  r.t = sim.time();
-  r.position = sim.state().position;
-  r.velocity = sim.state().velocity;
-  r.attitude = sim.state().attitude;
-  r.angular_velocity = sim.state().angular_velocity;
-  r.rotor_speeds = sim.rotorSpeeds();
-  r.motor_commands = commands;
-  r.wind = wind;
-  return r;
-}
 
 }  // namespace
 
@@ -57,7 +44,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
     const kestrel::RigidBodyState before = sim.state();
     const int64_t tick = sim.tick();
     const double t = sim.time();
-    if (log) rec = simRecord(sim, Eigen::VectorXd(), chain.wind());
+    if (log) rec = simulatorRecord(sim, Eigen::VectorXd(), chain.wind());
     chain.step();
     const kestrel::PositionReference& ref = chain.position().supervisor().reference();
     const kestrel::AttitudeSetpoint& sp = chain.attitudeSetpoint();
@@ -143,7 +130,7 @@ BatchResult replay(const kestrel::VehicleParams& vehicle, const kestrel::Simulat
     while (row + 1 < times.size() && times[row + 1] <= sim.time() + 1e-12) ++row;
     for (size_t i = 0; i < n; ++i)
       commands[static_cast<Eigen::Index>(i)] = vehicle.motor.commandForSpeed(speeds[row][static_cast<Eigen::Index>(i)]);
-    if (log) log->write(simRecord(sim, commands, Eigen::Vector3d::Zero()));
+    if (log) log->write(simulatorRecord(sim, commands, Eigen::Vector3d::Zero()));
     sim.step(commands);
   }
   if (log) log->flush();

@@ -4,6 +4,20 @@
 
 namespace kestrel_runner {
 
+TickRecord simulatorRecord(const kestrel::Simulator& sim, const Eigen::VectorXd& commands, const Eigen::Vector3d& wind) {
+  TickRecord r;
+  r.tick = sim.tick();
+  r.t = sim.time();
+  r.position = sim.state().position;
+  r.velocity = sim.state().velocity;
+  r.attitude = sim.state().attitude;
+  r.angular_velocity = sim.state().angular_velocity;
+  r.rotor_speeds = sim.rotorSpeeds();
+  r.motor_commands = commands;
+  r.wind = wind;
+  return r;
+}
+
 TickLog::TickLog(const std::string& path, size_t rotors, bool controller_columns)
     : out_(path), rotors_(rotors), controller_(controller_columns) {
   if (!out_) return;

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "kestrel/simulator.hpp"
+
 namespace kestrel_runner {
 
 struct TickRecord {
@@ -28,6 +30,10 @@ struct TickRecord {
   double reference_yaw{0.0};
   Eigen::VectorXd thrust_setpoints;
 };
+
+// The simulator-side columns of the current tick (state before the step,
+// the commands applied over it, the wind).
+TickRecord simulatorRecord(const kestrel::Simulator& sim, const Eigen::VectorXd& commands, const Eigen::Vector3d& wind);
 
 class TickLog {
  public:
