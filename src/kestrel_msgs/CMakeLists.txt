@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(kestrel_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
-add_message_files(FILES FlightStatus.msg)
+add_message_files(FILES FlightStatus.msg EscTelemetry.msg)
 add_service_files(FILES GoTo.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

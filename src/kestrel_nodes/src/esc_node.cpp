@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <std_msgs/Float64MultiArray.h>
 #include <std_msgs/String.h>
 
 #include "kestrel/esc_bank.hpp"
+#include "kestrel_msgs/EscTelemetry.h"
 #include "kestrel_lcm/motor_command_t.hpp"
 #include "kestrel_lcm/rotor_feedback_t.hpp"
 #include "kestrel_lcm/rotor_thrust_setpoint_t.hpp"
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   const size_t n = setup.chain.nominal.rotorCount();
   kestrel::EscBank bank(setup.chain.esc, setup.chain.esc_bank, n, setup.dt);
   LcmBus bus(setup.links, setup.vehicle);
-  ros::Publisher telemetry = nh.advertise<std_msgs::Float64MultiArray>("esc/telemetry", 10);
+  ros::Publisher telemetry = nh.advertise<kestrel_msgs::EscTelemetry>("esc/telemetry", 10);
   ros::Publisher status = nh.advertise<std_msgs::String>("esc/status", 1, true);
   auto say = [&](const std::string& text, bool warn) {
     std_msgs::String m;
@@ -81,15 +81,17 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < n; ++i) out.speed_setpoint[i] = bank.outputs()[i].speed_setpoint;
     bus.publish("motor_command", out);
     have_out = true;
-    if (telemetry.getNumSubscribers() > 0 && sp.tick % telemetry_every == 0) {
-      // Layout: per rotor [thrust setpoint, speed setpoint, measured speed, command].
-      std_msgs::Float64MultiArray t;
-      for (size_t i = 0; i < n; ++i) {
-        t.data.push_back(s.thrust.size() == static_cast<Eigen::Index>(n) ? s.thrust[static_cast<Eigen::Index>(i)] : 0.0);
-        t.data.push_back(out.speed_setpoint[i]);
-        t.data.push_back(speeds[static_cast<Eigen::Index>(i)]);
-        t.data.push_back(out.command[i]);
-      }
+    if (telemetry.getNumSubscribers() > 0 && tick % telemetry_every == 0) {
+      kestrel_msgs::EscTelemetry t;
+      t.header.stamp = ros::Time(fb.t);
+      t.mode = kestrel::toString(setup.chain.esc_bank.mode);
+      t.armed = sp.armed;
+      t.watchdog_tripped = bank.watchdogTripped();
+      t.thrust_setpoint = sp.thrust;
+      t.speed_setpoint = out.speed_setpoint;
+      t.speed = fb.speed;
+      t.power = fb.power;
+      t.command = out.command;
       telemetry.publish(t);
     }
   };
