@@ -21,4 +21,4 @@ TEST(EmergencyStop, CutsMotorsInFlight) {
   EXPECT_FALSE(g.accepted) << "goto must be refused in emergency";
 }
 
-KESTREL_ROSTEST_MAIN("estop_test")
+int main(int argc, char** argv) { return runRosTests(argc, argv, "estop_test"); }

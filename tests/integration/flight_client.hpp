@@ -11,6 +11,7 @@
 #include <std_msgs/Float64MultiArray.h>
 #include <std_srvs/Trigger.h>
 
+#include <fstream>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -120,15 +121,21 @@ class FlightClient {
   std::vector<double> rotors_;
 };
 
-// gtest main for a ROS test node: async spinner, waits for the chain.
-#define KESTREL_ROSTEST_MAIN(node_name)                  \
-  int main(int argc, char** argv) {                      \
-    testing::InitGoogleTest(&argc, argv);                \
-    ros::init(argc, argv, node_name);                    \
-    ros::NodeHandle nh;                                  \
-    ros::AsyncSpinner spinner(2);                        \
-    spinner.start();                                     \
-    const int r = RUN_ALL_TESTS();                       \
-    ros::shutdown();                                     \
-    return r;                                            \
+// gtest main for a ROS test node: async spinner, all tests, then (when the
+// ~report_file parameter is set) the node's figures as JSON for scripts/bench.
+inline int runRosTests(int argc, char** argv, const char* node_name,
+                       const std::function<void(std::ostream&)>& report = nullptr) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, node_name);
+  ros::NodeHandle pnh("~");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int r = RUN_ALL_TESTS();
+  std::string path;
+  if (report && pnh.getParam("report_file", path) && !path.empty()) {
+    std::ofstream f(path);
+    report(f);
   }
+  ros::shutdown();
+  return r;
+}

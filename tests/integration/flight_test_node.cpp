@@ -95,19 +95,9 @@ TEST_F(Flight, D_LandStopsMotorsOnGround) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "flight_test");
-  ros::NodeHandle pnh("~");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int r = RUN_ALL_TESTS();
-  std::string report;
-  if (pnh.getParam("report_file", report) && !report.empty()) {
-    std::ofstream f(report);
+  return runRosTests(argc, argv, "flight_test", [](std::ostream& f) {
     f << "{\"hover_max_error_m\": " << figures.hover_max_error_m << ", \"step_settling_s\": " << figures.step_settling_s
       << ", \"step_overshoot_pct\": " << figures.step_overshoot_pct << ", \"step_final_error_m\": "
       << figures.step_final_error_m << "}\n";
-  }
-  ros::shutdown();
-  return r;
+  });
 }

@@ -57,15 +57,7 @@ TEST(Rates, FastChannelsAt1kHzWhileFlying) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "rates_test");
-  ros::NodeHandle pnh("~");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int r = RUN_ALL_TESTS();
-  std::string report;
-  if (pnh.getParam("report_file", report) && !report.empty()) {
-    std::ofstream f(report);
+  return runRosTests(argc, argv, "rates_test", [](std::ostream& f) {
     f << "{";
     bool first = true;
     for (const auto& kv : stats) {
@@ -73,7 +65,5 @@ int main(int argc, char** argv) {
       first = false;
     }
     f << "}\n";
-  }
-  ros::shutdown();
-  return r;
+  });
 }

@@ -27,7 +27,12 @@ void EscBankParams::validate(ParamCheck& check) const {
 }
 
 EscBank::EscBank(const EscSpeedParams& loop, const EscBankParams& bank, size_t rotors, double dt)
-    : loop_params_(loop), bank_(bank), loops_(rotors, EscSpeedLoop(loop)), last_(rotors), dt_(dt) {}
+    : loop_params_(loop),
+      bank_(bank),
+      loops_(rotors, EscSpeedLoop(loop)),
+      last_(rotors),
+      commands_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors))),
+      dt_(dt) {}
 
 EscOutput EscBank::openLoop(double thrust, bool armed) const {
   EscOutput o;
@@ -39,9 +44,9 @@ EscOutput EscBank::openLoop(double thrust, bool armed) const {
   return o;
 }
 
-Eigen::VectorXd EscBank::update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& speeds, double setpoint_age) {
+const Eigen::VectorXd& EscBank::update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& speeds,
+                                      double setpoint_age) {
   const Eigen::Index n = static_cast<Eigen::Index>(loops_.size());
-  Eigen::VectorXd cmd(n);
   tripped_ = setpoint_age > bank_.watchdog_timeout_s;
   const bool have = sp.thrust.size() == n;
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -56,9 +61,9 @@ Eigen::VectorXd EscBank::update(const RotorThrustSetpoint& sp, const Eigen::Vect
     } else {
       o = loops_[static_cast<size_t>(i)].update(have ? sp.thrust[i] : 0.0, speeds[i], sp.armed && have, dt_);
     }
-    cmd[i] = o.command;
+    commands_[i] = o.command;
   }
-  return cmd;
+  return commands_;
 }
 
 }  // namespace kestrel

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     s.thrust = toEigen(sp.thrust);
     Eigen::VectorXd speeds = toEigen(fb.speed);
     if (speeds.size() != static_cast<Eigen::Index>(n)) speeds = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-    const Eigen::VectorXd cmd = bank.update(s, speeds, age);
+    const Eigen::VectorXd& cmd = bank.update(s, speeds, age);
     if (bank.watchdogTripped() != tripped) {
       tripped = bank.watchdogTripped();
       if (tripped)

@@ -33,8 +33,10 @@ class EscBank {
  public:
   EscBank(const EscSpeedParams& loop, const EscBankParams& bank, size_t rotors, double dt);
 
-  // setpoint_age: how long ago the thrust setpoint was issued [s].
-  Eigen::VectorXd update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& rotor_speeds, double setpoint_age = 0.0);
+  // setpoint_age: how long ago the thrust setpoint was issued [s]. Returns
+  // the motor commands (kept in the bank: no allocation per tick).
+  const Eigen::VectorXd& update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& rotor_speeds,
+                                double setpoint_age = 0.0);
   const std::vector<EscOutput>& outputs() const { return last_; }
   bool watchdogTripped() const { return tripped_; }
   const EscBankParams& params() const { return bank_; }
@@ -46,6 +48,7 @@ class EscBank {
   EscBankParams bank_;
   std::vector<EscSpeedLoop> loops_;
   std::vector<EscOutput> last_;
+  Eigen::VectorXd commands_;
   double dt_;
   bool tripped_{false};
 };
