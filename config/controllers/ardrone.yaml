@@ -16,7 +16,7 @@ position:                     # PD + gravity compensation (offboard)
   max_down_accel: 5.0
   max_tilt_deg: 35.0
 esc:                          # per-rotor speed loop (1 kHz)
-  mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed)
+  mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed) | thrust (PI on estimated thrust)
   watchdog_timeout_s: 0.05    # no thrust setpoint for this long -> failsafe
   failsafe: stop              # stop (motors off) | idle
   # The ESC's own identification (static thrust test). It never reads the
@@ -30,8 +30,35 @@ esc:                          # per-rotor speed loop (1 kHz)
   kp: 1.4                     # [n per rad/s]
   ki: 70.0                    # [n per rad]
   idle_command: 5.0
-  time_constant_up: 0.02          # identified motor lag: the speed loop's reference model
+  time_constant_up: 0.02          # the speed loop's reference model (desired response)
   time_constant_down: 0.02
+  motor_time_constant: 0.02     # identified motor lag [s]: feed-forward inverts it along the reference
+  # Thrust mode (seed 004): thrust estimated online from rotor speed and
+  # electrical power, PI on it around the speed loop above. The ESC's own
+  # constants: torque_coefficient is identified with thrust_coefficient on a
+  # static thrust stand (zero airspeed); the blade and momentum constants
+  # are the propeller's data (radius, chord, lift slope: K = 1/2 N_b rho c
+  # R^2 C_la); the motor constants are a bench measurement (winding
+  # resistance, rotor inertia) and the ESC's own supply scaling.
+  thrust_model:
+    torque_coefficient: 1.7169e-7   # static k_M [N m s^2]
+    rotor_radius: 0.1               # [m]
+    air_density: 1.225              # [kg/m^3]
+    blade_lift_constant: 6.98e-4    # K [N per (rad/s * m/s)]
+    induced_power_factor: 1.15      # kappa
+    volts_per_command: 0.0222       # [V per command unit]
+    voltage_max: 11.1               # [V]
+    resistance: 1.0955949304        # [ohm]
+    friction: 1.0e-7                # [N m s/rad]
+    rotor_inertia: 1.85e-5          # [kg m^2]
+    filter_time_constant: 0.02      # H: two stages on the power residual and kinetic energy [s]
+    observer_time_constant: 0.1     # how fast the axial-velocity estimate follows the residual [s]
+    acceleration_gate: 0.3          # estimate held while |J_r w w_dot| (filtered) exceeds this [W]
+    axial_velocity_limit: 10.0      # [m/s]
+    min_speed: 100.0                # below: inflow estimate held [rad/s]
+    min_voltage: 1.0                # [V]
+    kp: 0.0                         # thrust PI [rad/s per N]
+    ki: 1000.0                      # [rad/s per N s]
 predictor:                    # latency compensation (offboard)
   thrust_time_constant: 0.03
   attitude_time_constant: 0.06

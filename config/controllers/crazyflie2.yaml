@@ -32,8 +32,9 @@ esc:                          # per-rotor speed loop (1 kHz)
   kp: 24.5307                   # [command per rad/s]: speed_per_command * kp = 1
   ki: 1635.38                   # [command per rad]: kp / motor time constant
   idle_command: 1000
-  time_constant_up: 0.015          # identified motor lag: the speed loop's reference model
+  time_constant_up: 0.015          # the speed loop's reference model (desired response)
   time_constant_down: 0.015
+  motor_time_constant: 0.015     # identified motor lag [s]: feed-forward inverts it along the reference
 predictor:                    # latency compensation (offboard)
   thrust_time_constant: 0.03
   attitude_time_constant: 0.06

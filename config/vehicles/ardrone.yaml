@@ -96,13 +96,17 @@ aerodynamics:
     max_gain: 1.5       # cap; Cheeseman-Bennett reaches it at h = 0.043 m
   axial_inflow:
     enabled: false
-    # c_ax [N per (rad/s * m/s)]: T_i = k_F w_i^2 - c_ax w_i v_ax,i.
-    # Seed 004's BEMT at fixed induced velocity gives dT/dV_c = -K w with
-    # K = 1/2 N_b rho c R^2 C_la = 6.98e-4; the induced velocity also adapts
-    # (momentum theory T = 2 rho A v_i (v_i + V_c), v_i = 3.27 m/s at hover),
-    # which linearised at hover gives
-    #   dT/dV_c = -2 rho A v_i K w_h / (K w_h + 4 rho A v_i) = -0.0867 N/(m/s),
-    # c_ax = 0.0867 / w_h = 2.29e-4: a 2 m/s climb (updraft) changes the hover
-    # thrust by -/+ 0.17 N = 21 %. (1e-4, i.e. ~9 % at 2 m/s, needs K about a
-    # third of the above: a narrower chord or a lower lift slope.)
-    coefficient: 2.29e-4
+    # Blade element closed with momentum theory (rotor_inflow.hpp, seed 004):
+    # T = a w^2 - K w (v_i + v_c), T = 2 rho A v_i (v_i + v_c),
+    # P = k_P w^3 + T (kappa v_i + v_c), with a and k_P set so that at zero
+    # airspeed T = k_F w^2 and P = k_M w^3 exactly (this file's k_F, k_M).
+    rotor_radius: 0.1           # R [m] (the propeller assumed above)
+    air_density: 1.225          # rho [kg/m^3], sea level
+    # K = 1/2 N_b rho c R^2 C_la = 0.5 * 2 * 1.225 * 0.01 * 0.1^2 * 5.7
+    blade_lift_constant: 6.98e-4
+    induced_power_factor: 1.15  # kappa, typical of small rotors
+    # Consequences at hover (w_h = 378.89 rad/s, T = 0.8216 N, v_i = 3.27 m/s;
+    # computed, not from the seeds): in a 2 m/s updraft at constant speed the
+    # thrust rises 18.5 % (to 0.973 N) and the shaft power 2.4 %; at 4 m/s
+    # 32.5 % and 4.2 %; climbing at 2 m/s the thrust falls 24 %. Induced power
+    # is 3.1 W of the 9.3 W static shaft power (figure of merit 0.29).

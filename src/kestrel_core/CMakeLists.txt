@@ -38,6 +38,12 @@ add_library(kestrel_core
   src/attitude_control.cpp
   src/position_control.cpp
   src/esc_speed_loop.cpp
+  src/esc_thrust_loop.cpp
+  src/rotor_inflow.cpp
+  src/rotor_thrust_estimator.cpp
+  src/rotor_test_stand.cpp
+  src/esc_stand_test.cpp
+  src/static_thrust_test.cpp
   src/predictor.cpp
   src/flight_supervisor.cpp
   src/mission.cpp

@@ -12,6 +12,7 @@
 
 #include "vehicle_yaml_fixture.hpp"
 #include "kestrel/aerodynamics.hpp"
+#include "kestrel/rotor_inflow.hpp"
 #include "kestrel/simulator.hpp"
 #include "kestrel/vehicle_params.hpp"
 #include "kestrel_config/config.hpp"
@@ -34,7 +35,7 @@ AeroParams allConfigured() {
   a.body_drag.coefficient = {0.03, 0.04, 0.02};
   a.ground_effect.rotor_radius = 0.1;
   a.ground_effect.max_gain = 1.5;
-  a.axial_inflow.coefficient = 2.3e-4;
+  a.axial_inflow.blade_lift_constant = 6.98e-4;
   return a;
 }
 
@@ -238,40 +239,46 @@ TEST(Aerodynamics, GroundEffectGainFormulaCapAndFarField) {
   EXPECT_NEAR(raised.ground_effect_gain[0], kestrel::groundEffectGain(p, 1.0), 1e-15);
 }
 
-TEST(Aerodynamics, AxialInflowUpdraftRaisesAndClimbLowersThrustByCOmegaV) {
+TEST(Aerodynamics, AxialInflowUpdraftRaisesAndClimbLowersThrust) {
   const kestrel::VehicleParams v = ardrone();
-  AeroParams a;
+  AeroParams a = v.aero;
   a.axial_inflow.enabled = true;
-  a.axial_inflow.coefficient = 2.3e-4;
-  const double w = 378.9;
+  const kestrel::RotorInflowModel rotor(
+      kestrel::inflowParams(a.axial_inflow, v.thrust_coefficient, v.torque_coefficient));
+  const double w = 378.89;
   const Eigen::VectorXd ws = Eigen::VectorXd::Constant(4, w);
   RigidBodyState s;
   s.position.z() = 5.0;
   const double t0 = freeThrust(v, w);
-  // Still air, hovering: no change.
+  // Still air, hovering: the static thrust k_F w^2.
   AeroOutput o = kestrel::computeAerodynamics(a, v, s, ws, Eigen::Vector3d::Zero(), 0.0);
-  for (Eigen::Index i = 0; i < 4; ++i) EXPECT_EQ(o.rotor_thrust[i], t0);
-  // 2 m/s updraft at constant rotor speed: +c_ax w 2.
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    EXPECT_NEAR(o.rotor_thrust[i], t0, 1e-12 * t0) << "rotor " << i + 1 << ": zero airspeed gives k_F w^2";
+    EXPECT_NEAR(o.rotor_inflow_torque[i], 0.0, 1e-15) << "and exactly k_M w^2 of torque";
+  }
+  // 2 m/s updraft at constant rotor speed: the rotor moves down through the air.
   o = kestrel::computeAerodynamics(a, v, s, ws, Eigen::Vector3d(0.0, 0.0, 2.0), 0.0);
-  for (Eigen::Index i = 0; i < 4; ++i)
-    EXPECT_NEAR(o.rotor_thrust[i] - t0, 2.3e-4 * w * 2.0, 1e-15) << "updraft, rotor " << i + 1 << ": expected +"
-                                                                 << 2.3e-4 * w * 2.0 << " N";
-  // 2 m/s climb in still air: -c_ax w 2.
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    EXPECT_NEAR(o.rotor_thrust[i], rotor.at(w, -2.0).thrust, 1e-15) << "updraft, rotor " << i + 1;
+    EXPECT_NEAR(o.rotor_thrust[i] / t0 - 1.0, 0.185, 0.002) << "+18.5 % (ardrone.yaml)";
+  }
+  // 2 m/s climb in still air.
   s.velocity = {0.0, 0.0, 2.0};
   o = kestrel::computeAerodynamics(a, v, s, ws, Eigen::Vector3d::Zero(), 0.0);
-  for (Eigen::Index i = 0; i < 4; ++i)
-    EXPECT_NEAR(t0 - o.rotor_thrust[i], 2.3e-4 * w * 2.0, 1e-15) << "climb, rotor " << i + 1;
-  EXPECT_NEAR((t0 - o.rotor_thrust[0]) / t0, 0.21, 0.01) << "21 % of the hover thrust (ardrone.yaml)";
+  for (Eigen::Index i = 0; i < 4; ++i) EXPECT_NEAR(o.rotor_thrust[i], rotor.at(w, 2.0).thrust, 1e-15) << "climb";
+  EXPECT_NEAR(1.0 - o.rotor_thrust[0] / t0, 0.24, 0.005) << "-24 % of the hover thrust (ardrone.yaml)";
   // Horizontal motion: no axial component for a level vehicle.
   s.velocity = {3.0, -2.0, 0.0};
   o = kestrel::computeAerodynamics(a, v, s, ws, Eigen::Vector3d::Zero(), 0.0);
-  for (Eigen::Index i = 0; i < 4; ++i) EXPECT_EQ(o.rotor_thrust[i], t0);
+  for (Eigen::Index i = 0; i < 4; ++i) EXPECT_NEAR(o.rotor_thrust[i], t0, 1e-12 * t0);
   // A roll rate moves the side hubs up and down: r_i x omega enters v_ax,i.
   s.velocity.setZero();
   s.angular_velocity = {1.0, 0.0, 0.0};  // left rotor (y = +0.18) goes up at 0.18 m/s
   o = kestrel::computeAerodynamics(a, v, s, ws, Eigen::Vector3d::Zero(), 0.0);
-  EXPECT_NEAR(o.rotor_thrust[3], t0 - 2.3e-4 * w * 0.18, 1e-15) << "rotor 4 rising";
-  EXPECT_NEAR(o.rotor_thrust[1], t0 + 2.3e-4 * w * 0.18, 1e-15) << "rotor 2 sinking";
+  EXPECT_NEAR(o.rotor_thrust[3], rotor.at(w, 0.18).thrust, 1e-15) << "rotor 4 rising";
+  EXPECT_NEAR(o.rotor_thrust[1], rotor.at(w, -0.18).thrust, 1e-15) << "rotor 2 sinking";
+  EXPECT_LT(o.rotor_thrust[3], t0);
+  EXPECT_GT(o.rotor_thrust[1], t0);
   // Fast climb: clamped at zero, never negative.
   s.angular_velocity.setZero();
   s.velocity = {0.0, 0.0, 50.0};
@@ -279,11 +286,11 @@ TEST(Aerodynamics, AxialInflowUpdraftRaisesAndClimbLowersThrustByCOmegaV) {
   for (Eigen::Index i = 0; i < 4; ++i) EXPECT_EQ(o.rotor_thrust[i], 0.0);
 }
 
-// Power balance of axial inflow: a rotor climbing at v_ax relative to the air
-// does work T v_ax on it, so its aerodynamic torque grows by T v_ax / w (and
-// shrinks in an updraft). That is what lets an ESC see an updraft in the
-// electrical power at constant rotor speed.
-TEST(Aerodynamics, AxialInflowTorqueIsThrustTimesInflowOverSpeed) {
+// Power balance of axial inflow: the aerodynamic torque beyond k_M w^2 is the
+// inflow model's shaft power over w, less the static k_M w^2. It grows in an
+// updraft and shrinks climbing, which is what lets an ESC see an updraft in
+// the electrical power at constant rotor speed.
+TEST(Aerodynamics, AxialInflowTorqueIsTheModelsPowerOverSpeed) {
   kestrel::VehicleParams v = ardrone();
   const Eigen::VectorXd speeds = Eigen::VectorXd::Constant(4, 380.0);
   kestrel::RigidBodyState s;
@@ -292,39 +299,54 @@ TEST(Aerodynamics, AxialInflowTorqueIsThrustTimesInflowOverSpeed) {
   kestrel::AeroOutput off = kestrel::computeAerodynamics(v.aero, v, s, speeds, Eigen::Vector3d::Zero(), 0.0);
   EXPECT_EQ(off.rotor_inflow_torque.cwiseAbs().maxCoeff(), 0.0) << "axial inflow off: no extra torque";
   v.aero.axial_inflow.enabled = true;
+  const kestrel::RotorInflowModel rotor(
+      kestrel::inflowParams(v.aero.axial_inflow, v.thrust_coefficient, v.torque_coefficient));
   for (const double wind_z : {0.0, 3.5}) {  // climb 1.5 m/s in still air; 2 m/s updraft relative
     const kestrel::AeroOutput on = kestrel::computeAerodynamics(v.aero, v, s, speeds, Eigen::Vector3d(0, 0, wind_z), 0.0);
     const double v_ax = 1.5 - wind_z;
     for (int i = 0; i < 4; ++i) {
-      EXPECT_NEAR(on.rotor_inflow_torque[i], on.rotor_thrust[i] * v_ax / 380.0, 1e-15) << "rotor " << i;
-      EXPECT_EQ(on.rotor_inflow_torque[i] > 0.0, v_ax > 0.0) << "climb: more torque; updraft: less";
+      EXPECT_NEAR(on.rotor_inflow_torque[i], rotor.at(380.0, v_ax).power / 380.0 - v.torque_coefficient * 380.0 * 380.0,
+                  1e-15)
+          << "rotor " << i;
+      EXPECT_EQ(on.rotor_inflow_torque[i] < 0.0, v_ax > 0.0) << "climb: less torque; updraft: more";
     }
   }
 }
 
-TEST(Aerodynamics, UpdraftLowersElectricalPowerAndEnergyBalances) {
+TEST(Aerodynamics, UpdraftRaisesElectricalPowerAndEnergyBalances) {
   // Electromechanical motors at a constant command on the rig (translation
   // locked, so the vehicle is held in the updraft). Steady state:
-  //   P_elec = i^2 R + b w^2 + k_M w^3 + T v_ax   (per rotor).
+  //   P_elec = i^2 R + b w^2 + P_aero(w, v_ax)   (per rotor).
   kestrel::VehicleParams v = ardrone();
   v.motor.type = kestrel::MotorType::kElectromechanical;
   v.aero.axial_inflow.enabled = true;
   v.syncMotorLoad();
+  const kestrel::RotorInflowModel rotor(
+      kestrel::inflowParams(v.aero.axial_inflow, v.thrust_coefficient, v.torque_coefficient));
   kestrel::SimulatorOptions o;
   o.constrained_rig = true;
   o.initial_position = {0, 0, 1};
   const Eigen::VectorXd cmd = Eigen::VectorXd::Constant(4, 368.0);  // about hover
-  double power_still = 0.0;
+  double power_still = 0.0, speed_still = 0.0, thrust_still = 0.0;
   for (const double updraft : {0.0, 2.0}) {
     kestrel::Simulator sim(v, o);
     for (int k = 0; k < 3000; ++k) sim.step(cmd, Eigen::Vector3d(0, 0, updraft));
     const double w = sim.rotorSpeeds()[0], i = sim.rotorCurrent()[0], p = sim.rotorElectricalPower()[0];
-    const double t = sim.rotorThrusts()[0];
     const auto& e = v.motor.electromechanical;
-    const double balance = i * i * e.resistance + e.friction * w * w + v.torque_coefficient * w * w * w + t * (-updraft);
+    // The motor sees the inflow torque of the tick before: steady, so equal.
+    const double balance = i * i * e.resistance + e.friction * w * w + rotor.at(w, -updraft).power;
     EXPECT_NEAR(p, balance, 1e-6 * p) << "energy balance in a " << updraft << " m/s updraft";
-    if (updraft == 0.0) power_still = p;
-    else EXPECT_LT(p, 0.95 * power_still) << "the updraft must show in the electrical power";
+    if (updraft == 0.0) {
+      power_still = p;
+      speed_still = w;
+      thrust_still = sim.rotorThrusts()[0];
+    } else {
+      // The heavier aerodynamic load slows the rotor at the same command; the
+      // thrust still rises, and the ESC sees both in speed and power.
+      EXPECT_LT(w, speed_still - 1.0) << "rad/s";
+      EXPECT_GT(sim.rotorThrusts()[0], 1.1 * thrust_still) << "N";
+      EXPECT_NE(p, power_still);
+    }
   }
 }
 
@@ -394,7 +416,8 @@ TEST(AeroConfig, ShippedCoefficientsLoadAllOff) {
   EXPECT_DOUBLE_EQ(v.aero.ground_effect.rotor_radius, 0.1);
   EXPECT_DOUBLE_EQ(v.aero.ground_effect.max_gain, 1.5);
   EXPECT_FALSE(v.aero.axial_inflow.enabled);
-  EXPECT_DOUBLE_EQ(v.aero.axial_inflow.coefficient, 2.29e-4);
+  EXPECT_DOUBLE_EQ(v.aero.axial_inflow.blade_lift_constant, 6.98e-4);
+  EXPECT_DOUBLE_EQ(v.aero.axial_inflow.induced_power_factor, 1.15);
 }
 
 TEST(AeroConfig, MissingBlockMeansOffAndEnabledSwitchesOn) {
@@ -421,8 +444,11 @@ TEST(AeroConfig, BadValuesAreRefusedWithTheField) {
   EXPECT_NE(e.find("aerodynamics.body_drag.coefficient[1]"), std::string::npos) << e;
   e = loadError(shippedWith("coefficient: [0.031, 0.031, 0.022]", "coefficient: 0.03"));
   EXPECT_NE(e.find("aerodynamics.body_drag.coefficient"), std::string::npos) << e;
-  e = loadError(shippedWith("coefficient: 2.29e-4", "coefficient: .nan"));
-  EXPECT_NE(e.find("aerodynamics.axial_inflow.coefficient"), std::string::npos) << e;
+  e = loadError(shippedWith("blade_lift_constant: 6.98e-4", "blade_lift_constant: .nan"));
+  EXPECT_NE(e.find("aerodynamics.axial_inflow.blade_lift_constant"), std::string::npos) << e;
+  e = loadError(shippedWith("induced_power_factor: 1.15", "induced_power_factor: 9.0"));
+  EXPECT_NE(e.find("aerodynamics.axial_inflow.induced_power_factor"), std::string::npos) << e;
+  EXPECT_NE(e.find("[1, 3]"), std::string::npos) << "names the limit: " << e;
   e = loadError(shippedWith("  ground_effect:\n    enabled: false", "  ground_effect:\n    enabled: maybe"));
   EXPECT_NE(e.find("aerodynamics.ground_effect.enabled"), std::string::npos) << e;
   e = loadError(shippedWith("  axial_inflow:", "  axial_infow:"));

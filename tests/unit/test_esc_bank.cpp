@@ -43,7 +43,7 @@ TEST(EscBank, OpenLoopUsesTheSeed002MapAndSettlesOnTheThrust) {
   const kestrel_config::ControllerConfig c = ardroneControllers(v);
   EscBankParams p = c.esc_bank;
   p.mode = kestrel::EscMode::kOpenLoop;
-  EscBank esc(c.esc, p, 4, 1e-3);
+  EscBank esc(c.esc, c.esc_thrust, p, 4, 1e-3);
   const double thrust = 0.82;
   const Eigen::VectorXd cmd = esc.update(setpoint(thrust), Eigen::VectorXd::Zero(4));
   EXPECT_NEAR(cmd[0], 1.3812 * std::sqrt(thrust / 5.7231e-6) - 173.895, 0.05) << "seed 002 eq. 24";
@@ -61,7 +61,7 @@ TEST(EscBank, WatchdogTripsAtTheTimeoutAndReleasesOnAFreshSetpoint) {
   for (const auto failsafe : {kestrel::EscFailsafe::kStop, kestrel::EscFailsafe::kIdle}) {
     EscBankParams p = c.esc_bank;
     p.failsafe = failsafe;
-    EscBank esc(c.esc, p, 4, 1e-3);
+    EscBank esc(c.esc, c.esc_thrust, p, 4, 1e-3);
     const Eigen::VectorXd speeds = Eigen::VectorXd::Constant(4, 380.0);
     const double fresh = esc.update(setpoint(0.82), speeds, 0.0)[0];
     EXPECT_GT(fresh, 300.0);

@@ -8,7 +8,7 @@
 #include "kestrel/aerodynamics.hpp"
 #include "kestrel/motion_capture.hpp"
 #include "kestrel/motor_model.hpp"
-#include "kestrel/motor_model.hpp"
+#include "kestrel/rotor_inflow.hpp"
 #include "kestrel/simulator.hpp"
 #include "kestrel_config/config.hpp"
 
@@ -380,18 +380,23 @@ TEST(Simulator, ElectromechanicalMotorsReportPowerCurrentAndVoltage) {
 
 TEST(Simulator, ThrustsComeFromTheAerodynamics) {
   // Axial inflow on, hovering at the hover speed in a 2 m/s updraft: each rotor
-  // gives k_F w^2 + c_ax w 2, and the vehicle accelerates upwards by their excess.
+  // gives the inflow model's thrust at v_c = -2 m/s, and the vehicle
+  // accelerates upwards by their excess.
   kestrel::VehicleParams v = idealArdrone();
   v.aero.axial_inflow.enabled = true;
-  v.aero.axial_inflow.coefficient = 2.29e-4;
+  const kestrel::RotorInflowModel rotor(
+      kestrel::inflowParams(v.aero.axial_inflow, v.thrust_coefficient, v.torque_coefficient));
   SimulatorOptions o;
   o.initial_position = {0.0, 0.0, 10.0};
   Simulator sim(v, o);
   const double w_h = v.hoverRotorSpeed();
   sim.step(Eigen::VectorXd::Constant(4, v.motor.commandForSpeed(w_h)), Eigen::Vector3d(0.0, 0.0, 2.0));
-  const double extra = 2.29e-4 * sim.rotorSpeeds()[0] * 2.0;
-  for (Eigen::Index r = 0; r < 4; ++r)
-    EXPECT_NEAR(sim.rotorThrusts()[r], v.thrust_coefficient * w_h * w_h + extra, 1e-9) << "rotor " << r + 1;
+  // Applied over the tick: the start-of-tick state (at rest, so v_c = -2 m/s)
+  // and the rotor speed the ideal motors reached.
+  const double thrust = rotor.at(sim.rotorSpeeds()[0], -2.0).thrust;
+  for (Eigen::Index r = 0; r < 4; ++r) EXPECT_NEAR(sim.rotorThrusts()[r], thrust, 1e-12) << "rotor " << r + 1;
+  const double extra = thrust - v.thrust_coefficient * w_h * w_h;
+  EXPECT_GT(extra, 0.15) << "N per rotor";
   EXPECT_NEAR(sim.wrench().force_body.z(), sim.rotorThrusts().sum(), 1e-15);
   EXPECT_NEAR(sim.imu().specific_force.z(), (v.mass * v.gravity + 4.0 * extra) / v.mass, 1e-2)
       << "the accelerometer sees the extra thrust (less as it starts to climb)";

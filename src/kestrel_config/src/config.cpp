@@ -84,6 +84,48 @@ void readVehicleMotor(const Reader& r, const YAML::Node& n, kestrel::MotorParams
   }
 }
 
+// The blade-element/momentum constants of a rotor (vehicle aerodynamics and
+// the thrust-control ESC share the block's layout); required when `needed`.
+template <typename Block>
+void readInflowConstants(const Reader& r, const YAML::Node& b, const std::string& f, bool needed, Block& out) {
+  auto read = [&](const char* key, double& v) {
+    if (needed || hasKey(b, key)) v = r.number(b, key, f + "." + key);
+  };
+  read("rotor_radius", out.rotor_radius);
+  read("air_density", out.air_density);
+  read("blade_lift_constant", out.blade_lift_constant);
+  read("induced_power_factor", out.induced_power_factor);
+}
+
+void readEscThrustModel(const Reader& r, const YAML::Node& esc, double thrust_coefficient,
+                        kestrel::EscThrustParams& t) {
+  const std::string f = "esc.thrust_model";
+  const YAML::Node b = knownMap(r, esc, "thrust_model", f,
+                                {"torque_coefficient", "rotor_radius", "air_density", "blade_lift_constant",
+                                 "induced_power_factor", "volts_per_command", "voltage_max", "resistance", "friction",
+                                 "rotor_inertia", "filter_time_constant", "observer_time_constant", "acceleration_gate",
+                                 "axial_velocity_limit", "min_speed",
+                                 "min_voltage", "kp", "ki"});
+  kestrel::RotorThrustEstimatorParams& e = t.estimator;
+  e.rotor.thrust_coefficient = thrust_coefficient;  // one identified k_F for every mode
+  e.rotor.torque_coefficient = r.number(b, "torque_coefficient", f + ".torque_coefficient");
+  readInflowConstants(r, b, f, true, e.rotor);
+  kestrel::EscPowerModelParams& m = e.motor;
+  m.volts_per_command = r.number(b, "volts_per_command", f + ".volts_per_command");
+  m.voltage_max = r.number(b, "voltage_max", f + ".voltage_max");
+  m.resistance = r.number(b, "resistance", f + ".resistance");
+  m.friction = r.number(b, "friction", f + ".friction");
+  m.rotor_inertia = r.number(b, "rotor_inertia", f + ".rotor_inertia");
+  e.filter_time_constant = r.number(b, "filter_time_constant", f + ".filter_time_constant");
+  e.observer_time_constant = r.number(b, "observer_time_constant", f + ".observer_time_constant");
+  e.acceleration_gate = r.number(b, "acceleration_gate", f + ".acceleration_gate");
+  e.axial_velocity_limit = r.number(b, "axial_velocity_limit", f + ".axial_velocity_limit", e.axial_velocity_limit);
+  e.min_speed = r.number(b, "min_speed", f + ".min_speed", e.min_speed);
+  e.min_voltage = r.number(b, "min_voltage", f + ".min_voltage", e.min_voltage);
+  t.kp = r.number(b, "kp", f + ".kp");
+  t.ki = r.number(b, "ki", f + ".ki");
+}
+
 void readAerodynamics(const Reader& r, const YAML::Node& y, kestrel::AeroParams& a) {
   if (!hasKey(y, "aerodynamics")) return;  // every effect off
   const YAML::Node n =
@@ -112,10 +154,10 @@ void readAerodynamics(const Reader& r, const YAML::Node& y, kestrel::AeroParams&
   }
   if (hasKey(n, "axial_inflow")) {
     const std::string f = "aerodynamics.axial_inflow";
-    const YAML::Node b = knownMap(r, n, "axial_inflow", f, {"enabled", "coefficient"});
+    const YAML::Node b = knownMap(r, n, "axial_inflow", f,
+                                  {"enabled", "rotor_radius", "air_density", "blade_lift_constant", "induced_power_factor"});
     a.axial_inflow.enabled = readFlag(r, b, "enabled", f + ".enabled");
-    if (a.axial_inflow.enabled || hasKey(b, "coefficient"))
-      a.axial_inflow.coefficient = r.number(b, "coefficient", f + ".coefficient");
+    readInflowConstants(r, b, f, a.axial_inflow.enabled, a.axial_inflow);
   }
 }
 
@@ -217,6 +259,7 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   const YAML::Node esc = r.node(y, "esc", "esc");
   c.esc.thrust_coefficient = r.number(esc, "thrust_coefficient", "esc.thrust_coefficient");
   readMotorMap(r, esc, "esc", c.esc.command_map);
+  c.esc.motor_time_constant = r.number(esc, "motor_time_constant", "esc.motor_time_constant");
   c.esc.kp = r.number(esc, "kp", "esc.kp");
   c.esc.ki = r.number(esc, "ki", "esc.ki");
   c.esc.idle_command = r.number(esc, "idle_command", "esc.idle_command");
@@ -224,7 +267,14 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   if (esc.IsMap() && esc["mode"]) {
     const std::string mode = r.text(esc, "mode", "esc.mode");
     if (!kestrel::parseEscMode(mode, c.esc_bank.mode))
-      throw ConfigError(path + ": field 'esc.mode' must be open_loop or speed (got '" + mode + "')");
+      throw ConfigError(path + ": field 'esc.mode' must be open_loop, speed or thrust (got '" + mode + "')");
+  }
+  if (esc.IsMap() && esc["thrust_model"]) {
+    readEscThrustModel(r, esc, c.esc.thrust_coefficient, c.esc_thrust);
+    c.esc_thrust.validate(chk);
+    c.esc_thrust_model = true;
+  } else if (c.esc_bank.mode == kestrel::EscMode::kThrust) {
+    throw ConfigError(path + ": missing field 'esc.thrust_model' (needed by esc.mode thrust)");
   }
   if (esc.IsMap() && esc["failsafe"]) {
     const std::string fs = r.text(esc, "failsafe", "esc.failsafe");
@@ -321,6 +371,8 @@ kestrel::ChainConfig loadChain(const std::string& vehicle_file, const std::strin
   c.position_rate_hz = ctl.position_rate_hz;
   c.esc = ctl.esc;
   c.esc_bank = ctl.esc_bank;
+  c.esc_thrust = ctl.esc_thrust;
+  c.esc_thrust_model = ctl.esc_thrust_model;
   c.predictor = ctl.predictor;
   c.supervisor = ctl.supervisor;
   return c;

@@ -126,6 +126,13 @@ Scenario loadScenario(const std::string& path) {
       throw ConfigError(path + ": field 'scenario.motor_type' must be ideal, first_order or electromechanical (got '" +
                         type + "')");
   }
+  if (r.has(sc, "esc_mode")) {
+    const std::string mode = r.text(sc, "esc_mode", "scenario.esc_mode");
+    if (!kestrel::parseEscMode(mode, s.chain.esc_bank.mode))
+      throw ConfigError(path + ": field 'scenario.esc_mode' must be open_loop, speed or thrust (got '" + mode + "')");
+    if (s.chain.esc_bank.mode == kestrel::EscMode::kThrust && !s.chain.esc_thrust_model)
+      throw ConfigError(path + ": field 'scenario.esc_mode' thrust needs 'esc.thrust_model' in " + controllers);
+  }
   if (r.has(sc, "aerodynamics")) {
     // Switches effects on or off; coefficients come from the vehicle file.
     const YAML::Node a = sc["aerodynamics"];

@@ -3,17 +3,35 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kestrel/rotor_inflow.hpp"
 #include "kestrel/vehicle_params.hpp"
 
 namespace kestrel {
 
-void AeroParams::validate(ParamCheck& check) const {
+RotorInflowParams inflowParams(const AxialInflowParams& p, double thrust_coefficient, double torque_coefficient) {
+  RotorInflowParams r;
+  r.thrust_coefficient = thrust_coefficient;
+  r.torque_coefficient = torque_coefficient;
+  r.rotor_radius = p.rotor_radius;
+  r.air_density = p.air_density;
+  r.blade_lift_constant = p.blade_lift_constant;
+  r.induced_power_factor = p.induced_power_factor;
+  return r;
+}
+
+void AeroParams::validate(ParamCheck& check, double thrust_coefficient, double torque_coefficient) const {
   check.inRange("aerodynamics.rotor_drag.coefficient", rotor_drag.coefficient, 0.0, 1.0);
   for (int k = 0; k < 3; ++k)
     check.inRange("aerodynamics.body_drag.coefficient[" + std::to_string(k) + "]", body_drag.coefficient[k], 0.0, 100.0);
   check.inRange("aerodynamics.ground_effect.rotor_radius", ground_effect.rotor_radius, 1e-3, 10.0);
   check.inRange("aerodynamics.ground_effect.max_gain", ground_effect.max_gain, 1.0, 10.0);
-  check.inRange("aerodynamics.axial_inflow.coefficient", axial_inflow.coefficient, 0.0, 1.0);
+  // k_F and k_M are the vehicle's fields, checked (and reported) there; the
+  // consistency of the rotor with them matters only when the effect is on.
+  const RotorInflowParams r = inflowParams(axial_inflow, thrust_coefficient, torque_coefficient);
+  if (axial_inflow.enabled && thrust_coefficient > 0.0 && torque_coefficient > 0.0)
+    r.validate(check, "aerodynamics.axial_inflow", "thrust_coefficient", "torque_coefficient");
+  else
+    r.validateRotor(check, "aerodynamics.axial_inflow");
 }
 
 double groundEffectGain(const GroundEffectParams& p, double height) {
@@ -32,6 +50,9 @@ void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, c
   out.force_body.setZero();
   out.torque_body.setZero();
   const Eigen::Matrix3d rot = state.attitude.toRotationMatrix();  // body -> world
+  const bool inflow = aero.axial_inflow.enabled;
+  const RotorInflowModel rotor(
+      inflowParams(aero.axial_inflow, vehicle.thrust_coefficient, vehicle.torque_coefficient));
   out.air_velocity_body = rot.transpose() * (state.velocity - wind_world);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector3d& r = vehicle.rotors[static_cast<size_t>(i)].position;
@@ -42,9 +63,10 @@ void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, c
       continue;
     }
     const Eigen::Vector3d v_hub = out.air_velocity_body + state.angular_velocity.cross(r);
-    if (aero.axial_inflow.enabled) {
-      thrust = std::max(0.0, thrust - aero.axial_inflow.coefficient * w * v_hub.z());
-      if (w > 1e-6) out.rotor_inflow_torque[i] = thrust * v_hub.z() / w;
+    if (inflow) {
+      const RotorAxialFlow f = rotor.at(w, v_hub.z());
+      thrust = f.thrust;
+      out.rotor_inflow_torque[i] = f.torque - vehicle.torque_coefficient * w * w;
     }
     if (aero.ground_effect.enabled) {
       const double h = (state.position + rot * r).z() - ground_height;

@@ -22,7 +22,7 @@ InProcessChain::InProcessChain(const ChainConfig& c)
                 static_cast<int>(std::lround(1.0 / (c.position_rate_hz * c.sim.dt)))),
       uplink_(static_cast<size_t>(std::lround(c.uplink_delay_s / c.sim.dt)), AttitudeSetpoint{}),
       attitude_(c.nominal, c.estimator, c.attitude, c.sim.dt),
-      esc_(c.esc, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {}
+      esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {}
 
 void InProcessChain::step() {
   const SensorFrame& f = world_.sense();
@@ -31,7 +31,7 @@ void InProcessChain::step() {
   predictor_.addCommand(setpoint_);
   const AttitudeSetpoint& arrived = uplink_.push(setpoint_);
   thrusts_ = attitude_.update(f.imu, arrived);
-  commands_ = esc_.update(thrusts_, f.rotor_speed);
+  commands_ = esc_.update(thrusts_, f.rotor_speed, 0.0, &f.rotor_power);
   world_.step(commands_);
 }
 

@@ -31,7 +31,7 @@ VehicleParams perturbTruth(const VehicleParams& nominal, const TruthPerturbation
   t.motor.electromechanical.back_emf_constant /= f.motor_speed_gain;
   t.motor.electromechanical.speed_max *= f.motor_speed_gain;
   t.aero.rotor_drag.coefficient *= f.rotor_aerodynamics;
-  t.aero.axial_inflow.coefficient *= f.rotor_aerodynamics;
+  t.aero.axial_inflow.blade_lift_constant *= f.rotor_aerodynamics;
   t.syncMotorLoad();
   return t;
 }

@@ -58,7 +58,7 @@ ParamCheck VehicleParams::validate() const {
   // The motor is checked with its load taken from this vehicle (what the
   // simulator runs), so a stale copy in motor.load_* does not matter here.
   motorWithLoad().validate(c);
-  aero.validate(c);
+  aero.validate(c, thrust_coefficient, torque_coefficient);
   if (c.ok() && rotors.size() >= 4) {
     const double max_total = maxRotorThrust() * static_cast<double>(rotors.size());
     if (max_total <= mass * gravity)

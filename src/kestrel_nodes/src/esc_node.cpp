@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   const NodeSetup setup = loadNodeSetup("esc");
   const size_t n = setup.chain.nominal.rotorCount();
-  kestrel::EscBank bank(setup.chain.esc, setup.chain.esc_bank, n, setup.dt);
+  kestrel::EscBank bank(setup.chain.esc, setup.chain.esc_thrust, setup.chain.esc_bank, n, setup.dt);
   LcmBus bus(setup.links, setup.vehicle);
   ros::Publisher telemetry = nh.advertise<kestrel_msgs::EscTelemetry>("esc/telemetry", 10);
   ros::Publisher status = nh.advertise<std_msgs::String>("esc/status", 1, true);
@@ -62,7 +62,9 @@ int main(int argc, char** argv) {
     s.thrust = toEigen(sp.thrust);
     Eigen::VectorXd speeds = toEigen(fb.speed);
     if (speeds.size() != static_cast<Eigen::Index>(n)) speeds = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-    const Eigen::VectorXd& cmd = bank.update(s, speeds, age);
+    Eigen::VectorXd power = toEigen(fb.power);
+    if (power.size() != static_cast<Eigen::Index>(n)) power = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+    const Eigen::VectorXd& cmd = bank.update(s, speeds, age, &power);
     if (bank.watchdogTripped() != tripped) {
       tripped = bank.watchdogTripped();
       if (tripped)

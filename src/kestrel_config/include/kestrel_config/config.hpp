@@ -32,6 +32,8 @@ struct ControllerConfig {
   double position_rate_hz{100.0};
   kestrel::EscSpeedParams esc;
   kestrel::EscBankParams esc_bank;
+  kestrel::EscThrustParams esc_thrust;  // thrust mode (esc.thrust_model)
+  bool esc_thrust_model{false};         // esc.thrust_model given
   kestrel::PredictorParams predictor;  // mass, gravity, delays filled from vehicle and links
   kestrel::SupervisorParams supervisor;
 };

@@ -12,10 +12,12 @@
 //       g_i = 1 / (1 - (R_rotor / (4 h_i))^2),  capped at max_gain,
 //     h_i = world height of rotor i's hub above the ground plane (tilt of the
 //     disc is ignored); g_i = max_gain where the formula exceeds it or h_i <= R/4.
-// (d) axial inflow (inflow damping): T_i = k_F w_i^2 - c_ax w_i v_ax,i,
-//     v_ax,i = v_rel,i,z (positive climbing relative to the air), T_i >= 0:
-//     an updraft raises the thrust at constant rotor speed, a climb lowers it.
-// Thrust of rotor i: T_i = g_i * max(0, k_F w_i^2 - c_ax w_i v_ax,i), along body +z.
+// (d) axial inflow: thrust and shaft power of rotor i from the blade-element
+//     and momentum model of RotorInflowModel (rotor_inflow.hpp) at
+//     v_ax,i = v_rel,i,z (positive climbing relative to the air): an updraft
+//     raises thrust and torque at constant rotor speed, a climb lowers them;
+//     at zero axial speed they are exactly k_F w^2 and k_M w^2.
+// Thrust of rotor i: T_i = g_i * T_inflow(w_i, v_ax,i), along body +z.
 #pragma once
 #include <Eigen/Core>
 
@@ -25,6 +27,7 @@
 namespace kestrel {
 
 struct VehicleParams;
+struct RotorInflowParams;
 
 struct RotorDragParams {
   bool enabled{false};
@@ -44,7 +47,12 @@ struct GroundEffectParams {
 
 struct AxialInflowParams {
   bool enabled{false};
-  double coefficient{0.0};  // c_ax [N per (rad/s * m/s)]
+  // The rotor's blade-element and momentum constants (RotorInflowParams
+  // without k_F, k_M, which are the vehicle's).
+  double rotor_radius{0.1};            // R [m]
+  double air_density{1.225};           // rho [kg/m^3]
+  double blade_lift_constant{0.0};     // K = 1/2 N_b rho c R^2 C_la [N per (rad/s * m/s)]
+  double induced_power_factor{1.15};   // kappa [-]
 };
 
 struct AeroParams {
@@ -56,9 +64,14 @@ struct AeroParams {
   bool anyEnabled() const {
     return rotor_drag.enabled || body_drag.enabled || ground_effect.enabled || axial_inflow.enabled;
   }
-  // Fields "aerodynamics.rotor_drag.coefficient", ...; checked whether enabled or not.
-  void validate(ParamCheck& check) const;
+  // Fields "aerodynamics.rotor_drag.coefficient", ...; checked whether
+  // enabled or not. k_F, k_M: the vehicle's (the inflow model needs them).
+  void validate(ParamCheck& check, double thrust_coefficient, double torque_coefficient) const;
 };
+
+// The rotor inflow model's constants for a vehicle with these static
+// coefficients.
+RotorInflowParams inflowParams(const AxialInflowParams& p, double thrust_coefficient, double torque_coefficient);
 
 // Cheeseman-Bennett gain at rotor-hub height h above the ground, capped.
 double groundEffectGain(const GroundEffectParams& p, double height);
@@ -66,10 +79,10 @@ double groundEffectGain(const GroundEffectParams& p, double height);
 struct AeroOutput {
   Eigen::VectorXd rotor_thrust;        // T_i along body +z [N]
   Eigen::VectorXd ground_effect_gain;  // g_i (1 when off)
-  // Axial inflow's extra aerodynamic torque on each rotor, T_i v_ax,i / w_i:
-  // climbing relative to the air, a rotor does work T v on it (power
-  // balance of momentum theory), so it needs more shaft power; in an
-  // updraft, less. Zero when axial inflow is off. [N m]
+  // Axial inflow's aerodynamic torque on each rotor beyond k_M w_i^2,
+  // P_inflow(w_i, v_ax,i) / w_i - k_M w_i^2 (power balance of momentum
+  // theory): positive in an updraft, negative climbing. Zero when axial
+  // inflow is off. [N m]
   Eigen::VectorXd rotor_inflow_torque;
   Eigen::Vector3d force_body{Eigen::Vector3d::Zero()};   // rotor drag + body drag [N]
   Eigen::Vector3d torque_body{Eigen::Vector3d::Zero()};  // moments of the rotor drag forces [N m]

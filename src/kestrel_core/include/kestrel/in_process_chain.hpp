@@ -32,6 +32,8 @@ struct ChainConfig {
   double position_rate_hz{100.0};
   EscSpeedParams esc;
   EscBankParams esc_bank;
+  EscThrustParams esc_thrust;
+  bool esc_thrust_model{false};  // esc_thrust was configured (required by the thrust mode)
   PredictorParams predictor;
   SupervisorParams supervisor;
 };
