@@ -17,13 +17,17 @@ catkin_package(
   CATKIN_DEPENDS kestrel_core kestrel_config
 )
 
-add_library(kestrel_runner src/tick_log.cpp src/batch_run.cpp)
+add_library(kestrel_runner src/tick_log.cpp src/batch_run.cpp src/esc_benchmark.cpp)
 target_include_directories(kestrel_runner PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(kestrel_runner PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen)
 set_target_properties(kestrel_runner PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(kestrel_batch src/batch_main.cpp)
 target_link_libraries(kestrel_batch kestrel_runner)
+
+add_executable(kestrel_esc_bench src/esc_bench_main.cpp)
+target_link_libraries(kestrel_esc_bench kestrel_runner)
+target_compile_definitions(kestrel_esc_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 
 # Unit tests of the batch runner (tests/unit/runner/, gtest, no ROS).
 if(CATKIN_ENABLE_TESTING)

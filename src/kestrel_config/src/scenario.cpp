@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "kestrel/static_thrust_test.hpp"
 #include "yaml_reader.hpp"
 
 namespace kestrel_config {
@@ -162,6 +163,36 @@ Scenario loadScenario(const std::string& path) {
   s.chain.truth = kestrel::perturbTruth(s.chain.nominal, s.truth);
   const kestrel::ParamCheck truth_check = s.chain.truth.validate();
   if (!truth_check.ok()) throw ConfigError(path + ": perturbed truth vehicle is impossible: " + truth_check.summary());
+
+  // The ESC as the user's static thrust test identifies it on this vehicle
+  // (the truth, as built): k_F, k_M, command map, motor lag.
+  if (r.has(sc, "esc_calibration")) {
+    const std::string how = r.text(sc, "esc_calibration", "scenario.esc_calibration");
+    if (how == "static_thrust_test") {
+      if (s.chain.truth.motor.type != kestrel::MotorType::kElectromechanical)
+        throw ConfigError(path + ": field 'scenario.esc_calibration' static_thrust_test needs motor_type "
+                                 "electromechanical (the test reads the electrical power)");
+      if (!s.chain.esc_thrust_model)
+        throw ConfigError(path + ": field 'scenario.esc_calibration' needs 'esc.thrust_model' in " + controllers +
+                          " (its motor constants convert the electrical power)");
+      kestrel::RotorFeedbackParams readings = s.chain.rotor_feedback;
+      const kestrel::StaticThrustResult id =
+          kestrel::runStaticThrustTest(s.chain.truth, s.chain.esc_thrust.estimator.motor, readings, {});
+      kestrel::applyStaticThrustResult(id, s.chain.esc, s.chain.esc_thrust);
+      kestrel::ParamCheck esc_check;
+      s.chain.esc.validate(esc_check);
+      s.chain.esc_thrust.validate(esc_check);
+      if (!esc_check.ok())
+        throw ConfigError(path + ": the static thrust test gave an impossible ESC: " + esc_check.summary());
+    } else if (how != "config") {
+      throw ConfigError(path + ": field 'scenario.esc_calibration' must be config or static_thrust_test (got '" + how +
+                        "')");
+    }
+  }
+  if (s.chain.esc_bank.mode == kestrel::EscMode::kThrust &&
+      s.chain.truth.motor.type != kestrel::MotorType::kElectromechanical)
+    throw ConfigError(path + ": esc mode thrust needs motor_type electromechanical (its thrust estimate reads the "
+                             "electrical power, which only that motor model has)");
 
   if (r.has(root, "mission")) s.mission = loadMission(path);
   if (s.duration_s <= 0.0 && !s.mission)

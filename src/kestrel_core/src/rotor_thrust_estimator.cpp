@@ -39,19 +39,25 @@ RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical
     const double raw = shaft - rotor_.at(w, axial_velocity_).power;  // still holds J_r w w_dot
     const double energy = 0.5 * m.rotor_inertia * w * w;
     if (!started_) {
-      residual1_ = residual2_ = raw;
-      energy1_ = energy2_ = energy;
+      // (Re)start: the filters begin at rest (no residual, no acceleration)
+      // and the observer waits until they have seen five time constants of
+      // readings, so a spin-up does not reach v_c_hat as a false updraft.
+      residual1_ = residual2_ = 0.0;
+      energy1_ = energy2_ = energy2_prev_ = energy;
+      warmup_left_ = 5.0 * p_.filter_time_constant;
       started_ = true;
     }
     const double g = 1.0 - std::exp(-dt / p_.filter_time_constant);
     residual1_ += g * (raw - residual1_);
     residual2_ += g * (residual1_ - residual2_);
-    const double energy2_before = energy2_;
+    const double e2_prev = energy2_, e2_prev2 = energy2_prev_;
     energy1_ += g * (energy - energy1_);
     energy2_ += g * (energy1_ - energy2_);
-    // The exact discrete derivative of H(E): H commutes with differencing,
-    // so this is H(J_r w w_dot) as the residual filter sees it.
-    const double accel_power = (energy2_ - energy2_before) / dt;
+    energy2_prev_ = e2_prev;
+    // d/dt H(E) = H(J_r w w_dot) at the reading's instant (the power is read
+    // at the end of the tick): second-order backward difference, since H
+    // commutes with differencing and the first-order one lags half a tick.
+    const double accel_power = (3.0 * energy2_ - 4.0 * e2_prev + e2_prev2) / (2.0 * dt);
     residual_ = residual2_ - accel_power;
     accel_power_ = accel_power;
     // dP/dv_c at the estimate (negative: power falls as the rotor climbs).
@@ -60,7 +66,8 @@ RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical
     // While the rotor accelerates hard the residual is a small difference of
     // large terms (J_r w w_dot reaches 10 W in a thrust step against the
     // 0.1 W per m/s that v_c changes the power by): v_c_hat is held then.
-    if (slope < 0.0 && std::abs(accel_power) <= p_.acceleration_gate) {
+    warmup_left_ -= dt;
+    if (slope < 0.0 && warmup_left_ <= 0.0 && std::abs(accel_power) <= p_.acceleration_gate) {
       axial_velocity_ += dt / p_.observer_time_constant * residual_ / slope;
       axial_velocity_ = std::clamp(axial_velocity_, -p_.axial_velocity_limit, p_.axial_velocity_limit);
     }

@@ -43,8 +43,8 @@ struct RotorThrustEstimatorParams {
   RotorInflowParams rotor;   // the ESC's identified rotor constants
   EscPowerModelParams motor;
   double filter_time_constant{0.01};   // each of the two stages of H [s]
-  double observer_time_constant{0.05}; // tau_v: how fast v_c_hat follows the residual [s]
-  double acceleration_gate{0.3};       // v_c_hat held while |H(J_r w w_dot)| exceeds this [W]
+  double observer_time_constant{0.2};  // tau_v: how fast v_c_hat follows the residual [s]
+  double acceleration_gate{3.0};       // v_c_hat held while |H(J_r w w_dot)| exceeds this [W]
   double axial_velocity_limit{10.0};   // |v_c| bound of the inversion [m/s]
   double min_speed{100.0};             // below this speed the inflow estimate is held [rad/s]
   double min_voltage{1.0};             // below this voltage too [V]
@@ -75,9 +75,11 @@ class RotorThrustEstimator {
   bool started_{false};
   double residual1_{0.0}, residual2_{0.0};  // P_shaft - b w^2 - P_model, two stages [W]
   double energy1_{0.0}, energy2_{0.0};      // 1/2 J_r w^2, two stages [J]
+  double energy2_prev_{0.0};                // energy2_ one tick before the last
   double axial_velocity_{0.0};
   double residual_{0.0};
   double accel_power_{0.0};
+  double warmup_left_{0.0};  // [s] until the observer may move after a (re)start
 };
 
 }  // namespace kestrel
