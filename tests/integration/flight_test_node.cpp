@@ -6,8 +6,11 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <mutex>
+#include <vector>
 
 #include "flight_client.hpp"
+#include "kestrel_msgs/EscTelemetry.h"
 
 namespace {
 
@@ -33,8 +36,34 @@ TEST_F(Flight, A_TakeoffAndHoldOneMetre) {
   ASSERT_TRUE(r.success) << r.message;
   ASSERT_TRUE(client->waitState("flying", 15.0)) << "expected state flying after takeoff, got " << client->state();
   ASSERT_TRUE(client->waitSim(1.0));
+  // ESC telemetry over the hover: 50 Hz in sim time, every field per rotor.
+  std::mutex m;
+  std::vector<kestrel_msgs::EscTelemetry> telemetry;
+  ros::NodeHandle nh("/ardrone");
+  ros::Subscriber sub = nh.subscribe<kestrel_msgs::EscTelemetry>(
+      "esc/telemetry", 1000, [&](const kestrel_msgs::EscTelemetry::ConstPtr& t) {
+        std::lock_guard<std::mutex> lock(m);
+        telemetry.push_back(*t);
+      });
   const double t0 = ros::Time::now().toSec();
   ASSERT_TRUE(client->waitSim(5.0));
+  sub.shutdown();
+  {
+    std::lock_guard<std::mutex> lock(m);
+    ASSERT_GT(telemetry.size(), 2u) << "no ESC telemetry";
+    const double span = telemetry.back().header.stamp.toSec() - telemetry.front().header.stamp.toSec();
+    EXPECT_NEAR((telemetry.size() - 1) / span, 50.0, 1.0) << "ESC telemetry rate [Hz, sim time]";
+    const kestrel_msgs::EscTelemetry& t = telemetry.back();
+    EXPECT_EQ(t.mode, "speed");
+    EXPECT_TRUE(t.armed);
+    EXPECT_FALSE(t.watchdog_tripped);
+    for (const auto* v : {&t.thrust_setpoint, &t.speed_setpoint, &t.thrust_estimate, &t.axial_velocity_estimate,
+                          &t.speed, &t.power, &t.command})
+      EXPECT_EQ(v->size(), 4u);
+    double total = 0.0;
+    for (const double x : t.thrust_estimate) total += x;
+    EXPECT_NEAR(total, 0.335 * 9.81, 0.05) << "hover: the ESCs' thrust estimates sum to the weight [N]";
+  }
   const auto samples = client->samplesSince(t0);
   ASSERT_GT(samples.size(), 200u) << "too few ground-truth samples over 5 s";
   figures.hover_max_error_m = kestrel::maxDeviation(samples, Eigen::Vector3d(0.0, 0.0, 1.0));

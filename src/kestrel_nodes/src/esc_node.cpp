@@ -91,6 +91,12 @@ int main(int argc, char** argv) {
       t.watchdog_tripped = bank.watchdogTripped();
       t.thrust_setpoint = sp.thrust;
       t.speed_setpoint = out.speed_setpoint;
+      t.thrust_estimate.resize(n);
+      t.axial_velocity_estimate.resize(n);
+      for (size_t i = 0; i < n; ++i) {
+        t.thrust_estimate[i] = bank.outputs()[i].thrust_estimate;
+        t.axial_velocity_estimate[i] = bank.outputs()[i].axial_velocity_estimate;
+      }
       t.speed = fb.speed;
       t.power = fb.power;
       t.command = out.command;
