@@ -122,3 +122,16 @@ netns_cleanup() {
         done
     done
 }
+
+# Flies a scenario through the five-node chain in lockstep until its mission
+# ends: lockstep_mission SCENARIO RESULT_FILE SIM_LOG LAUNCH_LOG. Returns 1,
+# saying why and showing the launch log's tail, unless the mission completed.
+lockstep_mission() {
+    timeout 300 roslaunch "$ROOT/launch/chain.launch" mode:=lockstep scenario:="$1" exit_when_mission_ends:=true \
+        result_file:="$2" sim_log:="$3" >"$4" 2>&1 || true
+    if ! grep -q '^completed' "$2" 2>/dev/null; then
+        echo "$(basename "$1"): mission did not complete (expected 'completed', got: $(cat "$2" 2>/dev/null || echo nothing))"
+        tail -20 "$4"
+        return 1
+    fi
+}

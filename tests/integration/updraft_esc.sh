@@ -10,14 +10,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/../../scripts/env.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for mode in speed thrust; do
-  timeout 300 roslaunch "$ROOT/launch/chain.launch" mode:=lockstep \
-    scenario:="$ROOT/config/scenarios/updraft_${mode}_esc.yaml" exit_when_mission_ends:=true \
-    result_file:="$work/result_$mode.txt" sim_log:="$work/state_$mode.csv" > "$work/launch_$mode.log" 2>&1 || true
-  if ! grep -q '^completed' "$work/result_$mode.txt" 2>/dev/null; then
-    echo "$mode: mission did not complete (expected 'completed', got: $(cat "$work/result_$mode.txt" 2>/dev/null || echo nothing))"
-    tail -20 "$work/launch_$mode.log"
-    exit 1
-  fi
+  lockstep_mission "$ROOT/config/scenarios/updraft_${mode}_esc.yaml" "$work/result_$mode.txt" "$work/state_$mode.csv" \
+    "$work/launch_$mode.log"
 done
 /usr/bin/python3 - "$work/state_speed.csv" "$work/state_thrust.csv" <<'PY'
 import csv, sys
