@@ -35,7 +35,15 @@ add_library(kestrel_core
   src/so3.cpp
   src/mixer.cpp
   src/attitude_estimator.cpp
-  src/attitude_control.cpp
+  src/quaternion_pd_law.cpp
+  src/attitude_law.cpp
+  src/attitude_laws.cpp
+  src/euler_angles.cpp
+  src/euler_pid_law.cpp
+  src/backstepping_law.cpp
+  src/sliding_mode_law.cpp
+  src/geometric_law.cpp
+  src/reduced_attitude_law.cpp
   src/position_control.cpp
   src/esc_speed_loop.cpp
   src/esc_thrust_loop.cpp

@@ -1,17 +1,20 @@
-// Attitude helpers (so3.hpp), the quaternion attitude controller in closed
-// loop with the rigid body, and the complementary filter on SO(3).
+// Attitude helpers (so3.hpp) and the complementary filter on SO(3); the
+// control laws are in test_attitude_laws.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 
-#include "kestrel/attitude_control.hpp"
+#include "attitude_test_helpers.hpp"
 #include "kestrel/attitude_estimator.hpp"
 #include "kestrel/rigid_body.hpp"
 #include "kestrel/so3.hpp"
 #include "kestrel_config/config.hpp"
 
 namespace {
+
+using attitude_test::angleBetween;
+using attitude_test::Lcg;
 
 using Eigen::AngleAxisd;
 using Eigen::Quaterniond;
@@ -24,32 +27,6 @@ kestrel::ChainConfig ardrone() {
   return kestrel_config::loadChain(kConfigDir + "/vehicles/ardrone.yaml", kConfigDir + "/controllers/ardrone.yaml",
                                    kConfigDir + "/links.yaml");
 }
-
-// Rotation angle between two attitudes [rad], in [0, pi].
-double angleBetween(const Quaterniond& a, const Quaterniond& b) {
-  const Quaterniond e = a.conjugate() * b;
-  return 2.0 * std::atan2(e.vec().norm(), std::abs(e.w()));
-}
-
-// Deterministic pseudo-random numbers (64-bit LCG).
-struct Lcg {
-  uint64_t s;
-  double uniform() {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(s >> 11) / 9007199254740992.0;
-  }
-  // Uniform random rotation (Shoemake).
-  Quaterniond rotation() {
-    const double u1 = uniform(), u2 = uniform(), u3 = uniform();
-    const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-    return Quaterniond(b * std::cos(2 * M_PI * u3), a * std::sin(2 * M_PI * u2), a * std::cos(2 * M_PI * u2),
-                       b * std::sin(2 * M_PI * u3));
-  }
-  Vector3d direction() {
-    const double z = 2.0 * uniform() - 1.0, phi = 2.0 * M_PI * uniform(), r = std::sqrt(1.0 - z * z);
-    return {r * std::cos(phi), r * std::sin(phi), z};
-  }
-};
 
 TEST(AttitudeError, TakesTheShortWay) {
   const Quaterniond level = Quaterniond::Identity();
@@ -76,63 +53,6 @@ TEST(AttitudeError, TakesTheShortWay) {
     EXPECT_LE(err.norm(), M_PI + 1e-12);
     EXPECT_NEAR(angleBetween(a * kestrel::quaternionExp(err), b), 0.0, 1e-9) << "pair " << i;
   }
-}
-
-TEST(QuaternionAttitudeController, ZeroErrorAtRestGivesZeroTorque) {
-  const kestrel::ChainConfig c = ardrone();
-  const kestrel::QuaternionAttitudeController ctl(c.attitude, c.nominal.inertia());
-  Lcg rng{7};
-  for (int i = 0; i < 10; ++i) {
-    kestrel::AttitudeReference ref;
-    ref.attitude = rng.rotation();
-    const Vector3d tau = ctl.update(ref.attitude, Vector3d::Zero(), ref);
-    EXPECT_NEAR(tau.norm(), 0.0, 1e-15) << tau.transpose();
-  }
-  // And a 1-degree roll error asks for a positive roll torque (sign check):
-  // tau_x = Ixx kd (kp / kd) e = Ixx wn^2 e = 1.8e-3 * 324 * 0.01745 = 0.010179 N m.
-  kestrel::AttitudeReference ref;
-  ref.attitude = Quaterniond(AngleAxisd(1.0 * kDeg, Vector3d::UnitX()));
-  const Vector3d tau = ctl.update(Quaterniond::Identity(), Vector3d::Zero(), ref);
-  EXPECT_NEAR(tau.x(), 1.8e-3 * 18.0 * 18.0 * 1.0 * kDeg, 1e-12);
-  EXPECT_NEAR(tau.tail<2>().norm(), 0.0, 1e-15);
-}
-
-TEST(QuaternionAttitudeController, ClosedLoopConvergesFrom64Attitudes) {
-  const kestrel::ChainConfig c = ardrone();
-  const kestrel::QuaternionAttitudeController ctl(c.attitude, c.nominal.inertia());
-  const kestrel::RigidBody body(c.nominal.mass, c.nominal.inertia(), c.nominal.gravity);
-  Lcg rng{2024};
-  double worst = 0.0, worst_initial = 0.0;
-  int large = 0;
-  for (int n = 0; n < 64; ++n) {
-    const Quaterniond q0 = rng.rotation();
-    kestrel::AttitudeReference ref;
-    if (n < 32) {
-      ref.attitude = rng.rotation();  // any error up to 180 degrees
-    } else {
-      // 170-degree errors about a random body axis; the last eight about
-      // body z (yaw, slowest axis) and body x (upside down).
-      const Vector3d axis = n < 56 ? rng.direction() : (n % 2 ? Vector3d::UnitZ() : Vector3d::UnitX());
-      ref.attitude = q0 * Quaterniond(AngleAxisd(170.0 * kDeg, axis));
-    }
-    const double initial = angleBetween(q0, ref.attitude);
-    if (initial > 150.0 * kDeg) ++large;
-    worst_initial = std::max(worst_initial, initial);
-    kestrel::RigidBodyState s;
-    s.attitude = q0;
-    kestrel::BodyWrench w;
-    for (int i = 0; i < 5000; ++i) {  // 5 s at 1 ms
-      w.torque_body = ctl.update(s.attitude, s.angular_velocity, ref);
-      s = body.step(s, w, 1e-3);
-    }
-    const double final_error = angleBetween(s.attitude, ref.attitude);
-    worst = std::max(worst, final_error);
-    EXPECT_LT(final_error, 1.0 * kDeg) << "pair " << n << ": initial error " << initial / kDeg << " deg, final "
-                                        << final_error / kDeg << " deg";
-  }
-  EXPECT_GE(large, 32) << "at least half the pairs start beyond 150 degrees";
-  EXPECT_GT(worst_initial, 170.0 * kDeg - 1e-9);
-  std::printf("worst final error %.3g deg (worst initial %.1f deg)\n", worst / kDeg, worst_initial / kDeg);
 }
 
 TEST(AttitudeFromThrustAndYaw, BodyZAlongThrustAndExactHeading) {

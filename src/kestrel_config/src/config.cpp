@@ -126,6 +126,42 @@ void readEscThrustModel(const Reader& r, const YAML::Node& esc, double thrust_co
   t.ki = r.number(b, "ki", f + ".ki");
 }
 
+// The attitude block: `law` (which one flies) and one block of gains per law.
+void readAttitudeLaws(const Reader& r, const YAML::Node& att, kestrel::AttitudeLawParams& a) {
+  const std::string law = r.text(att, "law", "attitude.law");
+  if (!kestrel::parseAttitudeLaw(law, a.law))
+    throw ConfigError(r.path() + ": field 'attitude.law' must be one of " + kestrel::attitudeLawNames() + " (got '" +
+                      law + "')");
+  knownMap(r, att, "quaternion_pd", "attitude.quaternion_pd", {"natural_frequency", "damping", "max_rate"});
+  const YAML::Node q = att["quaternion_pd"];
+  a.quaternion_pd.natural_frequency = r.vec3(q, "natural_frequency", "attitude.quaternion_pd.natural_frequency");
+  a.quaternion_pd.damping = r.vec3(q, "damping", "attitude.quaternion_pd.damping");
+  a.quaternion_pd.max_rate = r.vec3(q, "max_rate", "attitude.quaternion_pd.max_rate");
+  const YAML::Node pid = knownMap(r, att, "euler_pid", "attitude.euler_pid", {"kp", "ki", "kd", "integral_limit"});
+  a.euler_pid.kp = r.vec3(pid, "kp", "attitude.euler_pid.kp");
+  a.euler_pid.ki = r.vec3(pid, "ki", "attitude.euler_pid.ki");
+  a.euler_pid.kd = r.vec3(pid, "kd", "attitude.euler_pid.kd");
+  a.euler_pid.integral_limit = r.vec3(pid, "integral_limit", "attitude.euler_pid.integral_limit");
+  const YAML::Node bs = knownMap(r, att, "backstepping", "attitude.backstepping", {"c_angle", "c_rate"});
+  a.backstepping.c_angle = r.vec3(bs, "c_angle", "attitude.backstepping.c_angle");
+  a.backstepping.c_rate = r.vec3(bs, "c_rate", "attitude.backstepping.c_rate");
+  const YAML::Node sm = knownMap(r, att, "sliding_mode", "attitude.sliding_mode", {"lambda", "gain", "boundary_layer"});
+  a.sliding_mode.lambda = r.vec3(sm, "lambda", "attitude.sliding_mode.lambda");
+  a.sliding_mode.gain = r.vec3(sm, "gain", "attitude.sliding_mode.gain");
+  a.sliding_mode.boundary_layer = r.vec3(sm, "boundary_layer", "attitude.sliding_mode.boundary_layer");
+  const YAML::Node g = knownMap(r, att, "geometric", "attitude.geometric", {"natural_frequency", "damping"});
+  a.geometric.natural_frequency = r.vec3(g, "natural_frequency", "attitude.geometric.natural_frequency");
+  a.geometric.damping = r.vec3(g, "damping", "attitude.geometric.damping");
+  const YAML::Node ra = knownMap(r, att, "reduced_attitude", "attitude.reduced_attitude",
+                                 {"tilt_time_constant", "yaw_time_constant", "rate_time_constant", "max_rate"});
+  a.reduced_attitude.tilt_time_constant =
+      r.number(ra, "tilt_time_constant", "attitude.reduced_attitude.tilt_time_constant");
+  a.reduced_attitude.yaw_time_constant = r.number(ra, "yaw_time_constant", "attitude.reduced_attitude.yaw_time_constant");
+  a.reduced_attitude.rate_time_constant =
+      r.vec3(ra, "rate_time_constant", "attitude.reduced_attitude.rate_time_constant");
+  a.reduced_attitude.max_rate = r.vec3(ra, "max_rate", "attitude.reduced_attitude.max_rate");
+}
+
 void readAerodynamics(const Reader& r, const YAML::Node& y, kestrel::AeroParams& a) {
   if (!hasKey(y, "aerodynamics")) return;  // every effect off
   const YAML::Node n =
@@ -240,9 +276,7 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   c.estimator.validate(chk);
 
   const YAML::Node att = r.node(y, "attitude", "attitude");
-  c.attitude.natural_frequency = r.vec3(att, "natural_frequency", "attitude.natural_frequency");
-  c.attitude.damping = r.vec3(att, "damping", "attitude.damping");
-  c.attitude.max_rate = r.vec3(att, "max_rate", "attitude.max_rate");
+  readAttitudeLaws(r, att, c.attitude);
   c.attitude.validate(chk);
 
   const YAML::Node pos = r.node(y, "position", "position");

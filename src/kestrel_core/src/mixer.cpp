@@ -6,6 +6,25 @@
 
 namespace kestrel {
 
+const char* toString(AllocationMode m) { return m == AllocationMode::kPriority ? "priority" : "minimum_thrust"; }
+
+bool parseAllocationMode(const std::string& s, AllocationMode& m) {
+  if (s == "priority") m = AllocationMode::kPriority;
+  else if (s == "minimum_thrust") m = AllocationMode::kMinimumThrust;
+  else return false;
+  return true;
+}
+
+AllocationResult Mixer::allocateMinimumThrust(const Eigen::Vector4d& u) const {
+  const Eigen::VectorXd torque_part = A_pinv_.rightCols<3>() * u.tail<3>();
+  const Eigen::VectorXd c = A_pinv_.col(0);
+  double f = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < c.size(); ++i) f = std::max(f, (lo_ - torque_part[i]) / c[i]);
+  Eigen::Vector4d w = u;
+  w[0] = f;
+  return allocate(w);
+}
+
 Mixer::Mixer(const VehicleParams& p, double min_rotor_thrust, double max_rotor_thrust)
     : lo_(min_rotor_thrust), hi_(max_rotor_thrust) {
   const Eigen::Index n = static_cast<Eigen::Index>(p.rotors.size());

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kestrel/attitude_control.hpp"
+#include "kestrel/attitude_laws.hpp"
 #include "kestrel/in_process_chain.hpp"
 #include "kestrel/attitude_estimator.hpp"
 #include "kestrel/esc_bank.hpp"
@@ -27,7 +27,7 @@ class ConfigError : public std::runtime_error {
 
 struct ControllerConfig {
   kestrel::ComplementaryFilterParams estimator;
-  kestrel::QuaternionAttitudeParams attitude;
+  kestrel::AttitudeLawParams attitude;  // every law's gains and the one that flies
   kestrel::PdPositionParams position;
   double position_rate_hz{100.0};
   kestrel::EscSpeedParams esc;

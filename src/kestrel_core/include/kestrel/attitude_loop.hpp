@@ -1,8 +1,12 @@
-// The onboard 1 kHz loop: attitude estimate from the IMU, attitude control
-// to body torques, allocation to per-rotor thrusts.
+// The onboard 1 kHz loop: attitude estimate from the IMU, the selected
+// attitude law to body torques, allocation to per-rotor thrusts. The law can
+// be switched in flight (setLaw); the new one starts clean. The torque the
+// mixer could not allocate last tick goes back to the law (anti-windup).
 #pragma once
-#include "kestrel/attitude_control.hpp"
+#include <memory>
+
 #include "kestrel/attitude_estimator.hpp"
+#include "kestrel/attitude_laws.hpp"
 #include "kestrel/loop_messages.hpp"
 #include "kestrel/mixer.hpp"
 #include "kestrel/simulator.hpp"
@@ -11,20 +15,30 @@ namespace kestrel {
 
 class AttitudeLoop {
  public:
-  AttitudeLoop(const VehicleParams& nominal, const ComplementaryFilterParams& est,
-               const QuaternionAttitudeParams& ctl, double dt);
+  AttitudeLoop(const VehicleParams& nominal, const ComplementaryFilterParams& est, const AttitudeLawParams& laws,
+               double dt, AllocationMode allocation = AllocationMode::kPriority);
 
   RotorThrustSetpoint update(const ImuReading& imu, const AttitudeSetpoint& sp);
+  void setLaw(AttitudeLawType type);
 
+  AttitudeLawType law() const { return law_->type(); }
   const ComplementaryFilter& estimator() const { return estimator_; }
   const Mixer& mixer() const { return mixer_; }
+  const Eigen::Vector3d& torque() const { return torque_; }  // last commanded [N m]
+  long refusedTicks() const { return refused_; }             // ticks the law refused its inputs
 
  private:
+  AttitudeLawParams laws_;
+  Eigen::Matrix3d inertia_;
   ComplementaryFilter estimator_;
-  QuaternionAttitudeController controller_;
+  std::unique_ptr<AttitudeLaw> law_;
   Mixer mixer_;
+  AllocationMode allocation_;
   double dt_;
   size_t rotors_;
+  Eigen::Vector3d torque_{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d unallocated_{Eigen::Vector3d::Zero()};
+  long refused_{0};
 };
 
 }  // namespace kestrel

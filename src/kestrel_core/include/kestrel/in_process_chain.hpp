@@ -27,7 +27,7 @@ struct ChainConfig {
   RotorFeedbackParams rotor_feedback;
   double uplink_delay_s{0.0};
   ComplementaryFilterParams estimator;
-  QuaternionAttitudeParams attitude;
+  AttitudeLawParams attitude;  // every law's gains and the one that flies
   PdPositionParams position;
   double position_rate_hz{100.0};
   EscSpeedParams esc;

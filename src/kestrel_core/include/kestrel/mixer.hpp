@@ -5,10 +5,19 @@
 // stop winding up against it.
 #pragma once
 #include <Eigen/Core>
+#include <string>
 
 #include "kestrel/vehicle_params.hpp"
 
 namespace kestrel {
+
+// kPriority: the collective thrust as demanded (flight). kMinimumThrust:
+// seed 002's allocation for the constrained rig (eq. 20-23), where the
+// collective is free: the least total thrust that produces the torques with
+// every rotor at or above its minimum.
+enum class AllocationMode { kPriority, kMinimumThrust };
+const char* toString(AllocationMode m);
+bool parseAllocationMode(const std::string& s, AllocationMode& m);
 
 struct AllocationResult {
   Eigen::VectorXd rotor_thrusts;                              // [N], within limits
@@ -23,6 +32,12 @@ class Mixer {
 
   // wrench = (collective thrust [N], tau_x, tau_y, tau_z [N m]) in body FLU.
   AllocationResult allocate(const Eigen::Vector4d& wrench) const;
+  // Seed 002 eq. 23: T_i = U1/4 + Ubar_i with U1 chosen so that the smallest
+  // rotor runs at the minimum rotor thrust. (The seed writes
+  // U1 = 4 |min Ubar_i| + T_min, which leaves the smallest rotor at T_min / 4,
+  // below the motor's minimum; the minimum here is per rotor.) wrench[0] is
+  // ignored; torques beyond the rotors' range are cut as in allocate().
+  AllocationResult allocateMinimumThrust(const Eigen::Vector4d& wrench) const;
 
   const Eigen::MatrixXd& allocationMatrix() const { return A_; }
   const Eigen::MatrixXd& inverse() const { return A_pinv_; }
