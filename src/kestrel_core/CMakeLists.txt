@@ -52,6 +52,7 @@ add_library(kestrel_core
   src/rotor_test_stand.cpp
   src/esc_stand_test.cpp
   src/static_thrust_test.cpp
+  src/rig_experiment.cpp
   src/predictor.cpp
   src/flight_supervisor.cpp
   src/mission.cpp

@@ -25,6 +25,10 @@ set_target_properties(kestrel_runner PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(kestrel_batch src/batch_main.cpp)
 target_link_libraries(kestrel_batch kestrel_runner)
 
+add_executable(kestrel_rig_bench src/rig_bench_main.cpp)
+target_link_libraries(kestrel_rig_bench kestrel_runner)
+target_compile_definitions(kestrel_rig_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+
 add_executable(kestrel_esc_bench src/esc_bench_main.cpp)
 target_link_libraries(kestrel_esc_bench kestrel_runner)
 target_compile_definitions(kestrel_esc_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")

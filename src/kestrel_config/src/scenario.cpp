@@ -119,6 +119,8 @@ Scenario loadScenario(const std::string& path) {
   kestrel::SimulatorOptions& sim = s.chain.sim;
   sim.initial_position = r.vec3(sc, "initial_position", "scenario.initial_position", sim.initial_position);
   sim.initial_yaw = r.number(sc, "initial_yaw_deg", "scenario.initial_yaw_deg", 0.0) * M_PI / 180.0;
+  sim.initial_roll = r.number(sc, "initial_roll_deg", "scenario.initial_roll_deg", 0.0) * M_PI / 180.0;
+  sim.initial_pitch = r.number(sc, "initial_pitch_deg", "scenario.initial_pitch_deg", 0.0) * M_PI / 180.0;
   sim.constrained_rig = r.flag(sc, "constrained_rig", "scenario.constrained_rig", false);
   if (r.has(sc, "motor_type")) {
     // The vehicle file's own parameters for that motor model are used.

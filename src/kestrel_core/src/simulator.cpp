@@ -13,6 +13,8 @@ void SimulatorOptions::validate(ParamCheck& check) const {
   check.finite("sim.ground_height", ground_height);
   check.finite("sim.initial_position", initial_position);
   check.finite("sim.initial_yaw", initial_yaw);
+  check.inRange("sim.initial_roll", initial_roll, -M_PI, M_PI);
+  check.inRange("sim.initial_pitch", initial_pitch, -M_PI / 2.0, M_PI / 2.0);
   if (!constrained_rig && std::isfinite(initial_position.z()) && std::isfinite(ground_height) &&
       initial_position.z() < ground_height)
     check.fail("sim.initial_position", "z must be >= sim.ground_height (unless sim.constrained_rig)");
@@ -32,7 +34,9 @@ Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options
   rotor_voltage_.setZero(n);
   stage_thrust_.setZero(n);
   state_.position = options.initial_position;
-  state_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(options.initial_yaw, Eigen::Vector3d::UnitZ()));
+  state_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(options.initial_yaw, Eigen::Vector3d::UnitZ()) *
+                                       Eigen::AngleAxisd(options.initial_pitch, Eigen::Vector3d::UnitY()) *
+                                       Eigen::AngleAxisd(options.initial_roll, Eigen::Vector3d::UnitX()));
   on_ground_ = !options.constrained_rig && options.initial_position.z() <= options.ground_height;
   computeAerodynamics(truth_.aero, truth_, state_, rotor_speeds_, wind_, options_.ground_height, aero_);
   imu_.specific_force = state_.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, truth.gravity);

@@ -1,0 +1,82 @@
+// kestrel_rig_bench: seed 002's constrained-rig experiment for every attitude
+// law (scripts/bench key `seed002_rig`): released from a 23-degree pitch,
+// 2 % settling time of the pitch, with the seed's reported times beside.
+//   kestrel_rig_bench [--vehicle FILE] [--controllers FILE] --json OUT [--traces CSV]
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "kestrel/rig_experiment.hpp"
+#include "kestrel_config/config.hpp"
+
+namespace {
+// The key of a law in bench.json: seed 002 calls the Euler PID "PID".
+std::string key(kestrel::AttitudeLawType t) {
+  return t == kestrel::AttitudeLawType::kEulerPid ? "pid" : kestrel::toString(t);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string config = KESTREL_CONFIG_DIR;
+  std::string vehicle = config + "/vehicles/ardrone.yaml", controllers = config + "/controllers/ardrone.yaml";
+  std::string json, traces;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) {
+      std::cerr << "kestrel_rig_bench: " << a << " needs a value\n";
+      return 2;
+    }
+    if (a == "--vehicle") vehicle = argv[++i];
+    else if (a == "--controllers") controllers = argv[++i];
+    else if (a == "--json") json = argv[++i];
+    else if (a == "--traces") traces = argv[++i];
+    else {
+      std::cerr << "kestrel_rig_bench: unknown argument '" << a << "'\n";
+      return 2;
+    }
+  }
+  if (json.empty()) {
+    std::cerr << "usage: kestrel_rig_bench [--vehicle FILE] [--controllers FILE] --json OUT [--traces CSV]\n";
+    return 2;
+  }
+  try {
+    const kestrel::ChainConfig c = kestrel_config::loadChain(vehicle, controllers, config + "/links.yaml");
+    const kestrel::RigExperimentParams p;
+    std::vector<std::pair<kestrel::AttitudeLawType, kestrel::RigExperimentResult>> results;
+    for (const kestrel::AttitudeLawType law : kestrel::allAttitudeLaws())
+      results.emplace_back(law, kestrel::runRigExperiment(c.truth, c.nominal, c.estimator, c.attitude, law, c.esc,
+                                                          c.esc_thrust, p));
+    std::ofstream o(json);
+    o << std::setprecision(6) << "{\n  \"initial_pitch_deg\": " << p.initial_pitch * 180.0 / M_PI
+      << ",\n  \"band_pct\": " << 100.0 * p.band_fraction << ",\n"
+      << "  \"seed_pid_settle_s\": 2.7,\n  \"seed_backstepping_settle_s\": 2.0,\n";
+    for (const auto& [law, r] : results) {
+      o << "  \"" << key(law) << "_settle_s\": ";
+      if (r.settling_time < 0.0) o << "null";
+      else o << r.settling_time;
+      o << ",\n  \"" << key(law) << "_overshoot_deg\": " << r.overshoot_deg << ",\n  \"" << key(law)
+        << "_peak_command\": " << r.peak_command << ",\n";
+    }
+    o << "  \"laws\": [";
+    for (size_t i = 0; i < results.size(); ++i) o << (i ? ", " : "") << "\"" << key(results[i].first) << "\"";
+    o << "]\n}\n";
+    if (!traces.empty()) {
+      std::ofstream t(traces);
+      t << "t";
+      for (const auto& lr : results) t << "," << key(lr.first) << "_pitch_deg";
+      t << "\n";
+      for (size_t k = 0; k < results.front().second.t.size(); ++k) {
+        t << results.front().second.t[k];
+        for (const auto& lr : results) t << "," << lr.second.pitch_deg[k];
+        t << "\n";
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "kestrel_rig_bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
