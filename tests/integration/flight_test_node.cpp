@@ -9,6 +9,9 @@
 #include <mutex>
 #include <vector>
 
+#include <ros/topic.h>
+#include <std_msgs/String.h>
+
 #include "flight_client.hpp"
 #include "kestrel_msgs/EscTelemetry.h"
 
@@ -31,6 +34,12 @@ FlightClient* Flight::client = nullptr;
 
 TEST_F(Flight, A_TakeoffAndHoldOneMetre) {
   ASSERT_TRUE(client->waitFor([] { return client->haveStatus(); }, 30.0)) << "no status from position_controller";
+  // The attitude law flying is the one the scenario YAML selects.
+  std::string expected = "quaternion_pd";
+  ros::param::get("~expected_law", expected);
+  const auto law = ros::topic::waitForMessage<std_msgs::String>("attitude/law", client->nh(), ros::Duration(30.0));
+  ASSERT_TRUE(law) << "no attitude/law from the attitude controller";
+  EXPECT_EQ(law->data, expected);
   EXPECT_EQ(client->state(), "landed");
   const auto r = client->trigger("takeoff");
   ASSERT_TRUE(r.success) << r.message;

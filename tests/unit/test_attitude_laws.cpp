@@ -13,6 +13,7 @@
 #include "kestrel/euler_angles.hpp"
 #include "kestrel/rigid_body.hpp"
 #include "kestrel_config/config.hpp"
+#include "kestrel_config/scenario.hpp"
 
 namespace {
 
@@ -30,6 +31,8 @@ kestrel::ChainConfig ardrone() {
   return kestrel_config::loadChain(kConfigDir + "/vehicles/ardrone.yaml", kConfigDir + "/controllers/ardrone.yaml",
                                    kConfigDir + "/links.yaml");
 }
+
+kestrel::ChainConfig seed002Rig() { return kestrel_config::loadScenario(kConfigDir + "/scenarios/seed002_rig.yaml").chain; }
 
 class EveryLaw : public ::testing::TestWithParam<AttitudeLawType> {};
 
@@ -144,12 +147,16 @@ TEST(AttitudeLaws, NamesParseAndShippedConfigFliesQuaternionPd) {
   EXPECT_FALSE(kestrel::parseAttitudeLaw("lqr", t));
   const kestrel::ChainConfig c = ardrone();
   EXPECT_EQ(c.attitude.law, AttitudeLawType::kQuaternionPd);
-  // Seed 002 table 2 (PID, experimental) and table 3 (backstepping, experimental).
-  EXPECT_DOUBLE_EQ(c.attitude.euler_pid.kp.x(), 0.1);
-  EXPECT_DOUBLE_EQ(c.attitude.euler_pid.kd.y(), 0.05);
-  EXPECT_DOUBLE_EQ(c.attitude.euler_pid.ki.z(), 0.05);
-  EXPECT_DOUBLE_EQ(c.attitude.backstepping.c_angle.x(), 10.0);
-  EXPECT_DOUBLE_EQ(c.attitude.backstepping.c_rate.z(), 2.0);
+  // The rig scenario carries seed 002 table 2 (PID, experimental) and table 3
+  // (backstepping, experimental); the other laws keep the controllers' gains.
+  const kestrel::ChainConfig rig = seed002Rig();
+  EXPECT_DOUBLE_EQ(rig.attitude.euler_pid.kp.x(), 0.1);
+  EXPECT_DOUBLE_EQ(rig.attitude.euler_pid.kd.y(), 0.05);
+  EXPECT_DOUBLE_EQ(rig.attitude.euler_pid.ki.z(), 0.05);
+  EXPECT_DOUBLE_EQ(rig.attitude.backstepping.c_angle.x(), 10.0);
+  EXPECT_DOUBLE_EQ(rig.attitude.backstepping.c_rate.z(), 2.0);
+  EXPECT_EQ(rig.attitude.geometric.natural_frequency, c.attitude.geometric.natural_frequency);
+  EXPECT_EQ(rig.allocation, kestrel::AllocationMode::kMinimumThrust);
 }
 
 TEST(QuaternionPdLaw, OneDegreeRollTorqueIsIxxWnSquaredTimesError) {
@@ -162,7 +169,7 @@ TEST(QuaternionPdLaw, OneDegreeRollTorqueIsIxxWnSquaredTimesError) {
 }
 
 TEST(EulerPidLaw, Seed002TorqueAndIntegralClampAndAntiWindup) {
-  const kestrel::ChainConfig c = ardrone();
+  const kestrel::ChainConfig c = seed002Rig();
   kestrel::EulerPidLaw law(c.attitude.euler_pid, c.nominal.inertia());
   kestrel::AttitudeReference ref;
   ref.attitude = kestrel::quaternionFromEuler(Vector3d(0.0, 10.0 * kDeg, 0.0));

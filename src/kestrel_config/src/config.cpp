@@ -126,40 +126,59 @@ void readEscThrustModel(const Reader& r, const YAML::Node& esc, double thrust_co
   t.ki = r.number(b, "ki", f + ".ki");
 }
 
+}  // namespace
+
+void readAttitudeGains(const Reader& r, const YAML::Node& att, const std::string& f, bool all,
+                       kestrel::AttitudeLawParams& a) {
+  auto block = [&](const char* key, const std::vector<std::string>& known, YAML::Node& n) {
+    if (!all && !hasKey(att, key)) return false;
+    n = knownMap(r, att, key, f + "." + key, known);
+    return true;
+  };
+  YAML::Node n;
+  const std::string q = f + ".quaternion_pd.", pid = f + ".euler_pid.", bs = f + ".backstepping.",
+                    sm = f + ".sliding_mode.", g = f + ".geometric.", ra = f + ".reduced_attitude.";
+  if (block("quaternion_pd", {"natural_frequency", "damping", "max_rate"}, n)) {
+    a.quaternion_pd.natural_frequency = r.vec3(n, "natural_frequency", q + "natural_frequency");
+    a.quaternion_pd.damping = r.vec3(n, "damping", q + "damping");
+    a.quaternion_pd.max_rate = r.vec3(n, "max_rate", q + "max_rate");
+  }
+  if (block("euler_pid", {"kp", "ki", "kd", "integral_limit"}, n)) {
+    a.euler_pid.kp = r.vec3(n, "kp", pid + "kp");
+    a.euler_pid.ki = r.vec3(n, "ki", pid + "ki");
+    a.euler_pid.kd = r.vec3(n, "kd", pid + "kd");
+    a.euler_pid.integral_limit = r.vec3(n, "integral_limit", pid + "integral_limit");
+  }
+  if (block("backstepping", {"c_angle", "c_rate"}, n)) {
+    a.backstepping.c_angle = r.vec3(n, "c_angle", bs + "c_angle");
+    a.backstepping.c_rate = r.vec3(n, "c_rate", bs + "c_rate");
+  }
+  if (block("sliding_mode", {"lambda", "gain", "boundary_layer"}, n)) {
+    a.sliding_mode.lambda = r.vec3(n, "lambda", sm + "lambda");
+    a.sliding_mode.gain = r.vec3(n, "gain", sm + "gain");
+    a.sliding_mode.boundary_layer = r.vec3(n, "boundary_layer", sm + "boundary_layer");
+  }
+  if (block("geometric", {"natural_frequency", "damping"}, n)) {
+    a.geometric.natural_frequency = r.vec3(n, "natural_frequency", g + "natural_frequency");
+    a.geometric.damping = r.vec3(n, "damping", g + "damping");
+  }
+  if (block("reduced_attitude", {"tilt_time_constant", "yaw_time_constant", "rate_time_constant", "max_rate"}, n)) {
+    a.reduced_attitude.tilt_time_constant = r.number(n, "tilt_time_constant", ra + "tilt_time_constant");
+    a.reduced_attitude.yaw_time_constant = r.number(n, "yaw_time_constant", ra + "yaw_time_constant");
+    a.reduced_attitude.rate_time_constant = r.vec3(n, "rate_time_constant", ra + "rate_time_constant");
+    a.reduced_attitude.max_rate = r.vec3(n, "max_rate", ra + "max_rate");
+  }
+}
+
+namespace {
+
 // The attitude block: `law` (which one flies) and one block of gains per law.
 void readAttitudeLaws(const Reader& r, const YAML::Node& att, kestrel::AttitudeLawParams& a) {
   const std::string law = r.text(att, "law", "attitude.law");
   if (!kestrel::parseAttitudeLaw(law, a.law))
     throw ConfigError(r.path() + ": field 'attitude.law' must be one of " + kestrel::attitudeLawNames() + " (got '" +
                       law + "')");
-  knownMap(r, att, "quaternion_pd", "attitude.quaternion_pd", {"natural_frequency", "damping", "max_rate"});
-  const YAML::Node q = att["quaternion_pd"];
-  a.quaternion_pd.natural_frequency = r.vec3(q, "natural_frequency", "attitude.quaternion_pd.natural_frequency");
-  a.quaternion_pd.damping = r.vec3(q, "damping", "attitude.quaternion_pd.damping");
-  a.quaternion_pd.max_rate = r.vec3(q, "max_rate", "attitude.quaternion_pd.max_rate");
-  const YAML::Node pid = knownMap(r, att, "euler_pid", "attitude.euler_pid", {"kp", "ki", "kd", "integral_limit"});
-  a.euler_pid.kp = r.vec3(pid, "kp", "attitude.euler_pid.kp");
-  a.euler_pid.ki = r.vec3(pid, "ki", "attitude.euler_pid.ki");
-  a.euler_pid.kd = r.vec3(pid, "kd", "attitude.euler_pid.kd");
-  a.euler_pid.integral_limit = r.vec3(pid, "integral_limit", "attitude.euler_pid.integral_limit");
-  const YAML::Node bs = knownMap(r, att, "backstepping", "attitude.backstepping", {"c_angle", "c_rate"});
-  a.backstepping.c_angle = r.vec3(bs, "c_angle", "attitude.backstepping.c_angle");
-  a.backstepping.c_rate = r.vec3(bs, "c_rate", "attitude.backstepping.c_rate");
-  const YAML::Node sm = knownMap(r, att, "sliding_mode", "attitude.sliding_mode", {"lambda", "gain", "boundary_layer"});
-  a.sliding_mode.lambda = r.vec3(sm, "lambda", "attitude.sliding_mode.lambda");
-  a.sliding_mode.gain = r.vec3(sm, "gain", "attitude.sliding_mode.gain");
-  a.sliding_mode.boundary_layer = r.vec3(sm, "boundary_layer", "attitude.sliding_mode.boundary_layer");
-  const YAML::Node g = knownMap(r, att, "geometric", "attitude.geometric", {"natural_frequency", "damping"});
-  a.geometric.natural_frequency = r.vec3(g, "natural_frequency", "attitude.geometric.natural_frequency");
-  a.geometric.damping = r.vec3(g, "damping", "attitude.geometric.damping");
-  const YAML::Node ra = knownMap(r, att, "reduced_attitude", "attitude.reduced_attitude",
-                                 {"tilt_time_constant", "yaw_time_constant", "rate_time_constant", "max_rate"});
-  a.reduced_attitude.tilt_time_constant =
-      r.number(ra, "tilt_time_constant", "attitude.reduced_attitude.tilt_time_constant");
-  a.reduced_attitude.yaw_time_constant = r.number(ra, "yaw_time_constant", "attitude.reduced_attitude.yaw_time_constant");
-  a.reduced_attitude.rate_time_constant =
-      r.vec3(ra, "rate_time_constant", "attitude.reduced_attitude.rate_time_constant");
-  a.reduced_attitude.max_rate = r.vec3(ra, "max_rate", "attitude.reduced_attitude.max_rate");
+  readAttitudeGains(r, att, "attitude", true, a);
 }
 
 void readAerodynamics(const Reader& r, const YAML::Node& y, kestrel::AeroParams& a) {

@@ -129,6 +129,18 @@ Scenario loadScenario(const std::string& path) {
       throw ConfigError(path + ": field 'scenario.motor_type' must be ideal, first_order or electromechanical (got '" +
                         type + "')");
   }
+  if (r.has(sc, "attitude_law")) {
+    const std::string law = r.text(sc, "attitude_law", "scenario.attitude_law");
+    if (!kestrel::parseAttitudeLaw(law, s.chain.attitude.law))
+      throw ConfigError(path + ": field 'scenario.attitude_law' must be one of " + kestrel::attitudeLawNames() +
+                        " (got '" + law + "')");
+  }
+  if (r.has(sc, "attitude_gains")) readAttitudeGains(r, sc["attitude_gains"], "scenario.attitude_gains", false, s.chain.attitude);
+  if (r.has(sc, "allocation")) {
+    const std::string a = r.text(sc, "allocation", "scenario.allocation");
+    if (!kestrel::parseAllocationMode(a, s.chain.allocation))
+      throw ConfigError(path + ": field 'scenario.allocation' must be priority or minimum_thrust (got '" + a + "')");
+  }
   if (r.has(sc, "esc_mode")) {
     const std::string mode = r.text(sc, "esc_mode", "scenario.esc_mode");
     if (!kestrel::parseEscMode(mode, s.chain.esc_bank.mode))
@@ -154,6 +166,7 @@ Scenario loadScenario(const std::string& path) {
   chk.positive("scenario.max_duration_s", s.max_duration_s);
   sim.validate(chk);
   s.truth.validate(chk);
+  s.chain.attitude.validate(chk);
   s.chain.wind.validate(chk);
   s.chain.imu.validate(chk, dt);
   s.chain.mocap.validate(chk, dt);

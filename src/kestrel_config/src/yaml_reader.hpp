@@ -1,6 +1,7 @@
 // Typed reads from one YAML file that name the file and the field on
 // failure. Private to kestrel_config.
 #pragma once
+#include "kestrel/attitude_laws.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -88,5 +89,11 @@ class YamlReader {
   std::string path_;
   YAML::Node root_;
 };
+
+// One block of gains per attitude law under `att` (field names `f`.<law>.*):
+// every block required (all = true, the controllers file) or only those
+// present (a scenario's attitude_gains override). Defined in config.cpp.
+void readAttitudeGains(const YamlReader& r, const YAML::Node& att, const std::string& f, bool all,
+                       kestrel::AttitudeLawParams& a);
 
 }  // namespace kestrel_config

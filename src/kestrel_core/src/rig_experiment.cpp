@@ -1,6 +1,7 @@
 #include "kestrel/rig_experiment.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "kestrel/attitude_loop.hpp"
 #include "kestrel/euler_angles.hpp"
@@ -8,33 +9,28 @@
 
 namespace kestrel {
 
-RigExperimentResult runRigExperiment(const VehicleParams& truth, const VehicleParams& nominal,
-                                     const ComplementaryFilterParams& estimator, const AttitudeLawParams& laws,
-                                     AttitudeLawType law, const EscSpeedParams& esc, const EscThrustParams& esc_thrust,
-                                     const RigExperimentParams& p) {
-  SimulatorOptions o;
-  o.dt = p.dt;
-  o.constrained_rig = true;
-  o.initial_position = {0.0, 0.0, 1.0};
-  o.initial_pitch = p.initial_pitch;
-  Simulator sim(truth, o);
-  AttitudeLawParams l = laws;
+RigExperimentResult runRigExperiment(const ChainConfig& c, AttitudeLawType law, const RigExperimentParams& p) {
+  if (!c.sim.constrained_rig || c.sim.initial_pitch == 0.0)
+    throw std::invalid_argument("rig experiment: needs scenario.constrained_rig and a non-zero initial pitch");
+  Simulator sim(c.truth, c.sim);
+  AttitudeLawParams l = c.attitude;
   l.law = law;
-  AttitudeLoop attitude(nominal, estimator, l, p.dt, AllocationMode::kMinimumThrust);
-  EscBankParams bank;
-  bank.mode = EscMode::kOpenLoop;  // the AR.Drone's stock map, as on seed 002's rig
-  EscBank escs(esc, esc_thrust, bank, nominal.rotorCount(), p.dt);
+  AttitudeLoop attitude(c.nominal, c.estimator, l, c.sim.dt, c.allocation);
+  EscBank escs(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt);
   AttitudeSetpoint sp;
-  sp.armed = true;  // level, zero yaw; the collective is the allocator's
+  sp.armed = true;  // level, zero yaw; with minimum_thrust the collective is the allocator's
+  sp.thrust = c.allocation == AllocationMode::kMinimumThrust ? 0.0 : c.nominal.mass * c.nominal.gravity;
+  const double initial_pitch = c.sim.initial_pitch;
+  const double dt = c.sim.dt;
   RigExperimentResult r;
-  const double band = p.band_fraction * std::abs(p.initial_pitch);
-  const long n = std::lround(p.duration / p.dt);
+  const double band = p.band_fraction * std::abs(initial_pitch);
+  const long n = std::lround(p.duration / dt);
   double last_outside = 0.0;
   for (long k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * p.dt;
+    const double t = static_cast<double>(k) * dt;
     const double pitch = eulerFromQuaternion(sim.state().attitude).y();
     if (std::abs(pitch) > band) last_outside = t;
-    if (pitch * p.initial_pitch < 0.0) r.overshoot_deg = std::max(r.overshoot_deg, std::abs(pitch) * 180.0 / M_PI);
+    if (pitch * initial_pitch < 0.0) r.overshoot_deg = std::max(r.overshoot_deg, std::abs(pitch) * 180.0 / M_PI);
     if (k % 10 == 0) {
       r.t.push_back(t);
       r.pitch_deg.push_back(pitch * 180.0 / M_PI);

@@ -6,7 +6,12 @@
 
 #include <cmath>
 
+#include <std_msgs/String.h>
+
+#include <atomic>
+
 #include "kestrel/attitude_loop.hpp"
+#include "kestrel_msgs/SetAttitudeLaw.h"
 #include "kestrel/delay_line.hpp"
 #include "kestrel_lcm/attitude_setpoint_t.hpp"
 #include "kestrel_lcm/imu_t.hpp"
@@ -23,10 +28,38 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "attitude_controller");
   ros::NodeHandle nh;
   const NodeSetup setup = loadNodeSetup("attitude_controller");
-  kestrel::AttitudeLoop loop(setup.chain.nominal, setup.chain.estimator, setup.chain.attitude, setup.dt);
+  kestrel::AttitudeLoop loop(setup.chain.nominal, setup.chain.estimator, setup.chain.attitude, setup.dt,
+                            setup.chain.allocation);
   kestrel::DelayLine<kestrel::AttitudeSetpoint> uplink(
       static_cast<size_t>(std::lround(setup.chain.uplink_delay_s / setup.dt)), kestrel::AttitudeSetpoint{});
   LcmBus bus(setup.links, setup.vehicle);
+
+  // Law switching (ROS, supervisory): the service thread only records the
+  // request; the loop applies it at the start of its next tick.
+  std::atomic<int> requested(static_cast<int>(loop.law()));
+  std::atomic<int> active(static_cast<int>(loop.law()));
+  ros::Publisher law_topic = nh.advertise<std_msgs::String>("attitude/law", 1, true);
+  auto announce = [&](kestrel::AttitudeLawType t) {
+    std_msgs::String m;
+    m.data = kestrel::toString(t);
+    law_topic.publish(m);
+  };
+  announce(loop.law());
+  ros::ServiceServer set_law = nh.advertiseService<kestrel_msgs::SetAttitudeLaw::Request,
+                                                   kestrel_msgs::SetAttitudeLaw::Response>(
+      "attitude/set_law", [&](kestrel_msgs::SetAttitudeLaw::Request& req, kestrel_msgs::SetAttitudeLaw::Response& res) {
+        kestrel::AttitudeLawType t;
+        if (!kestrel::parseAttitudeLaw(req.law, t)) {
+          res.success = false;
+          res.message = "law '" + req.law + "' is not known (expected one of " + kestrel::attitudeLawNames() + ")";
+        } else {
+          requested = static_cast<int>(t);
+          res.success = true;
+          res.message = std::string("switching to ") + kestrel::toString(t) + " at the next tick";
+        }
+        res.active = kestrel::toString(static_cast<kestrel::AttitudeLawType>(active.load()));
+        return true;
+      });
 
   TickQueue<kestrel_lcm::imu_t> imus;
   TickQueue<kestrel_lcm::attitude_setpoint_t> setpoints;
@@ -38,6 +71,13 @@ int main(int argc, char** argv) {
   bus.subscribe<kestrel_lcm::attitude_setpoint_t>("attitude_setpoint", [&](const auto& m) { setpoints.put(m, next); });
 
   auto compute = [&](const kestrel_lcm::imu_t& imu, const kestrel::AttitudeSetpoint& issued) {
+    if (requested != active) {
+      loop.setLaw(static_cast<kestrel::AttitudeLawType>(requested.load()));
+      active = static_cast<int>(loop.law());
+      announce(loop.law());
+      ROS_INFO("attitude_controller: law %s from tick %lld", kestrel::toString(loop.law()),
+               static_cast<long long>(imu.tick));
+    }
     kestrel::ImuReading r;
     r.gyro = vec3(imu.gyro);
     r.specific_force = vec3(imu.specific_force);

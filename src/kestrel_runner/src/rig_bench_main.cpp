@@ -1,7 +1,8 @@
 // kestrel_rig_bench: seed 002's constrained-rig experiment for every attitude
 // law (scripts/bench key `seed002_rig`): released from a 23-degree pitch,
 // 2 % settling time of the pitch, with the seed's reported times beside.
-//   kestrel_rig_bench [--vehicle FILE] [--controllers FILE] --json OUT [--traces CSV]
+//   kestrel_rig_bench [--scenario FILE] --json OUT [--traces CSV]
+// Default scenario: config/scenarios/seed002_rig.yaml.
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -10,7 +11,7 @@
 #include <vector>
 
 #include "kestrel/rig_experiment.hpp"
-#include "kestrel_config/config.hpp"
+#include "kestrel_config/scenario.hpp"
 
 namespace {
 // The key of a law in bench.json: seed 002 calls the Euler PID "PID".
@@ -21,7 +22,7 @@ std::string key(kestrel::AttitudeLawType t) {
 
 int main(int argc, char** argv) {
   const std::string config = KESTREL_CONFIG_DIR;
-  std::string vehicle = config + "/vehicles/ardrone.yaml", controllers = config + "/controllers/ardrone.yaml";
+  std::string scenario = config + "/scenarios/seed002_rig.yaml";
   std::string json, traces;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -29,8 +30,7 @@ int main(int argc, char** argv) {
       std::cerr << "kestrel_rig_bench: " << a << " needs a value\n";
       return 2;
     }
-    if (a == "--vehicle") vehicle = argv[++i];
-    else if (a == "--controllers") controllers = argv[++i];
+    if (a == "--scenario") scenario = argv[++i];
     else if (a == "--json") json = argv[++i];
     else if (a == "--traces") traces = argv[++i];
     else {
@@ -39,18 +39,18 @@ int main(int argc, char** argv) {
     }
   }
   if (json.empty()) {
-    std::cerr << "usage: kestrel_rig_bench [--vehicle FILE] [--controllers FILE] --json OUT [--traces CSV]\n";
+    std::cerr << "usage: kestrel_rig_bench [--scenario FILE] --json OUT [--traces CSV]\n";
     return 2;
   }
   try {
-    const kestrel::ChainConfig c = kestrel_config::loadChain(vehicle, controllers, config + "/links.yaml");
+    const kestrel_config::Scenario sc = kestrel_config::loadScenario(scenario);
+    const kestrel::ChainConfig& c = sc.chain;
     const kestrel::RigExperimentParams p;
     std::vector<std::pair<kestrel::AttitudeLawType, kestrel::RigExperimentResult>> results;
     for (const kestrel::AttitudeLawType law : kestrel::allAttitudeLaws())
-      results.emplace_back(law, kestrel::runRigExperiment(c.truth, c.nominal, c.estimator, c.attitude, law, c.esc,
-                                                          c.esc_thrust, p));
+      results.emplace_back(law, kestrel::runRigExperiment(c, law, p));
     std::ofstream o(json);
-    o << std::setprecision(6) << "{\n  \"initial_pitch_deg\": " << p.initial_pitch * 180.0 / M_PI
+    o << std::setprecision(6) << "{\n  \"initial_pitch_deg\": " << c.sim.initial_pitch * 180.0 / M_PI
       << ",\n  \"band_pct\": " << 100.0 * p.band_fraction << ",\n"
       << "  \"seed_pid_settle_s\": 2.7,\n  \"seed_backstepping_settle_s\": 2.0,\n";
     for (const auto& [law, r] : results) {

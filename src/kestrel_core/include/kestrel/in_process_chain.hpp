@@ -28,6 +28,7 @@ struct ChainConfig {
   double uplink_delay_s{0.0};
   ComplementaryFilterParams estimator;
   AttitudeLawParams attitude;  // every law's gains and the one that flies
+  AllocationMode allocation{AllocationMode::kPriority};
   PdPositionParams position;
   double position_rate_hz{100.0};
   EscSpeedParams esc;

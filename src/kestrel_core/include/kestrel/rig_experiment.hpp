@@ -1,25 +1,21 @@
 // Seed 002's experiment on the constrained rig: the vehicle held at its
 // centre of mass (translation locked, rotation free), released from a pitch
-// disturbance, the attitude law bringing it back to level with the
-// minimum-total-thrust allocation (seed 002 eq. 20-23) and the stock
-// open-loop ESC map (eq. 24). The settling time is the time after the
-// release from which |pitch| stays within band_fraction of the initial
-// disturbance (2 %: 0.46 deg for seed 002's 23 deg).
+// disturbance, the attitude law bringing it back to level. The chain
+// configuration says how (config/scenarios/seed002_rig.yaml: rig, 23 deg of
+// initial pitch, minimum-total-thrust allocation of seed 002 eq. 20-23, the
+// stock open-loop ESC map of eq. 24, the seed's gains). The settling time is
+// the time after the release from which |pitch| stays within band_fraction
+// of the initial disturbance (2 %: 0.46 deg for 23 deg).
 #pragma once
 #include <vector>
 
-#include "kestrel/attitude_laws.hpp"
-#include "kestrel/attitude_estimator.hpp"
-#include "kestrel/esc_bank.hpp"
-#include "kestrel/vehicle_params.hpp"
+#include "kestrel/in_process_chain.hpp"
 
 namespace kestrel {
 
 struct RigExperimentParams {
-  double initial_pitch{23.0 * 3.14159265358979323846 / 180.0};  // [rad]
-  double duration{10.0};                                         // [s]
+  double duration{10.0};  // [s]
   double band_fraction{0.02};
-  double dt{1e-3};
 };
 
 struct RigExperimentResult {
@@ -29,9 +25,7 @@ struct RigExperimentResult {
   std::vector<double> t, pitch_deg;  // every 10 ms
 };
 
-RigExperimentResult runRigExperiment(const VehicleParams& truth, const VehicleParams& nominal,
-                                     const ComplementaryFilterParams& estimator, const AttitudeLawParams& laws,
-                                     AttitudeLawType law, const EscSpeedParams& esc, const EscThrustParams& esc_thrust,
-                                     const RigExperimentParams& p);
+// c.sim must have constrained_rig set and a non-zero initial pitch.
+RigExperimentResult runRigExperiment(const ChainConfig& c, AttitudeLawType law, const RigExperimentParams& p);
 
 }  // namespace kestrel

@@ -1,0 +1,8 @@
+# The default flight (ideal sensors, no wind, flown over ROS by the test)
+# with the geometric attitude law selected. Paths relative to tests/integration/.
+scenario:
+  vehicle: ../../config/vehicles/ardrone.yaml
+  controllers: ../../config/controllers/ardrone.yaml
+  links: ../../config/links.yaml
+  duration_s: 600            # the test ends the flight
+  attitude_law: geometric
