@@ -1,8 +1,10 @@
 # Control hierarchy of the AR.Drone: gains and limits of every loop.
-estimator:                    # onboard complementary filter on SO(3) (seed 004)
-  k_p: 0.2                    # accelerometer correction [rad/s]
-  k_i: 0.0                    # gyro-bias gain; IMU bias comes with the sensor models
-  accel_gate: 0.15
+estimator:                    # onboard complementary filter on SO(3) with gyro-bias estimation (seed 004)
+  source: imu_mocap           # imu (gyro + accelerometer) | imu_mocap (+ motion-capture attitude) | truth
+  k_p: 0.5                    # accelerometer correction [rad/s]
+  k_i: 0.2                    # gyro-bias gain [rad/s^2]: with k_mocap, s^2 + (k_p + k_mocap) s + k_i (k_p + k_mocap) / k_p is critically damped at 0.75 rad/s
+  k_mocap: 1.0                # motion-capture attitude correction [rad/s] (forwarded over the uplink)
+  accel_gate: 0.15            # use the accelerometer only when | |a|/g - 1 | < gate
 attitude:                     # onboard attitude loop (1 kHz): `law` flies, every law keeps its gains
   law: quaternion_pd          # quaternion_pd | euler_pid | backstepping | sliding_mode | geometric | reduced_attitude
   quaternion_pd: {natural_frequency: [18.0, 18.0, 6.0], damping: [0.8, 0.8, 0.9], max_rate: [6.0, 6.0, 3.0]}   # rad/s, -, rad/s
@@ -13,6 +15,7 @@ attitude:                     # onboard attitude loop (1 kHz): `law` flies, ever
   reduced_attitude: {tilt_time_constant: 0.12, yaw_time_constant: 0.4, rate_time_constant: [0.03, 0.03, 0.06], max_rate: [6.0, 6.0, 3.0]}   # [s]
 position:                     # PD + gravity compensation (offboard)
   rate_hz: 100.0
+  setpoint_mode: attitude_thrust   # attitude_thrust (quaternion + collective) | thrust_vector_yaw
   natural_frequency: [2.2, 2.2, 3.0]     # x, y, z [rad/s]
   damping: [0.9, 0.9, 0.9]
   max_horizontal_accel: 6.0

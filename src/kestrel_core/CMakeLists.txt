@@ -37,6 +37,7 @@ add_library(kestrel_core
   src/attitude_estimator.cpp
   src/quaternion_pd_law.cpp
   src/attitude_law.cpp
+  src/loop_messages.cpp
   src/attitude_laws.cpp
   src/euler_angles.cpp
   src/euler_pid_law.cpp

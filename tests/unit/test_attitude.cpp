@@ -111,7 +111,7 @@ Vector3d accelOf(const Quaterniond& q, double g) { return q.conjugate() * Vector
 
 TEST(ComplementaryFilter, TracksConstantRateRotationWithExactSensors) {
   const kestrel::ChainConfig c = ardrone();
-  kestrel::ComplementaryFilter f(c.estimator);  // k_p = 0.2
+  kestrel::ComplementaryFilter f(c.estimator);  // shipped gains, bias estimation on
   const Quaterniond q0 = Quaterniond(AngleAxisd(0.3, Vector3d(1, 2, 0.5).normalized()));
   const Vector3d w(0.4, -0.7, 1.1);  // body rates [rad/s]
   const double dt = 1e-3;
@@ -124,8 +124,8 @@ TEST(ComplementaryFilter, TracksConstantRateRotationWithExactSensors) {
     worst = std::max(worst, angleBetween(f.attitude(), next));
   }
   EXPECT_LT(worst, 1e-6) << "rad";
-  EXPECT_NEAR(f.gyroBias().norm(), 0.0, 1e-15);
-  EXPECT_NEAR((f.angularVelocity(w) - w).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(f.gyroBias().norm(), 0.0, 1e-12) << "exact sensors: no bias learnt";
+  EXPECT_NEAR((f.angularVelocity(w) - w).norm(), 0.0, 1e-12);
 }
 
 TEST(ComplementaryFilter, LevelsItselfOnTheFirstSample) {
@@ -138,14 +138,15 @@ TEST(ComplementaryFilter, LevelsItselfOnTheFirstSample) {
   // Body z maps to the measured up direction.
   EXPECT_NEAR(((f.attitude().conjugate() * Vector3d::UnitZ()) - accelOf(truth, 9.81) / 9.81).norm(), 0.0, 1e-9);
   kestrel::ComplementaryFilter g(p);
-  g.update(Vector3d::Zero(), Vector3d(0, 0, 9.81), 1e-3, 0.5);
+  g.update(Vector3d::Zero(), Vector3d(0, 0, 9.81), 1e-3, 0.0, 0.5);
   EXPECT_NEAR(kestrel::yawOf(g.attitude()), 0.5, 1e-12) << "initial yaw applied";
   EXPECT_NEAR(((g.attitude() * Vector3d::UnitZ()) - Vector3d::UnitZ()).norm(), 0.0, 1e-12);
 }
 
 TEST(ComplementaryFilter, RollErrorDecaysAtKp) {
-  const kestrel::ChainConfig c = ardrone();
-  ASSERT_DOUBLE_EQ(c.estimator.k_p, 0.2);
+  kestrel::ChainConfig c = ardrone();
+  c.estimator.k_p = 0.2;
+  c.estimator.k_i = 0.0;  // the attitude correction alone
   kestrel::ComplementaryFilter f(c.estimator);
   const double phi0 = 10.0 * kDeg;
   f.reset(Quaterniond(AngleAxisd(phi0, Vector3d::UnitX())));

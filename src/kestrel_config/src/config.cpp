@@ -287,9 +287,13 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   ControllerConfig c;
   kestrel::ParamCheck chk;
 
-  const YAML::Node est = r.node(y, "estimator", "estimator");
+  const YAML::Node est = knownMap(r, y, "estimator", "estimator", {"source", "k_p", "k_i", "k_mocap", "accel_gate"});
+  const std::string source = r.text(est, "source", "estimator.source");
+  if (!kestrel::parseAttitudeSource(source, c.estimator.source))
+    throw ConfigError(path + ": field 'estimator.source' must be imu, imu_mocap or truth (got '" + source + "')");
   c.estimator.k_p = r.number(est, "k_p", "estimator.k_p");
   c.estimator.k_i = r.number(est, "k_i", "estimator.k_i");
+  c.estimator.k_mocap = r.number(est, "k_mocap", "estimator.k_mocap");
   c.estimator.accel_gate = r.number(est, "accel_gate", "estimator.accel_gate");
   c.estimator.gravity = vehicle.gravity;
   c.estimator.validate(chk);
@@ -300,6 +304,12 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
 
   const YAML::Node pos = r.node(y, "position", "position");
   c.position_rate_hz = r.number(pos, "rate_hz", "position.rate_hz");
+  if (hasKey(pos, "setpoint_mode")) {
+    const std::string m = r.text(pos, "setpoint_mode", "position.setpoint_mode");
+    if (!kestrel::parseAttitudeSetpointMode(m, c.setpoint_mode))
+      throw ConfigError(path + ": field 'position.setpoint_mode' must be attitude_thrust or thrust_vector_yaw (got '" + m +
+                        "')");
+  }
   chk.inRange("position.rate_hz", c.position_rate_hz, 1.0, 1.0 / dt);
   c.position.natural_frequency = r.vec3(pos, "natural_frequency", "position.natural_frequency");
   c.position.damping = r.vec3(pos, "damping", "position.damping");
@@ -422,6 +432,7 @@ kestrel::ChainConfig loadChain(const std::string& vehicle_file, const std::strin
   c.attitude = ctl.attitude;
   c.position = ctl.position;
   c.position_rate_hz = ctl.position_rate_hz;
+  c.setpoint_mode = ctl.setpoint_mode;
   c.esc = ctl.esc;
   c.esc_bank = ctl.esc_bank;
   c.esc_thrust = ctl.esc_thrust;

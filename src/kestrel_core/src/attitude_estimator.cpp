@@ -6,14 +6,52 @@
 
 namespace kestrel {
 
-void ComplementaryFilterParams::validate(ParamCheck& check) const {
-  check.nonNegative("estimator.k_p", k_p);
-  check.nonNegative("estimator.k_i", k_i);
-  check.inRange("estimator.accel_gate", accel_gate, 0.0, 1.0);
-  check.positive("estimator.gravity", gravity);
+const char* toString(AttitudeSource s) {
+  switch (s) {
+    case AttitudeSource::kImu:
+      return "imu";
+    case AttitudeSource::kImuMocap:
+      return "imu_mocap";
+    case AttitudeSource::kTruth:
+      return "truth";
+  }
+  return "unknown";
 }
 
-void ComplementaryFilter::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& a, double dt, double initial_yaw) {
+bool parseAttitudeSource(const std::string& s, AttitudeSource& out) {
+  for (AttitudeSource a : {AttitudeSource::kImu, AttitudeSource::kImuMocap, AttitudeSource::kTruth})
+    if (s == toString(a)) {
+      out = a;
+      return true;
+    }
+  return false;
+}
+
+void ComplementaryFilterParams::validate(ParamCheck& check) const {
+  check.inRange("estimator.k_p", k_p, 1e-3, 100.0);
+  check.nonNegative("estimator.k_i", k_i);
+  check.nonNegative("estimator.k_mocap", k_mocap);
+  check.inRange("estimator.accel_gate", accel_gate, 0.0, 1.0);
+  check.positive("estimator.gravity", gravity);
+  check.inRange("estimator.history_s", history_s, 0.0, 5.0);
+}
+
+void ComplementaryFilter::addAttitudeMeasurement(const Eigen::Quaterniond& m, double stamp) {
+  if (p_.source != AttitudeSource::kImuMocap || !initialised_ || !(stamp > last_mocap_stamp_) ||
+      !m.coeffs().allFinite() || history_.empty() || stamp < history_.front().first - 1e-9)
+    return;
+  last_mocap_stamp_ = stamp;
+  // The estimate the filter had when the pose was true (nearest stored sample).
+  const Eigen::Quaterniond* then = &history_.back().second;
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+    then = &it->second;
+    if (it->first <= stamp + 1e-9) break;
+  }
+  mocap_error_ = attitudeError(*then, m.normalized());
+}
+
+void ComplementaryFilter::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& a, double dt, double t,
+                                 double initial_yaw) {
   if (!initialised_) {
     const Eigen::Vector3d up_body = a.norm() > 1e-6 ? a.normalized() : Eigen::Vector3d::UnitZ();
     // Level attitude: body z maps to world up; then apply the initial heading.
@@ -27,9 +65,17 @@ void ComplementaryFilter::update(const Eigen::Vector3d& gyro, const Eigen::Vecto
     const Eigen::Vector3d v_est = q_.conjugate() * Eigen::Vector3d::UnitZ();
     w_mes = v_meas.cross(v_est);
   }
+  // The held motion-capture error, shrunk by the correction applied since
+  // the sample, so one sample is not applied over and over.
+  if (p_.source == AttitudeSource::kImuMocap) {
+    w_mes += (p_.k_mocap / p_.k_p) * mocap_error_;
+    mocap_error_ *= std::exp(-p_.k_mocap * dt);
+  }
   bias_ -= p_.k_i * w_mes * dt;
   const Eigen::Vector3d w = gyro - bias_ + p_.k_p * w_mes;
   q_ = (q_ * quaternionExp(w * dt)).normalized();
+  history_.emplace_back(t, q_);
+  while (!history_.empty() && history_.front().first < t - p_.history_s) history_.pop_front();
 }
 
 }  // namespace kestrel

@@ -1,5 +1,9 @@
 #include "kestrel/attitude_loop.hpp"
 
+#include <algorithm>
+
+#include "kestrel/so3.hpp"
+
 namespace kestrel {
 
 AttitudeLoop::AttitudeLoop(const VehicleParams& nominal, const ComplementaryFilterParams& est,
@@ -19,8 +23,13 @@ void AttitudeLoop::setLaw(AttitudeLawType type) {
   unallocated_.setZero();
 }
 
-RotorThrustSetpoint AttitudeLoop::update(const ImuReading& imu, const AttitudeSetpoint& sp) {
-  estimator_.update(imu.gyro, imu.specific_force, dt_);
+RotorThrustSetpoint AttitudeLoop::update(const ImuReading& imu, const AttitudeSetpoint& sp, double t,
+                                         const RigidBodyState* truth) {
+  if (sp.mocap_valid) estimator_.addAttitudeMeasurement(sp.mocap_attitude, sp.mocap_stamp);
+  estimator_.update(imu.gyro, imu.specific_force, dt_, t);
+  const bool use_truth = estimator_.params().source == AttitudeSource::kTruth && truth;
+  attitude_ = use_truth ? truth->attitude : estimator_.attitude();
+  const Eigen::Vector3d w = use_truth ? truth->angular_velocity : estimator_.angularVelocity(imu.gyro);
   RotorThrustSetpoint out;
   out.armed = sp.armed;
   if (!sp.armed) {
@@ -30,13 +39,21 @@ RotorThrustSetpoint AttitudeLoop::update(const ImuReading& imu, const AttitudeSe
     return out;
   }
   AttitudeReference ref;
-  ref.attitude = sp.attitude;
   ref.angular_velocity = sp.angular_velocity;
-  const Eigen::Vector3d w = estimator_.angularVelocity(imu.gyro);
-  const AttitudeLawOutput u = law_->update(estimator_.attitude(), w, ref, dt_, unallocated_);
+  double collective = sp.thrust;
+  if (sp.mode == AttitudeSetpointMode::kThrustVectorYaw) {
+    const double norm = sp.thrust_vector.norm();
+    ref.attitude = norm > 1e-9 && sp.thrust_vector.allFinite()
+                       ? attitudeFromThrustAndYaw(sp.thrust_vector / norm, sp.yaw)
+                       : Eigen::Quaterniond(Eigen::AngleAxisd(sp.yaw, Eigen::Vector3d::UnitZ()));
+    collective = std::max(0.0, sp.thrust_vector.dot(attitude_ * Eigen::Vector3d::UnitZ()));
+  } else {
+    ref.attitude = sp.attitude;
+  }
+  const AttitudeLawOutput u = law_->update(attitude_, w, ref, dt_, unallocated_);
   if (u.ok) torque_ = u.torque;
   else ++refused_;  // keep the last good torque: a refused input never reaches the rotors
-  const Eigen::Vector4d wrench(sp.thrust, torque_.x(), torque_.y(), torque_.z());
+  const Eigen::Vector4d wrench(collective, torque_.x(), torque_.y(), torque_.z());
   const AllocationResult a =
       allocation_ == AllocationMode::kMinimumThrust ? mixer_.allocateMinimumThrust(wrench) : mixer_.allocate(wrench);
   out.thrust = a.rotor_thrusts;

@@ -22,7 +22,9 @@ InProcessChain::InProcessChain(const ChainConfig& c)
                 static_cast<int>(std::lround(1.0 / (c.position_rate_hz * c.sim.dt)))),
       uplink_(static_cast<size_t>(std::lround(c.uplink_delay_s / c.sim.dt)), AttitudeSetpoint{}),
       attitude_(c.nominal, c.estimator, c.attitude, c.sim.dt, c.allocation),
-      esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {}
+      esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {
+  position_.setSetpointMode(c.setpoint_mode);
+}
 
 void InProcessChain::step() {
   const SensorFrame& f = world_.sense();
@@ -30,7 +32,7 @@ void InProcessChain::step() {
   setpoint_ = position_.update(f.tick, estimate_);
   predictor_.addCommand(setpoint_);
   const AttitudeSetpoint& arrived = uplink_.push(setpoint_);
-  thrusts_ = attitude_.update(f.imu, arrived);
+  thrusts_ = attitude_.update(f.imu, arrived, f.t, &world_.sim().state());
   commands_ = esc_.update(thrusts_, f.rotor_speed, 0.0, &f.rotor_power);
   world_.step(commands_);
 }

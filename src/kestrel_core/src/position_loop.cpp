@@ -1,5 +1,7 @@
 #include "kestrel/position_loop.hpp"
 
+#include "kestrel/so3.hpp"
+
 namespace kestrel {
 
 PositionLoop::PositionLoop(const VehicleParams& nominal, const PdPositionParams& law, const SupervisorParams& sup,
@@ -32,6 +34,15 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
     held_.attitude = x.attitude;
   }
   held_.angular_velocity.setZero();
+  held_.mode = setpoint_mode_;
+  if (setpoint_mode_ == AttitudeSetpointMode::kThrustVectorYaw) {
+    // The same command stated as a thrust vector and a heading.
+    held_.thrust_vector = held_.attitude * Eigen::Vector3d(0.0, 0.0, held_.thrust);
+    held_.yaw = yawOf(held_.attitude);
+  }
+  held_.mocap_valid = x.measured_valid;
+  held_.mocap_stamp = x.measured_stamp;
+  held_.mocap_attitude = x.measured_attitude;
   return held_;
 }
 

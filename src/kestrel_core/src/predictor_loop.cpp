@@ -11,7 +11,10 @@ void PredictorLoop::addCommand(const AttitudeSetpoint& sp) {
 }
 
 StateEstimate PredictorLoop::update(double now, const std::optional<PoseMeasurement>& m) {
-  if (m) predictor_.addMeasurement(*m);
+  if (m) {
+    predictor_.addMeasurement(*m);
+    if (!last_ || m->stamp > last_->stamp) last_ = m;
+  }
   PredictedState p;
   status_ = predictor_.predict(now, p);
   StateEstimate e;
@@ -21,6 +24,11 @@ StateEstimate PredictorLoop::update(double now, const std::optional<PoseMeasurem
   e.position = p.position;
   e.velocity = p.velocity;
   e.attitude = p.attitude;
+  if (last_) {
+    e.measured_valid = true;
+    e.measured_stamp = last_->stamp;
+    e.measured_attitude = last_->attitude;
+  }
   return e;
 }
 

@@ -35,7 +35,7 @@ RigExperimentResult runRigExperiment(const ChainConfig& c, AttitudeLawType law, 
       r.t.push_back(t);
       r.pitch_deg.push_back(pitch * 180.0 / M_PI);
     }
-    const RotorThrustSetpoint thrusts = attitude.update(sim.imu(), sp);
+    const RotorThrustSetpoint thrusts = attitude.update(sim.imu(), sp, t, &sim.state());
     const Eigen::VectorXd& cmd = escs.update(thrusts, sim.rotorSpeeds());
     r.peak_command = std::max(r.peak_command, cmd.maxCoeff());
     sim.step(cmd);

@@ -82,7 +82,10 @@ int main(int argc, char** argv) {
     r.gyro = vec3(imu.gyro);
     r.specific_force = vec3(imu.specific_force);
     const kestrel::AttitudeSetpoint& arrived = uplink.push(issued);
-    const kestrel::RotorThrustSetpoint sp = loop.update(r, arrived);
+    kestrel::RigidBodyState truth;  // for the estimator's `truth` source only
+    truth.attitude = quat(imu.truth_attitude);
+    truth.angular_velocity = vec3(imu.truth_angular_velocity);
+    const kestrel::RotorThrustSetpoint sp = loop.update(r, arrived, imu.t, &truth);
     out.tick = imu.tick;
     out.t = imu.t;
     out.armed = sp.armed;

@@ -36,6 +36,7 @@ class PositionNode {
         loop_(s.chain.nominal, s.chain.position, s.chain.supervisor, s.dt,
               static_cast<int>(std::lround(1.0 / (s.chain.position_rate_hz * s.dt)))),
         bus_(s.links, s.vehicle) {
+    loop_.setSetpointMode(s.chain.setpoint_mode);
     if (s.scenario.mission) {
       loop_.setMission(*s.scenario.mission);
       ROS_INFO("position_controller: flying the mission of scenario %s", s.scenario.path.c_str());

@@ -153,6 +153,8 @@ class SimulatorNode {
     imu.t = f.t;
     toArray(f.imu.gyro, imu.gyro);
     toArray(f.imu.specific_force, imu.specific_force);
+    toArray(sim_.state().attitude, imu.truth_attitude);
+    toArray(sim_.state().angular_velocity, imu.truth_angular_velocity);
     bus_.publish("imu", imu);
 
     kestrel_lcm::rotor_feedback_t fb{};

@@ -30,6 +30,7 @@ struct ControllerConfig {
   kestrel::AttitudeLawParams attitude;  // every law's gains and the one that flies
   kestrel::PdPositionParams position;
   double position_rate_hz{100.0};
+  kestrel::AttitudeSetpointMode setpoint_mode{kestrel::AttitudeSetpointMode::kAttitudeThrust};
   kestrel::EscSpeedParams esc;
   kestrel::EscBankParams esc_bank;
   kestrel::EscThrustParams esc_thrust;  // thrust mode (esc.thrust_model)

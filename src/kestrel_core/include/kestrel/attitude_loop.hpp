@@ -18,7 +18,12 @@ class AttitudeLoop {
   AttitudeLoop(const VehicleParams& nominal, const ComplementaryFilterParams& est, const AttitudeLawParams& laws,
                double dt, AllocationMode allocation = AllocationMode::kPriority);
 
-  RotorThrustSetpoint update(const ImuReading& imu, const AttitudeSetpoint& sp);
+  // t: time of the IMU sample [s]; truth: the simulator's state, read only
+  // by the estimator source `truth` (may be null otherwise).
+  RotorThrustSetpoint update(const ImuReading& imu, const AttitudeSetpoint& sp, double t,
+                             const RigidBodyState* truth = nullptr);
+  // Attitude and body rate the law saw last tick (the estimate, or the truth).
+  const Eigen::Quaterniond& attitude() const { return attitude_; }
   void setLaw(AttitudeLawType type);
 
   AttitudeLawType law() const { return law_->type(); }
@@ -39,6 +44,7 @@ class AttitudeLoop {
   Eigen::Vector3d torque_{Eigen::Vector3d::Zero()};
   Eigen::Vector3d unallocated_{Eigen::Vector3d::Zero()};
   long refused_{0};
+  Eigen::Quaterniond attitude_{Eigen::Quaterniond::Identity()};
 };
 
 }  // namespace kestrel

@@ -31,6 +31,7 @@ struct ChainConfig {
   AllocationMode allocation{AllocationMode::kPriority};
   PdPositionParams position;
   double position_rate_hz{100.0};
+  AttitudeSetpointMode setpoint_mode{AttitudeSetpointMode::kAttitudeThrust};
   EscSpeedParams esc;
   EscBankParams esc_bank;
   EscThrustParams esc_thrust;
@@ -50,6 +51,7 @@ class InProcessChain {
   const Simulator& sim() const { return world_.sim(); }
   const SimulatedWorld& world() const { return world_; }
   PositionLoop& position() { return position_; }
+  const AttitudeLoop& attitude() const { return attitude_; }
   const StateEstimate& estimate() const { return estimate_; }
   const AttitudeSetpoint& attitudeSetpoint() const { return setpoint_; }
   const RotorThrustSetpoint& thrustSetpoint() const { return thrusts_; }

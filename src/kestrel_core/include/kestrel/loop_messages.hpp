@@ -4,16 +4,34 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 
 namespace kestrel {
+
+// How the position controller states the attitude it wants: an attitude
+// quaternion plus collective thrust, or a thrust vector (world) plus yaw,
+// from which the onboard loop takes the attitude (body z along the vector,
+// exact heading) and, as collective, the vector's component along its own
+// current body z (so a tilt still in progress does not over-lift).
+enum class AttitudeSetpointMode { kAttitudeThrust, kThrustVectorYaw };
+const char* toString(AttitudeSetpointMode m);
+bool parseAttitudeSetpointMode(const std::string& s, AttitudeSetpointMode& m);
 
 // Position controller -> attitude controller (over the uplink).
 struct AttitudeSetpoint {
   double stamp{0.0};  // time it was issued [s]
   bool armed{false};
-  double thrust{0.0};  // collective [N]
+  double thrust{0.0};  // collective [N] (attitude_thrust mode)
   Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
   Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};  // feed-forward, body [rad/s]
+  AttitudeSetpointMode mode{AttitudeSetpointMode::kAttitudeThrust};
+  Eigen::Vector3d thrust_vector{Eigen::Vector3d::Zero()};  // world [N] (thrust_vector_yaw mode)
+  double yaw{0.0};                                         // [rad] (thrust_vector_yaw mode)
+  // The latest motion-capture attitude, forwarded to the vehicle for its
+  // estimator (source imu_mocap), with the time the pose was true.
+  bool mocap_valid{false};
+  double mocap_stamp{0.0};
+  Eigen::Quaterniond mocap_attitude{Eigen::Quaterniond::Identity()};
 };
 
 // Attitude controller -> ESCs.
@@ -31,6 +49,11 @@ struct StateEstimate {
   Eigen::Vector3d position{Eigen::Vector3d::Zero()};
   Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
   Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
+  // The latest pose measurement as it came (not predicted), for the onboard
+  // estimator: its attitude and the time it was true.
+  bool measured_valid{false};
+  double measured_stamp{0.0};
+  Eigen::Quaterniond measured_attitude{Eigen::Quaterniond::Identity()};
 };
 
 }  // namespace kestrel

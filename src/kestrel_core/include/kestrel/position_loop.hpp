@@ -19,6 +19,8 @@ class PositionLoop {
                int decimation);
 
   void setMission(const MissionParams& m) { mission_.emplace(m); }
+  // How the command goes to the vehicle (loop_messages.hpp); default attitude + thrust.
+  void setSetpointMode(AttitudeSetpointMode m) { setpoint_mode_ = m; }
 
   // Called every tick with the (predicted) state for tick k.
   AttitudeSetpoint update(int64_t tick, const StateEstimate& x);
@@ -36,6 +38,7 @@ class PositionLoop {
   int decimation_;
   AttitudeSetpoint held_;
   ThrustCommand last_cmd_;
+  AttitudeSetpointMode setpoint_mode_{AttitudeSetpointMode::kAttitudeThrust};
 };
 
 }  // namespace kestrel

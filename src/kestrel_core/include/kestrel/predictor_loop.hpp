@@ -22,6 +22,7 @@ class PredictorLoop {
  private:
   Predictor predictor_;
   PredictorStatus status_{PredictorStatus::kNoMeasurement};
+  std::optional<PoseMeasurement> last_;  // forwarded to the vehicle's estimator
 };
 
 }  // namespace kestrel

@@ -46,6 +46,7 @@ class SimulatedWorld {
   void step(const Eigen::VectorXd& motor_commands);
 
   const Simulator& sim() const { return sim_; }
+  const ImuSensor& imuSensor() const { return imu_; }  // its true biases, for comparison
   // Wind of the last step (world air velocity) [m/s].
   const Eigen::Vector3d& wind() const { return wind_; }
 

@@ -15,6 +15,12 @@ inline kestrel::AttitudeSetpoint fromLcm(const kestrel_lcm::attitude_setpoint_t&
   s.thrust = m.thrust;
   s.attitude = quat(m.attitude);
   s.angular_velocity = vec3(m.angular_velocity);
+  s.mode = m.mode == 1 ? kestrel::AttitudeSetpointMode::kThrustVectorYaw : kestrel::AttitudeSetpointMode::kAttitudeThrust;
+  s.thrust_vector = vec3(m.thrust_vector);
+  s.yaw = m.yaw;
+  s.mocap_valid = m.mocap_valid;
+  s.mocap_stamp = m.mocap_stamp;
+  s.mocap_attitude = quat(m.mocap_attitude);
   return s;
 }
 
@@ -27,6 +33,12 @@ inline kestrel_lcm::attitude_setpoint_t toLcm(int64_t tick, double t, const kest
   m.thrust = s.thrust;
   toArray(s.attitude, m.attitude);
   toArray(s.angular_velocity, m.angular_velocity);
+  m.mode = s.mode == kestrel::AttitudeSetpointMode::kThrustVectorYaw ? 1 : 0;
+  toArray(s.thrust_vector, m.thrust_vector);
+  m.yaw = s.yaw;
+  m.mocap_valid = s.mocap_valid;
+  m.mocap_stamp = s.mocap_stamp;
+  toArray(s.mocap_attitude, m.mocap_attitude);
   return m;
 }
 
@@ -38,6 +50,9 @@ inline kestrel::StateEstimate fromLcm(const kestrel_lcm::state_estimate_t& m) {
   e.position = vec3(m.position);
   e.velocity = vec3(m.velocity);
   e.attitude = quat(m.attitude);
+  e.measured_valid = m.measured_valid;
+  e.measured_stamp = m.measured_stamp;
+  e.measured_attitude = quat(m.measured_attitude);
   return e;
 }
 
@@ -51,6 +66,9 @@ inline kestrel_lcm::state_estimate_t toLcm(int64_t tick, double t, const kestrel
   toArray(e.position, m.position);
   toArray(e.velocity, m.velocity);
   toArray(e.attitude, m.attitude);
+  m.measured_valid = e.measured_valid;
+  m.measured_stamp = e.measured_stamp;
+  toArray(e.measured_attitude, m.measured_attitude);
   return m;
 }
 
