@@ -291,3 +291,33 @@ TEST(Mixer, AllocationMatrixEqualsSeed004GammaForPlusAndXFrames) {
     }
   }
 }
+
+TEST(Mixer, MinimumTotalThrustOnTheRigIsSeed002WithTheSmallestRotorAtItsMinimum) {
+  // Seed 002 eq. 21-23 for a pitch torque of 0.018 N m on the "+" AR.Drone:
+  // tau_y = 0.18 (T3 - T1) (rotor 1 front, 3 back), so Ubar_1 = -0.05,
+  // Ubar_3 = +0.05, Ubar_2 = Ubar_4 = 0. The least total thrust puts the
+  // smallest rotor (front) at the motor's minimum T_min = 0.0957 N: T1 =
+  // T_min, T2 = T4 = T_min + 0.05, T3 = T_min + 0.1, U1 = 4 T_min + 0.2.
+  const kestrel::VehicleParams v = ardrone();
+  const Mixer m = ardroneMixer(v);
+  const double tmin = v.minRotorThrust();
+  const AllocationResult a = m.allocateMinimumThrust(Eigen::Vector4d(99.0, 0.0, 0.018, 0.0));
+  EXPECT_NEAR(a.rotor_thrusts[0], tmin, 1e-12);
+  EXPECT_NEAR(a.rotor_thrusts[1], tmin + 0.05, 1e-12);
+  EXPECT_NEAR(a.rotor_thrusts[2], tmin + 0.10, 1e-12);
+  EXPECT_NEAR(a.rotor_thrusts[3], tmin + 0.05, 1e-12);
+  EXPECT_NEAR(a.achieved[0], 4.0 * tmin + 0.2, 1e-12) << "total thrust";
+  EXPECT_NEAR(a.achieved[2], 0.018, 1e-12) << "the torque is produced";
+  EXPECT_FALSE(a.saturated);
+  // No torque: every rotor at the minimum.
+  const AllocationResult idle = m.allocateMinimumThrust(Eigen::Vector4d(0.0, 0.0, 0.0, 0.0));
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(idle.rotor_thrusts[i], tmin, 1e-12);
+  // More torque than the rotors have: cut as in allocate(), and reported.
+  const AllocationResult big = m.allocateMinimumThrust(Eigen::Vector4d(0.0, 0.0, 5.0, 0.0));
+  EXPECT_TRUE(big.saturated);
+  EXPECT_GT(big.unallocated[2], 0.0);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_GE(big.rotor_thrusts[i], tmin - 1e-12);
+    EXPECT_LE(big.rotor_thrusts[i], v.maxRotorThrust() + 1e-12);
+  }
+}
