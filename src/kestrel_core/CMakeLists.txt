@@ -54,6 +54,9 @@ add_library(kestrel_core
   src/esc_stand_test.cpp
   src/static_thrust_test.cpp
   src/rig_experiment.cpp
+  src/polynomial.cpp
+  src/polynomial_trajectories.cpp
+  src/periodic_trajectories.cpp
   src/predictor.cpp
   src/flight_supervisor.cpp
   src/mission.cpp

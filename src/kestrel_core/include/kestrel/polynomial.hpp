@@ -1,0 +1,24 @@
+// A polynomial in t with its derivatives, the building block of the quintic
+// and minimum-snap trajectories.
+#pragma once
+#include <Eigen/Core>
+
+namespace kestrel {
+
+class Polynomial {
+ public:
+  Polynomial() = default;
+  explicit Polynomial(const Eigen::VectorXd& coefficients) : c_(coefficients) {}  // c0 + c1 t + ...
+
+  // d-th derivative at t.
+  double derivative(double t, int d) const;
+  double operator()(double t) const { return derivative(t, 0); }
+  const Eigen::VectorXd& coefficients() const { return c_; }
+  // Row of the d-th derivative of [1, t, t^2, ...] (n coefficients) at t.
+  static Eigen::RowVectorXd basis(double t, int d, int n);
+
+ private:
+  Eigen::VectorXd c_{Eigen::VectorXd::Zero(1)};
+};
+
+}  // namespace kestrel
