@@ -81,4 +81,4 @@ supervisor:
   landed_height: 0.03
   landed_time: 0.5
   fence_min: [-5.0, -5.0, 0.0]
-  fence_max: [5.0, 5.0, 3.0]
+  fence_max: [5.0, 5.0, 8.0]   # 8 m: room for seed 001's helix (climbs 4.9 m)

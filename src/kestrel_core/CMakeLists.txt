@@ -57,6 +57,7 @@ add_library(kestrel_core
   src/polynomial.cpp
   src/polynomial_trajectories.cpp
   src/periodic_trajectories.cpp
+  src/tracking_metrics.cpp
   src/predictor.cpp
   src/flight_supervisor.cpp
   src/mission.cpp

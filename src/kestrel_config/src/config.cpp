@@ -1,5 +1,8 @@
 #include "kestrel_config/config.hpp"
 
+#include "kestrel/periodic_trajectories.hpp"
+#include "kestrel/polynomial_trajectories.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -317,6 +320,10 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   c.position.max_up_accel = r.number(pos, "max_up_accel", "position.max_up_accel");
   c.position.max_down_accel = r.number(pos, "max_down_accel", "position.max_down_accel");
   c.position.max_tilt = r.number(pos, "max_tilt_deg", "position.max_tilt_deg") * kDegToRad;
+  c.position.integral_gain = r.vec3(pos, "integral_gain", "position.integral_gain", c.position.integral_gain);
+  c.position.integral_limit = r.vec3(pos, "integral_limit", "position.integral_limit", c.position.integral_limit);
+  c.position.flatness_feed_forward =
+      r.flag(pos, "flatness_feed_forward", "position.flatness_feed_forward", c.position.flatness_feed_forward);
   c.position.validate(chk);
 
   const YAML::Node esc = r.node(y, "esc", "esc");
@@ -376,6 +383,83 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   return c;
 }
 
+namespace {
+
+// A mission step's trajectory: type helix | circle | figure_eight |
+// minimum_snap | quintic with its parameters.
+std::shared_ptr<const kestrel::Trajectory> readTrajectory(const Reader& r, const YAML::Node& n, const std::string& f) {
+  const std::string type = r.text(n, "type", f + ".type");
+  kestrel::ParamCheck chk;
+  std::shared_ptr<const kestrel::Trajectory> out;
+  const double yaw = r.number(n, "yaw_deg", f + ".yaw_deg", 0.0) * kDegToRad;
+  auto element = [&](const YAML::Node& seq, size_t k, const std::string& field) {
+    double v = std::nan("");
+    try {
+      v = seq[k].as<double>();
+    } catch (const std::exception&) {
+    }
+    if (!std::isfinite(v)) throw ConfigError(r.path() + ": field '" + field + "' must be a finite number");
+    return v;
+  };
+  if (type == "helix" || type == "circle") {
+    kestrel::HelixParams h;
+    h.center = r.vec3(n, "center", f + ".center", h.center);
+    h.radius = r.number(n, "radius", f + ".radius", h.radius);
+    h.angular_rate = r.number(n, "angular_rate", f + ".angular_rate", h.angular_rate);
+    h.climb_rate = type == "circle" ? 0.0 : r.number(n, "climb_rate", f + ".climb_rate", h.climb_rate);
+    h.duration = r.number(n, "duration_s", f + ".duration_s", h.duration);
+    h.ramp_time = r.number(n, "ramp_s", f + ".ramp_s", h.ramp_time);
+    h.start_angle = r.number(n, "start_angle_deg", f + ".start_angle_deg", 0.0) * kDegToRad;
+    h.yaw = yaw;
+    h.validate(chk, f);
+    r.check(chk);
+    out = std::make_shared<kestrel::HelixTrajectory>(h);
+  } else if (type == "figure_eight") {
+    kestrel::FigureEightParams e;
+    e.center = r.vec3(n, "center", f + ".center", e.center);
+    e.amplitude = r.number(n, "amplitude", f + ".amplitude", e.amplitude);
+    e.angular_rate = r.number(n, "angular_rate", f + ".angular_rate", e.angular_rate);
+    e.duration = r.number(n, "duration_s", f + ".duration_s", e.duration);
+    e.ramp_time = r.number(n, "ramp_s", f + ".ramp_s", e.ramp_time);
+    e.yaw = yaw;
+    e.validate(chk, f);
+    r.check(chk);
+    out = std::make_shared<kestrel::FigureEightTrajectory>(e);
+  } else if (type == "minimum_snap") {
+    const YAML::Node w = r.node(n, "waypoints", f + ".waypoints");
+    const YAML::Node st = r.node(n, "segment_times", f + ".segment_times");
+    if (!w.IsSequence() || !st.IsSequence())
+      throw ConfigError(r.path() + ": fields '" + f + ".waypoints' and '" + f + ".segment_times' must be lists");
+    std::vector<kestrel::Waypoint> points(w.size());
+    std::vector<double> times(st.size());
+    for (size_t k = 0; k < w.size(); ++k) {
+      const std::string wf = f + ".waypoints[" + std::to_string(k) + "]";
+      if (!w[k].IsSequence() || w[k].size() != 3) throw ConfigError(r.path() + ": field '" + wf + "' must be [x, y, z]");
+      for (int a = 0; a < 3; ++a) points[k].position[a] = element(w[k], static_cast<size_t>(a), wf);
+      points[k].yaw = yaw;
+    }
+    for (size_t k = 0; k < st.size(); ++k) times[k] = element(st, k, f + ".segment_times[" + std::to_string(k) + "]");
+    kestrel::MinimumSnapTrajectory::validate(points, times, chk);
+    if (!chk.ok()) throw ConfigError(r.path() + ": " + f + ": " + chk.summary());
+    out = std::make_shared<kestrel::MinimumSnapTrajectory>(points, times);
+  } else if (type == "quintic") {
+    kestrel::TrajectoryEnd a, b;
+    a.position = r.vec3(n, "from", f + ".from");
+    b.position = r.vec3(n, "to", f + ".to");
+    a.yaw = b.yaw = yaw;
+    const double T = r.number(n, "duration_s", f + ".duration_s");
+    chk.inRange(f + ".duration_s", T, 0.05, 1e4);
+    r.check(chk);
+    out = std::make_shared<kestrel::QuinticTrajectory>(a, b, T);
+  } else {
+    throw ConfigError(r.path() + ": field '" + f + ".type' must be helix, circle, figure_eight, minimum_snap or quintic (got '" +
+                      type + "')");
+  }
+  return out;
+}
+
+}  // namespace
+
 kestrel::MissionParams loadMission(const std::string& path) {
   Reader r(path);
   kestrel::MissionParams m;
@@ -398,11 +482,16 @@ kestrel::MissionParams loadMission(const std::string& path) {
       s.action = kestrel::MissionStep::Action::kHold;
     } else if (action == "land") {
       s.action = kestrel::MissionStep::Action::kLand;
+    } else if (action == "trajectory") {
+      s.action = kestrel::MissionStep::Action::kTrajectory;
+      s.trajectory = readTrajectory(r, steps[i], f);
     } else {
-      throw ConfigError(path + ": field '" + f + ".action' must be one of takeoff, goto, hold, land (got '" + action + "')");
+      throw ConfigError(path + ": field '" + f + ".action' must be one of takeoff, goto, hold, land, trajectory (got '" +
+                        action + "')");
     }
     s.hold_s = r.number(steps[i], "hold_s", f + ".hold_s", s.action == kestrel::MissionStep::Action::kLand ? 0.0 : 1.0);
-    s.timeout_s = r.number(steps[i], "timeout_s", f + ".timeout_s", 30.0);
+    s.timeout_s = r.number(steps[i], "timeout_s", f + ".timeout_s",
+                           s.trajectory ? s.trajectory->duration() + 30.0 : 30.0);
     if (steps[i].IsMap() && steps[i]["wait"]) {
       try {
         s.wait_for_arrival = steps[i]["wait"].as<bool>();

@@ -40,6 +40,7 @@ RotorThrustSetpoint AttitudeLoop::update(const ImuReading& imu, const AttitudeSe
   }
   AttitudeReference ref;
   ref.angular_velocity = sp.angular_velocity;
+  ref.angular_acceleration = sp.angular_acceleration;
   double collective = sp.thrust;
   if (sp.mode == AttitudeSetpointMode::kThrustVectorYaw) {
     const double norm = sp.thrust_vector.norm();

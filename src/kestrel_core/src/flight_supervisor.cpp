@@ -64,6 +64,8 @@ CommandResult FlightSupervisor::land() {
   if (state_ != FlightState::kFlying && state_ != FlightState::kTakingOff)
     return refuse(std::string("land refused: vehicle is ") + toString(state_));
   pending_land_ = true;
+  trajectory_.reset();
+  pending_trajectory_ = false;
   return {true, "landing"};
 }
 
@@ -81,17 +83,47 @@ CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) 
   goal_ = target;
   goal_yaw_ = yaw;
   at_goal_ = false;
+  trajectory_.reset();  // a go-to takes over from a trajectory
+  pending_trajectory_ = false;
   return {true, "goal accepted"};
 }
 
+CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajectory> tr) {
+  if (!tr) return refuse("trajectory refused: none given");
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("trajectory refused: only while flying (state ") + toString(state_) + ")");
+  const double T = tr->duration();
+  if (!std::isfinite(T) || T < 0.0) return refuse("trajectory refused: duration must be finite and >= 0 s");
+  for (double t = 0.0;; t = std::min(t + 0.1, T)) {
+    const FlatReference r = tr->at(t);
+    if (!r.position.allFinite() || !r.velocity.allFinite() || !r.acceleration.allFinite() || !std::isfinite(r.yaw))
+      return refuse("trajectory refused: non-finite reference at t = " + std::to_string(t) + " s; nothing changed");
+    if (!inFence(r.position))
+      return refuse("trajectory refused: leaves the geofence at t = " + std::to_string(t) + " s; nothing changed");
+    if (t >= T) break;
+  }
+  const double offset = (tr->at(0.0).position - goal_).norm();
+  if (offset > p_.max_trajectory_start_offset)
+    return refuse("trajectory refused: starts " + std::to_string(offset) + " m from the current goal (limit " +
+                  std::to_string(p_.max_trajectory_start_offset) + " m)");
+  trajectory_ = std::move(tr);
+  pending_trajectory_ = true;
+  return {true, std::string("following ") + trajectory_->name() + " for " + std::to_string(T) + " s"};
+}
+
 CommandResult FlightSupervisor::emergencyStop() {
+  trajectory_.reset();
   state_ = FlightState::kEmergency;
   pending_takeoff_ = pending_land_ = false;
   return {true, "emergency stop: motors cut"};
 }
 
-const PositionReference& FlightSupervisor::update(double /*t*/, const PositionEstimate& x, double dt) {
+const PositionReference& FlightSupervisor::update(double t, const PositionEstimate& x, double dt) {
   last_ = x;
+  if (pending_trajectory_) {
+    pending_trajectory_ = false;
+    trajectory_start_ = t;
+  }
   const bool still = atRestOnGround();
   if (pending_takeoff_) {
     pending_takeoff_ = false;
@@ -109,6 +141,10 @@ const PositionReference& FlightSupervisor::update(double /*t*/, const PositionEs
   }
   ref_.velocity.setZero();
   ref_.acceleration.setZero();
+  ref_.jerk.setZero();
+  ref_.snap.setZero();
+  ref_.yaw_rate = ref_.yaw_acceleration = 0.0;
+  if (state_ != FlightState::kFlying) trajectory_.reset();
   switch (state_) {
     case FlightState::kLanded:
     case FlightState::kEmergency:
@@ -145,6 +181,24 @@ const PositionReference& FlightSupervisor::update(double /*t*/, const PositionEs
       break;
     }
     case FlightState::kFlying:
+      if (trajectory_) {
+        const double tau = t - trajectory_start_;
+        const FlatReference r = trajectory_->at(tau);
+        ref_.position = r.position;
+        ref_.velocity = r.velocity;
+        ref_.acceleration = r.acceleration;
+        ref_.jerk = r.jerk;
+        ref_.snap = r.snap;
+        ref_.yaw = r.yaw;
+        ref_.yaw_rate = r.yaw_rate;
+        ref_.yaw_acceleration = r.yaw_acceleration;
+        if (tau >= trajectory_->duration()) {  // done: hold its end point
+          goal_ = r.position;
+          goal_yaw_ = r.yaw;
+          trajectory_.reset();
+        }
+        break;
+      }
       ref_.position = goal_;
       ref_.yaw = goal_yaw_;
       break;

@@ -45,6 +45,7 @@ MissionStatus MissionSequencer::update(double t, FlightSupervisor& sup) {
       case MissionStep::Action::kGoTo: r = sup.goTo(s.position, s.yaw); break;
       case MissionStep::Action::kLand: r = sup.land(); break;
       case MissionStep::Action::kHold: break;
+      case MissionStep::Action::kTrajectory: r = sup.followTrajectory(s.trajectory); break;
     }
     if (!r.accepted) {
       status_ = MissionStatus::kFailed;
@@ -72,6 +73,10 @@ MissionStatus MissionSequencer::update(double t, FlightSupervisor& sup) {
       break;
     case MissionStep::Action::kHold:
       condition = true;
+      needed = s.hold_s;
+      break;
+    case MissionStep::Action::kTrajectory:
+      condition = sup.state() == FlightState::kFlying && !sup.followingTrajectory();
       needed = s.hold_s;
       break;
   }

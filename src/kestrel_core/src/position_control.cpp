@@ -17,6 +17,23 @@ void PdPositionParams::validate(ParamCheck& check) const {
   check.positive("position.max_up_accel", max_up_accel);
   check.positive("position.max_down_accel", max_down_accel);
   check.inRange("position.max_tilt", max_tilt, 0.05, 1.4);
+  for (int i = 0; i < 3; ++i) {
+    check.inRange(std::string("position.integral_gain.") + ax[i], integral_gain[i], 0.0, 100.0);
+    check.inRange(std::string("position.integral_limit.") + ax[i], integral_limit[i], 0.0, 100.0);
+  }
+}
+
+void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& w, Eigen::Vector3d& alpha) {
+  const double h = 0.01;
+  auto attitudeAt = [&](double dt) {
+    const Eigen::Vector3d a = ref.acceleration + ref.jerk * dt + 0.5 * ref.snap * dt * dt;
+    const double yaw = ref.yaw + ref.yaw_rate * dt + 0.5 * ref.yaw_acceleration * dt * dt;
+    return attitudeFromThrustAndYaw(a + Eigen::Vector3d(0.0, 0.0, gravity), yaw);
+  };
+  const Eigen::Quaterniond r0 = attitudeAt(0.0);
+  const Eigen::Vector3d ep = attitudeError(r0, attitudeAt(h)), em = attitudeError(r0, attitudeAt(-h));
+  w = (ep - em) / (2.0 * h);
+  alpha = (ep + em) / (h * h);
 }
 
 PdPositionController::PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust,
@@ -26,9 +43,11 @@ PdPositionController::PdPositionController(const PdPositionParams& p, double mas
   kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
 }
 
-ThrustCommand PdPositionController::update(const PositionEstimate& x, const PositionReference& ref) const {
-  Eigen::Vector3d a = kp_.cwiseProduct(ref.position - x.position) + kd_.cwiseProduct(ref.velocity - x.velocity) +
-                      ref.acceleration;
+ThrustCommand PdPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
+  const Eigen::Vector3d e = ref.position - x.position;
+  Eigen::Vector3d a = kp_.cwiseProduct(e) + kd_.cwiseProduct(ref.velocity - x.velocity) + ref.acceleration +
+                      p_.integral_gain.cwiseProduct(integral_);
+  const Eigen::Vector3d unlimited = a;
   a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
   // Horizontal limit from the acceleration bound and from the tilt bound
   // at the vertical demand (vertical first).
@@ -48,6 +67,15 @@ ThrustCommand PdPositionController::update(const PositionEstimate& x, const Posi
   }
   ThrustCommand out;
   out.acceleration_cmd = f / mass_ - Eigen::Vector3d(0.0, 0.0, gravity_);
+  // Anti-windup: an axis held at a limit does not integrate further in the
+  // direction that pushes it there.
+  for (int i = 0; i < 3; ++i) {
+    const double cut = unlimited[i] - out.acceleration_cmd[i];
+    const bool held = std::abs(cut) > 1e-9 && (cut > 0.0) == (e[i] > 0.0);
+    if (!held && p_.integral_gain[i] > 0.0)
+      integral_[i] = std::clamp(integral_[i] + e[i] * dt, -p_.integral_limit[i], p_.integral_limit[i]);
+  }
+  if (p_.flatness_feed_forward) flatnessFeedForward(ref, gravity_, out.angular_velocity, out.angular_acceleration);
   out.thrust = std::clamp(f.norm(), min_thrust_, max_thrust_);
   out.attitude = attitudeFromThrustAndYaw(f, ref.yaw);
   return out;

@@ -26,14 +26,18 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   const PositionReference& ref = supervisor_.update(t, e, dt_ * decimation_);
   held_.armed = supervisor_.armed();
   if (held_.armed) {
-    last_cmd_ = law_.update(e, ref);
+    last_cmd_ = law_.update(e, ref, dt_ * decimation_);
     held_.thrust = last_cmd_.thrust;
     held_.attitude = last_cmd_.attitude;
+    held_.angular_velocity = last_cmd_.angular_velocity;
+    held_.angular_acceleration = last_cmd_.angular_acceleration;
   } else {
+    law_.reset();
     held_.thrust = 0.0;
     held_.attitude = x.attitude;
+    held_.angular_velocity.setZero();
+    held_.angular_acceleration.setZero();
   }
-  held_.angular_velocity.setZero();
   held_.mode = setpoint_mode_;
   if (setpoint_mode_ == AttitudeSetpointMode::kThrustVectorYaw) {
     // The same command stated as a thrust vector and a heading.

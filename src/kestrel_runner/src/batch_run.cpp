@@ -1,5 +1,7 @@
 #include "kestrel_runner/batch_run.hpp"
 
+#include "kestrel/so3.hpp"
+
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -36,6 +38,9 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   const int64_t last_tick = static_cast<int64_t>(std::llround(end / dt));
   const double hover_share = s.chain.nominal.mass * s.chain.nominal.gravity / static_cast<double>(rotors);
   kestrel::FlightMetrics metrics;
+  // The wind step is the disturbance whose recovery seed 001's table judges.
+  kestrel::TrackingMetrics tracking(s.chain.wind.step_time >= 0.0 && s.chain.wind.step.norm() > 0.0 ? s.chain.wind.step_time
+                                                                                                     : -1.0);
   BatchResult result;
   TickRecord rec;
   const auto t0 = Clock::now();
@@ -50,6 +55,8 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
     const kestrel::AttitudeSetpoint& sp = chain.attitudeSetpoint();
     metrics.add(t, dt, sp.armed, before.position, ref.position, before.attitude, sp.attitude,
                 chain.thrustSetpoint().thrust, hover_share, chain.thrustSetpoint().unallocated.norm() > 1e-6);
+    if (chain.position().supervisor().followingTrajectory())
+      tracking.add(t, dt, before.position, ref.position, kestrel::yawOf(before.attitude), ref.yaw);
     if (log) {
       rec.tick = tick;
       rec.motor_commands = chain.motorCommands();
@@ -71,6 +78,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   result.ticks = chain.sim().tick();
   result.sim_time = chain.sim().time();
   result.metrics = metrics.summary();
+  result.tracking = tracking.summary();
   if (const kestrel::MissionSequencer* m = chain.position().mission()) {
     result.mission = m->status() == kestrel::MissionStatus::kCompleted ? "completed"
                      : m->status() == kestrel::MissionStatus::kFailed  ? "failed: " + m->message()
@@ -155,7 +163,16 @@ void writeMetricsJson(const std::string& path, const std::string& scenario, cons
   v3(m.max_axis);
   f << ",\n  \"attitude_rmse_deg\": " << m.attitude_rmse_deg << ",\n  \"attitude_max_error_deg\": " << m.attitude_max_deg
     << ",\n  \"settling_time_s\": " << m.settling_time << ",\n  \"control_effort_n\": " << m.control_effort
-    << ",\n  \"saturation_ticks\": " << m.saturation_ticks << "\n}\n";
+    << ",\n  \"saturation_ticks\": " << m.saturation_ticks << ",\n";
+  const kestrel::TrackingSummary& k = r.tracking;
+  f << "  \"trajectory\": {\"tracked_s\": " << k.duration << ", \"max_error_axis_m\": ";
+  v3(k.max_axis);
+  f << ", \"max_yaw_error_deg\": " << k.max_yaw_deg << ", \"rmse_m\": " << k.rmse << ", \"recovery_time_s\": ";
+  if (k.recovery_time < 0.0) f << "null";
+  else f << k.recovery_time;
+  f << ", \"max_error_axis_after_event_m\": ";
+  v3(k.max_axis_after_event);
+  f << "}\n}\n";
 }
 
 }  // namespace kestrel_runner

@@ -4,14 +4,18 @@
 //
 //   LANDED --takeoff--> TAKING_OFF --(at height, settled)--> FLYING
 //   FLYING --goto--> FLYING (new goal)      FLYING/TAKING_OFF --land--> LANDING
+//   FLYING --trajectory--> FLYING (following it; at its end the goal is its
+//   end point; goto, land or another trajectory take over at once)
 //   LANDING --(on ground, still)--> LANDED  any --estop--> EMERGENCY (motors cut)
 //   EMERGENCY --takeoff (once at rest on the ground)--> TAKING_OFF
 #pragma once
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 #include "kestrel/param_check.hpp"
 #include "kestrel/position_control.hpp"
+#include "kestrel/trajectory.hpp"
 
 namespace kestrel {
 
@@ -29,6 +33,7 @@ struct SupervisorParams {
   double landed_time{0.5};        // [s] still on the ground before disarming
   Eigen::Vector3d fence_min{-10.0, -10.0, 0.0};
   Eigen::Vector3d fence_max{10.0, 10.0, 5.0};
+  double max_trajectory_start_offset{0.2};  // [m] from the current goal
   void validate(ParamCheck& check) const;
 };
 
@@ -45,6 +50,12 @@ class FlightSupervisor {
   CommandResult land();
   CommandResult goTo(const Eigen::Vector3d& target, double yaw);
   CommandResult emergencyStop();
+  // Follow a trajectory from the next update on (flying only). Its start
+  // must be within max_trajectory_start_offset of the current goal, and
+  // every point (sampled every 0.1 s) inside the geofence and finite.
+  CommandResult followTrajectory(std::shared_ptr<const Trajectory> trajectory);
+  bool followingTrajectory() const { return trajectory_ != nullptr; }
+  const char* trajectoryName() const { return trajectory_ ? trajectory_->name() : ""; }
 
   // Advances the state machine with the current estimate; returns the
   // reference for the position loop.
@@ -66,6 +77,9 @@ class FlightSupervisor {
   SupervisorParams p_;
   FlightState state_{FlightState::kLanded};
   PositionReference ref_;
+  std::shared_ptr<const Trajectory> trajectory_;
+  double trajectory_start_{-1.0};  // [s]; < 0: starts at the next update
+  bool pending_trajectory_{false};
   Eigen::Vector3d goal_{Eigen::Vector3d::Zero()};
   double goal_yaw_{0.0};
   bool pending_takeoff_{false};

@@ -24,6 +24,7 @@ struct AttitudeSetpoint {
   double thrust{0.0};  // collective [N] (attitude_thrust mode)
   Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
   Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};  // feed-forward, body [rad/s]
+  Eigen::Vector3d angular_acceleration{Eigen::Vector3d::Zero()};  // feed-forward, body [rad/s^2]
   AttitudeSetpointMode mode{AttitudeSetpointMode::kAttitudeThrust};
   Eigen::Vector3d thrust_vector{Eigen::Vector3d::Zero()};  // world [N] (thrust_vector_yaw mode)
   double yaw{0.0};                                         // [rad] (thrust_vector_yaw mode)

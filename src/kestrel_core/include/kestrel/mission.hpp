@@ -2,16 +2,18 @@
 // step advancing on the vehicle's own progress (reached, landed, waited), so
 // that a lockstep run always issues the same command at the same tick.
 #pragma once
+#include <memory>
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
 #include "kestrel/flight_supervisor.hpp"
+#include "kestrel/trajectory.hpp"
 
 namespace kestrel {
 
 struct MissionStep {
-  enum class Action { kTakeoff, kGoTo, kHold, kLand };
+  enum class Action { kTakeoff, kGoTo, kHold, kLand, kTrajectory };
   Action action{Action::kHold};
   Eigen::Vector3d position{Eigen::Vector3d::Zero()};  // goto target
   double yaw{0.0};                                    // goto heading [rad]
@@ -19,6 +21,7 @@ struct MissionStep {
   double hold_s{1.0};                                 // time to stay at the goal / hold duration
   bool wait_for_arrival{true};                        // goto/takeoff: false = move on after hold_s
   double timeout_s{30.0};                             // step fails after this long
+  std::shared_ptr<const Trajectory> trajectory;       // kTrajectory: followed to its end, then hold_s
 };
 
 struct MissionParams {

@@ -1,8 +1,16 @@
-// Position controller: PD with gravity compensation and acceleration
-// feed-forward (seed 000 sec. 4, seed 003), turned into a thrust vector, then
-// into collective thrust and an attitude with the desired yaw. Limits keep
-// vertical control first: horizontal acceleration is cut to respect the
-// maximum tilt before the vertical demand is touched.
+// Position controller: PD (optionally PID) with gravity compensation and
+// acceleration feed-forward (seed 000 sec. 4, seed 003), turned into a thrust
+// vector, then into collective thrust and an attitude with the desired yaw
+// (seed 004: u1 = m |mu + g e3|). Limits keep vertical control first:
+// horizontal acceleration is cut to respect the maximum tilt before the
+// vertical demand is touched.
+//
+// Integral action: a += Ki int(e dt), clamped per axis, and frozen on an
+// axis while the command is held at a limit in the error's direction.
+// Flatness feed-forward (seed 004, differential flatness): the body rate
+// and angular acceleration of the planned attitude R^p(t) (the attitude map
+// of the reference's acceleration and yaw, expanded to second order in time
+// with its jerk, snap and yaw derivatives) go to the attitude loop.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -15,7 +23,11 @@ struct PositionReference {
   Eigen::Vector3d position{Eigen::Vector3d::Zero()};
   Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
   Eigen::Vector3d acceleration{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d jerk{Eigen::Vector3d::Zero()};  // for the flatness feed-forward
+  Eigen::Vector3d snap{Eigen::Vector3d::Zero()};
   double yaw{0.0};
+  double yaw_rate{0.0};
+  double yaw_acceleration{0.0};
 };
 
 struct PositionEstimate {
@@ -31,6 +43,9 @@ struct PdPositionParams {
   double max_up_accel{6.0};          // [m/s^2]
   double max_down_accel{5.0};        // [m/s^2]
   double max_tilt{0.6};              // [rad]
+  Eigen::Vector3d integral_gain{Eigen::Vector3d::Zero()};   // Ki [1/s^3]; 0: PD
+  Eigen::Vector3d integral_limit{0.5, 0.5, 0.5};            // |int e| <= [m s]
+  bool flatness_feed_forward{false};                         // body rate / angular acceleration of the plan
   void validate(ParamCheck& check) const;
 };
 
@@ -38,13 +53,24 @@ struct ThrustCommand {
   double thrust{0.0};  // collective [N]
   Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
   Eigen::Vector3d acceleration_cmd{Eigen::Vector3d::Zero()};  // world, after limits [m/s^2]
+  Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};      // flatness feed-forward, body [rad/s]
+  Eigen::Vector3d angular_acceleration{Eigen::Vector3d::Zero()};  // flatness feed-forward, body [rad/s^2]
 };
+
+// Body rate and angular acceleration of the attitude that the flat outputs
+// (acceleration, jerk, snap, yaw and its rates) call for (central
+// differences of the attitude map over +/- 10 ms of the Taylor expansion).
+void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& angular_velocity,
+                         Eigen::Vector3d& angular_acceleration);
 
 class PdPositionController {
  public:
   PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust);
 
-  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref) const;
+  // dt: time since the last update (integral) [s].
+  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0);
+  void reset() { integral_.setZero(); }
+  const Eigen::Vector3d& integral() const { return integral_; }
 
  private:
   PdPositionParams p_;
@@ -54,6 +80,7 @@ class PdPositionController {
   double max_thrust_;
   Eigen::Vector3d kp_;
   Eigen::Vector3d kd_;
+  Eigen::Vector3d integral_{Eigen::Vector3d::Zero()};
 };
 
 }  // namespace kestrel

@@ -15,6 +15,7 @@ inline kestrel::AttitudeSetpoint fromLcm(const kestrel_lcm::attitude_setpoint_t&
   s.thrust = m.thrust;
   s.attitude = quat(m.attitude);
   s.angular_velocity = vec3(m.angular_velocity);
+  s.angular_acceleration = vec3(m.angular_acceleration);
   s.mode = m.mode == 1 ? kestrel::AttitudeSetpointMode::kThrustVectorYaw : kestrel::AttitudeSetpointMode::kAttitudeThrust;
   s.thrust_vector = vec3(m.thrust_vector);
   s.yaw = m.yaw;
@@ -33,6 +34,7 @@ inline kestrel_lcm::attitude_setpoint_t toLcm(int64_t tick, double t, const kest
   m.thrust = s.thrust;
   toArray(s.attitude, m.attitude);
   toArray(s.angular_velocity, m.angular_velocity);
+  toArray(s.angular_acceleration, m.angular_acceleration);
   m.mode = s.mode == kestrel::AttitudeSetpointMode::kThrustVectorYaw ? 1 : 0;
   toArray(s.thrust_vector, m.thrust_vector);
   m.yaw = s.yaw;

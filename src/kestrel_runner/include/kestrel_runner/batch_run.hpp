@@ -4,6 +4,7 @@
 #include <string>
 
 #include "kestrel/flight_metrics.hpp"
+#include "kestrel/tracking_metrics.hpp"
 #include "kestrel/vehicle_params.hpp"
 #include "kestrel_config/scenario.hpp"
 
@@ -16,6 +17,7 @@ struct BatchOptions {
 
 struct BatchResult {
   kestrel::FlightMetricsSummary metrics;
+  kestrel::TrackingSummary tracking;  // over the ticks a trajectory was flown
   int64_t ticks{0};
   double sim_time{0.0};
   double wall_time{0.0};          // [s] of the run loop (logging included when on)
