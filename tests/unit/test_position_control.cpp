@@ -46,7 +46,7 @@ double verticalThrust(const ThrustCommand& cmd) { return cmd.thrust * bodyZ(cmd)
 
 TEST(PdPositionController, HoverWithZeroErrorCommandsWeightAndLevel) {
   const kestrel::ChainConfig c = ardrone();
-  const PdPositionController ctl = controller(c, c.position);
+  PdPositionController ctl = controller(c, c.position);
   PositionEstimate x;
   x.position = {1.0, -2.0, 1.5};
   PositionReference ref;
@@ -66,7 +66,7 @@ TEST(PdPositionController, HorizontalErrorIsLimitedVerticalFirst) {
   const kestrel::ChainConfig c = ardrone();
   const double m = c.nominal.mass, g = c.nominal.gravity, tilt_max = c.position.max_tilt;
   ASSERT_NEAR(tilt_max, 35.0 * kDeg, 1e-12);
-  const PdPositionController ctl = controller(c, c.position);
+  PdPositionController ctl = controller(c, c.position);
   PositionEstimate x;
   x.position = {0.0, 0.0, 1.0};
 
@@ -103,7 +103,7 @@ TEST(PdPositionController, HorizontalErrorIsLimitedVerticalFirst) {
   {
     kestrel::PdPositionParams p = c.position;
     p.max_horizontal_accel = 50.0;
-    const PdPositionController loose = controller(c, p);
+    PdPositionController loose = controller(c, p);
     PositionReference ref;
     ref.position = {0.0, 8.0, 1.0};
     const ThrustCommand cmd = loose.update(x, ref);
@@ -123,7 +123,7 @@ TEST(PdPositionController, HorizontalErrorIsLimitedVerticalFirst) {
 
 TEST(PdPositionController, ThrustStaysWithinLimits) {
   const kestrel::ChainConfig c = ardrone();
-  const PdPositionController ctl = controller(c, c.position);
+  PdPositionController ctl = controller(c, c.position);
   const double lo = minThrust(c.nominal), hi = maxThrust(c.nominal);
   uint64_t s = 12345;
   auto uniform = [&s](double a, double b) {
@@ -151,7 +151,7 @@ TEST(PdPositionController, ThrustStaysWithinLimits) {
 TEST(PdPositionController, VerticalThrustKeptWhenCollectiveSaturates) {
   const kestrel::ChainConfig c = ardrone();
   const double m = c.nominal.mass, g = c.nominal.gravity, hi = maxThrust(c.nominal);
-  const PdPositionController ctl = controller(c, c.position);
+  PdPositionController ctl = controller(c, c.position);
   PositionEstimate x;
   x.position = {0.0, 0.0, 1.0};
   PositionReference ref;

@@ -160,8 +160,8 @@ TEST(FlightSupervisor, TakeoffHeightAndGoal) {
   rig.tick(false);
   ASSERT_TRUE(rig.sup.takeoff(2.0).accepted);
   EXPECT_EQ(rig.sup.goal(), Vector3d(1.0, 2.0, 2.0));
-  EXPECT_FALSE(rig.sup.takeoff(4.0).accepted) << "3 m fence ceiling";
-  EXPECT_TRUE(contains(rig.sup.takeoff(4.0).message, "geofence"));
+  EXPECT_FALSE(rig.sup.takeoff(9.0).accepted) << "8 m fence ceiling";
+  EXPECT_TRUE(contains(rig.sup.takeoff(9.0).message, "geofence"));
   EXPECT_FALSE(rig.sup.takeoff(std::numeric_limits<double>::quiet_NaN()).accepted);
   ASSERT_TRUE(rig.sup.takeoff(-1.0).accepted) << "<= 0: the configured 1 m";
   EXPECT_EQ(rig.sup.goal(), Vector3d(1.0, 2.0, 1.0));
@@ -206,10 +206,10 @@ TEST(FlightSupervisor, GotoRefusesNonFiniteTargets) {
 }
 
 TEST(FlightSupervisor, GotoRefusesTargetsOutsideTheFence) {
-  Rig rig;  // fence [-5, 5] x [-5, 5] x [0, 3]
+  Rig rig;  // fence [-5, 5] x [-5, 5] x [0, 8]
   rig.bringTo(FlightState::kFlying);
   const Vector3d goal = rig.sup.goal();
-  for (const Vector3d& target : {Vector3d(6.0, 0.0, 1.0), Vector3d(0.0, -5.01, 1.0), Vector3d(0.0, 0.0, 3.5),
+  for (const Vector3d& target : {Vector3d(6.0, 0.0, 1.0), Vector3d(0.0, -5.01, 1.0), Vector3d(0.0, 0.0, 8.5),
                                  Vector3d(0.0, 0.0, -0.1)}) {
     const CommandResult r = rig.sup.goTo(target, 0.0);
     EXPECT_FALSE(r.accepted) << target.transpose();
@@ -217,8 +217,8 @@ TEST(FlightSupervisor, GotoRefusesTargetsOutsideTheFence) {
     EXPECT_EQ(rig.sup.goal(), goal);
   }
   // The fence is inclusive.
-  EXPECT_TRUE(rig.sup.goTo(Vector3d(5.0, -5.0, 3.0), 0.0).accepted);
-  EXPECT_EQ(rig.sup.goal(), Vector3d(5.0, -5.0, 3.0));
+  EXPECT_TRUE(rig.sup.goTo(Vector3d(5.0, -5.0, 8.0), 0.0).accepted);
+  EXPECT_EQ(rig.sup.goal(), Vector3d(5.0, -5.0, 8.0));
 }
 
 TEST(FlightSupervisor, EmergencyStopFromAnyState) {
