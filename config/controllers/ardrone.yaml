@@ -1,9 +1,9 @@
 # Control hierarchy of the AR.Drone: gains and limits of every loop.
 estimator:                    # onboard complementary filter on SO(3) with gyro-bias estimation (seed 004)
   source: imu_mocap           # imu (gyro + accelerometer) | imu_mocap (+ motion-capture attitude) | truth
-  k_p: 0.5                    # accelerometer correction [rad/s]
-  k_i: 0.2                    # gyro-bias gain [rad/s^2]: with k_mocap, s^2 + (k_p + k_mocap) s + k_i (k_p + k_mocap) / k_p is critically damped at 0.75 rad/s
-  k_mocap: 1.0                # motion-capture attitude correction [rad/s] (forwarded over the uplink)
+  k_p: 0.05                   # accelerometer correction [rad/s]: small, the accelerometer reads thrust (not gravity) whenever the vehicle accelerates
+  k_i: 0.026                  # gyro-bias gain [rad/s^2]: s^2 + (k_p + k_mocap) s + k_i (k_p + k_mocap) / k_p, critically damped at 1 rad/s
+  k_mocap: 2.0                # motion-capture attitude correction [rad/s] (forwarded over the uplink)
   accel_gate: 0.15            # use the accelerometer only when | |a|/g - 1 | < gate
 attitude:                     # onboard attitude loop (1 kHz): `law` flies, every law keeps its gains
   law: quaternion_pd          # quaternion_pd | euler_pid | backstepping | sliding_mode | geometric | reduced_attitude
@@ -22,6 +22,8 @@ position:                     # PD + gravity compensation (offboard)
   max_up_accel: 6.0
   max_down_accel: 5.0
   max_tilt_deg: 35.0
+  flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude (seed 004)
+  integral_gain: [0.0, 0.0, 0.0]   # Ki [1/s^3]: 0 = PD
 esc:                          # per-rotor speed loop (1 kHz)
   mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed) | thrust (PI on estimated thrust)
   watchdog_timeout_s: 0.05    # no thrust setpoint for this long -> failsafe

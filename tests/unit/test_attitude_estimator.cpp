@@ -28,6 +28,12 @@ kestrel::ChainConfig noisyHover(kestrel::AttitudeSource source) {
   c.mocap.position_noise_sigma = 0.0005;
   c.mocap.attitude_noise_sigma = 0.1 * kDeg;
   c.estimator.source = source;
+  if (source == kestrel::AttitudeSource::kImu) {
+    // Without motion capture the accelerometer is the only attitude
+    // reference: the imu-only tuning (k_p 0.5, critically damped bias loop).
+    c.estimator.k_p = 0.5;
+    c.estimator.k_i = 0.2;
+  }
   return c;
 }
 

@@ -1,0 +1,21 @@
+# Seed 001's benchmark trajectory (its table 4.1). The seed does not give the
+# helix's shape; issue 6 fixes it: radius 1 m, 0.5 rad/s, climb 0.1 m/s,
+# 50 s, yaw 0, starting from hover on the helix (the vehicle takes off at
+# the start point (1, 0, 1) and holds there). The helix starts from rest
+# with a 2 s smooth ramp (periodic_trajectories.hpp): a hovering vehicle
+# cannot take 0.51 m/s at once. No wind; seed001_helix_wind.yaml adds the
+# seed's 5, 5, 5 m/s wind step at 25 s into the helix.
+scenario:
+  vehicle: vehicles/ardrone.yaml
+  controllers: controllers/ardrone.yaml
+  links: /tmp/links0.yaml
+  dt: 0.001
+  duration_s: 0
+  max_duration_s: 120
+  initial_position: [1.0, 0.0, 0.0]
+mission:
+  start_delay_s: 0.5
+  steps:
+    - {action: takeoff, height: 1.0, hold_s: 2.0}
+    - {action: trajectory, type: helix, center: [0.0, 0.0, 1.0], radius: 1.0, angular_rate: 0.5, climb_rate: 0.1,
+       duration_s: 50.0, ramp_s: 2.0, yaw_deg: 0.0, hold_s: 1.0}
