@@ -15,6 +15,7 @@ attitude:                     # onboard attitude loop (1 kHz): `law` flies, ever
   reduced_attitude: {tilt_time_constant: 0.12, yaw_time_constant: 0.4, rate_time_constant: [0.03, 0.03, 0.06], max_rate: [6.0, 6.0, 3.0]}   # [s]
 position:                     # PD + gravity compensation (offboard)
   rate_hz: 100.0
+  law: nonlinear               # nonlinear (thrust vector, seeds 003/004) | linear_hover (seed 000/001 small-angle PD)
   setpoint_mode: attitude_thrust   # attitude_thrust (quaternion + collective) | thrust_vector_yaw
   natural_frequency: [2.2, 2.2, 3.0]     # x, y, z [rad/s]
   damping: [0.9, 0.9, 0.9]
@@ -23,7 +24,8 @@ position:                     # PD + gravity compensation (offboard)
   max_down_accel: 5.0
   max_tilt_deg: 35.0
   flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude (seed 004)
-  integral_gain: [0.0, 0.0, 0.0]   # Ki [1/s^3]: 0 = PD
+  integral_gain: [1.0, 1.0, 3.0]   # Ki [1/s^3] (0 = PD); anti-windup at the limits
+  integral_limit: [0.5, 0.5, 1.0]  # |int e| [m s]: Ki z x limit = 3 m/s^2 covers a 30 % weight error
 esc:                          # per-rotor speed loop (1 kHz)
   mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed) | thrust (PI on estimated thrust)
   watchdog_timeout_s: 0.05    # no thrust setpoint for this long -> failsafe

@@ -17,6 +17,7 @@ attitude:                     # onboard attitude loop (1 kHz): `law` flies, ever
   reduced_attitude: {tilt_time_constant: 0.12, yaw_time_constant: 0.4, rate_time_constant: [0.03, 0.03, 0.06], max_rate: [6.0, 6.0, 3.0]}   # [s]
 position:                     # PD + gravity compensation (offboard)
   rate_hz: 100.0
+  law: nonlinear               # nonlinear (thrust vector, seeds 003/004) | linear_hover (seed 000/001 small-angle PD)
   setpoint_mode: attitude_thrust   # attitude_thrust (quaternion + collective) | thrust_vector_yaw
   natural_frequency: [2.2, 2.2, 3.0]     # x, y, z [rad/s]
   damping: [0.9, 0.9, 0.9]

@@ -16,6 +16,6 @@ scenario:
 mission:
   start_delay_s: 0.5
   steps:
-    - {action: takeoff, height: 1.0, hold_s: 2.0}
+    - {action: takeoff, height: 1.0, hold_s: 3.0, wait: false}   # timed: a law with a steady offset (mass +20 %) still starts the helix
     - {action: trajectory, type: helix, center: [0.0, 0.0, 1.0], radius: 1.0, angular_rate: 0.5, climb_rate: 0.1,
        duration_s: 50.0, ramp_s: 2.0, yaw_deg: 0.0, hold_s: 1.0}

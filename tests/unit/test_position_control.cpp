@@ -13,6 +13,9 @@
 
 #include "kestrel/esc_speed_loop.hpp"
 #include "kestrel/position_control.hpp"
+#include "kestrel/euler_angles.hpp"
+#include "kestrel/periodic_trajectories.hpp"
+#include "kestrel/so3.hpp"
 #include "kestrel/motor_model.hpp"
 #include "kestrel/so3.hpp"
 #include "kestrel_config/config.hpp"
@@ -284,6 +287,85 @@ TEST(EscSpeedLoop, ModelMismatchIsCorrectedWithoutOvershoot) {
   const SpeedRun r = runStep(esc, rotor, w, 0.9, 1.0, k_F);
   EXPECT_LT(r.overshoot, 0.05) << "fraction of the step";
   EXPECT_NEAR(r.final_speed, std::sqrt(0.9 / k_F), 1e-4 * std::sqrt(0.9 / k_F)) << "the PI removes the model error";
+}
+
+}  // namespace
+
+namespace {
+
+TEST(LinearHoverPositionLaw, Seed001SmallAngleAttitudeAndCollective) {
+  // Seed 001 eq. 3.4-3.5 at yaw 0: phi_c = -y_ddot_c / g, theta_c = x_ddot_c / g,
+  // u1 = m (g + z_ddot_c). A 0.1 m error in x and -0.05 m in y, z at the
+  // reference: commanded accelerations kp e = 4.84 * (0.1, -0.05).
+  const kestrel::ChainConfig c = ardrone();
+  kestrel::PdPositionParams p = c.position;
+  p.law = kestrel::PositionLawType::kLinearHover;
+  p.integral_gain.setZero();
+  auto law = kestrel::makePositionLaw(p, c.nominal.mass, c.nominal.gravity, 0.0, 100.0);
+  kestrel::PositionEstimate x;
+  x.position = {-0.1, 0.05, 1.0};
+  kestrel::PositionReference ref;
+  ref.position = {0.0, 0.0, 1.0};
+  const kestrel::ThrustCommand u = law->update(x, ref, 0.01);
+  const double g = c.nominal.gravity, kp = 2.2 * 2.2;
+  const Eigen::Vector3d rpy = kestrel::eulerFromQuaternion(u.attitude);
+  EXPECT_NEAR(rpy.x(), -(kp * -0.05) / g, 1e-12) << "roll";
+  EXPECT_NEAR(rpy.y(), kp * 0.1 / g, 1e-12) << "pitch";
+  EXPECT_NEAR(u.thrust, c.nominal.mass * g, 1e-12);
+}
+
+TEST(PdPositionController, IntegralRemovesAWeightErrorAndStopsAtTheLimits) {
+  const kestrel::ChainConfig c = ardrone();
+  kestrel::PdPositionParams p = c.position;
+  p.integral_gain = {1.0, 1.0, 3.0};
+  p.integral_limit = {0.5, 0.5, 1.0};
+  kestrel::PdPositionController law(p, c.nominal.mass, c.nominal.gravity, 0.0, 100.0);
+  kestrel::PositionEstimate x;
+  x.position = {0.0, 0.0, 0.9};  // 10 cm low
+  kestrel::PositionReference ref;
+  ref.position = {0.0, 0.0, 1.0};
+  for (int i = 0; i < 100; ++i) law.update(x, ref, 0.01);
+  EXPECT_NEAR(law.integral().z(), 0.1, 1e-9) << "1 s of a 0.1 m error";
+  for (int i = 0; i < 10000; ++i) law.update(x, ref, 0.01);
+  EXPECT_NEAR(law.integral().z(), 1.0, 1e-12) << "clamped at integral_limit";
+  // Held at the up-acceleration limit: no further winding.
+  kestrel::PdPositionController held(p, c.nominal.mass, c.nominal.gravity, 0.0, 100.0);
+  x.position.z() = -20.0;  // 21 m low: the vertical command sits at max_up_accel
+  for (int i = 0; i < 100; ++i) held.update(x, ref, 0.01);
+  EXPECT_EQ(held.integral().z(), 0.0) << "anti-windup";
+}
+
+TEST(PdPositionController, FlatnessFeedForwardIsTheRateOfThePlannedAttitude) {
+  // Along seed 001's helix, the feed-forward body rate equals the rotation
+  // between the planned attitudes at t and t + dt, over dt.
+  const kestrel::ChainConfig c = ardrone();
+  kestrel::HelixParams h;
+  const kestrel::HelixTrajectory helix(h);
+  for (const double t : {1.0, 10.0, 20.0}) {
+    auto refAt = [&](double tt) {
+      const kestrel::FlatReference f = helix.at(tt);
+      kestrel::PositionReference r;
+      r.acceleration = f.acceleration;
+      r.jerk = f.jerk;
+      r.snap = f.snap;
+      r.yaw = f.yaw;
+      return r;
+    };
+    Eigen::Vector3d w, alpha;
+    kestrel::flatnessFeedForward(refAt(t), c.nominal.gravity, w, alpha);
+    const double dt = 1e-4;
+    auto planned = [&](double tt) {
+      const kestrel::PositionReference r = refAt(tt);
+      return kestrel::attitudeFromThrustAndYaw(r.acceleration + Eigen::Vector3d(0, 0, c.nominal.gravity), r.yaw);
+    };
+    const Eigen::Vector3d fd = kestrel::attitudeError(planned(t - dt), planned(t + dt)) / (2 * dt);
+    EXPECT_LT((w - fd).norm(), 1e-6 + 1e-4 * fd.norm()) << "t = " << t << ": " << w.transpose() << " vs " << fd.transpose();
+    Eigen::Vector3d w2, a2;
+    kestrel::flatnessFeedForward(refAt(t + dt), c.nominal.gravity, w2, a2);
+    Eigen::Vector3d w1, a1;
+    kestrel::flatnessFeedForward(refAt(t - dt), c.nominal.gravity, w1, a1);
+    EXPECT_LT((alpha - (w2 - w1) / (2 * dt)).norm(), 1e-4 + 1e-3 * alpha.norm()) << "angular acceleration at t = " << t;
+  }
 }
 
 }  // namespace

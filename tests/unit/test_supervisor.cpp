@@ -12,6 +12,7 @@
 
 #include "kestrel/delay_line.hpp"
 #include "kestrel/flight_supervisor.hpp"
+#include "kestrel/periodic_trajectories.hpp"
 #include "kestrel/mission.hpp"
 #include "kestrel/step_metrics.hpp"
 #include "kestrel_config/config.hpp"
@@ -428,6 +429,68 @@ TEST(StepMetrics, MaxDeviation) {
   // Largest distance from (1, 1, 1): |(3, 4, 0)| = 5.
   EXPECT_DOUBLE_EQ(kestrel::maxDeviation(s, Vector3d(1.0, 1.0, 1.0)), 5.0);
   EXPECT_DOUBLE_EQ(kestrel::maxDeviation({}, Vector3d::Zero()), -1.0);
+}
+
+}  // namespace
+
+namespace {
+
+std::shared_ptr<const kestrel::Trajectory> helixAt(const Vector3d& start, double duration = 4.0) {
+  kestrel::HelixParams h;
+  h.center = start - Vector3d(1.0, 0.0, 0.0);  // start angle 0: start = center + (r, 0, 0)
+  h.duration = duration;
+  h.ramp_time = 1.0;
+  return std::make_shared<kestrel::HelixTrajectory>(h);
+}
+
+TEST(FlightSupervisor, TrajectoryOnlyWhileFlyingInTheFenceFromTheGoal) {
+  for (FlightState s : kAllStates) {
+    if (s == FlightState::kFlying) continue;
+    Rig rig;
+    rig.bringTo(s);
+    const CommandResult r = rig.sup.followTrajectory(helixAt(rig.sup.goal()));
+    EXPECT_FALSE(r.accepted) << toString(s);
+    EXPECT_TRUE(contains(r.message, "only while flying")) << r.message;
+  }
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  const Vector3d goal = rig.sup.goal();
+  // Starts 1 m away from the goal: refused, nothing changes.
+  CommandResult r = rig.sup.followTrajectory(helixAt(goal + Vector3d(1.0, 0.0, 0.0)));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_TRUE(contains(r.message, "from the current goal")) << r.message;
+  // Climbs out of the fence (8 m ceiling): refused.
+  kestrel::HelixParams tall;
+  tall.center = goal - Vector3d(1.0, 0.0, 0.0);
+  tall.climb_rate = 1.0;
+  tall.duration = 20.0;
+  r = rig.sup.followTrajectory(std::make_shared<kestrel::HelixTrajectory>(tall));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_TRUE(contains(r.message, "geofence")) << r.message;
+  EXPECT_FALSE(rig.sup.followingTrajectory());
+  EXPECT_EQ(rig.sup.goal(), goal);
+  EXPECT_FALSE(rig.sup.followTrajectory(nullptr).accepted);
+  // Accepted: followed, reference from the trajectory, then held at its end.
+  const auto helix = helixAt(goal);
+  r = rig.sup.followTrajectory(helix);
+  ASSERT_TRUE(r.accepted) << r.message;
+  rig.tick();
+  EXPECT_TRUE(rig.sup.followingTrajectory());
+  const double t0 = rig.t;
+  for (int i = 0; i < 2000; ++i) rig.tick();
+  const double tau = rig.t - t0;
+  EXPECT_LT((rig.sup.reference().position - helix->at(tau).position).norm(), 1e-9) << "reference = trajectory(t - start)";
+  EXPECT_LT((rig.sup.reference().acceleration - helix->at(tau).acceleration).norm(), 1e-9);
+  for (int i = 0; i < 3000; ++i) rig.tick();
+  EXPECT_FALSE(rig.sup.followingTrajectory()) << "done after its 4 s";
+  EXPECT_LT((rig.sup.goal() - helix->at(helix->duration()).position).norm(), 1e-9) << "holds its end point";
+  EXPECT_EQ(rig.sup.state(), FlightState::kFlying);
+  // A go-to takes over from a trajectory at once.
+  ASSERT_TRUE(rig.sup.followTrajectory(helixAt(rig.sup.goal())).accepted);
+  rig.tick();
+  ASSERT_TRUE(rig.sup.goTo(Vector3d(0.5, 0.5, 1.0), 0.0).accepted);
+  rig.tick();
+  EXPECT_FALSE(rig.sup.followingTrajectory());
 }
 
 }  // namespace

@@ -307,6 +307,11 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
 
   const YAML::Node pos = r.node(y, "position", "position");
   c.position_rate_hz = r.number(pos, "rate_hz", "position.rate_hz");
+  if (hasKey(pos, "law")) {
+    const std::string l = r.text(pos, "law", "position.law");
+    if (!kestrel::parsePositionLaw(l, c.position.law))
+      throw ConfigError(path + ": field 'position.law' must be nonlinear or linear_hover (got '" + l + "')");
+  }
   if (hasKey(pos, "setpoint_mode")) {
     const std::string m = r.text(pos, "setpoint_mode", "position.setpoint_mode");
     if (!kestrel::parseAttitudeSetpointMode(m, c.setpoint_mode))

@@ -141,6 +141,11 @@ Scenario loadScenario(const std::string& path) {
     if (!kestrel::parseAllocationMode(a, s.chain.allocation))
       throw ConfigError(path + ": field 'scenario.allocation' must be priority or minimum_thrust (got '" + a + "')");
   }
+  if (r.has(sc, "position_law")) {
+    const std::string l = r.text(sc, "position_law", "scenario.position_law");
+    if (!kestrel::parsePositionLaw(l, s.chain.position.law))
+      throw ConfigError(path + ": field 'scenario.position_law' must be nonlinear or linear_hover (got '" + l + "')");
+  }
   if (r.has(sc, "esc_mode")) {
     const std::string mode = r.text(sc, "esc_mode", "scenario.esc_mode");
     if (!kestrel::parseEscMode(mode, s.chain.esc_bank.mode))

@@ -7,6 +7,50 @@
 
 namespace kestrel {
 
+const char* toString(PositionLawType t) { return t == PositionLawType::kNonlinear ? "nonlinear" : "linear_hover"; }
+
+bool parsePositionLaw(const std::string& s, PositionLawType& t) {
+  if (s == "nonlinear") t = PositionLawType::kNonlinear;
+  else if (s == "linear_hover") t = PositionLawType::kLinearHover;
+  else return false;
+  return true;
+}
+
+std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                                             double max_thrust) {
+  if (p.law == PositionLawType::kLinearHover)
+    return std::make_unique<LinearHoverPositionController>(p, mass, gravity, min_thrust, max_thrust);
+  return std::make_unique<PdPositionController>(p, mass, gravity, min_thrust, max_thrust);
+}
+
+LinearHoverPositionController::LinearHoverPositionController(const PdPositionParams& p, double mass, double gravity,
+                                                             double min_thrust, double max_thrust)
+    : p_(p), mass_(mass), gravity_(gravity), min_thrust_(min_thrust), max_thrust_(max_thrust) {
+  kp_ = p.natural_frequency.cwiseProduct(p.natural_frequency);
+  kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
+}
+
+ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
+  const Eigen::Vector3d e = ref.position - x.position;
+  Eigen::Vector3d a = kp_.cwiseProduct(e) + kd_.cwiseProduct(ref.velocity - x.velocity) + ref.acceleration +
+                      p_.integral_gain.cwiseProduct(integral_);
+  a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
+  // Seed 001 eq. 3.4: small-angle roll and pitch for the horizontal command.
+  const double s = std::sin(ref.yaw), c = std::cos(ref.yaw);
+  const double roll = std::clamp((a.x() * s - a.y() * c) / gravity_, -p_.max_tilt, p_.max_tilt);
+  const double pitch = std::clamp((a.x() * c + a.y() * s) / gravity_, -p_.max_tilt, p_.max_tilt);
+  ThrustCommand out;
+  out.thrust = std::clamp(mass_ * (gravity_ + a.z()), min_thrust_, max_thrust_);  // eq. 3.5
+  out.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(ref.yaw, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+  out.acceleration_cmd = a;
+  for (int i = 0; i < 3; ++i)
+    if (p_.integral_gain[i] > 0.0)
+      integral_[i] = std::clamp(integral_[i] + e[i] * dt, -p_.integral_limit[i], p_.integral_limit[i]);
+  return out;
+}
+
 void PdPositionParams::validate(ParamCheck& check) const {
   const char* ax[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {

@@ -7,8 +7,9 @@ namespace kestrel {
 PositionLoop::PositionLoop(const VehicleParams& nominal, const PdPositionParams& law, const SupervisorParams& sup,
                            double dt, int decimation)
     : supervisor_(sup),
-      law_(law, nominal.mass, nominal.gravity, nominal.minRotorThrust() * static_cast<double>(nominal.rotorCount()),
-           nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount())),
+      law_(makePositionLaw(law, nominal.mass, nominal.gravity,
+                           nominal.minRotorThrust() * static_cast<double>(nominal.rotorCount()),
+                           nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount()))),
       dt_(dt),
       decimation_(decimation < 1 ? 1 : decimation) {}
 
@@ -26,13 +27,13 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   const PositionReference& ref = supervisor_.update(t, e, dt_ * decimation_);
   held_.armed = supervisor_.armed();
   if (held_.armed) {
-    last_cmd_ = law_.update(e, ref, dt_ * decimation_);
+    last_cmd_ = law_->update(e, ref, dt_ * decimation_);
     held_.thrust = last_cmd_.thrust;
     held_.attitude = last_cmd_.attitude;
     held_.angular_velocity = last_cmd_.angular_velocity;
     held_.angular_acceleration = last_cmd_.angular_acceleration;
   } else {
-    law_.reset();
+    law_->reset();
     held_.thrust = 0.0;
     held_.attitude = x.attitude;
     held_.angular_velocity.setZero();

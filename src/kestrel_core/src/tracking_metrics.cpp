@@ -14,6 +14,7 @@ void TrackingMetrics::add(double t, double dt, const Eigen::Vector3d& p, const E
   sq_ += e.squaredNorm() * dt;
   duration_ += dt;
   last_t_ = t;
+  if (first_t_ < 0.0) first_t_ = t;
   if (event_ >= 0.0 && t >= event_) {
     saw_after_event_ = true;
     max_after_ = max_after_.cwiseMax(e);
@@ -23,6 +24,7 @@ void TrackingMetrics::add(double t, double dt, const Eigen::Vector3d& p, const E
 
 TrackingSummary TrackingMetrics::summary() const {
   TrackingSummary s;
+  s.start = first_t_;
   s.duration = duration_;
   s.max_axis = max_;
   s.max_yaw_deg = yaw_max_;

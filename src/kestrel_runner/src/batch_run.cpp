@@ -165,7 +165,7 @@ void writeMetricsJson(const std::string& path, const std::string& scenario, cons
     << ",\n  \"settling_time_s\": " << m.settling_time << ",\n  \"control_effort_n\": " << m.control_effort
     << ",\n  \"saturation_ticks\": " << m.saturation_ticks << ",\n";
   const kestrel::TrackingSummary& k = r.tracking;
-  f << "  \"trajectory\": {\"tracked_s\": " << k.duration << ", \"max_error_axis_m\": ";
+  f << "  \"trajectory\": {\"start_s\": " << k.start << ", \"tracked_s\": " << k.duration << ", \"max_error_axis_m\": ";
   v3(k.max_axis);
   f << ", \"max_yaw_error_deg\": " << k.max_yaw_deg << ", \"rmse_m\": " << k.rmse << ", \"recovery_time_s\": ";
   if (k.recovery_time < 0.0) f << "null";

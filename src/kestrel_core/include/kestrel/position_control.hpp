@@ -14,6 +14,8 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
+#include <string>
 
 #include "kestrel/param_check.hpp"
 
@@ -36,7 +38,16 @@ struct PositionEstimate {
   Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
 };
 
+// Which position law flies (position.law): `nonlinear`, the thrust-vector
+// law above (seeds 003, 004); `linear_hover`, seed 000's and seed 001's
+// hover-linearised PD (phi_c, theta_c from the commanded accelerations at
+// small angles, u1 = m (g + z_ddot_c), seed 001 eq. 3.4-3.5).
+enum class PositionLawType { kNonlinear, kLinearHover };
+const char* toString(PositionLawType t);
+bool parsePositionLaw(const std::string& s, PositionLawType& t);
+
 struct PdPositionParams {
+  PositionLawType law{PositionLawType::kNonlinear};
   Eigen::Vector3d natural_frequency{2.2, 2.2, 3.0};  // [rad/s] x, y, z
   Eigen::Vector3d damping{0.9, 0.9, 0.9};
   double max_horizontal_accel{6.0};  // [m/s^2]
@@ -63,13 +74,21 @@ struct ThrustCommand {
 void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& angular_velocity,
                          Eigen::Vector3d& angular_acceleration);
 
-class PdPositionController {
+// The position laws' interface: estimate and reference in, thrust command out.
+class PositionLaw {
+ public:
+  virtual ~PositionLaw() = default;
+  // dt: time since the last update (integral) [s].
+  virtual ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) = 0;
+  virtual void reset() {}
+};
+
+class PdPositionController : public PositionLaw {
  public:
   PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust);
 
-  // dt: time since the last update (integral) [s].
-  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0);
-  void reset() { integral_.setZero(); }
+  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
+  void reset() override { integral_.setZero(); }
   const Eigen::Vector3d& integral() const { return integral_; }
 
  private:
@@ -82,5 +101,25 @@ class PdPositionController {
   Eigen::Vector3d kd_;
   Eigen::Vector3d integral_{Eigen::Vector3d::Zero()};
 };
+
+// Seed 000 / seed 001's linearised hover law: the same PD (and integral)
+// on the position error, then roll and pitch from the horizontal command at
+// small angles and the collective from the vertical one, tilt clamped.
+class LinearHoverPositionController : public PositionLaw {
+ public:
+  LinearHoverPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                                double max_thrust);
+  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
+  void reset() override { integral_.setZero(); }
+
+ private:
+  PdPositionParams p_;
+  double mass_, gravity_, min_thrust_, max_thrust_;
+  Eigen::Vector3d kp_, kd_;
+  Eigen::Vector3d integral_{Eigen::Vector3d::Zero()};
+};
+
+std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                                             double max_thrust);
 
 }  // namespace kestrel

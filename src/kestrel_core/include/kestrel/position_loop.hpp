@@ -32,7 +32,7 @@ class PositionLoop {
 
  private:
   FlightSupervisor supervisor_;
-  PdPositionController law_;
+  std::unique_ptr<PositionLaw> law_;
   std::optional<MissionSequencer> mission_;
   double dt_;
   int decimation_;

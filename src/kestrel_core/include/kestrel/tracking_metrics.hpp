@@ -8,6 +8,7 @@
 namespace kestrel {
 
 struct TrackingSummary {
+  double start{-1.0};                                   // first tracked tick [s]
   double duration{0.0};                                 // tracked time [s]
   Eigen::Vector3d max_axis{Eigen::Vector3d::Zero()};    // [m]
   double max_yaw_deg{0.0};
@@ -31,6 +32,7 @@ class TrackingMetrics {
   double last_outside_after_event_{-1.0};
   bool saw_after_event_{false};
   double last_t_{0.0};
+  double first_t_{-1.0};
 };
 
 }  // namespace kestrel

@@ -1,0 +1,25 @@
+# seed001_helix.yaml with seed 001's disturbance: a 5, 5, 5 m/s wind step
+# 25 s into the helix (the helix starts at t = 4.78 s: step at 29.78 s).
+# Wind acts through the vehicle's aerodynamics, so rotor drag, body drag
+# and axial inflow are on (coefficients and their derivations in
+# config/vehicles/ardrone.yaml): at 5 m/s they push about 1.4 N sideways per
+# axis (4 m/s^2 on the 0.335 kg vehicle) and the updraft raises the thrust
+# at constant rotor speed by about 40 %.
+scenario:
+  vehicle: vehicles/ardrone.yaml
+  controllers: controllers/ardrone.yaml
+  links: links.yaml
+  dt: 0.001
+  duration_s: 0
+  max_duration_s: 120
+  initial_position: [1.0, 0.0, 0.0]
+  aerodynamics: {rotor_drag: true, body_drag: true, axial_inflow: true}
+  wind:
+    step: [5.0, 5.0, 5.0]
+    step_time_s: 29.78
+mission:
+  start_delay_s: 0.5
+  steps:
+    - {action: takeoff, height: 1.0, hold_s: 3.0, wait: false}   # timed: a law with a steady offset (mass +20 %) still starts the helix
+    - {action: trajectory, type: helix, center: [0.0, 0.0, 1.0], radius: 1.0, angular_rate: 0.5, climb_rate: 0.1,
+       duration_s: 50.0, ramp_s: 2.0, yaw_deg: 0.0, hold_s: 1.0}

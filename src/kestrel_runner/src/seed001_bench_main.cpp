@@ -1,0 +1,122 @@
+// kestrel_seed001_bench: seed 001's table 4.1 (scripts/bench key
+// `seed001_table`): the helix of config/scenarios/seed001_helix.yaml flown
+// with the seed's three laws and this project's best, without wind, with the
+// seed's 5, 5, 5 m/s wind step (seed001_helix_wind.yaml), and with the
+// simulator's mass 20 % above the controllers' nominal value.
+//   pd:   seed 001 3.1, hover-linearised PD position + PD attitude (euler_pid, ki = 0)
+//   smc:  seed 001 3.2, the same position PD + sliding-mode attitude with sign(s)
+//   bsc:  seed 001 3.3, the same position PD + backstepping attitude
+//   best: the nonlinear thrust-vector law with flatness feed-forward +
+//         quaternion attitude (the shipped configuration)
+//   kestrel_seed001_bench --json OUT
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "kestrel/truth_perturbation.hpp"
+#include "kestrel_config/scenario.hpp"
+#include "kestrel_runner/batch_run.hpp"
+
+namespace {
+
+struct SeedRow {
+  double ex, ey, ez, epsi;  // seed 001 table 4.1; < 0: "infinity" (unstable)
+};
+
+// Seed 001 table 4.1 (without / with disturbance).
+SeedRow seedRow(const std::string& law, bool wind) {
+  if (law == "pd") return wind ? SeedRow{-1, -1, 0, -1} : SeedRow{0.0747, 0.0747, 0, 0.016};
+  if (law == "smc") return wind ? SeedRow{0.03, 0.08, 0.06, 0.15} : SeedRow{0.01, 0.03, 0, 0.123};
+  if (law == "bsc") return wind ? SeedRow{0.5, 0.5, 5, 0} : SeedRow{0.0151, 0.0151, 0, 0};
+  return {std::nan(""), std::nan(""), std::nan(""), std::nan("")};
+}
+
+void configure(kestrel::ChainConfig& c, const std::string& law) {
+  if (law == "best") return;  // as shipped
+  c.position.law = kestrel::PositionLawType::kLinearHover;
+  c.position.flatness_feed_forward = false;
+  c.position.integral_gain.setZero();
+  if (law == "pd") {
+    c.attitude.law = kestrel::AttitudeLawType::kEulerPid;
+    c.attitude.euler_pid.ki.setZero();
+  } else if (law == "smc") {
+    c.attitude.law = kestrel::AttitudeLawType::kSlidingMode;
+    c.attitude.sliding_mode.boundary_layer.setZero();  // the seed's sign(s)
+  } else if (law == "bsc") {
+    c.attitude.law = kestrel::AttitudeLawType::kBackstepping;
+  }
+}
+
+void number(std::ostream& o, double v) {
+  if (std::isfinite(v)) o << v;
+  else o << "null";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string config = KESTREL_CONFIG_DIR;
+  std::string json;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--json") json = argv[++i];
+  if (json.empty()) {
+    std::cerr << "usage: kestrel_seed001_bench --json OUT\n";
+    return 2;
+  }
+  try {
+    const std::vector<std::string> laws = {"pd", "smc", "bsc", "best"};
+    const std::vector<std::string> cases = {"no_wind", "wind", "mass_plus_20pct"};
+    std::ofstream o(json);
+    o << std::setprecision(6) << "{\n  \"laws\": [\"pd\", \"smc\", \"bsc\", \"best\"],\n"
+      << "  \"cases\": [\"no_wind\", \"wind\", \"mass_plus_20pct\"],\n";
+    for (size_t ci = 0; ci < cases.size(); ++ci) {
+      const std::string& cs = cases[ci];
+      o << "  \"" << cs << "\": {\n";
+      for (size_t li = 0; li < laws.size(); ++li) {
+        kestrel_config::Scenario s =
+            kestrel_config::loadScenario(config + (cs == "wind" ? "/scenarios/seed001_helix_wind.yaml" : "/scenarios/seed001_helix.yaml"));
+        configure(s.chain, laws[li]);
+        if (cs == "mass_plus_20pct") {
+          s.truth.mass = 1.2;
+          s.chain.truth = kestrel::perturbTruth(s.chain.nominal, s.truth);
+        }
+        const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
+        const kestrel::TrackingSummary& t = r.tracking;
+        const bool tracked = t.duration > 0.0;
+        const SeedRow seed = seedRow(laws[li], cs == "wind");
+        o << "    \"" << laws[li] << "\": {\"max_ex_m\": ";
+        number(o, tracked ? t.max_axis.x() : std::nan(""));
+        o << ", \"max_ey_m\": ";
+        number(o, tracked ? t.max_axis.y() : std::nan(""));
+        o << ", \"max_ez_m\": ";
+        number(o, tracked ? t.max_axis.z() : std::nan(""));
+        o << ", \"max_epsi_deg\": ";
+        number(o, tracked ? t.max_yaw_deg : std::nan(""));
+        o << ", \"rmse_m\": ";
+        number(o, tracked ? t.rmse : std::nan(""));
+        o << ", \"recovery_1cm_s\": ";
+        number(o, t.recovery_time >= 0.0 ? t.recovery_time : std::nan(""));
+        o << ", \"mission\": \"" << r.mission << "\"";
+        if (cs != "mass_plus_20pct" && laws[li] != "best") {
+          o << ", \"seed\": {\"max_ex_m\": ";
+          number(o, seed.ex >= 0 ? seed.ex : std::nan(""));
+          o << ", \"max_ey_m\": ";
+          number(o, seed.ey >= 0 ? seed.ey : std::nan(""));
+          o << ", \"max_ez_m\": " << seed.ez << ", \"max_epsi_deg\": ";
+          number(o, seed.epsi >= 0 ? seed.epsi : std::nan(""));
+          o << (seed.ex < 0 ? ", \"unstable\": true" : "") << "}";
+        }
+        o << "}" << (li + 1 < laws.size() ? ",\n" : "\n");
+      }
+      o << "  }" << (ci + 1 < cases.size() ? ",\n" : "\n");
+    }
+    o << "}\n";
+  } catch (const std::exception& e) {
+    std::cerr << "kestrel_seed001_bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
