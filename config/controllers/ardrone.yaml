@@ -24,7 +24,7 @@ position:                     # PD + gravity compensation (offboard)
   max_down_accel: 5.0
   max_tilt_deg: 35.0
   flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude (seed 004)
-  integral_gain: [1.0, 1.0, 3.0]   # Ki [1/s^3] (0 = PD); anti-windup at the limits
+  integral_gain: [0.0, 0.0, 3.0]   # Ki [1/s^3]: vertical only (weight errors); horizontal integral winds up in go-to steps
   integral_limit: [0.5, 0.5, 1.0]  # |int e| [m s]: Ki z x limit = 3 m/s^2 covers a 30 % weight error
 esc:                          # per-rotor speed loop (1 kHz)
   mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed) | thrust (PI on estimated thrust)
