@@ -111,6 +111,18 @@ CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajector
   return {true, std::string("following ") + trajectory_->name() + " for " + std::to_string(T) + " s"};
 }
 
+CommandResult FlightSupervisor::hold() {
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("hold refused: only while flying (state ") + toString(state_) + ")");
+  if (!inFence(last_.position)) return refuse("hold refused: the vehicle is outside the geofence; goal unchanged");
+  goal_ = last_.position;
+  goal_yaw_ = yawOf(last_.attitude);
+  at_goal_ = false;
+  trajectory_.reset();
+  pending_trajectory_ = false;
+  return {true, "holding here"};
+}
+
 CommandResult FlightSupervisor::emergencyStop() {
   trajectory_.reset();
   state_ = FlightState::kEmergency;

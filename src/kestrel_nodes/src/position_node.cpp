@@ -23,6 +23,7 @@
 #include "kestrel_nodes/lcm_convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/node_setup.hpp"
+#include "kestrel_nodes/trajectory_request.hpp"
 #include "kestrel_nodes/tick_queue.hpp"
 
 using namespace kestrel_nodes;
@@ -49,6 +50,8 @@ class PositionNode {
     services_.push_back(nh.advertiseService("land", &PositionNode::onLand, this));
     services_.push_back(nh.advertiseService("emergency_stop", &PositionNode::onEmergency, this));
     services_.push_back(nh.advertiseService("goto", &PositionNode::onGoTo, this));
+    services_.push_back(nh.advertiseService("hold", &PositionNode::onHold, this));
+    services_.push_back(nh.advertiseService("start_trajectory", &PositionNode::onStartTrajectory, this));
     goal_sub_ = nh.subscribe("goal", 10, &PositionNode::onGoal, this);
     bus_.subscribe<kestrel_lcm::state_estimate_t>("state_estimate",
                                                   [this](const auto& m) { estimates_.put(m, next_); });
@@ -183,6 +186,17 @@ class PositionNode {
     std::lock_guard<std::mutex> lock(mutex_);
     return answer(loop_.supervisor().goTo(Eigen::Vector3d(req.position.x, req.position.y, req.position.z), req.yaw),
                   res.accepted, res.message);
+  }
+  bool onHold(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().hold(), res.success, res.message);
+  }
+  bool onStartTrajectory(kestrel_msgs::StartTrajectory::Request& req, kestrel_msgs::StartTrajectory::Response& res) {
+    std::string error;
+    const auto trajectory = trajectoryFromRequest(req, error);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!trajectory) return answer(kestrel::CommandResult{false, error}, res.accepted, res.message);
+    return answer(loop_.supervisor().followTrajectory(trajectory), res.accepted, res.message);
   }
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
     if (!msg->header.frame_id.empty() && msg->header.frame_id != "world") {

@@ -54,6 +54,9 @@ class FlightSupervisor {
   // must be within max_trajectory_start_offset of the current goal, and
   // every point (sampled every 0.1 s) inside the geofence and finite.
   CommandResult followTrajectory(std::shared_ptr<const Trajectory> trajectory);
+  // Stop where the vehicle is (flying only): the goal becomes the current
+  // position and heading; a trajectory in progress ends.
+  CommandResult hold();
   bool followingTrajectory() const { return trajectory_ != nullptr; }
   const char* trajectoryName() const { return trajectory_ ? trajectory_->name() : ""; }
 

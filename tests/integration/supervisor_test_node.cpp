@@ -1,0 +1,144 @@
+// The flight supervisor over ROS (lockstep): every command in the states
+// where it makes no sense is refused with a message and changes nothing;
+// trajectories (start_trajectory) and hold work in flight; targets that are
+// non-finite or outside the fence are refused naming the reason.
+#include <cmath>
+#include <limits>
+
+#include "flight_client.hpp"
+#include "kestrel_msgs/StartTrajectory.h"
+
+namespace {
+
+FlightClient* client = nullptr;
+
+class Supervisor : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { client = new FlightClient(); }
+};
+
+kestrel_msgs::StartTrajectory::Response start(const kestrel_msgs::StartTrajectory::Request& req) {
+  kestrel_msgs::StartTrajectory srv;
+  srv.request = req;
+  ros::ServiceClient c = client->nh().serviceClient<kestrel_msgs::StartTrajectory>("start_trajectory");
+  EXPECT_TRUE(c.waitForExistence(ros::Duration(30.0)));
+  EXPECT_TRUE(c.call(srv));
+  return srv.response;
+}
+
+// A circle of radius 0.5 m whose start point (angle 0) is p.
+kestrel_msgs::StartTrajectory::Request circleFrom(const Eigen::Vector3d& p, double duration = 8.0) {
+  kestrel_msgs::StartTrajectory::Request r;
+  r.type = "circle";
+  r.center.x = p.x() - 0.5;
+  r.center.y = p.y();
+  r.center.z = p.z();
+  r.radius = 0.5;
+  r.angular_rate = 0.8;
+  r.duration = duration;
+  r.ramp_time = 1.0;
+  return r;
+}
+
+Eigen::Vector3d goal() {
+  const auto g = client->status().goal;
+  return {g.x, g.y, g.z};
+}
+
+TEST_F(Supervisor, A_CommandsThatMakeNoSenseWhileLanded) {
+  ASSERT_TRUE(client->waitFor([] { return client->haveStatus(); }, 30.0));
+  ASSERT_EQ(client->state(), "landed");
+  const auto hold = client->trigger("hold");
+  EXPECT_FALSE(hold.success);
+  EXPECT_NE(hold.message.find("only while flying"), std::string::npos) << hold.message;
+  const auto traj = start(circleFrom(Eigen::Vector3d(0, 0, 1)));
+  EXPECT_FALSE(traj.accepted);
+  EXPECT_NE(traj.message.find("only while flying"), std::string::npos) << traj.message;
+  EXPECT_FALSE(client->goTo(1.0, 0.0, 1.0).accepted);
+  EXPECT_FALSE(client->trigger("land").success);
+  ASSERT_TRUE(client->waitSim(0.2));
+  EXPECT_EQ(client->state(), "landed");
+  EXPECT_FALSE(client->status().armed);
+}
+
+TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
+  ASSERT_TRUE(client->trigger("takeoff").success);
+  ASSERT_TRUE(client->waitState("taking_off", 2.0) || client->state() == "flying");
+  EXPECT_FALSE(client->trigger("takeoff").success) << "takeoff while taking off";
+  EXPECT_FALSE(start(circleFrom(goal())).accepted) << "trajectory while taking off";
+  ASSERT_TRUE(client->waitState("flying", 15.0));
+  ASSERT_TRUE(client->waitSim(1.0));
+  const Eigen::Vector3d g0 = goal();
+
+  // Refusals: nothing changes.
+  kestrel_msgs::StartTrajectory::Request bad = circleFrom(g0);
+  bad.center.x = std::numeric_limits<double>::quiet_NaN();
+  auto r = start(bad);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.message.find("circle.center"), std::string::npos) << r.message;
+  bad = circleFrom(g0);
+  bad.radius = 0.5;
+  bad.center.x = g0.x() - 0.5;
+  bad.center.z = g0.z() + 20.0;  // outside the 8 m fence (and far from the goal)
+  bad.radius = 0.5;
+  r = start(bad);
+  EXPECT_FALSE(r.accepted) << r.message;
+  bad = circleFrom(g0);
+  bad.type = "spiral";
+  r = start(bad);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.message.find("not known"), std::string::npos) << r.message;
+  kestrel_msgs::StartTrajectory::Request snap;
+  snap.type = "minimum_snap";
+  snap.waypoints.resize(3);
+  snap.segment_times = {2.0};  // two segments need two times
+  r = start(snap);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.message.find("segment_times"), std::string::npos) << r.message;
+  EXPECT_EQ(goal(), g0) << "refusals change nothing";
+
+  // A circle: the vehicle leaves the start and stays on the circle.
+  const kestrel_msgs::StartTrajectory::Request circle = circleFrom(g0);
+  r = start(circle);
+  ASSERT_TRUE(r.accepted) << r.message;
+  ASSERT_TRUE(client->waitSim(1.5));  // past the 1 s ramp
+  const double t0 = ros::Time::now().toSec();
+  ASSERT_TRUE(client->waitSim(3.0));
+  double worst = 0.0;
+  for (const auto& s : client->samplesSince(t0))
+    worst = std::max(worst, std::abs(std::hypot(s.position.x() - circle.center.x, s.position.y() - circle.center.y) - 0.5));
+  EXPECT_LT(worst, 0.05) << "max distance from the 0.5 m circle [m]";
+  EXPECT_GT((client->position() - g0).norm(), 0.2) << "it moved along the circle";
+
+  // Hold: stops where it is.
+  const auto h = client->trigger("hold");
+  ASSERT_TRUE(h.success) << h.message;
+  const Eigen::Vector3d held = client->position();
+  ASSERT_TRUE(client->waitSim(2.0));
+  EXPECT_LT((client->position() - held).norm(), 0.1) << "holds near where hold was called";
+  EXPECT_LT((goal() - held).norm(), 0.05);
+
+  // Quintic back to the takeoff point.
+  kestrel_msgs::StartTrajectory::Request q;
+  q.type = "quintic";
+  q.waypoints.resize(2);
+  const Eigen::Vector3d from = goal();
+  q.waypoints[0].x = from.x();
+  q.waypoints[0].y = from.y();
+  q.waypoints[0].z = from.z();
+  q.waypoints[1].x = g0.x();
+  q.waypoints[1].y = g0.y();
+  q.waypoints[1].z = g0.z();
+  q.duration = 3.0;
+  r = start(q);
+  ASSERT_TRUE(r.accepted) << r.message;
+  ASSERT_TRUE(client->waitSim(4.0));
+  EXPECT_LT((client->position() - g0).norm(), 0.03) << "at the quintic's end";
+  EXPECT_EQ(client->state(), "flying");
+  ASSERT_TRUE(client->trigger("land").success);
+  ASSERT_TRUE(client->waitState("landed", 15.0));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return runRosTests(argc, argv, "supervisor_test"); }
