@@ -97,3 +97,19 @@ TEST(Batch, DemoScenarioCompletesAndIsDeterministic) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Batch, MinimumSnapAndQuinticAreTrackedWithinTwoCentimetres) {
+  // Lockstep-equivalent in-process chain (batch_vs_lockstep.sh shows the two
+  // agree tick for tick): config/scenarios/waypoints.yaml flies a 10 s
+  // minimum-snap curve through four waypoints and a 3 s quintic.
+  const kestrel_config::Scenario s = kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/waypoints.yaml");
+  const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
+  EXPECT_EQ(r.mission, "completed");
+  EXPECT_NEAR(r.tracking.duration, 13.0, 0.01) << "both trajectories tracked [s]";
+  EXPECT_LT(r.tracking.rmse, 0.02) << "RMSE against the trajectories [m]";
+  EXPECT_LT(r.tracking.max_axis.maxCoeff(), 0.03) << "max error per axis [m]";
+}
+
+}  // namespace
