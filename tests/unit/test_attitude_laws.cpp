@@ -13,6 +13,7 @@
 #include "kestrel/euler_angles.hpp"
 #include "kestrel/rigid_body.hpp"
 #include "kestrel_config/config.hpp"
+#include "shipped_config.hpp"
 #include "kestrel_config/scenario.hpp"
 
 namespace {
@@ -27,10 +28,7 @@ using kestrel::AttitudeLawType;
 constexpr double kDeg = M_PI / 180.0;
 const std::string kConfigDir = KESTREL_CONFIG_DIR;
 
-kestrel::ChainConfig ardrone() {
-  return kestrel_config::loadChain(kConfigDir + "/vehicles/ardrone.yaml", kConfigDir + "/controllers/ardrone.yaml",
-                                   kConfigDir + "/links.yaml");
-}
+kestrel::ChainConfig ardrone() { return shipped::ardroneChain(); }
 
 kestrel::ChainConfig seed002Rig() { return kestrel_config::loadScenario(kConfigDir + "/scenarios/seed002_rig.yaml").chain; }
 

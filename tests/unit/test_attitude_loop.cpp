@@ -12,6 +12,7 @@
 #include "kestrel/so3.hpp"
 #include "kestrel/step_metrics.hpp"
 #include "kestrel_config/config.hpp"
+#include "shipped_config.hpp"
 
 namespace {
 
@@ -21,10 +22,7 @@ using Eigen::Vector3d;
 constexpr double kDeg = M_PI / 180.0;
 const std::string kConfigDir = KESTREL_CONFIG_DIR;
 
-kestrel::ChainConfig ardrone() {
-  return kestrel_config::loadChain(kConfigDir + "/vehicles/ardrone.yaml", kConfigDir + "/controllers/ardrone.yaml",
-                                   kConfigDir + "/links.yaml");
-}
+kestrel::ChainConfig ardrone() { return shipped::ardroneChain(); }
 
 kestrel::ImuReading level() {
   kestrel::ImuReading imu;

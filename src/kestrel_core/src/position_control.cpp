@@ -23,12 +23,21 @@ std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double m
   return std::make_unique<PdPositionController>(p, mass, gravity, min_thrust, max_thrust);
 }
 
+namespace {
+// Second-order error dynamics per axis: kp = wn^2, kd = 2 zeta wn.
+Eigen::Vector3d proportionalGain(const PdPositionParams& p) { return p.natural_frequency.cwiseProduct(p.natural_frequency); }
+Eigen::Vector3d derivativeGain(const PdPositionParams& p) { return 2.0 * p.damping.cwiseProduct(p.natural_frequency); }
+}  // namespace
+
 LinearHoverPositionController::LinearHoverPositionController(const PdPositionParams& p, double mass, double gravity,
                                                              double min_thrust, double max_thrust)
-    : p_(p), mass_(mass), gravity_(gravity), min_thrust_(min_thrust), max_thrust_(max_thrust) {
-  kp_ = p.natural_frequency.cwiseProduct(p.natural_frequency);
-  kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
-}
+    : p_(p),
+      mass_(mass),
+      gravity_(gravity),
+      min_thrust_(min_thrust),
+      max_thrust_(max_thrust),
+      kp_(proportionalGain(p)),
+      kd_(derivativeGain(p)) {}
 
 ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
   const Eigen::Vector3d e = ref.position - x.position;
@@ -82,10 +91,13 @@ void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Ve
 
 PdPositionController::PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust,
                                            double max_thrust)
-    : p_(p), mass_(mass), gravity_(gravity), min_thrust_(min_thrust), max_thrust_(max_thrust) {
-  kp_ = p.natural_frequency.cwiseProduct(p.natural_frequency);
-  kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
-}
+    : p_(p),
+      mass_(mass),
+      gravity_(gravity),
+      min_thrust_(min_thrust),
+      max_thrust_(max_thrust),
+      kp_(proportionalGain(p)),
+      kd_(derivativeGain(p)) {}
 
 ThrustCommand PdPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
   const Eigen::Vector3d e = ref.position - x.position;
