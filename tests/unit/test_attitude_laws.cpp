@@ -261,8 +261,9 @@ TEST(EulerAngles, KinematicsRoundTrip) {
     const Vector3d e = kestrel::eulerFromQuaternion(q);
     EXPECT_LT(angleBetween(kestrel::quaternionFromEuler(e), q), 1e-9);
     const Vector3d w = rng.direction();
-    if (std::abs(std::cos(e.y())) > 0.1)
+    if (std::abs(std::cos(e.y())) > 0.1) {
       EXPECT_NEAR((kestrel::eulerRateMatrix(e) * kestrel::eulerRates(e, w) - w).norm(), 0.0, 1e-9);
+    }
   }
   EXPECT_DOUBLE_EQ(kestrel::wrapAngle(3.0 * M_PI), M_PI);
   EXPECT_NEAR(kestrel::wrapAngle(-3.5 * M_PI), 0.5 * M_PI, 1e-12);

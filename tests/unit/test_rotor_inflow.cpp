@@ -52,8 +52,11 @@ TEST(RotorInflow, UpdraftRaisesThrustAndPowerClimbLowersThem) {
   for (double vc = -8.0; vc <= 8.0; vc += 0.5) {
     const kestrel::RotorAxialFlow f = m.at(378.89, vc);
     EXPECT_LE(f.thrust, last_t) << "thrust falls with v_c, at " << vc;
-    if (f.thrust > 0.0) EXPECT_LT(f.power, last_p) << "power falls with v_c, at " << vc;
-    else EXPECT_LE(f.power, last_p) << "no thrust: profile power only, at " << vc;
+    if (f.thrust > 0.0) {
+      EXPECT_LT(f.power, last_p) << "power falls with v_c, at " << vc;
+    } else {
+      EXPECT_LE(f.power, last_p) << "no thrust: profile power only, at " << vc;
+    }
     EXPECT_GE(f.thrust, 0.0);
     last_t = f.thrust;
     last_p = f.power;
