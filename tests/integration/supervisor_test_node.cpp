@@ -56,9 +56,22 @@ TEST_F(Supervisor, A_CommandsThatMakeNoSenseWhileLanded) {
   EXPECT_NE(traj.message.find("only while flying"), std::string::npos) << traj.message;
   EXPECT_FALSE(client->goTo(1.0, 0.0, 1.0).accepted);
   EXPECT_FALSE(client->trigger("land").success);
+  EXPECT_FALSE(client->trigger("disarm").success) << "disarm while landed";
   ASSERT_TRUE(client->waitSim(0.2));
   EXPECT_EQ(client->state(), "landed");
   EXPECT_FALSE(client->status().armed);
+  // Arm: rotors at idle on the ground, then disarm.
+  ASSERT_TRUE(client->trigger("arm").success);
+  ASSERT_TRUE(client->waitState("armed", 2.0)) << "got " << client->state();
+  ASSERT_TRUE(client->waitSim(1.0));
+  EXPECT_TRUE(client->status().armed);
+  EXPECT_LT(client->position().z(), 0.01) << "armed stays on the ground";
+  EXPECT_FALSE(client->goTo(1.0, 0.0, 1.0).accepted) << "goto while armed on the ground";
+  EXPECT_FALSE(client->trigger("arm").success) << "arm while armed";
+  ASSERT_TRUE(client->trigger("disarm").success);
+  ASSERT_TRUE(client->waitState("landed", 2.0));
+  ASSERT_TRUE(client->waitSim(0.5));
+  for (double w : client->rotorSpeeds()) EXPECT_LT(w, 1.0) << "disarmed: rotors stopped";
 }
 
 TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
@@ -134,6 +147,8 @@ TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
   ASSERT_TRUE(r.accepted) << r.message;
   ASSERT_TRUE(client->waitSim(4.0));
   EXPECT_LT((client->position() - g0).norm(), 0.03) << "at the quintic's end";
+  EXPECT_EQ(client->state(), "flying");
+  EXPECT_FALSE(client->trigger("disarm").success) << "disarm in flight";
   EXPECT_EQ(client->state(), "flying");
   ASSERT_TRUE(client->trigger("land").success);
   ASSERT_TRUE(client->waitState("landed", 15.0));

@@ -66,6 +66,11 @@ struct Rig {
   void bringTo(FlightState s) {
     tick();
     if (s == FlightState::kLanded) return;
+    if (s == FlightState::kArmed) {
+      ASSERT_TRUE(sup.arm().accepted);
+      tick();
+      return;
+    }
     if (s == FlightState::kEmergency) {
       ASSERT_TRUE(sup.emergencyStop().accepted);
       tick();
@@ -85,15 +90,18 @@ struct Rig {
 };
 
 const FlightState kAllStates[] = {FlightState::kLanded, FlightState::kTakingOff, FlightState::kFlying,
-                                  FlightState::kLanding, FlightState::kEmergency};
+                                  FlightState::kLanding, FlightState::kEmergency, FlightState::kArmed};
 
-enum class Command { kTakeoff, kLand, kGoTo, kEstop };
+enum class Command { kTakeoff, kLand, kGoTo, kEstop, kArm, kDisarm, kHold };
 const char* name(Command c) {
   switch (c) {
     case Command::kTakeoff: return "takeoff";
     case Command::kLand: return "land";
     case Command::kGoTo: return "goto";
     case Command::kEstop: return "estop";
+    case Command::kArm: return "arm";
+    case Command::kDisarm: return "disarm";
+    case Command::kHold: return "hold";
   }
   return "?";
 }
@@ -107,7 +115,17 @@ struct Expectation {
 Expectation expected(FlightState s, Command c) {
   switch (c) {
     case Command::kTakeoff:
-      if (s == FlightState::kLanded || s == FlightState::kEmergency) return {true, FlightState::kTakingOff};
+      if (s == FlightState::kLanded || s == FlightState::kEmergency || s == FlightState::kArmed)
+        return {true, FlightState::kTakingOff};
+      return {false, s};
+    case Command::kArm:
+      if (s == FlightState::kLanded) return {true, FlightState::kArmed};
+      return {false, s};
+    case Command::kDisarm:
+      if (s == FlightState::kArmed) return {true, FlightState::kLanded};
+      return {false, s};
+    case Command::kHold:
+      if (s == FlightState::kFlying) return {true, FlightState::kFlying};
       return {false, s};
     case Command::kLand:
       if (s == FlightState::kFlying || s == FlightState::kTakingOff) return {true, FlightState::kLanding};
@@ -124,7 +142,8 @@ Expectation expected(FlightState s, Command c) {
 TEST(FlightSupervisor, EveryCommandInEveryState) {
   const Vector3d target(1.0, -1.0, 1.5);
   for (FlightState s : kAllStates) {
-    for (Command c : {Command::kTakeoff, Command::kLand, Command::kGoTo, Command::kEstop}) {
+    for (Command c : {Command::kTakeoff, Command::kLand, Command::kGoTo, Command::kEstop, Command::kArm, Command::kDisarm,
+                      Command::kHold}) {
       SCOPED_TRACE(std::string(name(c)) + " in state " + kestrel::toString(s));
       Rig rig;
       rig.bringTo(s);
@@ -135,6 +154,9 @@ TEST(FlightSupervisor, EveryCommandInEveryState) {
         case Command::kLand: r = rig.sup.land(); break;
         case Command::kGoTo: r = rig.sup.goTo(target, 0.3); break;
         case Command::kEstop: r = rig.sup.emergencyStop(); break;
+        case Command::kArm: r = rig.sup.arm(); break;
+        case Command::kDisarm: r = rig.sup.disarm(); break;
+        case Command::kHold: r = rig.sup.hold(); break;
       }
       const Expectation e = expected(s, c);
       EXPECT_EQ(r.accepted, e.accepted) << r.message;
@@ -145,7 +167,7 @@ TEST(FlightSupervisor, EveryCommandInEveryState) {
       rig.tick(false);
       EXPECT_EQ(rig.sup.state(), e.next) << kestrel::toString(rig.sup.state());
       EXPECT_EQ(rig.sup.armed(), e.next == FlightState::kTakingOff || e.next == FlightState::kFlying ||
-                                     e.next == FlightState::kLanding);
+                                     e.next == FlightState::kLanding || e.next == FlightState::kArmed);
       if (c == Command::kGoTo && e.accepted) {
         EXPECT_EQ(rig.sup.goal(), target);
         EXPECT_EQ(rig.sup.goalYaw(), 0.3);

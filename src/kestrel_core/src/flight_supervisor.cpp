@@ -15,6 +15,7 @@ const char* toString(FlightState s) {
     case FlightState::kFlying: return "flying";
     case FlightState::kLanding: return "landing";
     case FlightState::kEmergency: return "emergency";
+    case FlightState::kArmed: return "armed";
   }
   return "?";
 }
@@ -44,7 +45,7 @@ bool FlightSupervisor::inFence(const Eigen::Vector3d& p) const {
 
 CommandResult FlightSupervisor::takeoff(double height) {
   if (!std::isfinite(height)) return refuse("takeoff refused: height must be finite");
-  if (state_ != FlightState::kLanded && state_ != FlightState::kEmergency)
+  if (state_ != FlightState::kLanded && state_ != FlightState::kEmergency && state_ != FlightState::kArmed)
     return refuse(std::string("takeoff refused: vehicle is ") + toString(state_) + ", not landed");
   if (state_ == FlightState::kEmergency && !atRestOnGround())
     return refuse("takeoff refused: after an emergency stop the vehicle must first be at rest on the ground");
@@ -111,6 +112,21 @@ CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajector
   return {true, std::string("following ") + trajectory_->name() + " for " + std::to_string(T) + " s"};
 }
 
+CommandResult FlightSupervisor::arm() {
+  if (state_ != FlightState::kLanded) return refuse(std::string("arm refused: vehicle is ") + toString(state_));
+  if (!atRestOnGround()) return refuse("arm refused: the vehicle must be at rest on the ground");
+  state_ = FlightState::kArmed;
+  return {true, "armed: rotors at idle"};
+}
+
+CommandResult FlightSupervisor::disarm() {
+  if (state_ != FlightState::kArmed)
+    return refuse(std::string("disarm refused: vehicle is ") + toString(state_) +
+                  (state_ == FlightState::kFlying || state_ == FlightState::kTakingOff ? "; land first" : ""));
+  state_ = FlightState::kLanded;
+  return {true, "disarmed"};
+}
+
 CommandResult FlightSupervisor::hold() {
   if (state_ != FlightState::kFlying)
     return refuse(std::string("hold refused: only while flying (state ") + toString(state_) + ")");
@@ -159,6 +175,7 @@ const PositionReference& FlightSupervisor::update(double t, const PositionEstima
   if (state_ != FlightState::kFlying) trajectory_.reset();
   switch (state_) {
     case FlightState::kLanded:
+    case FlightState::kArmed:
     case FlightState::kEmergency:
       ref_.position = x.position;
       ref_.yaw = yawOf(x.attitude);

@@ -26,7 +26,7 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   if (mission_) mission_->update(t, supervisor_);
   const PositionReference& ref = supervisor_.update(t, e, dt_ * decimation_);
   held_.armed = supervisor_.armed();
-  if (held_.armed) {
+  if (held_.armed && !supervisor_.idleOnGround()) {
     last_cmd_ = law_->update(e, ref, dt_ * decimation_);
     held_.thrust = last_cmd_.thrust;
     held_.attitude = last_cmd_.attitude;

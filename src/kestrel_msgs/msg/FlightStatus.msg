@@ -1,6 +1,6 @@
 # State of the flight supervisor, published by the position controller.
 Header header
-string state                  # landed | taking_off | flying | landing | emergency
+string state                  # landed | armed | taking_off | flying | landing | emergency
 bool armed
 bool at_goal
 geometry_msgs/Point goal      # current goal, world [m]

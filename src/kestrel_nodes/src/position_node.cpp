@@ -51,6 +51,8 @@ class PositionNode {
     services_.push_back(nh.advertiseService("emergency_stop", &PositionNode::onEmergency, this));
     services_.push_back(nh.advertiseService("goto", &PositionNode::onGoTo, this));
     services_.push_back(nh.advertiseService("hold", &PositionNode::onHold, this));
+    services_.push_back(nh.advertiseService("arm", &PositionNode::onArm, this));
+    services_.push_back(nh.advertiseService("disarm", &PositionNode::onDisarm, this));
     services_.push_back(nh.advertiseService("start_trajectory", &PositionNode::onStartTrajectory, this));
     goal_sub_ = nh.subscribe("goal", 10, &PositionNode::onGoal, this);
     bus_.subscribe<kestrel_lcm::state_estimate_t>("state_estimate",
@@ -186,6 +188,14 @@ class PositionNode {
     std::lock_guard<std::mutex> lock(mutex_);
     return answer(loop_.supervisor().goTo(Eigen::Vector3d(req.position.x, req.position.y, req.position.z), req.yaw),
                   res.accepted, res.message);
+  }
+  bool onArm(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().arm(), res.success, res.message);
+  }
+  bool onDisarm(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().disarm(), res.success, res.message);
   }
   bool onHold(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -54,7 +54,9 @@ TEST(Replay, IdealMotorsClimbIsTheClosedFormRigidBody) {
     // except tick 0 which is still on the ground.
     EXPECT_NEAR(rows[k][4], k == 0 ? 0.0 : 0.5 * a * t * t, 1e-9) << "z at t = " << t;
     EXPECT_NEAR(rows[k][2], 0.0, 1e-12);
-    if (k > 0) EXPECT_NEAR(rows[k][15], w, 1e-9) << "rotor speed follows the command exactly";
+    if (k > 0) {
+      EXPECT_NEAR(rows[k][15], w, 1e-9) << "rotor speed follows the command exactly";
+    }
   }
   std::remove(csv.c_str());
   std::remove(log.c_str());

@@ -2,7 +2,8 @@
 // the position loop tracks and the armed flag that reaches the ESCs, and
 // refuses commands that make no sense in the current state.
 //
-//   LANDED --takeoff--> TAKING_OFF --(at height, settled)--> FLYING
+//   LANDED --arm--> ARMED (on the ground, rotors at idle) --disarm--> LANDED
+//   LANDED or ARMED --takeoff--> TAKING_OFF --(at height, settled)--> FLYING
 //   FLYING --goto--> FLYING (new goal)      FLYING/TAKING_OFF --land--> LANDING
 //   FLYING --trajectory--> FLYING (following it; at its end the goal is its
 //   end point; goto, land or another trajectory take over at once)
@@ -19,7 +20,7 @@
 
 namespace kestrel {
 
-enum class FlightState { kLanded = 0, kTakingOff = 1, kFlying = 2, kLanding = 3, kEmergency = 4 };
+enum class FlightState { kLanded = 0, kTakingOff = 1, kFlying = 2, kLanding = 3, kEmergency = 4, kArmed = 5 };
 const char* toString(FlightState s);
 
 struct SupervisorParams {
@@ -47,6 +48,8 @@ class FlightSupervisor {
   explicit FlightSupervisor(const SupervisorParams& p) : p_(p) {}
 
   CommandResult takeoff(double height);  // height <= 0: the configured default
+  CommandResult arm();     // landed and at rest only
+  CommandResult disarm();  // armed on the ground only
   CommandResult land();
   CommandResult goTo(const Eigen::Vector3d& target, double yaw);
   CommandResult emergencyStop();
@@ -65,7 +68,12 @@ class FlightSupervisor {
   const PositionReference& update(double t, const PositionEstimate& x, double dt);
 
   FlightState state() const { return state_; }
-  bool armed() const { return state_ == FlightState::kTakingOff || state_ == FlightState::kFlying || state_ == FlightState::kLanding; }
+  bool armed() const {
+    return state_ == FlightState::kArmed || state_ == FlightState::kTakingOff || state_ == FlightState::kFlying ||
+           state_ == FlightState::kLanding;
+  }
+  // Armed but on the ground: the rotors idle, no thrust is commanded.
+  bool idleOnGround() const { return state_ == FlightState::kArmed; }
   const Eigen::Vector3d& goal() const { return goal_; }
   double goalYaw() const { return goal_yaw_; }
   const PositionReference& reference() const { return ref_; }
