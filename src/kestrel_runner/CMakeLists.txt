@@ -33,6 +33,10 @@ add_executable(kestrel_seed001_bench src/seed001_bench_main.cpp)
 target_link_libraries(kestrel_seed001_bench kestrel_runner)
 target_compile_definitions(kestrel_seed001_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 
+add_executable(kestrel_predictor_bench src/predictor_bench_main.cpp)
+target_link_libraries(kestrel_predictor_bench kestrel_runner)
+target_compile_definitions(kestrel_predictor_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+
 add_executable(kestrel_esc_bench src/esc_bench_main.cpp)
 target_link_libraries(kestrel_esc_bench kestrel_runner)
 target_compile_definitions(kestrel_esc_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")

@@ -47,11 +47,24 @@ class FlightClient {
     return waitFor([&] { return this->state() == state; }, sim_timeout);
   }
 
+  // A service call, retried a few times: on a loaded machine a call right
+  // after the server registered can fail at the transport level once (seen
+  // in CI), which is not what these tests judge.
+  template <typename Srv>
+  bool callService(const std::string& name, Srv& srv) {
+    ros::ServiceClient c = nh_.serviceClient<Srv>(name);
+    EXPECT_TRUE(c.waitForExistence(ros::Duration(30.0))) << "service " << name << " not available";
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      if (c.call(srv)) return true;
+      ros::WallDuration(0.05).sleep();
+    }
+    ADD_FAILURE() << "service call " << name << " failed 5 times";
+    return false;
+  }
+
   std_srvs::Trigger::Response trigger(const std::string& name) {
     std_srvs::Trigger srv;
-    ros::ServiceClient c = nh_.serviceClient<std_srvs::Trigger>(name);
-    EXPECT_TRUE(c.waitForExistence(ros::Duration(30.0))) << "service " << name << " not available";
-    EXPECT_TRUE(c.call(srv)) << "service call " << name << " failed";
+    callService(name, srv);
     return srv.response;
   }
   kestrel_msgs::GoTo::Response goTo(double x, double y, double z, double yaw = 0.0) {
@@ -60,9 +73,7 @@ class FlightClient {
     srv.request.position.y = y;
     srv.request.position.z = z;
     srv.request.yaw = yaw;
-    ros::ServiceClient c = nh_.serviceClient<kestrel_msgs::GoTo>("goto");
-    EXPECT_TRUE(c.waitForExistence(ros::Duration(30.0)));
-    EXPECT_TRUE(c.call(srv));
+    callService("goto", srv);
     return srv.response;
   }
 

@@ -22,9 +22,7 @@ class LawSwitch : public ::testing::Test {
 kestrel_msgs::SetAttitudeLaw::Response setLaw(const std::string& law) {
   kestrel_msgs::SetAttitudeLaw srv;
   srv.request.law = law;
-  ros::ServiceClient c = client->nh().serviceClient<kestrel_msgs::SetAttitudeLaw>("attitude/set_law");
-  EXPECT_TRUE(c.waitForExistence(ros::Duration(30.0))) << "attitude/set_law not available";
-  EXPECT_TRUE(c.call(srv)) << "attitude/set_law call failed";
+  client->callService("attitude/set_law", srv);
   return srv.response;
 }
 

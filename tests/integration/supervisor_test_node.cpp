@@ -20,9 +20,7 @@ class Supervisor : public ::testing::Test {
 kestrel_msgs::StartTrajectory::Response start(const kestrel_msgs::StartTrajectory::Request& req) {
   kestrel_msgs::StartTrajectory srv;
   srv.request = req;
-  ros::ServiceClient c = client->nh().serviceClient<kestrel_msgs::StartTrajectory>("start_trajectory");
-  EXPECT_TRUE(c.waitForExistence(ros::Duration(30.0)));
-  EXPECT_TRUE(c.call(srv));
+  client->callService("start_trajectory", srv);
   return srv.response;
 }
 

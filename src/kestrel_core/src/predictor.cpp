@@ -116,6 +116,14 @@ void Predictor::addMeasurement(const PoseMeasurement& m) {
 
 PredictorStatus Predictor::predict(double now, PredictedState& out) const {
   if (!initialised_) return PredictorStatus::kNoMeasurement;
+  if (!p_.compensate) {
+    out.stamp = fused_.stamp;
+    out.horizon = 0.0;
+    out.position = fused_.position;
+    out.velocity = fused_.velocity;
+    out.attitude = fused_.attitude;
+    return PredictorStatus::kOk;
+  }
   const double target = now + p_.uplink_delay_s;
   out.stamp = target;
   out.horizon = target - fused_.stamp;

@@ -31,6 +31,9 @@ struct PredictorParams {
   double alpha{0.6};                // position gain
   double beta{0.3};                 // velocity gain
   double max_horizon_s{0.5};        // longest forward integration allowed
+  // false: no latency compensation, the filtered state at its measurement's
+  // time stamp is handed on as it is (the baseline the benchmark compares).
+  bool compensate{true};
   double mass{1.0};
   double gravity{9.81};
   double ground_height{0.0};

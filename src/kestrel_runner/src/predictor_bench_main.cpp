@@ -1,0 +1,60 @@
+// kestrel_predictor_bench: figure-eight tracking RMSE against the total link
+// latency (motion capture -> predictor plus position controller -> vehicle,
+// split evenly, 1 ms resolution), with and without the latency-compensating
+// predictor (scripts/bench key `predictor`). The simulator's mass is 5 %
+// above and its thrust coefficient 5 % below the nominal model the
+// controllers and the predictor use (config/scenarios/figure_eight.yaml).
+// A run whose tracking error exceeds 1 m, or whose mission fails, diverged.
+//   kestrel_predictor_bench --json OUT
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "kestrel_config/scenario.hpp"
+#include "kestrel_runner/batch_run.hpp"
+
+int main(int argc, char** argv) {
+  const std::string config = KESTREL_CONFIG_DIR;
+  std::string json;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--json") json = argv[++i];
+  if (json.empty()) {
+    std::cerr << "usage: kestrel_predictor_bench --json OUT\n";
+    return 2;
+  }
+  try {
+    const std::vector<int> latencies_ms = {0, 10, 20, 40, 60, 80, 100};
+    std::ofstream o(json);
+    o << std::setprecision(6) << "{\n  \"latencies_ms\": [0, 10, 20, 40, 60, 80, 100],\n  \"runs\": {\n";
+    for (size_t i = 0; i < latencies_ms.size(); ++i) {
+      const int total = latencies_ms[i];
+      o << "    \"" << total << "\": {";
+      for (const bool compensate : {true, false}) {
+        kestrel_config::Scenario s = kestrel_config::loadScenario(config + "/scenarios/figure_eight.yaml");
+        const double mocap = 1e-3 * (total / 2), uplink = 1e-3 * (total - total / 2);
+        s.chain.mocap.delay_s = mocap;
+        s.chain.uplink_delay_s = uplink;
+        s.chain.predictor.uplink_delay_s = uplink;
+        s.chain.predictor.compensate = compensate;
+        const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
+        const bool diverged = r.mission != "completed" || !(r.tracking.duration > 0.0) || r.tracking.max_axis.maxCoeff() > 1.0;
+        o << "\"rmse_" << (compensate ? "with" : "without") << "_m\": ";
+        if (diverged) o << "null";
+        else o << r.tracking.rmse;
+        o << ", \"max_" << (compensate ? "with" : "without") << "_m\": ";
+        if (diverged) o << "null";
+        else o << r.tracking.max_axis.maxCoeff();
+        o << (compensate ? ", " : "");
+      }
+      o << "}" << (i + 1 < latencies_ms.size() ? ",\n" : "\n");
+    }
+    o << "  }\n}\n";
+  } catch (const std::exception& e) {
+    std::cerr << "kestrel_predictor_bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
