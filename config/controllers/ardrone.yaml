@@ -75,6 +75,7 @@ predictor:                    # latency compensation (offboard)
   attitude_time_constant: 0.06
   alpha: 0.6
   beta: 0.3
+  gamma: 0.05                 # model-error (acceleration bias) gain: learns what the replay model gets wrong
   max_horizon_s: 0.5
 supervisor:
   takeoff_height: 1.0

@@ -255,3 +255,42 @@ TEST(Predictor, NoMeasurementYet) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Predictor, GammaLearnsTheModelErrorWithoutItThePredictionLags) {
+  // The vehicle is 10 % heavier than the model thinks: at the model's hover
+  // thrust it sinks at g/11 = 0.89 m/s^2 while the model predicts no
+  // acceleration. With gamma the bias is learnt and the 40 ms prediction is
+  // right; without it the prediction is off by about a tau^2 / 2 plus the
+  // filter's lag.
+  double error[2] = {0.0, 0.0};
+  for (int variant = 0; variant < 2; ++variant) {
+    PredictorParams p = params(0.02);
+    p.gamma = variant == 1 ? 0.05 : 0.0;
+    Predictor pred(p);
+    IssuedCommand cmd;
+    cmd.thrust = p.mass * p.gravity;
+    const Vector3d p0(0.0, 0.0, 50.0), a(0.0, 0.0, -p.gravity / 11.0);
+    auto truthAt = [&](double t) -> Vector3d { return p0 + 0.5 * a * t * t; };
+    const long meas_delay = 20;
+    for (long k = 0; k <= 3000 + meas_delay; ++k) {
+      if (k % 10 == 0) {
+        cmd.stamp = tickTime(k);
+        pred.addCommand(cmd);
+      }
+      const long sample = k - meas_delay;
+      if (sample >= 0 && sample % 5 == 0) pred.addMeasurement({tickTime(sample), truthAt(tickTime(sample)), cmd.attitude});
+    }
+    PredictedState out;
+    ASSERT_EQ(pred.predict(tickTime(3000 + meas_delay), out), PredictorStatus::kOk);
+    error[variant] = (out.position - truthAt(tickTime(3000 + meas_delay) + 0.02)).norm();
+    if (variant == 1) {
+      EXPECT_NEAR(pred.accelerationBias().z(), a.z(), 0.01) << "learnt model error [m/s^2]";
+    }
+  }
+  EXPECT_LT(error[1], 1e-3) << "with gamma [m]";
+  EXPECT_GT(error[0], 10.0 * error[1]) << "without gamma the model error shows: " << error[0] << " m";
+}
+
+}  // namespace

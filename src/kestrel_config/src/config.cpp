@@ -369,6 +369,7 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   c.predictor.beta = r.number(pred, "beta", "predictor.beta");
   c.predictor.max_horizon_s = r.number(pred, "max_horizon_s", "predictor.max_horizon_s");
   c.predictor.compensate = r.flag(pred, "compensate", "predictor.compensate", c.predictor.compensate);
+  c.predictor.gamma = r.number(pred, "gamma", "predictor.gamma", c.predictor.gamma);
   c.predictor.mass = vehicle.mass;
   c.predictor.gravity = vehicle.gravity;
   c.predictor.validate(chk);

@@ -9,6 +9,7 @@ void PredictorParams::validate(ParamCheck& check) const {
   check.inRange("predictor.uplink_delay_s", uplink_delay_s, 0.0, 1.0);
   check.positive("predictor.thrust_time_constant", thrust_time_constant);
   check.positive("predictor.attitude_time_constant", attitude_time_constant);
+  check.inRange("predictor.gamma", gamma, 0.0, 1.0);
   check.inRange("predictor.alpha", alpha, 0.0, 1.0);
   check.inRange("predictor.beta", beta, 0.0, 2.0);
   check.inRange("predictor.max_horizon_s", max_horizon_s, 0.001, 5.0);
@@ -75,6 +76,7 @@ void Predictor::propagate(ModelState& s, double until) const {
     }
     Eigen::Vector3d a = s.attitude * Eigen::Vector3d(0.0, 0.0, s.thrust / p_.mass);
     a.z() -= p_.gravity;
+    a += s.acceleration_bias;
     s.velocity += a * p_.dt;
     s.position += s.velocity * p_.dt;
     if (s.position.z() <= p_.ground_height && a.z() <= 0.0) {
@@ -108,6 +110,7 @@ void Predictor::addMeasurement(const PoseMeasurement& m) {
   const Eigen::Vector3d innovation = m.position - s.position;
   s.position += p_.alpha * innovation;
   s.velocity += (p_.beta / interval) * innovation;
+  s.acceleration_bias += (p_.gamma / (interval * interval)) * innovation;
   s.attitude = m.attitude;
   fused_ = s;
   cache_valid_ = false;

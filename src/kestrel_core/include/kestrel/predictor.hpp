@@ -8,9 +8,10 @@
 // from t + uplink_delay; collective thrust follows it with a first-order lag
 // (rotor response) and attitude with a first-order lag (onboard attitude
 // loop, normalised-linear step towards the command); translation is m a = R e3 T - m g e3, with ground contact.
-// Noise model of the filter: constant-gain (alpha, beta) tracker on position,
-// i.e. white position noise and white acceleration disturbance; attitude is
-// taken from the measurement (motion capture attitude is precise).
+// Noise model of the filter: constant-gain (alpha, beta, gamma) tracker on
+// position, i.e. white position noise and a random-walk acceleration
+// disturbance (the model error); attitude is taken from the measurement
+// (motion capture attitude is precise).
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -30,6 +31,10 @@ struct PredictorParams {
   double attitude_time_constant{0.06};
   double alpha{0.6};                // position gain
   double beta{0.3};                 // velocity gain
+  // Model-error gain (alpha-beta-gamma): a slowly varying acceleration the
+  // replay model misses (mass or thrust-coefficient error, steady wind) is
+  // learnt from the innovations and added to the prediction. 0: off.
+  double gamma{0.0};
   double max_horizon_s{0.5};        // longest forward integration allowed
   // false: no latency compensation, the filtered state at its measurement's
   // time stamp is handed on as it is (the baseline the benchmark compares).
@@ -61,6 +66,8 @@ class Predictor {
   explicit Predictor(const PredictorParams& p) : p_(p) {}
 
   void addCommand(const IssuedCommand& c);
+  // The model-error acceleration learnt so far (gamma > 0) [m/s^2].
+  const Eigen::Vector3d& accelerationBias() const { return fused_.acceleration_bias; }
   // Measurements older than the newest one already fused are dropped (and
   // counted): the fused state cannot be rewound without the full history.
   void addMeasurement(const PoseMeasurement& m);
@@ -76,6 +83,7 @@ class Predictor {
     Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
     Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
     double thrust{0.0};
+    Eigen::Vector3d acceleration_bias{Eigen::Vector3d::Zero()};  // what the model gets wrong [m/s^2]
     double stamp{0.0};
   };
   const IssuedCommand* commandActingAt(double t) const;
