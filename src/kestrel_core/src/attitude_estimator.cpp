@@ -38,14 +38,15 @@ void ComplementaryFilterParams::validate(ParamCheck& check) const {
 
 void ComplementaryFilter::addAttitudeMeasurement(const Eigen::Quaterniond& m, double stamp) {
   if (p_.source != AttitudeSource::kImuMocap || !initialised_ || !(stamp > last_mocap_stamp_) ||
-      !m.coeffs().allFinite() || history_.empty() || stamp < history_.front().first - 1e-9)
+      !m.coeffs().allFinite() || history_count_ == 0 || stamp < historyAt(0).first - 1e-9)
     return;
   last_mocap_stamp_ = stamp;
-  // The estimate the filter had when the pose was true (nearest stored sample).
-  const Eigen::Quaterniond* then = &history_.back().second;
-  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-    then = &it->second;
-    if (it->first <= stamp + 1e-9) break;
+  // The estimate the filter had when the pose was true (the newest stored
+  // sample at or before the stamp).
+  const Eigen::Quaterniond* then = &historyAt(history_count_ - 1).second;
+  for (size_t i = history_count_; i-- > 0;) {
+    then = &historyAt(i).second;
+    if (historyAt(i).first <= stamp + 1e-9) break;
   }
   mocap_error_ = attitudeError(*then, m.normalized());
 }
@@ -74,8 +75,17 @@ void ComplementaryFilter::update(const Eigen::Vector3d& gyro, const Eigen::Vecto
   bias_ -= p_.k_i * w_mes * dt;
   const Eigen::Vector3d w = gyro - bias_ + p_.k_p * w_mes;
   q_ = (q_ * quaternionExp(w * dt)).normalized();
-  history_.emplace_back(t, q_);
-  while (!history_.empty() && history_.front().first < t - p_.history_s) history_.pop_front();
+  if (history_.empty()) history_.resize(static_cast<size_t>(std::ceil(p_.history_s / dt)) + 2);
+  if (history_count_ == history_.size()) {  // full: the oldest goes
+    history_oldest_ = (history_oldest_ + 1) % history_.size();
+    --history_count_;
+  }
+  history_[(history_oldest_ + history_count_) % history_.size()] = {t, q_};
+  ++history_count_;
+  while (history_count_ > 0 && historyAt(0).first < t - p_.history_s) {
+    history_oldest_ = (history_oldest_ + 1) % history_.size();
+    --history_count_;
+  }
 }
 
 }  // namespace kestrel

@@ -59,7 +59,6 @@ RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical
     // commutes with differencing and the first-order one lags half a tick.
     const double accel_power = (3.0 * energy2_ - 4.0 * e2_prev + e2_prev2) / (2.0 * dt);
     residual_ = residual2_ - accel_power;
-    accel_power_ = accel_power;
     // dP/dv_c at the estimate (negative: power falls as the rotor climbs).
     const double h = 0.01;
     const double slope = (rotor_.at(w, axial_velocity_ + h).power - rotor_.at(w, axial_velocity_ - h).power) / (2.0 * h);

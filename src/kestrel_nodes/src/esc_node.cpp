@@ -54,16 +54,16 @@ int main(int argc, char** argv) {
 
   // tick/t of the output: the setpoint's, or the feedback's when the watchdog
   // runs the loops without a fresh setpoint.
+  // Reused every tick (no allocation in the 1 kHz loop).
+  kestrel::RotorThrustSetpoint s;
+  Eigen::VectorXd speeds, power;
   auto compute = [&](const kestrel_lcm::rotor_thrust_setpoint_t& sp, const kestrel_lcm::rotor_feedback_t& fb,
                      int64_t tick, double t) {
     const double age = std::max(0.0, fb.t - sp.t);
-    kestrel::RotorThrustSetpoint s;
     s.armed = sp.armed;
-    s.thrust = toEigen(sp.thrust);
-    Eigen::VectorXd speeds = toEigen(fb.speed);
-    if (speeds.size() != static_cast<Eigen::Index>(n)) speeds = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
-    Eigen::VectorXd power = toEigen(fb.power);
-    if (power.size() != static_cast<Eigen::Index>(n)) power = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+    assign(sp.thrust, s.thrust);
+    assignOrZero(fb.speed, static_cast<Eigen::Index>(n), speeds);
+    assignOrZero(fb.power, static_cast<Eigen::Index>(n), power);
     const Eigen::VectorXd& cmd = bank.update(s, speeds, age, &power);
     if (bank.watchdogTripped() != tripped) {
       tripped = bank.watchdogTripped();
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     out.tick = tick;
     out.t = t;
     out.n = static_cast<int32_t>(n);
-    out.command = toStd(cmd);
+    out.command.assign(cmd.data(), cmd.data() + cmd.size());  // keeps its capacity
     out.speed_setpoint.resize(n);
     for (size_t i = 0; i < n; ++i) out.speed_setpoint[i] = bank.outputs()[i].speed_setpoint;
     bus.publish("motor_command", out);

@@ -15,12 +15,11 @@
 
 #include "kestrel_config/scenario.hpp"
 #include "kestrel_runner/batch_run.hpp"
+#include "kestrel_runner/bench_io.hpp"
 
 int main(int argc, char** argv) {
   const std::string config = KESTREL_CONFIG_DIR;
-  std::string json;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--json") json = argv[++i];
+  const std::string json = kestrel_runner::jsonOutputArgument(argc, argv);
   if (json.empty()) {
     std::cerr << "usage: kestrel_predictor_bench --json OUT\n";
     return 2;
@@ -42,11 +41,9 @@ int main(int argc, char** argv) {
         const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
         const bool diverged = r.mission != "completed" || !(r.tracking.duration > 0.0) || r.tracking.max_axis.maxCoeff() > 1.0;
         o << "\"rmse_" << (compensate ? "with" : "without") << "_m\": ";
-        if (diverged) o << "null";
-        else o << r.tracking.rmse;
+        kestrel_runner::writeNumberOrNull(o, diverged ? std::nan("") : r.tracking.rmse);
         o << ", \"max_" << (compensate ? "with" : "without") << "_m\": ";
-        if (diverged) o << "null";
-        else o << r.tracking.max_axis.maxCoeff();
+        kestrel_runner::writeNumberOrNull(o, diverged ? std::nan("") : r.tracking.max_axis.maxCoeff());
         o << (compensate ? ", " : "");
       }
       o << "}" << (i + 1 < latencies_ms.size() ? ",\n" : "\n");

@@ -19,6 +19,7 @@
 #include "kestrel/truth_perturbation.hpp"
 #include "kestrel_config/scenario.hpp"
 #include "kestrel_runner/batch_run.hpp"
+#include "kestrel_runner/bench_io.hpp"
 
 namespace {
 
@@ -50,18 +51,11 @@ void configure(kestrel::ChainConfig& c, const std::string& law) {
   }
 }
 
-void number(std::ostream& o, double v) {
-  if (std::isfinite(v)) o << v;
-  else o << "null";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string config = KESTREL_CONFIG_DIR;
-  std::string json;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--json") json = argv[++i];
+  const std::string json = kestrel_runner::jsonOutputArgument(argc, argv);
   if (json.empty()) {
     std::cerr << "usage: kestrel_seed001_bench --json OUT\n";
     return 2;
@@ -88,25 +82,25 @@ int main(int argc, char** argv) {
         const bool tracked = t.duration > 0.0;
         const SeedRow seed = seedRow(laws[li], cs == "wind");
         o << "    \"" << laws[li] << "\": {\"max_ex_m\": ";
-        number(o, tracked ? t.max_axis.x() : std::nan(""));
+        kestrel_runner::writeNumberOrNull(o, tracked ? t.max_axis.x() : std::nan(""));
         o << ", \"max_ey_m\": ";
-        number(o, tracked ? t.max_axis.y() : std::nan(""));
+        kestrel_runner::writeNumberOrNull(o, tracked ? t.max_axis.y() : std::nan(""));
         o << ", \"max_ez_m\": ";
-        number(o, tracked ? t.max_axis.z() : std::nan(""));
+        kestrel_runner::writeNumberOrNull(o, tracked ? t.max_axis.z() : std::nan(""));
         o << ", \"max_epsi_deg\": ";
-        number(o, tracked ? t.max_yaw_deg : std::nan(""));
+        kestrel_runner::writeNumberOrNull(o, tracked ? t.max_yaw_deg : std::nan(""));
         o << ", \"rmse_m\": ";
-        number(o, tracked ? t.rmse : std::nan(""));
+        kestrel_runner::writeNumberOrNull(o, tracked ? t.rmse : std::nan(""));
         o << ", \"recovery_1cm_s\": ";
-        number(o, t.recovery_time >= 0.0 ? t.recovery_time : std::nan(""));
+        kestrel_runner::writeNumberOrNull(o, t.recovery_time >= 0.0 ? t.recovery_time : std::nan(""));
         o << ", \"mission\": \"" << r.mission << "\"";
         if (cs != "mass_plus_20pct" && laws[li] != "best") {
           o << ", \"seed\": {\"max_ex_m\": ";
-          number(o, seed.ex >= 0 ? seed.ex : std::nan(""));
+          kestrel_runner::writeNumberOrNull(o, seed.ex >= 0 ? seed.ex : std::nan(""));
           o << ", \"max_ey_m\": ";
-          number(o, seed.ey >= 0 ? seed.ey : std::nan(""));
+          kestrel_runner::writeNumberOrNull(o, seed.ey >= 0 ? seed.ey : std::nan(""));
           o << ", \"max_ez_m\": " << seed.ez << ", \"max_epsi_deg\": ";
-          number(o, seed.epsi >= 0 ? seed.epsi : std::nan(""));
+          kestrel_runner::writeNumberOrNull(o, seed.epsi >= 0 ? seed.epsi : std::nan(""));
           o << (seed.ex < 0 ? ", \"unstable\": true" : "") << "}";
         }
         o << "}" << (li + 1 < laws.size() ? ",\n" : "\n");

@@ -14,7 +14,8 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <deque>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "kestrel/param_check.hpp"
@@ -43,7 +44,7 @@ class ComplementaryFilter {
   void reset(const Eigen::Quaterniond& q) {
     q_ = q.normalized();
     bias_.setZero();
-    history_.clear();
+    history_count_ = 0;
     mocap_error_.setZero();
     initialised_ = true;
   }
@@ -67,7 +68,13 @@ class ComplementaryFilter {
   Eigen::Vector3d bias_{Eigen::Vector3d::Zero()};
   Eigen::Vector3d mocap_error_{Eigen::Vector3d::Zero()};  // held until the next sample [rad]
   double last_mocap_stamp_{-1e300};
-  std::deque<std::pair<double, Eigen::Quaterniond>> history_;  // (t, q) of past updates
+  // (t, q) of past updates, a ring buffer sized once on the first update
+  // (history_s / dt + 2 entries): no allocation in the 1 kHz loop.
+  std::vector<std::pair<double, Eigen::Quaterniond>> history_;
+  size_t history_oldest_{0}, history_count_{0};
+  const std::pair<double, Eigen::Quaterniond>& historyAt(size_t i) const {  // 0 = oldest
+    return history_[(history_oldest_ + i) % history_.size()];
+  }
   bool initialised_{false};
 };
 

@@ -78,7 +78,6 @@ class RotorThrustEstimator {
   double energy2_prev_{0.0};                // energy2_ one tick before the last
   double axial_velocity_{0.0};
   double residual_{0.0};
-  double accel_power_{0.0};
   double warmup_left_{0.0};  // [s] until the observer may move after a (re)start
 };
 

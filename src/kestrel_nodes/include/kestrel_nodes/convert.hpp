@@ -23,6 +23,19 @@ inline Eigen::Vector3d vec3(const double in[3]) { return Eigen::Vector3d(in[0], 
 // tick-for-tick equality of the multi-process and in-process chains.
 inline Eigen::Quaterniond quat(const double in[4]) { return Eigen::Quaterniond(in[0], in[1], in[2], in[3]); }
 inline std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+// Into an existing vector: resized only when the length changes, so a loop
+// that reuses `out` does not allocate.
+inline void assign(const std::vector<double>& v, Eigen::VectorXd& out) {
+  if (out.size() != static_cast<Eigen::Index>(v.size())) out.resize(static_cast<Eigen::Index>(v.size()));
+  for (size_t i = 0; i < v.size(); ++i) out[static_cast<Eigen::Index>(i)] = v[i];
+}
+// Into a vector of fixed length n: zeros when the message has another length.
+inline void assignOrZero(const std::vector<double>& v, Eigen::Index n, Eigen::VectorXd& out) {
+  if (out.size() != n) out.resize(n);
+  if (static_cast<Eigen::Index>(v.size()) != n) out.setZero();
+  else for (Eigen::Index i = 0; i < n; ++i) out[i] = v[static_cast<size_t>(i)];
+}
+
 inline Eigen::VectorXd toEigen(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
