@@ -24,6 +24,13 @@ position:                     # PD + gravity compensation (offboard)
   max_down_accel: 5.0
   max_tilt_deg: 35.0
   flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude (seed 004)
+  # Disturbance observer: cancel the predictor's model-error estimate (its
+  # alpha-beta-gamma acceleration state: wind, mass or thrust error),
+  # low-passed with the time constant. Off here: with 0.5 mm motion-capture
+  # noise it triples the rotor-thrust jitter in hover (full_stack: 0.13 N
+  # vs 0.044 N sd at 0.3 s); the seed 001 benchmarks switch it on.
+  disturbance_compensation: false
+  disturbance_time_constant: 0.05   # [s]
   integral_gain: [0.0, 0.0, 3.0]   # Ki [1/s^3]: vertical only (weight errors); horizontal integral winds up in go-to steps
   integral_limit: [0.5, 0.5, 1.0]  # |int e| [m s]: Ki z x limit = 3 m/s^2 covers a 30 % weight error
 esc:                          # per-rotor speed loop (1 kHz)

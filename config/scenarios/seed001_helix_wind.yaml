@@ -13,6 +13,11 @@ scenario:
   duration_s: 0
   max_duration_s: 120
   initial_position: [1.0, 0.0, 0.0]
+  # This project's best law flies with the disturbance observer (the
+  # predictor's model-error estimate cancelled, controllers file) and an
+  # envelope for the seed's wind: holding station against 5, 5, 5 m/s takes
+  # 47-57 degrees of tilt with this vehicle's drag (seed001_helix_wind.yaml).
+  position: {max_tilt_deg: 60.0, max_horizontal_accel: 17.0, disturbance_compensation: true, disturbance_time_constant: 0.02}
   aerodynamics: {rotor_drag: true, body_drag: true, axial_inflow: true}
   wind:
     step: [5.0, 5.0, 5.0]

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 #include "kestrel/esc_speed_loop.hpp"
 #include "kestrel/position_control.hpp"
@@ -366,6 +367,38 @@ TEST(PdPositionController, FlatnessFeedForwardIsTheRateOfThePlannedAttitude) {
     kestrel::flatnessFeedForward(refAt(t - dt), c.nominal.gravity, w1, a1);
     EXPECT_LT((alpha - (w2 - w1) / (2 * dt)).norm(), 1e-4 + 1e-3 * alpha.norm()) << "angular acceleration at t = " << t;
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(PdPositionController, DisturbanceCompensationCancelsTheExternalAcceleration) {
+  // An estimated external acceleration d (wind, mass error) is cancelled:
+  // with zero tracking error the command is -d, i.e. the thrust vector is
+  // m (g e3 - d). Switched off, the estimate is ignored.
+  const kestrel::ChainConfig c = ardrone();
+  kestrel::PdPositionParams p = c.position;
+  p.disturbance_compensation = true;
+  PositionEstimate x;
+  x.position = {0.0, 0.0, 1.0};
+  x.external_acceleration = {1.5, -0.5, 2.0};
+  PositionReference ref;
+  ref.position = x.position;
+  for (kestrel::PositionLawType law : {kestrel::PositionLawType::kNonlinear, kestrel::PositionLawType::kLinearHover}) {
+    p.law = law;
+    std::unique_ptr<kestrel::PositionLaw> ctl =
+        kestrel::makePositionLaw(p, c.nominal.mass, c.nominal.gravity, minThrust(c.nominal), maxThrust(c.nominal));
+    const ThrustCommand cmd = ctl->update(x, ref, 0.01);
+    EXPECT_NEAR((cmd.acceleration_cmd + x.external_acceleration).norm(), 0.0, 1e-12)
+        << kestrel::toString(law) << ": expected the command " << (-x.external_acceleration).transpose() << ", got "
+        << cmd.acceleration_cmd.transpose();
+  }
+  p.law = kestrel::PositionLawType::kNonlinear;
+  const ThrustCommand nl = controller(c, p).update(x, ref, 0.01);
+  EXPECT_NEAR(nl.thrust, c.nominal.mass * Vector3d(-1.5, 0.5, 9.81 - 2.0).norm(), 1e-12);
+  p.disturbance_compensation = false;
+  EXPECT_NEAR(controller(c, p).update(x, ref, 0.01).acceleration_cmd.norm(), 0.0, 1e-12) << "off: ignored";
 }
 
 }  // namespace

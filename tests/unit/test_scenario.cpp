@@ -89,6 +89,12 @@ TEST(Scenario, BadValuesAreRefusedNamingTheField) {
   EXPECT_NE(e.find("does_not_exist"), std::string::npos) << e;
   e = refusal("scenario:\n  duration_s: 1\n  initial_position: [0, 0]\n");
   EXPECT_NE(e.find("scenario.initial_position"), std::string::npos) << e;
+  e = refusal("scenario:\n  duration_s: 1\n  position: {max_tilt_deg: 85}\n");
+  EXPECT_NE(e.find("position.max_tilt"), std::string::npos) << e;
+  e = refusal("scenario:\n  duration_s: 1\n  position: {disturbance_time_constant: -0.1}\n");
+  EXPECT_NE(e.find("position.disturbance_time_constant"), std::string::npos) << e;
+  e = refusal("scenario:\n  duration_s: 1\n  position: {disturbance_compensation: maybe}\n");
+  EXPECT_NE(e.find("scenario.position.disturbance_compensation"), std::string::npos) << e;
 }
 
 TEST(TruthPerturbation, RefusesFactorsOutOfRangeAndIdentityIsExact) {

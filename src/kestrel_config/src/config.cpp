@@ -329,6 +329,10 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   c.position.integral_limit = r.vec3(pos, "integral_limit", "position.integral_limit", c.position.integral_limit);
   c.position.flatness_feed_forward =
       r.flag(pos, "flatness_feed_forward", "position.flatness_feed_forward", c.position.flatness_feed_forward);
+  c.position.disturbance_compensation = r.flag(pos, "disturbance_compensation", "position.disturbance_compensation",
+                                               c.position.disturbance_compensation);
+  c.position.disturbance_time_constant = r.number(pos, "disturbance_time_constant", "position.disturbance_time_constant",
+                                                  c.position.disturbance_time_constant);
   c.position.validate(chk);
 
   const YAML::Node esc = r.node(y, "esc", "esc");

@@ -146,6 +146,20 @@ Scenario loadScenario(const std::string& path) {
     if (!kestrel::parsePositionLaw(l, s.chain.position.law))
       throw ConfigError(path + ": field 'scenario.position_law' must be nonlinear or linear_hover (got '" + l + "')");
   }
+  if (r.has(sc, "position")) {
+    // The position envelope and disturbance compensation a benchmark flies
+    // with (the rest of the law comes from the controllers file).
+    const YAML::Node p = sc["position"];
+    kestrel::PdPositionParams& pos = s.chain.position;
+    pos.max_tilt = r.number(p, "max_tilt_deg", "scenario.position.max_tilt_deg", pos.max_tilt * 180.0 / M_PI) * M_PI / 180.0;
+    pos.max_horizontal_accel =
+        r.number(p, "max_horizontal_accel", "scenario.position.max_horizontal_accel", pos.max_horizontal_accel);
+    pos.disturbance_compensation =
+        r.flag(p, "disturbance_compensation", "scenario.position.disturbance_compensation", pos.disturbance_compensation);
+    pos.disturbance_time_constant = r.number(p, "disturbance_time_constant", "scenario.position.disturbance_time_constant",
+                                             pos.disturbance_time_constant);
+    pos.validate(chk);
+  }
   if (r.has(sc, "esc_mode")) {
     const std::string mode = r.text(sc, "esc_mode", "scenario.esc_mode");
     if (!kestrel::parseEscMode(mode, s.chain.esc_bank.mode))

@@ -43,6 +43,7 @@ ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, c
   const Eigen::Vector3d e = ref.position - x.position;
   Eigen::Vector3d a = kp_.cwiseProduct(e) + kd_.cwiseProduct(ref.velocity - x.velocity) + ref.acceleration +
                       p_.integral_gain.cwiseProduct(integral_);
+  if (p_.disturbance_compensation) a -= x.external_acceleration;
   a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
   // Seed 001 eq. 3.4: small-angle roll and pitch for the horizontal command.
   const double s = std::sin(ref.yaw), c = std::cos(ref.yaw);
@@ -74,6 +75,7 @@ void PdPositionParams::validate(ParamCheck& check) const {
     check.inRange(std::string("position.integral_gain.") + ax[i], integral_gain[i], 0.0, 100.0);
     check.inRange(std::string("position.integral_limit.") + ax[i], integral_limit[i], 0.0, 100.0);
   }
+  check.inRange("position.disturbance_time_constant", disturbance_time_constant, 0.0, 10.0);
 }
 
 void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& w, Eigen::Vector3d& alpha) {
@@ -103,6 +105,7 @@ ThrustCommand PdPositionController::update(const PositionEstimate& x, const Posi
   const Eigen::Vector3d e = ref.position - x.position;
   Eigen::Vector3d a = kp_.cwiseProduct(e) + kd_.cwiseProduct(ref.velocity - x.velocity) + ref.acceleration +
                       p_.integral_gain.cwiseProduct(integral_);
+  if (p_.disturbance_compensation) a -= x.external_acceleration;
   const Eigen::Vector3d unlimited = a;
   a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
   // Horizontal limit from the acceleration bound and from the tilt bound
@@ -131,7 +134,13 @@ ThrustCommand PdPositionController::update(const PositionEstimate& x, const Posi
     if (!held && p_.integral_gain[i] > 0.0)
       integral_[i] = std::clamp(integral_[i] + e[i] * dt, -p_.integral_limit[i], p_.integral_limit[i]);
   }
-  if (p_.flatness_feed_forward) flatnessFeedForward(ref, gravity_, out.angular_velocity, out.angular_acceleration);
+  if (p_.flatness_feed_forward) {
+    // The attitude the plan calls for carries the compensated disturbance
+    // too (at 50 degrees of tilt in a crosswind it is most of the attitude).
+    PositionReference plan = ref;
+    if (p_.disturbance_compensation) plan.acceleration -= x.external_acceleration;
+    flatnessFeedForward(plan, gravity_, out.angular_velocity, out.angular_acceleration);
+  }
   out.thrust = std::clamp(f.norm(), min_thrust_, max_thrust_);
   out.attitude = attitudeFromThrustAndYaw(f, ref.yaw);
   return out;

@@ -1,5 +1,7 @@
 #include "kestrel/position_loop.hpp"
 
+#include <algorithm>
+
 #include "kestrel/so3.hpp"
 
 namespace kestrel {
@@ -11,7 +13,8 @@ PositionLoop::PositionLoop(const VehicleParams& nominal, const PdPositionParams&
                            nominal.minRotorThrust() * static_cast<double>(nominal.rotorCount()),
                            nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount()))),
       dt_(dt),
-      decimation_(decimation < 1 ? 1 : decimation) {}
+      decimation_(decimation < 1 ? 1 : decimation),
+      disturbance_time_constant_(law.disturbance_time_constant) {}
 
 AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   const double t = static_cast<double>(tick) * dt_;
@@ -22,7 +25,12 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
     if (!supervisor_.armed()) held_ = AttitudeSetpoint{t, false, 0.0, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
     return held_;
   }
-  PositionEstimate e{x.position, x.velocity, x.attitude};
+  // The model-error estimate moves with every motion-capture innovation:
+  // low-pass it before it reaches the thrust command.
+  const double step = dt_ * decimation_;
+  const double tau = disturbance_time_constant_;
+  disturbance_ += (tau > 0.0 ? std::min(1.0, step / tau) : 1.0) * (x.external_acceleration - disturbance_);
+  PositionEstimate e{x.position, x.velocity, x.attitude, disturbance_};
   if (mission_) mission_->update(t, supervisor_);
   const PositionReference& ref = supervisor_.update(t, e, dt_ * decimation_);
   held_.armed = supervisor_.armed();
@@ -34,6 +42,7 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
     held_.angular_acceleration = last_cmd_.angular_acceleration;
   } else {
     law_->reset();
+    disturbance_.setZero();
     held_.thrust = 0.0;
     held_.attitude = x.attitude;
     held_.angular_velocity.setZero();

@@ -24,6 +24,7 @@ StateEstimate PredictorLoop::update(double now, const std::optional<PoseMeasurem
   e.position = p.position;
   e.velocity = p.velocity;
   e.attitude = p.attitude;
+  e.external_acceleration = predictor_.accelerationBias();
   if (last_) {
     e.measured_valid = true;
     e.measured_stamp = last_->stamp;

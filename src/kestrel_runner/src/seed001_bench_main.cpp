@@ -6,8 +6,9 @@
 //   pd:   seed 001 3.1, hover-linearised PD position + PD attitude (euler_pid, ki = 0)
 //   smc:  seed 001 3.2, the same position PD + sliding-mode attitude with sign(s)
 //   bsc:  seed 001 3.3, the same position PD + backstepping attitude
-//   best: the nonlinear thrust-vector law with flatness feed-forward +
-//         quaternion attitude (the shipped configuration)
+//   best: the nonlinear thrust-vector law with flatness feed-forward and
+//         the disturbance observer + quaternion attitude (the shipped law
+//         with the scenario's position envelope)
 //   kestrel_seed001_bench --json OUT
 #include <cmath>
 #include <fstream>
@@ -40,6 +41,7 @@ void configure(kestrel::ChainConfig& c, const std::string& law) {
   c.position.law = kestrel::PositionLawType::kLinearHover;
   c.position.flatness_feed_forward = false;
   c.position.integral_gain.setZero();
+  c.position.disturbance_compensation = false;  // the seed's laws are pure PD
   if (law == "pd") {
     c.attitude.law = kestrel::AttitudeLawType::kEulerPid;
     c.attitude.euler_pid.ki.setZero();

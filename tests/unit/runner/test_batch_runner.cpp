@@ -115,3 +115,26 @@ TEST(Batch, MinimumSnapAndQuinticAreTrackedWithinTwoCentimetres) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Batch, DisturbanceObserverHoldsTheHelixInTheSeedsWind) {
+  // Seed 001's 5, 5, 5 m/s wind step on the helix (seed001_helix_wind.yaml,
+  // rotor and body drag and axial inflow on): holding station needs about 50
+  // degrees of tilt. Without the disturbance observer the PD law drifts
+  // metres downwind (the steady drag over kp); with it the error peaks in
+  // the step's first half second and then stays within a few centimetres.
+  kestrel_config::Scenario s =
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/seed001_helix_wind.yaml");
+  ASSERT_TRUE(s.chain.position.disturbance_compensation) << "the scenario switches the observer on";
+  const kestrel_runner::BatchResult with = kestrel_runner::runScenario(s, {});
+  s.chain.position.disturbance_compensation = false;
+  const kestrel_runner::BatchResult without = kestrel_runner::runScenario(s, {});
+  EXPECT_EQ(with.mission, "completed");
+  EXPECT_LT(with.tracking.max_axis.maxCoeff(), 0.2) << "peak error per axis with the observer [m]";
+  EXPECT_LT(with.tracking.rmse, 0.05) << "RMSE over the helix with the observer [m]";
+  EXPECT_GT(without.tracking.max_axis.head<2>().maxCoeff(), 0.5) << "without it the drag pushes the vehicle off [m]";
+  EXPECT_GT(without.tracking.rmse, 10.0 * with.tracking.rmse);
+}
+
+}  // namespace

@@ -50,6 +50,9 @@ struct StateEstimate {
   Eigen::Vector3d position{Eigen::Vector3d::Zero()};
   Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
   Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
+  // The acceleration the predictor's model misses (its alpha-beta-gamma
+  // model-error state: wind, mass or thrust-coefficient error) [m/s^2].
+  Eigen::Vector3d external_acceleration{Eigen::Vector3d::Zero()};
   // The latest pose measurement as it came (not predicted), for the onboard
   // estimator: its attitude and the time it was true.
   bool measured_valid{false};

@@ -36,6 +36,9 @@ struct PositionEstimate {
   Eigen::Vector3d position{Eigen::Vector3d::Zero()};
   Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
   Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
+  // Estimated external acceleration (world) [m/s^2]: what acts on the
+  // vehicle besides its thrust and gravity (the predictor's model error).
+  Eigen::Vector3d external_acceleration{Eigen::Vector3d::Zero()};
 };
 
 // Which position law flies (position.law): `nonlinear`, the thrust-vector
@@ -57,6 +60,10 @@ struct PdPositionParams {
   Eigen::Vector3d integral_gain{Eigen::Vector3d::Zero()};   // Ki [1/s^3]; 0: PD
   Eigen::Vector3d integral_limit{0.5, 0.5, 0.5};            // |int e| <= [m s]
   bool flatness_feed_forward{false};                         // body rate / angular acceleration of the plan
+  // Cancel the estimate's external acceleration (a disturbance observer:
+  // the predictor learns it from the innovations of its replay model).
+  bool disturbance_compensation{false};
+  double disturbance_time_constant{0.05};  // low-pass on that estimate (position loop) [s]
   void validate(ParamCheck& check) const;
 };
 

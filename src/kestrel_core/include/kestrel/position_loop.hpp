@@ -38,6 +38,8 @@ class PositionLoop {
   int decimation_;
   AttitudeSetpoint held_;
   ThrustCommand last_cmd_;
+  double disturbance_time_constant_;
+  Eigen::Vector3d disturbance_{Eigen::Vector3d::Zero()};  // low-passed external acceleration [m/s^2]
   AttitudeSetpointMode setpoint_mode_{AttitudeSetpointMode::kAttitudeThrust};
 };
 

@@ -52,6 +52,7 @@ inline kestrel::StateEstimate fromLcm(const kestrel_lcm::state_estimate_t& m) {
   e.position = vec3(m.position);
   e.velocity = vec3(m.velocity);
   e.attitude = quat(m.attitude);
+  e.external_acceleration = vec3(m.external_acceleration);
   e.measured_valid = m.measured_valid;
   e.measured_stamp = m.measured_stamp;
   e.measured_attitude = quat(m.measured_attitude);
@@ -68,6 +69,7 @@ inline kestrel_lcm::state_estimate_t toLcm(int64_t tick, double t, const kestrel
   toArray(e.position, m.position);
   toArray(e.velocity, m.velocity);
   toArray(e.attitude, m.attitude);
+  toArray(e.external_acceleration, m.external_acceleration);
   m.measured_valid = e.measured_valid;
   m.measured_stamp = e.measured_stamp;
   toArray(e.measured_attitude, m.measured_attitude);
