@@ -11,6 +11,9 @@ scenario:
   duration_s: 0
   max_duration_s: 90
   truth: {mass: 1.05, thrust_coefficient: 0.95}
+  # The disturbance observer cancels what the model gets wrong (the 10 %
+  # thrust deficit), so what is left of the tracking error is latency's.
+  position: {disturbance_compensation: true, disturbance_time_constant: 0.02}
 mission:
   start_delay_s: 0.5
   steps:

@@ -146,6 +146,12 @@ CommandResult FlightSupervisor::emergencyStop() {
   return {true, "emergency stop: motors cut"};
 }
 
+bool FlightSupervisor::trajectoryAt(double t, FlatReference& out) const {
+  if (!trajectory_ || pending_trajectory_) return false;
+  out = trajectory_->at(std::clamp(t - trajectory_start_, 0.0, trajectory_->duration()));
+  return true;
+}
+
 const PositionReference& FlightSupervisor::update(double t, const PositionEstimate& x, double dt) {
   last_ = x;
   if (pending_trajectory_) {

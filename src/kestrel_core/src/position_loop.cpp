@@ -32,7 +32,13 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   disturbance_ += (tau > 0.0 ? std::min(1.0, step / tau) : 1.0) * (x.external_acceleration - disturbance_);
   PositionEstimate e{x.position, x.velocity, x.attitude, disturbance_};
   if (mission_) mission_->update(t, supervisor_);
-  const PositionReference& ref = supervisor_.update(t, e, dt_ * decimation_);
+  // The reference is taken for the time the state is for when that is ahead
+  // of now: the predictor hands on the state at the moment this command will
+  // act (now + uplink delay), and comparing it with the reference of now
+  // would cost v * delay of tracking error. A state not ahead of now (no
+  // prediction) is compared with the reference of now.
+  const double t_ref = x.stamp > t ? x.stamp : t;
+  const PositionReference& ref = supervisor_.update(t_ref, e, dt_ * decimation_);
   held_.armed = supervisor_.armed();
   if (held_.armed && !supervisor_.idleOnGround()) {
     last_cmd_ = law_->update(e, ref, dt_ * decimation_);

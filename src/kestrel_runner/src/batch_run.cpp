@@ -55,8 +55,11 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
     const kestrel::AttitudeSetpoint& sp = chain.attitudeSetpoint();
     metrics.add(t, dt, sp.armed, before.position, ref.position, before.attitude, sp.attitude,
                 chain.thrustSetpoint().thrust, hover_share, chain.thrustSetpoint().unallocated.norm() > 1e-6);
-    if (chain.position().supervisor().followingTrajectory())
-      tracking.add(t, dt, before.position, ref.position, kestrel::yawOf(before.attitude), ref.yaw);
+    // Tracking is judged against the trajectory at the vehicle's own time
+    // (the loop's held reference may be for a later time: the predictor's).
+    kestrel::FlatReference planned;
+    if (chain.position().supervisor().trajectoryAt(t, planned))
+      tracking.add(t, dt, before.position, planned.position, kestrel::yawOf(before.attitude), planned.yaw);
     if (log) {
       rec.tick = tick;
       rec.motor_commands = chain.motorCommands();

@@ -62,6 +62,11 @@ class FlightSupervisor {
   CommandResult hold();
   bool followingTrajectory() const { return trajectory_ != nullptr; }
   const char* trajectoryName() const { return trajectory_ ? trajectory_->name() : ""; }
+  // The trajectory in progress sampled at any time t (the supervisor's
+  // clock): false when none is being followed. Tracking metrics compare the
+  // vehicle with it at the vehicle's own time, whatever time the position
+  // loop evaluates its reference for.
+  bool trajectoryAt(double t, FlatReference& out) const;
 
   // Advances the state machine with the current estimate; returns the
   // reference for the position loop.
