@@ -294,3 +294,77 @@ TEST(Predictor, GammaLearnsTheModelErrorWithoutItThePredictionLags) {
 }
 
 }  // namespace
+
+#include "kestrel/latency_estimator.hpp"
+
+namespace {
+
+// A vehicle that is the estimator's response model exactly (first-order
+// thrust and attitude lags, horizontal R e3 T / m), with the command acting
+// `uplink` after issue and its position measured `measurement` later,
+// sampled at 200 Hz with a 5 % thrust-scale error: the estimate is the sum.
+double estimatedLatency(double uplink, double measurement, double duration, bool& ok) {
+  kestrel::LatencyEstimatorParams p;
+  p.dt = kDt;
+  p.mass = 0.335;
+  kestrel::LatencyEstimator est(p);
+  const double k_t = 1.0 - std::exp(-kDt / p.thrust_time_constant), k_a = 1.0 - std::exp(-kDt / p.attitude_time_constant);
+  std::deque<std::pair<double, Quaterniond>> uplinked;  // commands in flight
+  std::deque<std::pair<double, Vector3d>> measured;    // positions in flight
+  double thrust = 0.335 * 9.81;
+  Quaterniond att = Quaterniond::Identity(), att_cmd = att;
+  Vector3d v = Vector3d::Zero(), x = Vector3d::Zero();
+  const long n = std::lround(duration / kDt);
+  for (long k = 0; k <= n; ++k) {
+    const double t = k * kDt;
+    // Commanded tilt: two sines (roll and pitch), +/- 8 degrees.
+    const Quaterniond cmd(AngleAxisd(0.14 * std::sin(2.1 * t), Vector3d::UnitX()) *
+                          AngleAxisd(0.12 * std::sin(1.3 * t + 0.5), Vector3d::UnitY()));
+    est.setCommand(0.335 * 9.81, cmd);
+    est.tick(t);
+    uplinked.emplace_back(t + uplink, cmd);
+    while (!uplinked.empty() && uplinked.front().first <= t + 1e-9) {
+      att_cmd = uplinked.front().second;
+      uplinked.pop_front();
+    }
+    att.coeffs() += k_a * (att_cmd.coeffs() - att.coeffs());
+    att.normalize();
+    thrust += k_t * (0.335 * 9.81 - thrust);
+    const Vector3d a = att * Vector3d(0.0, 0.0, 1.05 * thrust / 0.335);  // the model is 5 % off in scale
+    v.head<2>() += a.head<2>() * kDt;
+    x += v * kDt;
+    if (k % 5 == 0) measured.emplace_back(t + measurement, x);
+    while (!measured.empty() && measured.front().first <= t + 1e-9) {
+      est.addMeasurement(t, measured.front().second);
+      measured.pop_front();
+    }
+  }
+  double d = -1.0;
+  ok = est.estimate(d);
+  return d;
+}
+
+TEST(LatencyEstimator, FindsTheTotalDelayOfTheCommandResponse) {
+  for (const auto& [uplink, meas] : {std::pair{0.005, 0.010}, std::pair{0.020, 0.030}, std::pair{0.040, 0.040},
+                                     std::pair{0.0, 0.0}, std::pair{0.050, 0.087}}) {
+    bool ok = false;
+    const double d = estimatedLatency(uplink, meas, 15.0, ok);
+    ASSERT_TRUE(ok) << "no estimate for " << (uplink + meas) * 1e3 << " ms";
+    EXPECT_NEAR(d, uplink + meas, 0.001) << "configured " << (uplink + meas) * 1e3 << " ms, estimated " << d * 1e3 << " ms";
+  }
+}
+
+TEST(LatencyEstimator, NoEstimateWithoutExcitation) {
+  kestrel::LatencyEstimatorParams p;
+  p.dt = kDt;
+  kestrel::LatencyEstimator est(p);
+  for (long k = 0; k <= 10000; ++k) {  // 10 s of hover: nothing to match
+    est.setCommand(9.81, Quaterniond::Identity());
+    est.tick(k * kDt);
+    if (k % 5 == 0) est.addMeasurement(k * kDt, Vector3d(0.0, 0.0, 1.0));
+  }
+  double d = 0.0;
+  EXPECT_FALSE(est.estimate(d)) << "estimated " << d * 1e3 << " ms from a hover";
+}
+
+}  // namespace

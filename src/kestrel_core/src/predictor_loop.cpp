@@ -8,10 +8,22 @@ void PredictorLoop::addCommand(const AttitudeSetpoint& sp) {
   c.thrust = sp.armed ? sp.thrust : 0.0;
   c.attitude = sp.attitude;
   predictor_.addCommand(c);
+  latency_.setCommand(c.thrust, c.attitude);
+}
+
+LatencyEstimatorParams PredictorLoop::latencyParams(const PredictorParams& p) {
+  LatencyEstimatorParams l;
+  l.dt = p.dt;
+  l.thrust_time_constant = p.thrust_time_constant;
+  l.attitude_time_constant = p.attitude_time_constant;
+  l.mass = p.mass;
+  return l;
 }
 
 StateEstimate PredictorLoop::update(double now, const std::optional<PoseMeasurement>& m) {
+  latency_.tick(now);
   if (m) {
+    latency_.addMeasurement(now, m->position);
     predictor_.addMeasurement(*m);
     if (!last_ || m->stamp > last_->stamp) last_ = m;
   }

@@ -2,9 +2,12 @@
 // history of issued commands in, the state predicted to the moment the next
 // command acts on the vehicle out. Draws the estimate and the delayed
 // measurement on ROS.
+#include <cmath>
+
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <std_msgs/Float64.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -28,6 +31,9 @@ int main(int argc, char** argv) {
   LcmBus bus(setup.links, setup.vehicle);
   ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("estimate/odometry", 10);
   ros::Publisher meas_pub = nh.advertise<geometry_msgs::PoseStamped>("mocap/pose", 10);
+  // Online total-latency estimate [s] (command issue -> its measured
+  // effect), NaN while there is none; compare with the links' configuration.
+  ros::Publisher latency_pub = nh.advertise<std_msgs::Float64>("estimate/latency", 1);
   tf2_ros::TransformBroadcaster tf;
   const int viz_every = static_cast<int>(0.02 / setup.dt);  // 50 Hz
 
@@ -65,6 +71,11 @@ int main(int argc, char** argv) {
       const std::string frame = setup.vehicle + "/base_link_est";
       odom_pub.publish(toOdometry(m.t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
       tf.sendTransform(toTransform(m.t, frame, e.position, e.attitude));
+    }
+    if (m.tick % 100 == 0) {
+      std_msgs::Float64 l;
+      if (!loop.latencyEstimate(l.data)) l.data = std::nan("");
+      latency_pub.publish(l);
     }
     if (meas && meas_pub.getNumSubscribers() > 0) {
       geometry_msgs::PoseStamped p;

@@ -82,6 +82,8 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   result.sim_time = chain.sim().time();
   result.metrics = metrics.summary();
   result.tracking = tracking.summary();
+  if (!chain.predictor().latencyEstimate(result.latency_estimate_s)) result.latency_estimate_s = std::nan("");
+  result.latency_configured_s = s.chain.mocap.delay_s + s.chain.uplink_delay_s;
   if (const kestrel::MissionSequencer* m = chain.position().mission()) {
     result.mission = m->status() == kestrel::MissionStatus::kCompleted ? "completed"
                      : m->status() == kestrel::MissionStatus::kFailed  ? "failed: " + m->message()

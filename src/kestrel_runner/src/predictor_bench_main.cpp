@@ -27,10 +27,10 @@ int main(int argc, char** argv) {
   try {
     const std::vector<int> latencies_ms = {0, 10, 20, 40, 60, 80, 100};
     std::ofstream o(json);
-    o << std::setprecision(6) << "{\n  \"latencies_ms\": [0, 10, 20, 40, 60, 80, 100],\n  \"runs\": {\n";
+    o << std::setprecision(6) << "{\n  \"latencies_ms\": [0, 10, 20, 40, 60, 80, 100],\n";
     for (size_t i = 0; i < latencies_ms.size(); ++i) {
       const int total = latencies_ms[i];
-      o << "    \"" << total << "\": {";
+      o << "  \"" << total << "\": {";
       for (const bool compensate : {true, false}) {
         kestrel_config::Scenario s = kestrel_config::loadScenario(config + "/scenarios/figure_eight.yaml");
         const double mocap = 1e-3 * (total / 2), uplink = 1e-3 * (total - total / 2);
@@ -44,11 +44,17 @@ int main(int argc, char** argv) {
         kestrel_runner::writeNumberOrNull(o, diverged ? std::nan("") : r.tracking.rmse);
         o << ", \"max_" << (compensate ? "with" : "without") << "_m\": ";
         kestrel_runner::writeNumberOrNull(o, diverged ? std::nan("") : r.tracking.max_axis.maxCoeff());
-        o << (compensate ? ", " : "");
+        if (compensate) {
+          o << ", \"latency_estimate_ms\": ";
+          kestrel_runner::writeNumberOrNull(o, 1e3 * r.latency_estimate_s);
+          o << ", \"latency_estimate_error_ms\": ";
+          kestrel_runner::writeNumberOrNull(o, 1e3 * std::abs(r.latency_estimate_s - r.latency_configured_s));
+          o << ", ";
+        }
       }
       o << "}" << (i + 1 < latencies_ms.size() ? ",\n" : "\n");
     }
-    o << "  }\n}\n";
+    o << "}\n";
   } catch (const std::exception& e) {
     std::cerr << "kestrel_predictor_bench: " << e.what() << "\n";
     return 1;

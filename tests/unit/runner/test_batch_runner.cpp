@@ -138,3 +138,30 @@ TEST(Batch, DisturbanceObserverHoldsTheHelixInTheSeedsWind) {
 }
 
 }  // namespace
+
+namespace {
+
+kestrel_runner::BatchResult figureEightWithLatency(double total_s, bool compensate, double duration_s) {
+  kestrel_config::Scenario s =
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/figure_eight.yaml");
+  s.chain.mocap.delay_s = 0.5 * total_s;
+  s.chain.uplink_delay_s = 0.5 * total_s;
+  s.chain.predictor.uplink_delay_s = 0.5 * total_s;
+  s.chain.predictor.compensate = compensate;
+  s.duration_s = duration_s;
+  return kestrel_runner::runScenario(s, {});
+}
+
+TEST(Batch, PredictorKeepsFigureEightTrackingThroughLatency) {
+  // Issue 7's acceptance on the benchmark flight (mass +5 %, k_F -5 %):
+  // with the predictor the RMSE at 60 ms stays within 1.5x of 0 ms, and at
+  // 40 ms the predictor cuts it at least 3x.
+  const double zero = figureEightWithLatency(0.0, true, 0.0).tracking.rmse;
+  const double with60 = figureEightWithLatency(0.06, true, 0.0).tracking.rmse;
+  const double with40 = figureEightWithLatency(0.04, true, 0.0).tracking.rmse;
+  const double without40 = figureEightWithLatency(0.04, false, 0.0).tracking.rmse;
+  EXPECT_LT(with60, 1.5 * zero) << "RMSE at 60 ms " << with60 << " m vs " << zero << " m at 0 ms";
+  EXPECT_GT(without40, 3.0 * with40) << "at 40 ms: without " << without40 << " m, with " << with40 << " m";
+}
+
+}  // namespace

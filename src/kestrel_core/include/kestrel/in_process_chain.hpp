@@ -53,6 +53,7 @@ class InProcessChain {
   PositionLoop& position() { return position_; }
   const AttitudeLoop& attitude() const { return attitude_; }
   const StateEstimate& estimate() const { return estimate_; }
+  const PredictorLoop& predictor() const { return predictor_; }
   const AttitudeSetpoint& attitudeSetpoint() const { return setpoint_; }
   const RotorThrustSetpoint& thrustSetpoint() const { return thrusts_; }
   const Eigen::VectorXd& motorCommands() const { return commands_; }

@@ -3,6 +3,7 @@
 #pragma once
 #include <optional>
 
+#include "kestrel/latency_estimator.hpp"
 #include "kestrel/loop_messages.hpp"
 #include "kestrel/motion_capture.hpp"
 #include "kestrel/predictor.hpp"
@@ -11,16 +12,21 @@ namespace kestrel {
 
 class PredictorLoop {
  public:
-  explicit PredictorLoop(const PredictorParams& p) : predictor_(p) {}
+  explicit PredictorLoop(const PredictorParams& p) : predictor_(p), latency_(latencyParams(p)) {}
 
   // Every command the position controller issued, in order.
   void addCommand(const AttitudeSetpoint& sp);
   StateEstimate update(double now, const std::optional<PoseMeasurement>& m);
   PredictorStatus lastStatus() const { return status_; }
   const Predictor& predictor() const { return predictor_; }
+  // Online estimate of the total latency (command issue -> measurement of
+  // its effect arriving), from the command-response (latency_estimator.hpp).
+  bool latencyEstimate(double& delay_s) const { return latency_.estimate(delay_s); }
+  static LatencyEstimatorParams latencyParams(const PredictorParams& p);
 
  private:
   Predictor predictor_;
+  LatencyEstimator latency_;
   PredictorStatus status_{PredictorStatus::kNoMeasurement};
   std::optional<PoseMeasurement> last_;  // forwarded to the vehicle's estimator
 };

@@ -22,6 +22,11 @@ struct BatchResult {
   double sim_time{0.0};
   double wall_time{0.0};          // [s] of the run loop (logging included when on)
   std::string mission{"none"};    // none | completed | failed: ...
+  // The predictor's online latency estimate at the end of the run [s]
+  // (NaN: none, too little excitation) and the configured total it
+  // estimates (motion-capture delay + uplink delay).
+  double latency_estimate_s{0.0};
+  double latency_configured_s{0.0};
 };
 
 BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o);

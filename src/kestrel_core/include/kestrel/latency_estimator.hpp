@@ -1,0 +1,94 @@
+// Online estimate of the total loop latency (issue 7): the time from a
+// command leaving the position controller to the motion-capture measurement
+// of its effect arriving back (uplink delay + measurement delay).
+//
+// Command-response matching: the issued commands (collective thrust and
+// attitude) are passed through the predictor's vehicle-response model (the
+// same first-order thrust and attitude lags, no delay) to a modelled
+// horizontal acceleration, integrated to a modelled velocity v_c(t) kept at
+// every tick. Each measurement's velocity (difference of consecutive
+// positions, assigned to the midpoint of their arrival times) is compared
+// with v_c(t - d) for every candidate delay d on a grid. Both are
+// high-passed (second order: a constant acceleration bias of the model, e.g.
+// a mass error, ramps the modelled velocity), and each candidate's cost is
+// the residual after the best gain, min_k sum |v_m - k v_c(t - d)|^2 =
+// S_mm - S_mc^2 / S_cc (sums with forgetting), so a thrust-scale error of
+// the model does not move the minimum. The estimate is the minimising d,
+// refined by a parabola through its neighbours. Only horizontal axes are
+// used: the vertical acceleration carries the thrust model's error.
+// A candidate curve without contrast (hover: nothing to match) reports no
+// estimate.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "kestrel/param_check.hpp"
+
+namespace kestrel {
+
+struct LatencyEstimatorParams {
+  double dt{0.001};                   // tick [s]
+  double max_delay_s{0.2};            // largest candidate [s]
+  double resolution_s{0.001};         // candidate spacing [s]
+  double highpass_time_constant_s{1.0};
+  double averaging_time_s{10.0};      // forgetting of the residual mean square [s]
+  double min_contrast{0.2};           // (mean - min) / mean of the curve needed to report
+  double thrust_time_constant{0.03};  // the predictor's response model
+  double attitude_time_constant{0.06};
+  double mass{1.0};
+  void validate(ParamCheck& check) const;
+};
+
+class LatencyEstimator {
+ public:
+  explicit LatencyEstimator(const LatencyEstimatorParams& p);
+
+  // The command the position controller holds from now on (issue time).
+  void setCommand(double thrust, const Eigen::Quaterniond& attitude);
+  // Advance the response model by one tick to time t.
+  void tick(double t);
+  // A pose measurement that arrived at time t (its arrival, not its stamp).
+  void addMeasurement(double arrival_time, const Eigen::Vector3d& position);
+
+  // Total latency [s]; false while there is no estimate (too little
+  // excitation or too few measurements).
+  bool estimate(double& delay_s) const;
+  int measurementsUsed() const { return used_; }
+
+ private:
+  Eigen::Vector2d modelledVelocityAt(double t) const;
+
+  LatencyEstimatorParams p_;
+  int candidates_;
+  // Response model state.
+  double thrust_cmd_{0.0}, thrust_{0.0};
+  Eigen::Quaterniond attitude_cmd_{Eigen::Quaterniond::Identity()};
+  Eigen::Quaterniond attitude_{Eigen::Quaterniond::Identity()};
+  bool has_command_{false};
+  // Modelled horizontal velocity at every tick (ring buffer).
+  std::vector<Eigen::Vector2d> velocity_;
+  std::vector<double> velocity_time_;
+  size_t head_{0};
+  size_t filled_{0};
+  Eigen::Vector2d v_model_{Eigen::Vector2d::Zero()};
+  double t_{0.0};
+  // High-pass states (two first-order stages, 2 axes): the measurement's,
+  // and each candidate's delayed model velocity; the sums of products.
+  struct HighPass {
+    Eigen::Vector2d in{Eigen::Vector2d::Zero()}, out1{Eigen::Vector2d::Zero()}, out2{Eigen::Vector2d::Zero()};
+    Eigen::Vector2d apply(const Eigen::Vector2d& x, double a);
+  };
+  HighPass hp_meas_;
+  std::vector<HighPass> hp_model_;
+  double s_mm_{0.0};
+  std::vector<double> s_mc_, s_cc_;
+  std::vector<double> cost_;
+  double weight_{0.0};
+  bool have_last_{false};
+  double last_arrival_{0.0};
+  Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};
+  int used_{0};
+};
+
+}  // namespace kestrel

@@ -1,0 +1,131 @@
+#include "kestrel/latency_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kestrel {
+
+void LatencyEstimatorParams::validate(ParamCheck& check) const {
+  check.inRange("latency_estimator.dt", dt, 1e-5, 0.02);
+  check.inRange("latency_estimator.max_delay_s", max_delay_s, 0.001, 2.0);
+  check.inRange("latency_estimator.resolution_s", resolution_s, dt, max_delay_s);
+  check.positive("latency_estimator.highpass_time_constant_s", highpass_time_constant_s);
+  check.positive("latency_estimator.averaging_time_s", averaging_time_s);
+  check.inRange("latency_estimator.min_contrast", min_contrast, 0.0, 1.0);
+  check.positive("latency_estimator.thrust_time_constant", thrust_time_constant);
+  check.positive("latency_estimator.attitude_time_constant", attitude_time_constant);
+  check.positive("latency_estimator.mass", mass);
+}
+
+LatencyEstimator::LatencyEstimator(const LatencyEstimatorParams& p)
+    : p_(p), candidates_(static_cast<int>(std::lround(p.max_delay_s / p.resolution_s)) + 1) {
+  // History: the longest candidate plus two measurement intervals of slack.
+  const size_t n = static_cast<size_t>(std::lround(p.max_delay_s / p.dt)) + 200;
+  velocity_.assign(n, Eigen::Vector2d::Zero());
+  velocity_time_.assign(n, 0.0);
+  hp_model_.assign(candidates_, HighPass{});
+  s_mc_.assign(candidates_, 0.0);
+  s_cc_.assign(candidates_, 0.0);
+  cost_.assign(candidates_, 0.0);
+}
+
+void LatencyEstimator::setCommand(double thrust, const Eigen::Quaterniond& attitude) {
+  thrust_cmd_ = std::isfinite(thrust) ? thrust : 0.0;
+  if (attitude.coeffs().allFinite() && attitude.norm() > 0.5) attitude_cmd_ = attitude.normalized();
+  if (!has_command_) attitude_ = attitude_cmd_;
+  has_command_ = true;
+}
+
+void LatencyEstimator::tick(double t) {
+  // The predictor's response model (predictor.cpp): first-order thrust and
+  // attitude lags, horizontal part of R e3 T / m.
+  const double k_thrust = 1.0 - std::exp(-p_.dt / p_.thrust_time_constant);
+  const double k_att = 1.0 - std::exp(-p_.dt / p_.attitude_time_constant);
+  thrust_ += k_thrust * (thrust_cmd_ - thrust_);
+  const Eigen::Vector4d target = attitude_.coeffs().dot(attitude_cmd_.coeffs()) < 0.0
+                                     ? Eigen::Vector4d(-attitude_cmd_.coeffs())
+                                     : Eigen::Vector4d(attitude_cmd_.coeffs());
+  attitude_.coeffs() += k_att * (target - attitude_.coeffs());
+  attitude_.normalize();
+  const Eigen::Vector3d a = attitude_ * Eigen::Vector3d(0.0, 0.0, thrust_ / p_.mass);
+  v_model_ += a.head<2>() * p_.dt;
+  t_ = t;
+  velocity_[head_] = v_model_;
+  velocity_time_[head_] = t;
+  head_ = (head_ + 1) % velocity_.size();
+  filled_ = std::min(filled_ + 1, velocity_.size());
+}
+
+Eigen::Vector2d LatencyEstimator::modelledVelocityAt(double t) const {
+  // Ticks are evenly spaced: index from the newest, linear interpolation.
+  const double back = (t_ - t) / p_.dt;
+  const double max_back = static_cast<double>(filled_) - 1.0;
+  const double b = std::clamp(back, 0.0, max_back);
+  const size_t i0 = static_cast<size_t>(std::floor(b));
+  const double f = b - static_cast<double>(i0);
+  const size_t n = velocity_.size();
+  const size_t newest = (head_ + n - 1) % n;
+  const Eigen::Vector2d& v0 = velocity_[(newest + n - i0) % n];
+  const Eigen::Vector2d& v1 = velocity_[(newest + n - std::min(i0 + 1, static_cast<size_t>(max_back))) % n];
+  return (1.0 - f) * v0 + f * v1;
+}
+
+// Two first-order high-pass stages: y = a (y_prev + x - x_prev).
+Eigen::Vector2d LatencyEstimator::HighPass::apply(const Eigen::Vector2d& x, double a) {
+  const Eigen::Vector2d y1 = a * (out1 + x - in);
+  const Eigen::Vector2d y2 = a * (out2 + y1 - out1);
+  in = x;
+  out1 = y1;
+  out2 = y2;
+  return y2;
+}
+
+void LatencyEstimator::addMeasurement(double arrival_time, const Eigen::Vector3d& position) {
+  if (!position.allFinite()) return;
+  if (!have_last_ || arrival_time <= last_arrival_) {
+    have_last_ = true;
+    last_arrival_ = arrival_time;
+    last_position_ = position;
+    return;
+  }
+  const double interval = arrival_time - last_arrival_;
+  const Eigen::Vector2d v_meas = (position - last_position_).head<2>() / interval;
+  const double mid = 0.5 * (arrival_time + last_arrival_);
+  last_arrival_ = arrival_time;
+  last_position_ = position;
+  // Not before the model has the history every candidate needs.
+  if (!has_command_ || static_cast<double>(filled_) * p_.dt < p_.max_delay_s + interval + 0.01) return;
+  const double a_hp = p_.highpass_time_constant_s / (p_.highpass_time_constant_s + interval);
+  const double forget = std::exp(-interval / p_.averaging_time_s);
+  weight_ = forget * weight_ + 1.0;
+  const Eigen::Vector2d m = hp_meas_.apply(v_meas, a_hp);
+  s_mm_ = forget * s_mm_ + m.squaredNorm();
+  for (int c = 0; c < candidates_; ++c) {
+    const Eigen::Vector2d v = hp_model_[c].apply(modelledVelocityAt(mid - c * p_.resolution_s), a_hp);
+    s_mc_[c] = forget * s_mc_[c] + m.dot(v);
+    s_cc_[c] = forget * s_cc_[c] + v.squaredNorm();
+    cost_[c] = s_cc_[c] > 0.0 ? s_mm_ - s_mc_[c] * s_mc_[c] / s_cc_[c] : s_mm_;
+  }
+  ++used_;
+}
+
+bool LatencyEstimator::estimate(double& delay_s) const {
+  // A few high-pass time constants of data first (the filters' start-up).
+  if (weight_ <= 0.0 || used_ < 50) return false;
+  const auto it = std::min_element(cost_.begin(), cost_.end());
+  const int i = static_cast<int>(it - cost_.begin());
+  double mean = 0.0;
+  for (double c : cost_) mean += c;
+  mean /= static_cast<double>(cost_.size());
+  if (!(mean > 0.0) || (mean - *it) / mean < p_.min_contrast) return false;
+  double offset = 0.0;
+  if (i > 0 && i + 1 < candidates_) {
+    const double cm = cost_[i - 1], c0 = cost_[i], cp = cost_[i + 1];
+    const double den = cm - 2.0 * c0 + cp;
+    if (den > 0.0) offset = std::clamp(0.5 * (cm - cp) / den, -0.5, 0.5);
+  }
+  delay_s = (static_cast<double>(i) + offset) * p_.resolution_s;
+  return true;
+}
+
+}  // namespace kestrel
