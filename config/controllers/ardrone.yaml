@@ -31,6 +31,12 @@ position:                     # PD + gravity compensation (offboard)
   # vs 0.044 N sd at 0.3 s); the seed 001 benchmarks switch it on.
   disturbance_compensation: false
   disturbance_time_constant: 0.05   # [s]
+  # The estimate lags a changing disturbance (observer ramp lag beta T / gamma
+  # = 30 ms at 200 Hz, the low-pass, the 10 ms motion-capture delay, the
+  # uplink): it is extrapolated along its rate (low-passed with the second
+  # time constant) by the lead (core disturbance_filter.hpp).
+  disturbance_rate_time_constant: 0.3   # [s]
+  disturbance_lead_s: 0.0               # [s]
   integral_gain: [0.0, 0.0, 3.0]   # Ki [1/s^3]: vertical only (weight errors); horizontal integral winds up in go-to steps
   integral_limit: [0.5, 0.5, 1.0]  # |int e| [m s]: Ki z x limit = 3 m/s^2 covers a 30 % weight error
 esc:                          # per-rotor speed loop (1 kHz)

@@ -17,7 +17,14 @@ scenario:
   # predictor's model-error estimate cancelled, controllers file) and an
   # envelope for the seed's wind: holding station against 5, 5, 5 m/s takes
   # 47-57 degrees of tilt with this vehicle's drag (seed001_helix_wind.yaml).
-  position: {max_tilt_deg: 60.0, max_horizontal_accel: 17.0, disturbance_compensation: true, disturbance_time_constant: 0.02}
+  # The observer's estimate is led by its own lag (beta T / gamma = 30 ms,
+  # low-pass 20 ms, motion capture 10 ms, uplink 5 ms: 65 ms): around the
+  # helix the drag changes with the vehicle's velocity, and the lagging
+  # estimate left 2 cm of error. The observer replaces the integral: both
+  # remove a steady error, and together the integral winds up in the wind
+  # step and unwinds for 10 s.
+  position: {max_tilt_deg: 60.0, max_horizontal_accel: 17.0, disturbance_compensation: true, disturbance_time_constant: 0.02,
+             disturbance_rate_time_constant: 0.3, disturbance_lead_s: 0.065, integral_gain: [0.0, 0.0, 0.0]}
   aerodynamics: {rotor_drag: true, body_drag: true, axial_inflow: true}
   wind:
     step: [5.0, 5.0, 5.0]

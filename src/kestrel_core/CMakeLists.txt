@@ -66,6 +66,7 @@ add_library(kestrel_core
   src/attitude_loop.cpp
   src/esc_bank.cpp
   src/position_loop.cpp
+  src/disturbance_filter.cpp
   src/predictor_loop.cpp
   src/simulated_world.cpp
   src/in_process_chain.cpp

@@ -402,3 +402,65 @@ TEST(PdPositionController, DisturbanceCompensationCancelsTheExternalAcceleration
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DisturbanceFilter, LeadCancelsTheLagOnARamp) {
+  // A disturbance ramping at r: the low-pass alone follows it behind; led
+  // along its rate by that lag the estimate is on the ramp again.
+  const double dt = 0.01, tau = 0.05, r = 2.0;
+  kestrel::DisturbanceFilterParams p;
+  p.time_constant = tau;
+  p.rate_time_constant = 0.3;
+  kestrel::DisturbanceFilter lagging(p);
+  // Discrete low-pass with gain k = dt / tau: the steady lag is (1 - k) / k
+  // steps, (tau - dt) r; a lead of that much puts the estimate on the ramp.
+  p.lead_s = tau - dt;
+  kestrel::DisturbanceFilter led(p);
+  Vector3d d = Vector3d::Zero();
+  const Vector3d rate(r, -r, 0.5 * r);
+  for (int i = 0; i < 500; ++i) {
+    d = rate * (i * dt);
+    lagging.update(d, dt);
+    led.update(d, dt);
+  }
+  EXPECT_NEAR((led.rate() - rate).norm(), 0.0, 1e-6) << "expected the rate " << rate.transpose() << ", got "
+                                                     << led.rate().transpose();
+  EXPECT_NEAR((d - lagging.acceleration()).x(), (tau - dt) * r, 1e-6) << "the low-pass alone lags the ramp";
+  EXPECT_NEAR((d - led.acceleration()).norm(), 0.0, 1e-6)
+      << "led " << led.acceleration().transpose() << " vs truth " << d.transpose();
+  led.reset();
+  EXPECT_EQ(led.acceleration().norm() + led.rate().norm(), 0.0) << "reset clears the estimate and its rate";
+}
+
+TEST(DisturbanceFilter, StepDoesNotKickThroughTheRate) {
+  // A 5 m/s^2 step (the seed 001 wind): the rate's own low-pass spreads it,
+  // so the lead adds at most lead * step / rate_time_constant on top.
+  kestrel::DisturbanceFilterParams p;
+  p.time_constant = 0.02;
+  p.rate_time_constant = 0.3;
+  p.lead_s = 0.065;
+  kestrel::DisturbanceFilter f(p);
+  double peak = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    f.update(Vector3d(5.0, 0.0, 0.0), 0.01);
+    peak = std::max(peak, f.acceleration().x());
+  }
+  EXPECT_LT(peak, 5.0 * (1.0 + p.lead_s / p.rate_time_constant) + 1e-9) << "peak of the led estimate";
+  EXPECT_NEAR(f.acceleration().x(), 5.0, 0.05) << "settles on the step";
+}
+
+TEST(DisturbanceFilter, RefusesOutOfRangeParameters) {
+  kestrel::DisturbanceFilterParams p;
+  p.lead_s = -0.1;
+  kestrel::ParamCheck check;
+  p.validate(check);
+  EXPECT_NE(check.summary().find("position.disturbance_lead_s"), std::string::npos) << check.summary();
+  p.lead_s = 0.0;
+  p.rate_time_constant = -1.0;
+  kestrel::ParamCheck check2;
+  p.validate(check2);
+  EXPECT_NE(check2.summary().find("position.disturbance_rate_time_constant"), std::string::npos) << check2.summary();
+}
+
+}  // namespace

@@ -95,6 +95,10 @@ TEST(Scenario, BadValuesAreRefusedNamingTheField) {
   EXPECT_NE(e.find("position.disturbance_time_constant"), std::string::npos) << e;
   e = refusal("scenario:\n  duration_s: 1\n  position: {disturbance_compensation: maybe}\n");
   EXPECT_NE(e.find("scenario.position.disturbance_compensation"), std::string::npos) << e;
+  e = refusal("scenario:\n  duration_s: 1\n  position: {disturbance_lead_s: 2.0}\n");
+  EXPECT_NE(e.find("position.disturbance_lead_s"), std::string::npos) << e;
+  e = refusal("scenario:\n  duration_s: 1\n  position: {integral_gain: [0, 0, -1]}\n");
+  EXPECT_NE(e.find("position.integral_gain.z"), std::string::npos) << e;
 }
 
 TEST(TruthPerturbation, RefusesFactorsOutOfRangeAndIdentityIsExact) {

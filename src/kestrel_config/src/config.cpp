@@ -331,8 +331,11 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
       r.flag(pos, "flatness_feed_forward", "position.flatness_feed_forward", c.position.flatness_feed_forward);
   c.position.disturbance_compensation = r.flag(pos, "disturbance_compensation", "position.disturbance_compensation",
                                                c.position.disturbance_compensation);
-  c.position.disturbance_time_constant = r.number(pos, "disturbance_time_constant", "position.disturbance_time_constant",
-                                                  c.position.disturbance_time_constant);
+  kestrel::DisturbanceFilterParams& d = c.position.disturbance;
+  d.time_constant = r.number(pos, "disturbance_time_constant", "position.disturbance_time_constant", d.time_constant);
+  d.rate_time_constant =
+      r.number(pos, "disturbance_rate_time_constant", "position.disturbance_rate_time_constant", d.rate_time_constant);
+  d.lead_s = r.number(pos, "disturbance_lead_s", "position.disturbance_lead_s", d.lead_s);
   c.position.validate(chk);
 
   const YAML::Node esc = r.node(y, "esc", "esc");

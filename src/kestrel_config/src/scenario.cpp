@@ -147,7 +147,7 @@ Scenario loadScenario(const std::string& path) {
       throw ConfigError(path + ": field 'scenario.position_law' must be nonlinear or linear_hover (got '" + l + "')");
   }
   if (r.has(sc, "position")) {
-    // The position envelope and disturbance compensation a benchmark flies
+    // The position envelope, disturbance compensation and integral a benchmark flies
     // with (the rest of the law comes from the controllers file).
     const YAML::Node p = sc["position"];
     kestrel::PdPositionParams& pos = s.chain.position;
@@ -156,8 +156,12 @@ Scenario loadScenario(const std::string& path) {
         r.number(p, "max_horizontal_accel", "scenario.position.max_horizontal_accel", pos.max_horizontal_accel);
     pos.disturbance_compensation =
         r.flag(p, "disturbance_compensation", "scenario.position.disturbance_compensation", pos.disturbance_compensation);
-    pos.disturbance_time_constant = r.number(p, "disturbance_time_constant", "scenario.position.disturbance_time_constant",
-                                             pos.disturbance_time_constant);
+    kestrel::DisturbanceFilterParams& d = pos.disturbance;
+    d.time_constant = r.number(p, "disturbance_time_constant", "scenario.position.disturbance_time_constant", d.time_constant);
+    d.rate_time_constant = r.number(p, "disturbance_rate_time_constant", "scenario.position.disturbance_rate_time_constant",
+                                    d.rate_time_constant);
+    d.lead_s = r.number(p, "disturbance_lead_s", "scenario.position.disturbance_lead_s", d.lead_s);
+    pos.integral_gain = r.vec3(p, "integral_gain", "scenario.position.integral_gain", pos.integral_gain);
     pos.validate(chk);
   }
   if (r.has(sc, "esc_mode")) {

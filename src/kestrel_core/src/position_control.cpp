@@ -75,7 +75,7 @@ void PdPositionParams::validate(ParamCheck& check) const {
     check.inRange(std::string("position.integral_gain.") + ax[i], integral_gain[i], 0.0, 100.0);
     check.inRange(std::string("position.integral_limit.") + ax[i], integral_limit[i], 0.0, 100.0);
   }
-  check.inRange("position.disturbance_time_constant", disturbance_time_constant, 0.0, 10.0);
+  disturbance.validate(check);
 }
 
 void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& w, Eigen::Vector3d& alpha) {
@@ -138,7 +138,10 @@ ThrustCommand PdPositionController::update(const PositionEstimate& x, const Posi
     // The attitude the plan calls for carries the compensated disturbance
     // too (at 50 degrees of tilt in a crosswind it is most of the attitude).
     PositionReference plan = ref;
-    if (p_.disturbance_compensation) plan.acceleration -= x.external_acceleration;
+    if (p_.disturbance_compensation) {
+      plan.acceleration -= x.external_acceleration;
+      plan.jerk -= x.external_jerk;
+    }
     flatnessFeedForward(plan, gravity_, out.angular_velocity, out.angular_acceleration);
   }
   out.thrust = std::clamp(f.norm(), min_thrust_, max_thrust_);

@@ -14,7 +14,7 @@ PositionLoop::PositionLoop(const VehicleParams& nominal, const PdPositionParams&
                            nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount()))),
       dt_(dt),
       decimation_(decimation < 1 ? 1 : decimation),
-      disturbance_time_constant_(law.disturbance_time_constant) {}
+      disturbance_(law.disturbance) {}
 
 AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   const double t = static_cast<double>(tick) * dt_;
@@ -25,12 +25,11 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
     if (!supervisor_.armed()) held_ = AttitudeSetpoint{t, false, 0.0, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
     return held_;
   }
-  // The model-error estimate moves with every motion-capture innovation:
-  // low-pass it before it reaches the thrust command.
-  const double step = dt_ * decimation_;
-  const double tau = disturbance_time_constant_;
-  disturbance_ += (tau > 0.0 ? std::min(1.0, step / tau) : 1.0) * (x.external_acceleration - disturbance_);
-  PositionEstimate e{x.position, x.velocity, x.attitude, disturbance_};
+  // The model-error estimate moves with every motion-capture innovation and
+  // lags a changing disturbance: condition it before it reaches the thrust
+  // command (disturbance_filter.hpp).
+  disturbance_.update(x.external_acceleration, dt_ * decimation_);
+  PositionEstimate e{x.position, x.velocity, x.attitude, disturbance_.acceleration(), disturbance_.rate()};
   if (mission_) mission_->update(t, supervisor_);
   // The reference is taken for the time the state is for when that is ahead
   // of now: the predictor hands on the state at the moment this command will
@@ -48,7 +47,7 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
     held_.angular_acceleration = last_cmd_.angular_acceleration;
   } else {
     law_->reset();
-    disturbance_.setZero();
+    disturbance_.reset();
     held_.thrust = 0.0;
     held_.attitude = x.attitude;
     held_.angular_velocity.setZero();

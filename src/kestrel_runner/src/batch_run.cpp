@@ -66,6 +66,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
       rec.armed = sp.armed;
       rec.estimate_position = chain.estimate().position;
       rec.estimate_velocity = chain.estimate().velocity;
+      rec.estimate_external_acceleration = chain.estimate().external_acceleration;
       rec.reference_position = ref.position;
       rec.reference_yaw = ref.yaw;
       rec.thrust_setpoints = chain.thrustSetpoint().thrust;

@@ -133,6 +133,10 @@ TEST(Batch, DisturbanceObserverHoldsTheHelixInTheSeedsWind) {
   EXPECT_EQ(with.mission, "completed");
   EXPECT_LT(with.tracking.max_axis.maxCoeff(), 0.2) << "peak error per axis with the observer [m]";
   EXPECT_LT(with.tracking.rmse, 0.05) << "RMSE over the helix with the observer [m]";
+  // Seed 001's recovery criterion: back within 1 cm of the reference (every
+  // axis) within 3 s of the step, and staying there to the helix's end.
+  EXPECT_GE(with.tracking.recovery_time, 0.0) << "expected the vehicle back within 1 cm after the step";
+  EXPECT_LT(with.tracking.recovery_time, 3.0) << "seconds from the wind step to the last excursion beyond 1 cm";
   EXPECT_GT(without.tracking.max_axis.head<2>().maxCoeff(), 0.5) << "without it the drag pushes the vehicle off [m]";
   EXPECT_GT(without.tracking.rmse, 10.0 * with.tracking.rmse);
 }

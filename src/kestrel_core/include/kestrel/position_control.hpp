@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "kestrel/disturbance_filter.hpp"
 #include "kestrel/param_check.hpp"
 
 namespace kestrel {
@@ -39,6 +40,10 @@ struct PositionEstimate {
   // Estimated external acceleration (world) [m/s^2]: what acts on the
   // vehicle besides its thrust and gravity (the predictor's model error).
   Eigen::Vector3d external_acceleration{Eigen::Vector3d::Zero()};
+  // Its rate of change [m/s^3]: the flatness feed-forward turns it into the
+  // body rate that re-tilts with a changing disturbance, so the attitude
+  // loop does not lag it (about 2 zeta / wn = 90 ms on the AR.Drone).
+  Eigen::Vector3d external_jerk{Eigen::Vector3d::Zero()};
 };
 
 // Which position law flies (position.law): `nonlinear`, the thrust-vector
@@ -63,7 +68,7 @@ struct PdPositionParams {
   // Cancel the estimate's external acceleration (a disturbance observer:
   // the predictor learns it from the innovations of its replay model).
   bool disturbance_compensation{false};
-  double disturbance_time_constant{0.05};  // low-pass on that estimate (position loop) [s]
+  DisturbanceFilterParams disturbance;  // how the position loop conditions that estimate
   void validate(ParamCheck& check) const;
 };
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "kestrel/disturbance_filter.hpp"
 #include "kestrel/flight_supervisor.hpp"
 #include "kestrel/loop_messages.hpp"
 #include "kestrel/mission.hpp"
@@ -38,8 +39,7 @@ class PositionLoop {
   int decimation_;
   AttitudeSetpoint held_;
   ThrustCommand last_cmd_;
-  double disturbance_time_constant_;
-  Eigen::Vector3d disturbance_{Eigen::Vector3d::Zero()};  // low-passed external acceleration [m/s^2]
+  DisturbanceFilter disturbance_;
   AttitudeSetpointMode setpoint_mode_{AttitudeSetpointMode::kAttitudeThrust};
 };
 

@@ -26,6 +26,7 @@ struct TickRecord {
   bool armed{false};
   Eigen::Vector3d estimate_position{Eigen::Vector3d::Zero()};
   Eigen::Vector3d estimate_velocity{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d estimate_external_acceleration{Eigen::Vector3d::Zero()};  // the predictor's model-error estimate
   Eigen::Vector3d reference_position{Eigen::Vector3d::Zero()};
   double reference_yaw{0.0};
   Eigen::VectorXd thrust_setpoints;
