@@ -86,6 +86,15 @@ esc:                          # per-rotor speed loop (1 kHz)
 predictor:                    # latency compensation (offboard)
   thrust_time_constant: 0.03
   attitude_time_constant: 0.06
+  # The onboard loop follows a feed-forward turn (the flatness body rate)
+  # without most of that lag: the response model steers to the command
+  # advanced by (0.06 - 0.013) omega_ff. The 13 ms left is the feed-forward
+  # torque going through the rotors' 20 ms speed-loop response, partly
+  # corrected by the attitude PD. Identified with the latency estimator on
+  # the figure-eight at the shipped 15 ms (it reads 15 ms with this value),
+  # then checked at 0-100 ms (scripts/bench --only predictor).
+  attitude_feedforward_lag: 0.013
+  reorder_depth: 16           # late measurements slotted in up to 16 fusions back (80 ms at 200 Hz)
   alpha: 0.6
   beta: 0.3
   gamma: 0.05                 # model-error (acceleration bias) gain: learns what the replay model gets wrong

@@ -59,6 +59,7 @@ add_library(kestrel_core
   src/periodic_trajectories.cpp
   src/tracking_metrics.cpp
   src/predictor.cpp
+  src/vehicle_response_model.cpp
   src/latency_estimator.cpp
   src/flight_supervisor.cpp
   src/mission.cpp

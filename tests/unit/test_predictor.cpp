@@ -1,7 +1,8 @@
 // Predictor: latency compensation by replaying issued commands through the
 // documented response model (uplink delay, first-order thrust and attitude
-// lags, m a = R e3 T - m g e3, semi-implicit Euler at dt) and an alpha-beta
-// filter on delayed pose measurements.
+// lags, the attitude target advanced by the rate feed-forward times the
+// attitude time constant, m a = R e3 T - m g e3, semi-implicit Euler at dt)
+// and an alpha-beta-gamma filter on delayed pose measurements.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,8 +37,9 @@ PredictorParams params(double uplink) {
 double tickTime(long k) { return static_cast<double>(k) * kDt; }
 
 // Reference integration of the predictor's documented vehicle model, written
-// out independently: thrust and attitude lags towards the acting command,
-// then v += a dt, p += v dt (semi-implicit Euler).
+// out independently: thrust and attitude lags towards the acting command
+// (its attitude advanced by omega_ff tau, body frame), then v += a dt,
+// p += v dt (semi-implicit Euler).
 struct ReferenceModel {
   PredictorParams p;
   Vector3d position{Vector3d::Zero()};
@@ -49,7 +51,10 @@ struct ReferenceModel {
     // First-order attitude lag as the predictor documents it: a normalised
     // linear step towards the command, on the same hemisphere.
     const double k_att = 1.0 - std::exp(-p.dt / p.attitude_time_constant);
-    Eigen::Vector4d target = acting.attitude.coeffs();
+    const Vector3d lead = acting.angular_velocity * p.attitude_time_constant;
+    const Quaterniond advanced =
+        lead.norm() > 0.0 ? Quaterniond(acting.attitude * AngleAxisd(lead.norm(), lead.normalized())) : acting.attitude;
+    Eigen::Vector4d target = advanced.coeffs();
     if (attitude.coeffs().dot(target) < 0.0) target = -target;
     attitude.coeffs() += k_att * (target - attitude.coeffs());
     attitude.normalize();
@@ -80,6 +85,7 @@ TEST(Predictor, NoUplinkDelayMatchesReferenceIntegration) {
     c.thrust = p.mass * p.gravity * (1.0 + 0.2 * std::sin(2.0 * M_PI * 0.5 * t));
     c.attitude = Quaterniond(AngleAxisd(0.2 * std::sin(2.0 * M_PI * 0.3 * t), Vector3d::UnitX())) *
                  Quaterniond(AngleAxisd(0.15 * std::cos(2.0 * M_PI * 0.4 * t), Vector3d::UnitY()));
+    c.angular_velocity = Vector3d(0.4 * std::cos(2.0 * M_PI * 0.3 * t), -0.3 * std::sin(2.0 * M_PI * 0.4 * t), 0.1);
     return c;
   };
   std::vector<IssuedCommand> issued{command(0)};
@@ -197,8 +203,57 @@ TEST(Predictor, FilterConvergesFromWrongInitialVelocity) {
   EXPECT_LT((out.velocity - v).norm(), 1e-3) << out.velocity.transpose();
 }
 
-TEST(Predictor, OutOfOrderMeasurementIsDroppedAndCounted) {
+// A climbing, swinging flight measured at 200 Hz; `order` permutes the
+// arrival of the measurements within each window of `window` samples after
+// the first (the first measurement initialises the filter: nothing is
+// older than it).
+PredictedState flownWithArrivalOrder(const std::vector<int>& order, Predictor& pred) {
   const PredictorParams p = params(0.005);
+  const int window = static_cast<int>(order.size());
+  std::vector<PoseMeasurement> pending;
+  for (long k = 0; k <= 400; ++k) {
+    const double t = tickTime(k);
+    if (k % 10 == 0) {
+      IssuedCommand cmd;
+      cmd.stamp = t;
+      cmd.thrust = p.mass * p.gravity * (1.0 + 0.1 * std::sin(3.0 * t));
+      cmd.attitude = Quaterniond(AngleAxisd(0.2 * std::sin(4.0 * t), Vector3d::UnitX()));
+      pred.addCommand(cmd);
+    }
+    if (k % 5 == 0) {
+      const double x = 0.3 * std::sin(2.0 * t);
+      pending.push_back({t, Vector3d(x, 0.1 * t, 1.0 + 0.2 * t * t), Quaterniond(AngleAxisd(x, Vector3d::UnitY()))});
+    }
+    if (static_cast<int>(pending.size()) == window) {
+      for (int i = 0; i < window; ++i)
+        pred.addMeasurement(pending[static_cast<size_t>(k < 5 * window ? i : order[static_cast<size_t>(i)])]);
+      pending.clear();
+    }
+  }
+  PredictedState out;
+  EXPECT_EQ(pred.predict(0.4, out), PredictorStatus::kOk);
+  return out;
+}
+
+TEST(Predictor, OutOfOrderMeasurementsGiveTheSameStateAsInOrder) {
+  // Measurements arriving shuffled within windows of four (a link whose
+  // jitter exceeds the sample interval) are slotted in at their time stamps:
+  // the result is the in-order one.
+  Predictor in_order(params(0.005)), shuffled(params(0.005));
+  const PredictedState a = flownWithArrivalOrder({0, 1, 2, 3}, in_order);
+  const PredictedState b = flownWithArrivalOrder({2, 0, 3, 1}, shuffled);
+  EXPECT_EQ(in_order.reorderedMeasurements(), 0);
+  EXPECT_EQ(shuffled.reorderedMeasurements(), 38) << "two late arrivals in each of the 19 shuffled windows";
+  EXPECT_EQ(shuffled.droppedMeasurements(), 0);
+  EXPECT_NEAR((a.position - b.position).norm(), 0.0, 1e-12) << a.position.transpose() << " vs " << b.position.transpose();
+  EXPECT_NEAR((a.velocity - b.velocity).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(a.attitude.angularDistance(b.attitude), 0.0, 1e-12);
+  EXPECT_NEAR((in_order.accelerationBias() - shuffled.accelerationBias()).norm(), 0.0, 1e-12);
+}
+
+TEST(Predictor, MeasurementOlderThanTheReorderDepthOrRepeatedIsDroppedAndCounted) {
+  PredictorParams p = params(0.005);
+  p.reorder_depth = 4;
   Predictor pred(p);
   IssuedCommand cmd;
   cmd.thrust = p.mass * p.gravity;
@@ -210,9 +265,13 @@ TEST(Predictor, OutOfOrderMeasurementIsDroppedAndCounted) {
   PredictedState before;
   ASSERT_EQ(pred.predict(0.105, before), PredictorStatus::kOk);
   EXPECT_EQ(pred.droppedMeasurements(), 0);
-  // Older than the newest fused one (0.1 s), and far off.
-  pred.addMeasurement({0.095, Vector3d(50.0, -50.0, 9.0), Quaterniond(AngleAxisd(1.0, Vector3d::UnitX()))});
+  // 0.045 s is before the oldest of the last four fusions (0.07 s), and far off.
+  pred.addMeasurement({0.045, Vector3d(50.0, -50.0, 9.0), Quaterniond(AngleAxisd(1.0, Vector3d::UnitX()))});
   EXPECT_EQ(pred.droppedMeasurements(), 1);
+  // A repeat of a fused time stamp.
+  pred.addMeasurement({0.09, Vector3d(50.0, -50.0, 9.0), Quaterniond::Identity()});
+  EXPECT_EQ(pred.droppedMeasurements(), 2);
+  EXPECT_EQ(pred.reorderedMeasurements(), 0);
   PredictedState after;
   ASSERT_EQ(pred.predict(0.105, after), PredictorStatus::kOk);
   EXPECT_EQ(after.position, before.position);
@@ -300,7 +359,9 @@ TEST(Predictor, GammaLearnsTheModelErrorWithoutItThePredictionLags) {
 namespace {
 
 // A vehicle that is the estimator's response model exactly (first-order
-// thrust and attitude lags, horizontal R e3 T / m), with the command acting
+// thrust and attitude lags, the attitude command advanced by its body-rate
+// feed-forward times the attitude time constant, horizontal R e3 T / m),
+// with the command acting
 // `uplink` after issue and its position measured `measurement` later,
 // sampled at 200 Hz with a 5 % thrust-scale error: the estimate is the sum.
 double estimatedLatency(double uplink, double measurement, double duration, bool& ok) {
@@ -318,11 +379,20 @@ double estimatedLatency(double uplink, double measurement, double duration, bool
   for (long k = 0; k <= n; ++k) {
     const double t = k * kDt;
     // Commanded tilt: two sines (roll and pitch), +/- 8 degrees.
-    const Quaterniond cmd(AngleAxisd(0.14 * std::sin(2.1 * t), Vector3d::UnitX()) *
-                          AngleAxisd(0.12 * std::sin(1.3 * t + 0.5), Vector3d::UnitY()));
-    est.setCommand(0.335 * 9.81, cmd);
+    auto commanded = [](double s) {
+      return Quaterniond(AngleAxisd(0.14 * std::sin(2.1 * s), Vector3d::UnitX()) *
+                         AngleAxisd(0.12 * std::sin(1.3 * s + 0.5), Vector3d::UnitY()));
+    };
+    const Quaterniond cmd = commanded(t);
+    // Its body rate (the flatness feed-forward a position law would send),
+    // by a central difference: omega = 2 vec(q^-1 dq/dt).
+    const double h = 1e-5;
+    const Vector3d w = (cmd.conjugate() * Quaterniond((commanded(t + h).coeffs() - commanded(t - h).coeffs()) / (2.0 * h)))
+                           .vec() * 2.0;
+    est.setCommand(0.335 * 9.81, cmd, w);
     est.tick(t);
-    uplinked.emplace_back(t + uplink, cmd);
+    const Vector3d lead = w * p.attitude_time_constant;
+    uplinked.emplace_back(t + uplink, lead.norm() > 0.0 ? Quaterniond(cmd * AngleAxisd(lead.norm(), lead.normalized())) : cmd);
     while (!uplinked.empty() && uplinked.front().first <= t + 1e-9) {
       att_cmd = uplinked.front().second;
       uplinked.pop_front();

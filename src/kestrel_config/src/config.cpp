@@ -372,6 +372,10 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   c.predictor.uplink_delay_s = links.uplink_delay_s;
   c.predictor.thrust_time_constant = r.number(pred, "thrust_time_constant", "predictor.thrust_time_constant");
   c.predictor.attitude_time_constant = r.number(pred, "attitude_time_constant", "predictor.attitude_time_constant");
+  c.predictor.attitude_feedforward_lag =
+      r.number(pred, "attitude_feedforward_lag", "predictor.attitude_feedforward_lag", c.predictor.attitude_feedforward_lag);
+  c.predictor.reorder_depth = static_cast<int>(
+      r.number(pred, "reorder_depth", "predictor.reorder_depth", static_cast<double>(c.predictor.reorder_depth)));
   c.predictor.alpha = r.number(pred, "alpha", "predictor.alpha");
   c.predictor.beta = r.number(pred, "beta", "predictor.beta");
   c.predictor.max_horizon_s = r.number(pred, "max_horizon_s", "predictor.max_horizon_s");

@@ -12,13 +12,13 @@ void LatencyEstimatorParams::validate(ParamCheck& check) const {
   check.positive("latency_estimator.highpass_time_constant_s", highpass_time_constant_s);
   check.positive("latency_estimator.averaging_time_s", averaging_time_s);
   check.inRange("latency_estimator.min_contrast", min_contrast, 0.0, 1.0);
-  check.positive("latency_estimator.thrust_time_constant", thrust_time_constant);
-  check.positive("latency_estimator.attitude_time_constant", attitude_time_constant);
-  check.positive("latency_estimator.mass", mass);
+  response().validate(check, "latency_estimator");
 }
 
 LatencyEstimator::LatencyEstimator(const LatencyEstimatorParams& p)
-    : p_(p), candidates_(static_cast<int>(std::lround(p.max_delay_s / p.resolution_s)) + 1) {
+    : p_(p),
+      candidates_(static_cast<int>(std::lround(p.max_delay_s / p.resolution_s)) + 1),
+      response_(p.response()) {
   // History: the longest candidate plus two measurement intervals of slack.
   const size_t n = static_cast<size_t>(std::lround(p.max_delay_s / p.dt)) + 200;
   velocity_.assign(n, Eigen::Vector2d::Zero());
@@ -29,25 +29,19 @@ LatencyEstimator::LatencyEstimator(const LatencyEstimatorParams& p)
   cost_.assign(candidates_, 0.0);
 }
 
-void LatencyEstimator::setCommand(double thrust, const Eigen::Quaterniond& attitude) {
-  thrust_cmd_ = std::isfinite(thrust) ? thrust : 0.0;
-  if (attitude.coeffs().allFinite() && attitude.norm() > 0.5) attitude_cmd_ = attitude.normalized();
-  if (!has_command_) attitude_ = attitude_cmd_;
+void LatencyEstimator::setCommand(double thrust, const Eigen::Quaterniond& attitude,
+                                  const Eigen::Vector3d& angular_velocity) {
+  const ResponseCommand c = response_.command(thrust, attitude, angular_velocity);
+  // A non-finite attitude keeps the last good one.
+  command_.thrust = c.thrust;
+  if (attitude.coeffs().allFinite() && attitude.norm() > 0.5) command_.target = c.target;
+  if (!has_command_) state_.attitude = command_.target;
   has_command_ = true;
 }
 
 void LatencyEstimator::tick(double t) {
-  // The predictor's response model (predictor.cpp): first-order thrust and
-  // attitude lags, horizontal part of R e3 T / m.
-  const double k_thrust = 1.0 - std::exp(-p_.dt / p_.thrust_time_constant);
-  const double k_att = 1.0 - std::exp(-p_.dt / p_.attitude_time_constant);
-  thrust_ += k_thrust * (thrust_cmd_ - thrust_);
-  const Eigen::Vector4d target = attitude_.coeffs().dot(attitude_cmd_.coeffs()) < 0.0
-                                     ? Eigen::Vector4d(-attitude_cmd_.coeffs())
-                                     : Eigen::Vector4d(attitude_cmd_.coeffs());
-  attitude_.coeffs() += k_att * (target - attitude_.coeffs());
-  attitude_.normalize();
-  const Eigen::Vector3d a = attitude_ * Eigen::Vector3d(0.0, 0.0, thrust_ / p_.mass);
+  // The predictor's response model, without the delay.
+  const Eigen::Vector3d a = response_.step(state_, &command_);
   v_model_ += a.head<2>() * p_.dt;
   t_ = t;
   velocity_[head_] = v_model_;

@@ -1,21 +1,24 @@
 #include "kestrel/predictor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kestrel {
 
 void PredictorParams::validate(ParamCheck& check) const {
-  check.inRange("predictor.dt", dt, 1e-5, 0.02);
   check.inRange("predictor.uplink_delay_s", uplink_delay_s, 0.0, 1.0);
-  check.positive("predictor.thrust_time_constant", thrust_time_constant);
-  check.positive("predictor.attitude_time_constant", attitude_time_constant);
+  response().validate(check, "predictor");
   check.inRange("predictor.gamma", gamma, 0.0, 1.0);
   check.inRange("predictor.alpha", alpha, 0.0, 1.0);
   check.inRange("predictor.beta", beta, 0.0, 2.0);
   check.inRange("predictor.max_horizon_s", max_horizon_s, 0.001, 5.0);
-  check.positive("predictor.mass", mass);
+  check.inRange("predictor.reorder_depth", reorder_depth, 0.0, 1000.0);
   check.positive("predictor.gravity", gravity);
   check.finite("predictor.ground_height", ground_height);
+}
+
+Predictor::Predictor(const PredictorParams& p) : p_(p), response_(p.response()) {
+  refuse_.reserve(static_cast<size_t>(std::max(0, p.reorder_depth)) + 1);
 }
 
 const char* toString(PredictorStatus s) {
@@ -29,23 +32,26 @@ const char* toString(PredictorStatus s) {
 
 void Predictor::addCommand(const IssuedCommand& c) {
   if (!commands_.empty() && c.stamp < commands_.back().stamp) return;  // keep time order
-  if (!commands_.empty() && c.stamp == commands_.back().stamp) commands_.back() = c;
-  else commands_.push_back(c);
+  const StampedCommand sc{c.stamp, response_.command(c.thrust, c.attitude, c.angular_velocity)};
+  if (!commands_.empty() && c.stamp == commands_.back().stamp) commands_.back() = sc;
+  else commands_.push_back(sc);
   // A command that arrives late (realtime mode) may act inside the span the
   // cached prediction already covers: predict from the fused state again.
   if (cache_valid_ && c.stamp + p_.uplink_delay_s < cached_.stamp - 1e-9) cache_valid_ = false;
   pruneCommands();
 }
 
-// Keep one command acting at the fused time and everything after it.
+// Keep one command acting at the oldest state a late measurement may rewind
+// to, and everything after it.
 void Predictor::pruneCommands() {
-  const double acting_from = fused_.stamp - p_.uplink_delay_s;
+  const double oldest = history_.empty() ? fused_.stamp : history_.front().before.stamp;
+  const double acting_from = oldest - p_.uplink_delay_s;
   while (commands_.size() > 1 && commands_[1].stamp <= acting_from) commands_.pop_front();
 }
 
-const IssuedCommand* Predictor::commandActingAt(double t) const {
-  const IssuedCommand* acting = nullptr;
-  for (const IssuedCommand& c : commands_) {
+const Predictor::StampedCommand* Predictor::commandActingAt(double t) const {
+  const StampedCommand* acting = nullptr;
+  for (const StampedCommand& c : commands_) {
     if (c.stamp + p_.uplink_delay_s <= t + 1e-9) acting = &c;
     else break;
   }
@@ -54,27 +60,15 @@ const IssuedCommand* Predictor::commandActingAt(double t) const {
 
 void Predictor::propagate(ModelState& s, double until) const {
   const long steps = std::lround((until - s.stamp) / p_.dt);
-  const double k_thrust = 1.0 - std::exp(-p_.dt / p_.thrust_time_constant);
-  const double k_att = 1.0 - std::exp(-p_.dt / p_.attitude_time_constant);
   // Time only moves forward here, so the acting command is found by walking
   // the (time-ordered) history once instead of searching it every step.
-  const IssuedCommand* acting = nullptr;
+  const ResponseCommand* acting = nullptr;
   size_t next = 0;
   for (long i = 0; i < steps; ++i) {
     // The command acting during (t, t+dt] is the one the vehicle holds at t.
-    while (next < commands_.size() && commands_[next].stamp + p_.uplink_delay_s <= s.stamp + 1e-9) acting = &commands_[next++];
-    const double thrust_cmd = acting ? acting->thrust : 0.0;
-    s.thrust += k_thrust * (thrust_cmd - s.thrust);
-    if (acting) {
-      // First-order attitude lag: normalised linear step towards the command
-      // (the same first-order response as slerp to O(k^2), far cheaper).
-      const Eigen::Vector4d target = s.attitude.coeffs().dot(acting->attitude.coeffs()) < 0.0
-                                         ? Eigen::Vector4d(-acting->attitude.coeffs())
-                                         : Eigen::Vector4d(acting->attitude.coeffs());
-      s.attitude.coeffs() += k_att * (target - s.attitude.coeffs());
-      s.attitude.normalize();
-    }
-    Eigen::Vector3d a = s.attitude * Eigen::Vector3d(0.0, 0.0, s.thrust / p_.mass);
+    while (next < commands_.size() && commands_[next].stamp + p_.uplink_delay_s <= s.stamp + 1e-9)
+      acting = &commands_[next++].command;
+    Eigen::Vector3d a = response_.step(s.response, acting);
     a.z() -= p_.gravity;
     a += s.acceleration_bias;
     s.velocity += a * p_.dt;
@@ -88,21 +82,11 @@ void Predictor::propagate(ModelState& s, double until) const {
   s.stamp = until;
 }
 
-void Predictor::addMeasurement(const PoseMeasurement& m) {
-  if (!initialised_) {
-    fused_.position = m.position;
-    fused_.velocity.setZero();
-    fused_.attitude = m.attitude;
-    const IssuedCommand* c = commandActingAt(m.stamp);
-    fused_.thrust = c ? c->thrust : 0.0;
-    fused_.stamp = m.stamp;
-    initialised_ = true;
-    cache_valid_ = false;
-    return;
-  }
-  if (m.stamp <= fused_.stamp) {
-    ++dropped_;
-    return;
+// Fuse one measurement newer than the fused state.
+void Predictor::fuse(const PoseMeasurement& m) {
+  if (p_.reorder_depth > 0) {
+    history_.push_back(Fusion{fused_, m});
+    while (static_cast<int>(history_.size()) > p_.reorder_depth) history_.pop_front();
   }
   const double interval = m.stamp - fused_.stamp;
   ModelState s = fused_;
@@ -111,8 +95,44 @@ void Predictor::addMeasurement(const PoseMeasurement& m) {
   s.position += p_.alpha * innovation;
   s.velocity += (p_.beta / interval) * innovation;
   s.acceleration_bias += (p_.gamma / (interval * interval)) * innovation;
-  s.attitude = m.attitude;
+  s.response.attitude = m.attitude;
   fused_ = s;
+}
+
+void Predictor::addMeasurement(const PoseMeasurement& m) {
+  if (!initialised_) {
+    fused_.position = m.position;
+    fused_.velocity.setZero();
+    fused_.response.attitude = m.attitude;
+    const StampedCommand* c = commandActingAt(m.stamp);
+    fused_.response.thrust = c ? c->command.thrust : 0.0;
+    fused_.stamp = m.stamp;
+    initialised_ = true;
+    cache_valid_ = false;
+    return;
+  }
+  if (m.stamp > fused_.stamp) {
+    fuse(m);
+  } else {
+    // Late: find the first fusion newer than it, rewind to the state before
+    // that one, and fuse it and the newer ones again in time order.
+    size_t i = 0;
+    while (i < history_.size() && history_[i].measurement.stamp < m.stamp) ++i;
+    const bool repeat = i < history_.size() && history_[i].measurement.stamp == m.stamp;
+    if (i == history_.size() || repeat || history_[i].before.stamp >= m.stamp) {
+      ++dropped_;  // older than the history reaches, or already fused
+      return;
+    }
+    ++reordered_;
+    // The measurements to fuse again, oldest first (copied out: fuse()
+    // rebuilds the history; the buffer is sized once in the constructor).
+    refuse_.clear();
+    refuse_.push_back(m);
+    for (size_t k = i; k < history_.size(); ++k) refuse_.push_back(history_[k].measurement);
+    fused_ = history_[i].before;
+    history_.erase(history_.begin() + static_cast<long>(i), history_.end());
+    for (const PoseMeasurement& r : refuse_) fuse(r);
+  }
   cache_valid_ = false;
   pruneCommands();
 }
@@ -124,7 +144,7 @@ PredictorStatus Predictor::predict(double now, PredictedState& out) const {
     out.horizon = 0.0;
     out.position = fused_.position;
     out.velocity = fused_.velocity;
-    out.attitude = fused_.attitude;
+    out.attitude = fused_.response.attitude;
     return PredictorStatus::kOk;
   }
   const double target = now + p_.uplink_delay_s;
@@ -133,7 +153,7 @@ PredictorStatus Predictor::predict(double now, PredictedState& out) const {
   if (out.horizon > p_.max_horizon_s) {
     out.position = fused_.position;
     out.velocity = fused_.velocity;
-    out.attitude = fused_.attitude;
+    out.attitude = fused_.response.attitude;
     return PredictorStatus::kHorizonExceeded;
   }
   const bool reuse = cache_valid_ && cached_.stamp <= target + 1e-12 && cached_.stamp >= fused_.stamp;
@@ -143,7 +163,7 @@ PredictorStatus Predictor::predict(double now, PredictedState& out) const {
   cache_valid_ = true;
   out.position = s.position;
   out.velocity = s.velocity;
-  out.attitude = s.attitude;
+  out.attitude = s.response.attitude;
   return PredictorStatus::kOk;
 }
 

@@ -7,8 +7,9 @@ void PredictorLoop::addCommand(const AttitudeSetpoint& sp) {
   c.stamp = sp.stamp;
   c.thrust = sp.armed ? sp.thrust : 0.0;
   c.attitude = sp.attitude;
+  c.angular_velocity = sp.armed ? sp.angular_velocity : Eigen::Vector3d::Zero();
   predictor_.addCommand(c);
-  latency_.setCommand(c.thrust, c.attitude);
+  latency_.setCommand(c.thrust, c.attitude, c.angular_velocity);
 }
 
 LatencyEstimatorParams PredictorLoop::latencyParams(const PredictorParams& p) {
@@ -16,6 +17,7 @@ LatencyEstimatorParams PredictorLoop::latencyParams(const PredictorParams& p) {
   l.dt = p.dt;
   l.thrust_time_constant = p.thrust_time_constant;
   l.attitude_time_constant = p.attitude_time_constant;
+  l.attitude_feedforward_lag = p.attitude_feedforward_lag;
   l.mass = p.mass;
   return l;
 }

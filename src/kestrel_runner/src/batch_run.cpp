@@ -3,6 +3,7 @@
 #include "kestrel/so3.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <memory>
@@ -43,6 +44,9 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
                                                                                                      : -1.0);
   BatchResult result;
   TickRecord rec;
+  const double configured_latency = s.chain.mocap.delay_s + s.chain.uplink_delay_s;
+  double trajectory_start = -1.0, latency_error = 0.0;
+  bool latency_judged = false;
   const auto t0 = Clock::now();
   while (chain.sim().tick() < last_tick) {
     const kestrel::Simulator& sim = chain.sim();
@@ -58,8 +62,21 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
     // Tracking is judged against the trajectory at the vehicle's own time
     // (the loop's held reference may be for a later time: the predictor's).
     kestrel::FlatReference planned;
-    if (chain.position().supervisor().trajectoryAt(t, planned))
+    const bool flying_trajectory = chain.position().supervisor().trajectoryAt(t, planned);
+    if (flying_trajectory) {
       tracking.add(t, dt, before.position, planned.position, kestrel::yawOf(before.attitude), planned.yaw);
+      if (trajectory_start < 0.0) trajectory_start = t;
+    }
+    // The latency estimate, judged from 5 s into the trajectory to its end.
+    double latency = std::nan("");
+    if (tick % 100 == 0 || log) {
+      if (!chain.predictor().latencyEstimate(latency)) latency = std::nan("");
+      if (tick % 100 == 0 && flying_trajectory && t >= trajectory_start + 5.0) {
+        if (std::isfinite(latency)) latency_error = std::max(latency_error, std::abs(latency - configured_latency));
+        else ++result.latency_estimate_missing;
+        latency_judged = true;
+      }
+    }
     if (log) {
       rec.tick = tick;
       rec.motor_commands = chain.motorCommands();
@@ -67,6 +84,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
       rec.estimate_position = chain.estimate().position;
       rec.estimate_velocity = chain.estimate().velocity;
       rec.estimate_external_acceleration = chain.estimate().external_acceleration;
+      rec.latency_estimate = latency;
       rec.reference_position = ref.position;
       rec.reference_yaw = ref.yaw;
       rec.thrust_setpoints = chain.thrustSetpoint().thrust;
@@ -84,7 +102,8 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   result.metrics = metrics.summary();
   result.tracking = tracking.summary();
   if (!chain.predictor().latencyEstimate(result.latency_estimate_s)) result.latency_estimate_s = std::nan("");
-  result.latency_configured_s = s.chain.mocap.delay_s + s.chain.uplink_delay_s;
+  result.latency_configured_s = configured_latency;
+  result.latency_estimate_max_error_s = latency_judged ? latency_error : std::nan("");
   if (const kestrel::MissionSequencer* m = chain.position().mission()) {
     result.mission = m->status() == kestrel::MissionStatus::kCompleted ? "completed"
                      : m->status() == kestrel::MissionStatus::kFailed  ? "failed: " + m->message()
@@ -178,7 +197,17 @@ void writeMetricsJson(const std::string& path, const std::string& scenario, cons
   else f << k.recovery_time;
   f << ", \"max_error_axis_after_event_m\": ";
   v3(k.max_axis_after_event);
-  f << "}\n}\n";
+  f << "},\n";
+  // The predictor's latency estimate (null: none) against the configured total.
+  auto numberOrNull = [&](double v) {
+    if (std::isfinite(v)) f << v;
+    else f << "null";
+  };
+  f << "  \"latency\": {\"configured_s\": " << r.latency_configured_s << ", \"estimate_s\": ";
+  numberOrNull(r.latency_estimate_s);
+  f << ", \"max_error_after_5s_s\": ";
+  numberOrNull(r.latency_estimate_missing > 0 ? std::nan("") : r.latency_estimate_max_error_s);
+  f << ", \"missing_after_5s\": " << r.latency_estimate_missing << "}\n}\n";
 }
 
 }  // namespace kestrel_runner

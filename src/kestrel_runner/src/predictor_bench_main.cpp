@@ -45,10 +45,16 @@ int main(int argc, char** argv) {
         o << ", \"max_" << (compensate ? "with" : "without") << "_m\": ";
         kestrel_runner::writeNumberOrNull(o, diverged ? std::nan("") : r.tracking.max_axis.maxCoeff());
         if (compensate) {
-          o << ", \"latency_estimate_ms\": ";
-          kestrel_runner::writeNumberOrNull(o, 1e3 * r.latency_estimate_s);
+          // The criterion: the largest error from 5 s into the
+          // trajectory to its end (sampled every 0.1 s; null if there was
+          // no estimate at some sample).
           o << ", \"latency_estimate_error_ms\": ";
-          kestrel_runner::writeNumberOrNull(o, 1e3 * std::abs(r.latency_estimate_s - r.latency_configured_s));
+          kestrel_runner::writeNumberOrNull(
+              o, r.latency_estimate_missing > 0 ? std::nan("") : 1e3 * r.latency_estimate_max_error_s);
+          // And the estimate at the end of the run, after the braking at the
+          // trajectory's end (a transient the response model gets wrong).
+          o << ", \"latency_estimate_end_ms\": ";
+          kestrel_runner::writeNumberOrNull(o, 1e3 * r.latency_estimate_s);
           o << ", ";
         }
       }

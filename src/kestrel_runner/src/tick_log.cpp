@@ -26,7 +26,7 @@ TickLog::TickLog(const std::string& path, size_t rotors, bool controller_columns
   for (size_t i = 0; i < rotors_; ++i) out_ << ",motor_command" << i;
   out_ << ",wind_x,wind_y,wind_z";
   if (controller_) {
-    out_ << ",armed,est_px,est_py,est_pz,est_vx,est_vy,est_vz,est_ax,est_ay,est_az,ref_px,ref_py,ref_pz,ref_yaw";
+    out_ << ",armed,est_px,est_py,est_pz,est_vx,est_vy,est_vz,est_ax,est_ay,est_az,est_latency,ref_px,ref_py,ref_pz,ref_yaw";
     for (size_t i = 0; i < rotors_; ++i) out_ << ",thrust_sp" << i;
   }
   out_ << '\n';
@@ -85,6 +85,7 @@ void TickLog::write(const TickRecord& r) {
     l.add(r.estimate_position);
     l.add(r.estimate_velocity);
     l.add(r.estimate_external_acceleration);
+    l.add(r.latency_estimate);
     l.add(r.reference_position);
     l.add(r.reference_yaw);
     l.add(r.thrust_setpoints, rotors_);

@@ -2,9 +2,9 @@
 // command leaving the position controller to the motion-capture measurement
 // of its effect arriving back (uplink delay + measurement delay).
 //
-// Command-response matching: the issued commands (collective thrust and
-// attitude) are passed through the predictor's vehicle-response model (the
-// same first-order thrust and attitude lags, no delay) to a modelled
+// Command-response matching: the issued commands (collective thrust,
+// attitude and its rate feed-forward) are passed through the predictor's
+// vehicle-response model (vehicle_response_model.hpp, no delay) to a modelled
 // horizontal acceleration, integrated to a modelled velocity v_c(t) kept at
 // every tick. Each measurement's velocity (difference of consecutive
 // positions, assigned to the midpoint of their arrival times) is compared
@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "kestrel/param_check.hpp"
+#include "kestrel/vehicle_response_model.hpp"
 
 namespace kestrel {
 
@@ -36,8 +37,12 @@ struct LatencyEstimatorParams {
   double min_contrast{0.2};           // (mean - min) / mean of the curve needed to report
   double thrust_time_constant{0.03};  // the predictor's response model
   double attitude_time_constant{0.06};
+  double attitude_feedforward_lag{0.0};  // residual lag on a feed-forward turn (vehicle_response_model.hpp) [s]
   double mass{1.0};
   void validate(ParamCheck& check) const;
+  VehicleResponseParams response() const {
+    return {dt, thrust_time_constant, attitude_time_constant, attitude_feedforward_lag, mass};
+  }
 };
 
 class LatencyEstimator {
@@ -45,7 +50,8 @@ class LatencyEstimator {
   explicit LatencyEstimator(const LatencyEstimatorParams& p);
 
   // The command the position controller holds from now on (issue time).
-  void setCommand(double thrust, const Eigen::Quaterniond& attitude);
+  void setCommand(double thrust, const Eigen::Quaterniond& attitude,
+                  const Eigen::Vector3d& angular_velocity = Eigen::Vector3d::Zero());
   // Advance the response model by one tick to time t.
   void tick(double t);
   // A pose measurement that arrived at time t (its arrival, not its stamp).
@@ -61,10 +67,10 @@ class LatencyEstimator {
 
   LatencyEstimatorParams p_;
   int candidates_;
-  // Response model state.
-  double thrust_cmd_{0.0}, thrust_{0.0};
-  Eigen::Quaterniond attitude_cmd_{Eigen::Quaterniond::Identity()};
-  Eigen::Quaterniond attitude_{Eigen::Quaterniond::Identity()};
+  // Response model and its state.
+  VehicleResponseModel response_;
+  ResponseCommand command_;
+  ResponseState state_;
   bool has_command_{false};
   // Modelled horizontal velocity at every tick (ring buffer).
   std::vector<Eigen::Vector2d> velocity_;

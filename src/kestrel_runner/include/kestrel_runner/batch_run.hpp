@@ -27,6 +27,11 @@ struct BatchResult {
   // estimates (motion-capture delay + uplink delay).
   double latency_estimate_s{0.0};
   double latency_configured_s{0.0};
+  // Largest |estimate - configured| from 5 s into the trajectory to its end
+  // (sampled every 0.1 s; NaN where there was no estimate) [s]; NaN when
+  // the run had no trajectory or no estimate in that span.
+  double latency_estimate_max_error_s{0.0};
+  int latency_estimate_missing{0};  // samples in that span without an estimate
 };
 
 BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o);
