@@ -161,11 +161,16 @@ TEST(Batch, PredictorKeepsFigureEightTrackingThroughLatency) {
   // with the predictor the RMSE at 60 ms stays within 1.5x of 0 ms, and at
   // 40 ms the predictor cuts it at least 3x.
   const double zero = figureEightWithLatency(0.0, true, 0.0).tracking.rmse;
-  const double with60 = figureEightWithLatency(0.06, true, 0.0).tracking.rmse;
+  const kestrel_runner::BatchResult run60 = figureEightWithLatency(0.06, true, 0.0);
+  const double with60 = run60.tracking.rmse;
   const double with40 = figureEightWithLatency(0.04, true, 0.0).tracking.rmse;
   const double without40 = figureEightWithLatency(0.04, false, 0.0).tracking.rmse;
   EXPECT_LT(with60, 1.5 * zero) << "RMSE at 60 ms " << with60 << " m vs " << zero << " m at 0 ms";
   EXPECT_GT(without40, 3.0 * with40) << "at 40 ms: without " << without40 << " m, with " << with40 << " m";
+  // The online latency estimate: within 2 ms of the configured 60 ms at
+  // every 0.1 s sample from 5 s into the trajectory to its end.
+  EXPECT_EQ(run60.latency_estimate_missing, 0) << "samples without an estimate";
+  EXPECT_LT(run60.latency_estimate_max_error_s, 0.002) << "largest |estimate - 60 ms| [s]";
 }
 
 }  // namespace
