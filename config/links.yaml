@@ -15,3 +15,12 @@ latency:
   mocap_rate_hz: 200.0        # motion capture sample rate
   mocap_delay_s: 0.010        # motion capture -> predictor
   uplink_delay_s: 0.005       # position controller -> attitude controller (radio)
+  # Jitter: each sample / command is late by a further whole number of ticks,
+  # uniform in [0, jitter], from a seeded source (sim time: lockstep and
+  # batch runs stay deterministic). Motion-capture samples then arrive out
+  # of order when the jitter exceeds the 5 ms sample period (the predictor
+  # slots them in by time stamp); an overtaken command is discarded by the
+  # vehicle. The predictor acts for the mean uplink delay.
+  mocap_delay_jitter_s: 0.0
+  uplink_delay_jitter_s: 0.0
+  jitter_seed: 29

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <deque>
+#include <tuple>
 #include <vector>
 
 #include "kestrel/predictor.hpp"
@@ -371,7 +372,7 @@ double estimatedLatency(double uplink, double measurement, double duration, bool
   kestrel::LatencyEstimator est(p);
   const double k_t = 1.0 - std::exp(-kDt / p.thrust_time_constant), k_a = 1.0 - std::exp(-kDt / p.attitude_time_constant);
   std::deque<std::pair<double, Quaterniond>> uplinked;  // commands in flight
-  std::deque<std::pair<double, Vector3d>> measured;    // positions in flight
+  std::deque<std::tuple<double, double, Vector3d>> measured;  // positions in flight: arrival, stamp
   double thrust = 0.335 * 9.81;
   Quaterniond att = Quaterniond::Identity(), att_cmd = att;
   Vector3d v = Vector3d::Zero(), x = Vector3d::Zero();
@@ -403,9 +404,9 @@ double estimatedLatency(double uplink, double measurement, double duration, bool
     const Vector3d a = att * Vector3d(0.0, 0.0, 1.05 * thrust / 0.335);  // the model is 5 % off in scale
     v.head<2>() += a.head<2>() * kDt;
     x += v * kDt;
-    if (k % 5 == 0) measured.emplace_back(t + measurement, x);
-    while (!measured.empty() && measured.front().first <= t + 1e-9) {
-      est.addMeasurement(t, measured.front().second);
+    if (k % 5 == 0) measured.emplace_back(t + measurement, t, x);
+    while (!measured.empty() && std::get<0>(measured.front()) <= t + 1e-9) {
+      est.addMeasurement(t, std::get<1>(measured.front()), std::get<2>(measured.front()));
       measured.pop_front();
     }
   }
@@ -431,7 +432,7 @@ TEST(LatencyEstimator, NoEstimateWithoutExcitation) {
   for (long k = 0; k <= 10000; ++k) {  // 10 s of hover: nothing to match
     est.setCommand(9.81, Quaterniond::Identity());
     est.tick(k * kDt);
-    if (k % 5 == 0) est.addMeasurement(k * kDt, Vector3d(0.0, 0.0, 1.0));
+    if (k % 5 == 0) est.addMeasurement(k * kDt, k * kDt, Vector3d(0.0, 0.0, 1.0));
   }
   double d = 0.0;
   EXPECT_FALSE(est.estimate(d)) << "estimated " << d * 1e3 << " ms from a hover";

@@ -5,6 +5,7 @@
 // exact in binary floating point.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -406,6 +407,34 @@ TEST(DelayLine, ReturnsInitialThenValuePushedDelayTicksAgo) {
   kestrel::DelayLine<int> none(0, -1);
   EXPECT_EQ(none.push(5), 5);
   EXPECT_EQ(none.push(6), 6);
+}
+
+TEST(DelayLine, JitterDelaysEachValueWithinItsBoundAndNeverGoesBack) {
+  // 5 ticks of delay plus 0..7 ticks of jitter, a value pushed every tick:
+  // whatever the receiver holds at tick k was pushed between k - 12 and
+  // k - 5; it never returns to an older value; overtaken values are counted;
+  // the same seed gives the same arrivals.
+  kestrel::DelayLine<int> a(5, -1, 7, 42), b(5, -1, 7, 42), c(5, -1, 7, 43);
+  int last = -1;
+  bool differs = false;
+  int held_min_age = 100, held_max_age = -1;
+  for (int k = 0; k < 2000; ++k) {
+    const int held = a.push(k);
+    EXPECT_EQ(b.push(k), held) << "same seed, tick " << k;
+    differs = differs || c.push(k) != held;
+    EXPECT_GE(held, last) << "tick " << k << ": went back from " << last << " to " << held;
+    last = held;
+    if (held >= 0) {
+      held_min_age = std::min(held_min_age, k - held);
+      held_max_age = std::max(held_max_age, k - held);
+    } else {
+      EXPECT_LT(k, 13) << "nothing arrived by tick " << k;
+    }
+  }
+  EXPECT_EQ(held_min_age, 5);
+  EXPECT_LE(held_max_age, 12);
+  EXPECT_GT(a.overtaken(), 100) << "values overtaken in flight";
+  EXPECT_TRUE(differs) << "another seed gives other arrivals";
 }
 
 // --- Step metrics --------------------------------------------------------

@@ -276,9 +276,15 @@ LinksConfig loadLinks(const std::string& path, double dt) {
   c.mocap.rate_hz = r.number(lat, "mocap_rate_hz", "latency.mocap_rate_hz");
   c.mocap.delay_s = r.number(lat, "mocap_delay_s", "latency.mocap_delay_s");
   c.uplink_delay_s = r.number(lat, "uplink_delay_s", "latency.uplink_delay_s");
+  c.mocap.delay_jitter_s = r.number(lat, "mocap_delay_jitter_s", "latency.mocap_delay_jitter_s", c.mocap.delay_jitter_s);
+  c.uplink_jitter_s = r.number(lat, "uplink_delay_jitter_s", "latency.uplink_delay_jitter_s", c.uplink_jitter_s);
+  const uint64_t seed = r.seed(lat, "jitter_seed", "latency.jitter_seed", 29);
+  c.mocap.jitter_seed = seed;
+  c.uplink_jitter_seed = seed + 1;  // its own stream
   kestrel::ParamCheck chk;
   c.mocap.validate(chk, dt);
   chk.inRange("latency.uplink_delay_s", c.uplink_delay_s, 0.0, 1.0);
+  chk.inRange("latency.uplink_delay_jitter_s", c.uplink_jitter_s, 0.0, 1.0);
   r.check(chk);
   return c;
 }
@@ -369,7 +375,8 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
 
   const YAML::Node pred = r.node(y, "predictor", "predictor");
   c.predictor.dt = dt;
-  c.predictor.uplink_delay_s = links.uplink_delay_s;
+  // The predictor acts for the mean uplink delay (uniform jitter).
+  c.predictor.uplink_delay_s = links.uplink_delay_s + 0.5 * links.uplink_jitter_s;
   c.predictor.thrust_time_constant = r.number(pred, "thrust_time_constant", "predictor.thrust_time_constant");
   c.predictor.attitude_time_constant = r.number(pred, "attitude_time_constant", "predictor.attitude_time_constant");
   c.predictor.attitude_feedforward_lag =
@@ -535,6 +542,8 @@ kestrel::ChainConfig loadChain(const std::string& vehicle_file, const std::strin
   const ControllerConfig ctl = loadControllers(controllers_file, c.nominal, links, dt);
   c.mocap = links.mocap;
   c.uplink_delay_s = links.uplink_delay_s;
+  c.uplink_jitter_s = links.uplink_jitter_s;
+  c.uplink_jitter_seed = links.uplink_jitter_seed;
   c.estimator = ctl.estimator;
   c.attitude = ctl.attitude;
   c.position = ctl.position;

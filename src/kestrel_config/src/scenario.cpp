@@ -164,6 +164,24 @@ Scenario loadScenario(const std::string& path) {
     pos.integral_gain = r.vec3(p, "integral_gain", "scenario.position.integral_gain", pos.integral_gain);
     pos.validate(chk);
   }
+  if (r.has(sc, "latency")) {
+    // The link latencies a benchmark flies with (links file otherwise); the
+    // predictor acts for the mean uplink delay, as with the links file.
+    const YAML::Node l = sc["latency"];
+    kestrel::ChainConfig& c = s.chain;
+    c.mocap.delay_s = r.number(l, "mocap_delay_s", "scenario.latency.mocap_delay_s", c.mocap.delay_s);
+    c.mocap.delay_jitter_s = r.number(l, "mocap_delay_jitter_s", "scenario.latency.mocap_delay_jitter_s", c.mocap.delay_jitter_s);
+    c.uplink_delay_s = r.number(l, "uplink_delay_s", "scenario.latency.uplink_delay_s", c.uplink_delay_s);
+    c.uplink_jitter_s = r.number(l, "uplink_delay_jitter_s", "scenario.latency.uplink_delay_jitter_s", c.uplink_jitter_s);
+    if (r.has(l, "jitter_seed")) {
+      c.mocap.jitter_seed = r.seed(l, "jitter_seed", "scenario.latency.jitter_seed", c.mocap.jitter_seed);
+      c.uplink_jitter_seed = c.mocap.jitter_seed + 1;
+    }
+    c.mocap.validate(chk, dt);
+    chk.inRange("latency.uplink_delay_s", c.uplink_delay_s, 0.0, 1.0);
+    chk.inRange("latency.uplink_delay_jitter_s", c.uplink_jitter_s, 0.0, 1.0);
+    c.predictor.uplink_delay_s = c.uplink_delay_s + 0.5 * c.uplink_jitter_s;
+  }
   if (r.has(sc, "esc_mode")) {
     const std::string mode = r.text(sc, "esc_mode", "scenario.esc_mode");
     if (!kestrel::parseEscMode(mode, s.chain.esc_bank.mode))

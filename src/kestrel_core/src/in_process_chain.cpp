@@ -20,7 +20,8 @@ InProcessChain::InProcessChain(const ChainConfig& c)
       predictor_(c.predictor),
       position_(c.nominal, c.position, c.supervisor, c.sim.dt,
                 static_cast<int>(std::lround(1.0 / (c.position_rate_hz * c.sim.dt)))),
-      uplink_(static_cast<size_t>(std::lround(c.uplink_delay_s / c.sim.dt)), AttitudeSetpoint{}),
+      uplink_(static_cast<size_t>(std::lround(c.uplink_delay_s / c.sim.dt)), AttitudeSetpoint{},
+              static_cast<size_t>(std::lround(c.uplink_jitter_s / c.sim.dt)), c.uplink_jitter_seed),
       attitude_(c.nominal, c.estimator, c.attitude, c.sim.dt, c.allocation),
       esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {
   position_.setSetpointMode(c.setpoint_mode);

@@ -74,18 +74,30 @@ Eigen::Vector2d LatencyEstimator::HighPass::apply(const Eigen::Vector2d& x, doub
   return y2;
 }
 
-void LatencyEstimator::addMeasurement(double arrival_time, const Eigen::Vector3d& position) {
-  if (!position.allFinite()) return;
-  if (!have_last_ || arrival_time <= last_arrival_) {
-    have_last_ = true;
-    last_arrival_ = arrival_time;
-    last_position_ = position;
-    return;
+void LatencyEstimator::addMeasurement(double arrival_time, double stamp, const Eigen::Vector3d& position) {
+  if (!position.allFinite() || !std::isfinite(stamp) || !std::isfinite(arrival_time)) return;
+  // The measurement delay is read off the time stamps (its mean, with the
+  // same forgetting as the cost): a jittery link then neither corrupts the
+  // measured velocity nor, arriving out of order, breaks its sequence.
+  const double delay = arrival_time - stamp;
+  measurement_delay_ = measurement_delay_count_ == 0
+                           ? delay
+                           : measurement_delay_ + (delay - measurement_delay_) * std::min(1.0, 0.005 / p_.averaging_time_s);
+  ++measurement_delay_count_;
+  if (!have_last_ || stamp <= last_stamp_) {
+    if (!have_last_) {
+      have_last_ = true;
+      last_stamp_ = stamp;
+      last_position_ = position;
+    }
+    return;  // older than the newest one used: its velocity is not formed
   }
-  const double interval = arrival_time - last_arrival_;
+  const double interval = stamp - last_stamp_;
   const Eigen::Vector2d v_meas = (position - last_position_).head<2>() / interval;
-  const double mid = 0.5 * (arrival_time + last_arrival_);
-  last_arrival_ = arrival_time;
+  // The velocity is that of the midpoint of the two samples' time stamps,
+  // seen at the command-side clock after the mean measurement delay.
+  const double mid = 0.5 * (stamp + last_stamp_) + measurement_delay_;
+  last_stamp_ = stamp;
   last_position_ = position;
   // Not before the model has the history every candidate needs.
   if (!has_command_ || static_cast<double>(filled_) * p_.dt < p_.max_delay_s + interval + 0.01) return;

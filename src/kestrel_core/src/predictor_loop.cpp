@@ -25,7 +25,7 @@ LatencyEstimatorParams PredictorLoop::latencyParams(const PredictorParams& p) {
 StateEstimate PredictorLoop::update(double now, const std::optional<PoseMeasurement>& m) {
   latency_.tick(now);
   if (m) {
-    latency_.addMeasurement(now, m->position);
+    latency_.addMeasurement(now, m->stamp, m->position);
     predictor_.addMeasurement(*m);
     if (!last_ || m->stamp > last_->stamp) last_ = m;
   }

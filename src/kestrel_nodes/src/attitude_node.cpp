@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   kestrel::AttitudeLoop loop(setup.chain.nominal, setup.chain.estimator, setup.chain.attitude, setup.dt,
                             setup.chain.allocation);
   kestrel::DelayLine<kestrel::AttitudeSetpoint> uplink(
-      static_cast<size_t>(std::lround(setup.chain.uplink_delay_s / setup.dt)), kestrel::AttitudeSetpoint{});
+      static_cast<size_t>(std::lround(setup.chain.uplink_delay_s / setup.dt)), kestrel::AttitudeSetpoint{},
+      static_cast<size_t>(std::lround(setup.chain.uplink_jitter_s / setup.dt)), setup.chain.uplink_jitter_seed);
   LcmBus bus(setup.links, setup.vehicle);
 
   // Law switching (ROS, supervisory): the service thread only records the

@@ -174,3 +174,39 @@ TEST(Batch, PredictorKeepsFigureEightTrackingThroughLatency) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Batch, JitteryLinkIsFlownDeterministicallyAndThePredictorKeepsTracking) {
+  // figure_eight_jitter.yaml: 50 ms total latency on average, each link with
+  // 10 ms of uniform jitter. Motion-capture samples arrive out of order and
+  // are slotted in by time stamp; the run is the same every time (sim-time
+  // jitter from seeded sources); with the predictor it tracks within 1.5x
+  // of the latency-free flight, without it far worse.
+  kestrel_config::Scenario s =
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/figure_eight_jitter.yaml");
+  ASSERT_GT(s.chain.mocap.delay_jitter_s, 0.0);
+  ASSERT_GT(s.chain.uplink_jitter_s, 0.0);
+  EXPECT_NEAR(s.chain.predictor.uplink_delay_s, 0.025, 1e-12) << "the predictor acts for the mean uplink delay";
+  kestrel::InProcessChain chain(s.chain);
+  int reordered = 0;
+  for (int k = 0; k < 20000; ++k) {
+    chain.step();
+    reordered = chain.predictor().predictor().reorderedMeasurements();
+  }
+  EXPECT_GT(reordered, 50) << "motion-capture samples that arrived after a newer one (20 s at 200 Hz)";
+  EXPECT_EQ(chain.predictor().predictor().droppedMeasurements(), 0);
+
+  const kestrel_runner::BatchResult a = kestrel_runner::runScenario(s, {});
+  const kestrel_runner::BatchResult b = kestrel_runner::runScenario(s, {});
+  EXPECT_EQ(a.mission, "completed");
+  EXPECT_EQ(a.tracking.rmse, b.tracking.rmse) << "the same jitter every run";
+  EXPECT_EQ(a.tracking.max_axis, b.tracking.max_axis);
+  const double zero = figureEightWithLatency(0.0, true, 0.0).tracking.rmse;
+  EXPECT_LT(a.tracking.rmse, 1.5 * zero) << "with the predictor: " << a.tracking.rmse << " m vs " << zero << " m without latency";
+  s.chain.predictor.compensate = false;
+  const kestrel_runner::BatchResult off = kestrel_runner::runScenario(s, {});
+  EXPECT_GT(off.tracking.rmse, 3.0 * a.tracking.rmse) << "without the predictor: " << off.tracking.rmse << " m";
+}
+
+}  // namespace

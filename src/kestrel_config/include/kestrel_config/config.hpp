@@ -48,6 +48,8 @@ struct LinksConfig {
   std::map<std::string, Link> links;
   kestrel::MotionCaptureParams mocap;
   double uplink_delay_s{0.005};
+  double uplink_jitter_s{0.0};    // extra uplink delay, uniform in [0, jitter] [s]
+  uint64_t uplink_jitter_seed{31};
   const Link& at(const std::string& name) const;
 };
 

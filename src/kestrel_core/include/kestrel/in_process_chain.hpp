@@ -26,6 +26,8 @@ struct ChainConfig {
   ImuNoiseParams imu;
   RotorFeedbackParams rotor_feedback;
   double uplink_delay_s{0.0};
+  double uplink_jitter_s{0.0};  // extra uplink delay, uniform in [0, jitter] ticks (delay_line.hpp) [s]
+  uint64_t uplink_jitter_seed{31};
   ComplementaryFilterParams estimator;
   AttitudeLawParams attitude;  // every law's gains and the one that flies
   AllocationMode allocation{AllocationMode::kPriority};

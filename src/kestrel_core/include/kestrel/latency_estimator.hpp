@@ -8,7 +8,10 @@
 // horizontal acceleration, integrated to a modelled velocity v_c(t) kept at
 // every tick. Each measurement's velocity (difference of consecutive
 // positions, assigned to the midpoint of their arrival times) is compared
-// with v_c(t - d) for every candidate delay d on a grid. Both are
+// with v_c(t - d) for every candidate delay d on a grid. (Since the
+// measurements carry time stamps, the velocity is formed from the stamps and
+// placed at its midpoint plus the mean measurement delay read off them: the
+// estimate is the uplink delay from the command-response plus that mean.) Both are
 // high-passed (second order: a constant acceleration bias of the model, e.g.
 // a mass error, ramps the modelled velocity), and each candidate's cost is
 // the residual after the best gain, min_k sum |v_m - k v_c(t - d)|^2 =
@@ -54,8 +57,9 @@ class LatencyEstimator {
                   const Eigen::Vector3d& angular_velocity = Eigen::Vector3d::Zero());
   // Advance the response model by one tick to time t.
   void tick(double t);
-  // A pose measurement that arrived at time t (its arrival, not its stamp).
-  void addMeasurement(double arrival_time, const Eigen::Vector3d& position);
+  // A pose measurement: when it arrived, and its time stamp (when the pose
+  // was true).
+  void addMeasurement(double arrival_time, double stamp, const Eigen::Vector3d& position);
 
   // Total latency [s]; false while there is no estimate (too little
   // excitation or too few measurements).
@@ -92,7 +96,9 @@ class LatencyEstimator {
   std::vector<double> cost_;
   double weight_{0.0};
   bool have_last_{false};
-  double last_arrival_{0.0};
+  double last_stamp_{0.0};
+  double measurement_delay_{0.0};  // mean arrival - stamp [s]
+  long measurement_delay_count_{0};
   Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};
   int used_{0};
 };

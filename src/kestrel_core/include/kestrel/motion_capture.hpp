@@ -9,6 +9,13 @@
 // eta); the delay line then carries the noisy sample. Samples are independent
 // (no marker-geometry or correlated errors, no dropouts). Zero sigma: the
 // true pose exactly, and no random number is drawn for that part.
+//
+// Delay jitter: each sample's delay is delay_s plus a whole number of ticks
+// drawn uniformly from [0, delay_jitter_s] by its own seeded source (the
+// noise streams are unchanged by it). Samples are released in arrival
+// order, at most one per tick, so with jitter above the sample period they
+// arrive out of order, as over a real network; the time stamp stays the
+// time the pose was true.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -25,6 +32,8 @@ namespace kestrel {
 struct MotionCaptureParams {
   double rate_hz{200.0};
   double delay_s{0.010};
+  double delay_jitter_s{0.0};        // extra delay, uniform in [0, jitter] [s]
+  uint64_t jitter_seed{29};
   double position_noise_sigma{0.0};  // per world axis [m], in [0, 0.1]
   double attitude_noise_sigma{0.0};  // per body axis of the rotation vector [rad], in [0, 0.2]
   uint64_t seed{3};
@@ -55,7 +64,9 @@ class MotionCaptureSensor {
   double position_sigma_;
   double attitude_sigma_;
   GaussianSource rng_;
-  std::deque<std::pair<int64_t, PoseMeasurement>> pending_;  // release tick, sample
+  int64_t jitter_ticks_;
+  GaussianSource jitter_rng_;
+  std::deque<std::pair<int64_t, PoseMeasurement>> pending_;  // release tick, sample; by release
 };
 
 }  // namespace kestrel
