@@ -1,7 +1,9 @@
 // Latency-compensating predictor: delayed motion-capture poses and the
 // history of issued commands in, the state predicted to the moment the next
-// command acts on the vehicle out. Draws the estimate and the delayed
-// measurement on ROS.
+// command acts on the vehicle out. Draws the estimate, the delayed
+// measurement and the prediction horizon (an arrow from the newest delayed
+// measurement to the state predicted for now + uplink, with its length in
+// time and the latency estimate) on ROS.
 #include <cmath>
 
 #include <geometry_msgs/PoseStamped.h>
@@ -10,6 +12,9 @@
 #include <std_msgs/Float64.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cstdio>
 
 #include "kestrel/predictor_loop.hpp"
 #include "kestrel_lcm/attitude_setpoint_t.hpp"
@@ -34,7 +39,9 @@ int main(int argc, char** argv) {
   // Online total-latency estimate [s] (command issue -> its measured
   // effect), NaN while there is none; compare with the links' configuration.
   ros::Publisher latency_pub = nh.advertise<std_msgs::Float64>("estimate/latency", 1);
+  ros::Publisher horizon_pub = nh.advertise<visualization_msgs::MarkerArray>("estimate/horizon_markers", 2);
   tf2_ros::TransformBroadcaster tf;
+  std::optional<kestrel::PoseMeasurement> newest;  // the newest delayed measurement (by time stamp)
   const int viz_every = static_cast<int>(0.02 / setup.dt);  // 50 Hz
 
   TickQueue<kestrel_lcm::mocap_t> mocaps;
@@ -59,6 +66,7 @@ int main(int argc, char** argv) {
     std::optional<kestrel::PoseMeasurement> meas;
     if (m.has_measurement) meas = kestrel::PoseMeasurement{m.stamp, vec3(m.position), quat(m.attitude)};
     const kestrel::StateEstimate e = loop.update(m.t, meas);
+    if (meas && (!newest || meas->stamp > newest->stamp)) newest = meas;
     if (loop.lastStatus() != last_status) {
       if (loop.lastStatus() == kestrel::PredictorStatus::kHorizonExceeded)
         ROS_ERROR("predictor: %s (%.3f s > predictor.max_horizon_s)", kestrel::toString(loop.lastStatus()), e.horizon);
@@ -71,6 +79,42 @@ int main(int argc, char** argv) {
       const std::string frame = setup.vehicle + "/base_link_est";
       odom_pub.publish(toOdometry(m.t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
       tf.sendTransform(toTransform(m.t, frame, e.position, e.attitude));
+      if (newest && horizon_pub.getNumSubscribers() > 0) {
+        visualization_msgs::MarkerArray a;
+        visualization_msgs::Marker arrow;
+        arrow.header.stamp = ros::Time(m.t);
+        arrow.header.frame_id = "world";
+        arrow.ns = "prediction_horizon";
+        arrow.id = 0;
+        arrow.type = visualization_msgs::Marker::ARROW;
+        arrow.action = visualization_msgs::Marker::ADD;
+        arrow.pose.orientation.w = 1.0;
+        arrow.points.resize(2);
+        arrow.points[0] = toPose(newest->position, newest->attitude).position;
+        arrow.points[1] = toPose(e.position, e.attitude).position;
+        arrow.scale.x = 0.01;  // shaft diameter
+        arrow.scale.y = 0.02;
+        arrow.scale.z = 0.02;
+        arrow.color.r = 1.0f;
+        arrow.color.g = 0.6f;
+        arrow.color.a = 1.0f;
+        visualization_msgs::Marker label = arrow;
+        label.id = 1;
+        label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+        label.points.clear();
+        label.pose.position = arrow.points[1];
+        label.pose.position.z += 0.15;
+        label.scale.z = 0.06;
+        double latency = 0.0;
+        char text[96];
+        if (loop.latencyEstimate(latency))
+          std::snprintf(text, sizeof(text), "horizon %.0f ms, latency est. %.1f ms", 1e3 * e.horizon, 1e3 * latency);
+        else
+          std::snprintf(text, sizeof(text), "horizon %.0f ms", 1e3 * e.horizon);
+        label.text = text;
+        a.markers = {arrow, label};
+        horizon_pub.publish(a);
+      }
     }
     if (m.tick % 100 == 0) {
       std_msgs::Float64 l;
