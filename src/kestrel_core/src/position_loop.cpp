@@ -37,6 +37,7 @@ AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   // would cost v * delay of tracking error. A state not ahead of now (no
   // prediction) is compared with the reference of now.
   const double t_ref = x.stamp > t ? x.stamp : t;
+  reference_time_ = t_ref;
   const PositionReference& ref = supervisor_.update(t_ref, e, dt_ * decimation_);
   held_.armed = supervisor_.armed();
   if (held_.armed && !supervisor_.idleOnGround()) {

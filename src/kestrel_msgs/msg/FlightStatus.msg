@@ -6,5 +6,7 @@ bool at_goal
 geometry_msgs/Point goal      # current goal, world [m]
 float64 goal_yaw              # [rad]
 geometry_msgs/Point position  # predicted position, world [m]
+geometry_msgs/Point reference # the position reference the controller tracks, for reference_time, world [m]
+float64 reference_time        # the time that reference is for: now + uplink delay when the predictor compensates [s]
 string mission                # idle | running | completed | failed (scripted mission, if any)
 string message                # result of the last command

@@ -130,6 +130,8 @@ class PositionNode {
       s.goal_yaw = sup.goalYaw();
       s.mission = loop_.mission() ? kestrel::toString(loop_.mission()->status()) : "none";
       s.message = last_message_;
+      s.reference = toPoint(sup.reference().position);
+      s.reference_time = loop_.referenceTime();
     }
     s.header.stamp = ros::Time(last_t_);
     s.header.frame_id = "world";

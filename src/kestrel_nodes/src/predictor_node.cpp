@@ -10,10 +10,12 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <std_msgs/Float64.h>
+#include <std_srvs/SetBool.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <atomic>
 #include <cstdio>
 
 #include "kestrel/predictor_loop.hpp"
@@ -40,6 +42,17 @@ int main(int argc, char** argv) {
   // effect), NaN while there is none; compare with the links' configuration.
   ros::Publisher latency_pub = nh.advertise<std_msgs::Float64>("estimate/latency", 1);
   ros::Publisher horizon_pub = nh.advertise<visualization_msgs::MarkerArray>("estimate/horizon_markers", 2);
+  // Compensation on/off in flight (supervisory, ROS): the service thread
+  // records the request, the loop applies it at the start of its next tick.
+  std::atomic<int> compensate_request(-1);
+  ros::ServiceServer compensation_srv = nh.advertiseService<std_srvs::SetBool::Request, std_srvs::SetBool::Response>(
+      "predictor/set_compensation", [&](std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+        compensate_request = req.data ? 1 : 0;
+        res.success = true;
+        res.message = req.data ? "latency compensation on from the next tick" : "latency compensation off from the next tick";
+        ROS_INFO("predictor: %s", res.message.c_str());
+        return true;
+      });
   tf2_ros::TransformBroadcaster tf;
   std::optional<kestrel::PoseMeasurement> newest;  // the newest delayed measurement (by time stamp)
   const int viz_every = static_cast<int>(0.02 / setup.dt);  // 50 Hz
@@ -63,6 +76,8 @@ int main(int argc, char** argv) {
   };
 
   auto compute = [&](const kestrel_lcm::mocap_t& m) {
+    const int request = compensate_request.exchange(-1);
+    if (request >= 0) loop.setCompensate(request == 1);
     std::optional<kestrel::PoseMeasurement> meas;
     if (m.has_measurement) meas = kestrel::PoseMeasurement{m.stamp, vec3(m.position), quat(m.attitude)};
     const kestrel::StateEstimate e = loop.update(m.t, meas);

@@ -30,6 +30,8 @@ class PositionLoop {
   const FlightSupervisor& supervisor() const { return supervisor_; }
   const MissionSequencer* mission() const { return mission_ ? &*mission_ : nullptr; }
   const ThrustCommand& lastCommand() const { return last_cmd_; }
+  // The time the supervisor's current reference is for (see update()).
+  double referenceTime() const { return reference_time_; }
 
  private:
   FlightSupervisor supervisor_;
@@ -39,6 +41,7 @@ class PositionLoop {
   int decimation_;
   AttitudeSetpoint held_;
   ThrustCommand last_cmd_;
+  double reference_time_{0.0};
   DisturbanceFilter disturbance_;
   AttitudeSetpointMode setpoint_mode_{AttitudeSetpointMode::kAttitudeThrust};
 };

@@ -92,6 +92,10 @@ class Predictor {
 
   int droppedMeasurements() const { return dropped_; }
   int reorderedMeasurements() const { return reordered_; }
+  // Latency compensation on or off in flight (an A/B comparison through the
+  // same link); the filter keeps running either way.
+  void setCompensate(bool on) { p_.compensate = on; cache_valid_ = false; }
+  bool compensating() const { return p_.compensate; }
   bool initialised() const { return initialised_; }
 
  private:

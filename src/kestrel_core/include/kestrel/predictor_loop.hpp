@@ -19,6 +19,7 @@ class PredictorLoop {
   StateEstimate update(double now, const std::optional<PoseMeasurement>& m);
   PredictorStatus lastStatus() const { return status_; }
   const Predictor& predictor() const { return predictor_; }
+  void setCompensate(bool on) { predictor_.setCompensate(on); }
   // Online estimate of the total latency (command issue -> measurement of
   // its effect arriving), from the command-response (latency_estimator.hpp).
   bool latencyEstimate(double& delay_s) const { return latency_.estimate(delay_s); }

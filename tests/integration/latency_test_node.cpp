@@ -1,0 +1,156 @@
+// Issue 7's integration test: the demo flight at 50 ms of total latency
+// (tests/integration/scenarios/latency50.yaml: 25 ms motion capture, 25 ms
+// uplink, nominal model 5 % off), through the five nodes in lockstep. The
+// demo's legs (take off to 1 m, then (1, 0, 1), (1, 1, 1.2), (0, 1, 0.8) and
+// back to the start) are flown as quintic point-to-point trajectories (seed
+// 003), so the reference is smooth and the error is the tracking error: the
+// vehicle's true position at the time each reference is for (the
+// supervisor's status carries both). Once with the predictor compensating,
+// then, with predictor/set_compensation off, the same legs again.
+// With ~report_file set, writes the figures as JSON.
+#include <geometry_msgs/Point.h>
+#include <kestrel_msgs/FlightStatus.h>
+#include <kestrel_msgs/StartTrajectory.h>
+#include <std_srvs/SetBool.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <vector>
+
+#include "flight_client.hpp"
+
+namespace {
+
+struct ReferenceSample {
+  double t;
+  Eigen::Vector3d position;
+};
+
+struct PassFigures {
+  double max_error_m{-1.0};
+  double rmse_m{-1.0};
+  int samples{0};
+};
+PassFigures with_predictor, without_predictor;
+
+class Latency : public ::testing::Test {
+ protected:
+  static FlightClient* client;
+  static ros::Subscriber status_sub;
+  static std::mutex m;
+  static std::vector<ReferenceSample> references;
+  static void SetUpTestSuite() {
+    client = new FlightClient();
+    status_sub = client->nh().subscribe("status", 1000, &Latency::onStatus);
+  }
+  static void onStatus(const kestrel_msgs::FlightStatus::ConstPtr& s) {
+    std::lock_guard<std::mutex> lock(m);
+    references.push_back({s->reference_time, Eigen::Vector3d(s->reference.x, s->reference.y, s->reference.z)});
+  }
+
+  static geometry_msgs::Point point(const Eigen::Vector3d& p) {
+    geometry_msgs::Point q;
+    q.x = p.x();
+    q.y = p.y();
+    q.z = p.z();
+    return q;
+  }
+
+  // Flies the demo's legs as quintics and returns the tracking figures over
+  // them (references from the first leg's start to 1 s after the last one).
+  static PassFigures flyDemoLegs() {
+    const std::vector<Eigen::Vector3d> legs = {
+        {0.0, 0.0, 1.0}, {1.0, 0.0, 1.0}, {1.0, 1.0, 1.2}, {0.0, 1.0, 0.8}, {0.0, 0.0, 1.0}};
+    const double leg_time = 2.5;  // 1 m in 2.5 s: 0.75 m/s at the quintic's middle
+    const double start = ros::Time::now().toSec();
+    for (size_t i = 0; i + 1 < legs.size(); ++i) {
+      kestrel_msgs::StartTrajectory srv;
+      srv.request.type = "quintic";
+      srv.request.duration = leg_time;
+      srv.request.waypoints = {point(legs[i]), point(legs[i + 1])};
+      EXPECT_TRUE(client->callService("start_trajectory", srv));
+      EXPECT_TRUE(srv.response.accepted) << "leg " << i << ": " << srv.response.message;
+      EXPECT_TRUE(client->waitSim(leg_time + 0.5));
+    }
+    EXPECT_TRUE(client->waitSim(1.0));
+    const double end = ros::Time::now().toSec();
+    std::vector<ReferenceSample> refs;
+    {
+      std::lock_guard<std::mutex> lock(m);
+      for (const ReferenceSample& r : references)
+        if (r.t > start + 0.05 && r.t < end - 0.05) refs.push_back(r);
+    }
+    const std::vector<kestrel::TrajectorySample> truth = client->samplesSince(start - 1.0);
+    PassFigures f;
+    double sq = 0.0;
+    for (const ReferenceSample& r : refs) {
+      // The true position at the reference's time, linearly interpolated.
+      auto it = std::lower_bound(truth.begin(), truth.end(), r.t,
+                                 [](const kestrel::TrajectorySample& s, double t) { return s.t < t; });
+      if (it == truth.begin() || it == truth.end()) continue;
+      const auto& b = *it;
+      const auto& a = *(it - 1);
+      const double w = b.t > a.t ? (r.t - a.t) / (b.t - a.t) : 0.0;
+      const Eigen::Vector3d p = (1.0 - w) * a.position + w * b.position;
+      const double e = (p - r.position).norm();
+      f.max_error_m = std::max(f.max_error_m, e);
+      sq += e * e;
+      ++f.samples;
+    }
+    f.rmse_m = f.samples > 0 ? std::sqrt(sq / f.samples) : -1.0;
+    return f;
+  }
+};
+FlightClient* Latency::client = nullptr;
+ros::Subscriber Latency::status_sub;
+std::mutex Latency::m;
+std::vector<ReferenceSample> Latency::references;
+
+TEST_F(Latency, A_WithThePredictorTheDemoLegsStayWithinFiveCentimetres) {
+  ASSERT_TRUE(client->waitFor([] { return client->haveStatus(); }, 30.0)) << "no status from position_controller";
+  const auto r = client->trigger("takeoff");
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_TRUE(client->waitState("flying", 15.0)) << "expected flying after takeoff, got " << client->state();
+  ASSERT_TRUE(client->waitSim(2.0));
+  with_predictor = flyDemoLegs();
+  ASSERT_GT(with_predictor.samples, 100) << "reference samples compared";
+  EXPECT_LT(with_predictor.max_error_m, 0.05) << "largest tracking error with the predictor at 50 ms [m]";
+}
+
+TEST_F(Latency, B_WithoutItTheSameLegsAreMeasurablyWorse) {
+  ASSERT_GT(with_predictor.samples, 0) << "the first pass did not fly";
+  std_srvs::SetBool off;
+  off.request.data = false;
+  ASSERT_TRUE(client->callService("predictor/set_compensation", off));
+  ASSERT_TRUE(off.response.success) << off.response.message;
+  ASSERT_TRUE(client->waitSim(3.0));  // settle at the start point on the uncompensated state
+  without_predictor = flyDemoLegs();
+  ASSERT_GT(without_predictor.samples, 100);
+  EXPECT_EQ(client->state(), "flying") << "the uncompensated flight is slower to settle, not lost";
+  EXPECT_GT(without_predictor.max_error_m, 2.0 * with_predictor.max_error_m)
+      << "without the predictor: max " << without_predictor.max_error_m << " m, with it " << with_predictor.max_error_m
+      << " m";
+  EXPECT_GT(without_predictor.rmse_m, 2.0 * with_predictor.rmse_m)
+      << "without the predictor: RMSE " << without_predictor.rmse_m << " m, with it " << with_predictor.rmse_m << " m";
+  std::cout << "latency 50 ms, demo legs: with the predictor max " << with_predictor.max_error_m << " m, RMSE "
+            << with_predictor.rmse_m << " m; without max " << without_predictor.max_error_m << " m, RMSE "
+            << without_predictor.rmse_m << " m" << std::endl;
+}
+
+TEST_F(Latency, C_Land) {
+  const auto r = client->trigger("land");
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(client->waitState("landed", 30.0)) << "expected landed, got " << client->state();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return runRosTests(argc, argv, "latency_test", [](std::ostream& o) {
+    o << "{\"with_max_error_m\": " << with_predictor.max_error_m << ", \"with_rmse_m\": " << with_predictor.rmse_m
+      << ", \"without_max_error_m\": " << without_predictor.max_error_m
+      << ", \"without_rmse_m\": " << without_predictor.rmse_m << "}\n";
+  });
+}
