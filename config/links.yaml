@@ -21,6 +21,7 @@ latency:
   # of order when the jitter exceeds the 5 ms sample period (the predictor
   # slots them in by time stamp); an overtaken command is discarded by the
   # vehicle. The predictor acts for the mean uplink delay.
+  telemetry_delay_s: 0.010    # onboard IMU -> predictor, when predictor.imu_telemetry is on
   mocap_delay_jitter_s: 0.0
   uplink_delay_jitter_s: 0.0
   jitter_seed: 29

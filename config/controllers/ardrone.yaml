@@ -95,6 +95,12 @@ predictor:                    # latency compensation (offboard)
   # then checked at 0-100 ms (scripts/bench --only predictor).
   attitude_feedforward_lag: 0.013
   reorder_depth: 16           # late measurements slotted in up to 16 fusions back (80 ms at 200 Hz)
+  # The onboard IMU as telemetry (latency.telemetry_delay_s late): integrated
+  # over the span it covers instead of the response model, the model error
+  # then learnt from measured vs modelled acceleration. Off: the AR.Drone
+  # setup of the seeds sends no IMU telemetry to the ground station.
+  imu_telemetry: false
+  imu_bias_time_constant: 0.01  # [s]: fast; the IMU is precise (slower learning left the seed 001 gust longer uncancelled)
   alpha: 0.6
   beta: 0.3
   gamma: 0.05                 # model-error (acceleration bias) gain: learns what the replay model gets wrong

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <deque>
 #include <tuple>
 #include <vector>
@@ -436,6 +437,76 @@ TEST(LatencyEstimator, NoEstimateWithoutExcitation) {
   }
   double d = 0.0;
   EXPECT_FALSE(est.estimate(d)) << "estimated " << d * 1e3 << " ms from a hover";
+}
+
+}  // namespace
+
+namespace {
+
+// A hovering point mass whose thrust is 10 % above the command, hit by an
+// unmodelled 2 m/s^2 sideways push at t = 1 s; motion capture 30 ms late at
+// 200 Hz, uplink 5 ms, IMU telemetry 5 ms late at 1 kHz. Returns the mean
+// prediction error [m] over the 0.3 s after the push.
+double predictionErrorAfterPush(bool imu_telemetry) {
+  PredictorParams p = params(0.005);
+  p.gamma = 0.05;
+  p.imu_telemetry = imu_telemetry;
+  Predictor pred(p);
+  const double hover = p.mass * p.gravity;
+  const long mocap_delay = 30, imu_delay = 5, uplink = 5;
+  std::vector<Vector3d> position, accel;
+  Vector3d x(0.0, 0.0, 1.0), v = Vector3d::Zero();
+  double sum = 0.0;
+  int n = 0;
+  for (long k = 0; k <= 1400; ++k) {
+    const double t = tickTime(k);
+    // The truth of tick k and the acceleration acting over (t, t + dt].
+    const Vector3d push = t >= 1.0 ? Vector3d(2.0, 0.0, 0.0) : Vector3d::Zero();
+    const Vector3d a = Vector3d(0.0, 0.0, 1.1 * hover / p.mass - p.gravity) + push;
+    position.push_back(x);
+    accel.push_back(a);
+    if (k % 10 == 0) {
+      IssuedCommand c;
+      c.stamp = t;
+      c.thrust = hover;  // the controller holds hover (the error is the model's)
+      pred.addCommand(c);
+    }
+    if (k >= imu_delay) {
+      const long m = k - imu_delay;
+      pred.addImu({tickTime(m), Vector3d::Zero(), accel[static_cast<size_t>(m)] + Vector3d(0.0, 0.0, p.gravity)});
+    }
+    if (k >= mocap_delay && (k - mocap_delay) % 5 == 0) {
+      const long m = k - mocap_delay;
+      pred.addMeasurement({tickTime(m), position[static_cast<size_t>(m)], Quaterniond::Identity()});
+    }
+    PredictedState out;
+    if (pred.predict(t, out) == PredictorStatus::kOk && t >= 1.0 && t < 1.3) {
+      // Compare with the truth at the time it is for (integrated ahead).
+      Vector3d xf = x, vf = v;
+      for (long j = 0; j < uplink; ++j) {
+        vf += a * kDt;
+        xf += vf * kDt;
+      }
+      sum += (out.position - xf).norm();
+      ++n;
+    }
+    v += a * kDt;
+    x += v * kDt;
+  }
+  return sum / n;
+}
+
+TEST(Predictor, ImuTelemetryPredictsThroughWhatTheModelMisses) {
+  // The model misses the 10 % thrust error (learnt either way) and the push
+  // (seen by the IMU 5 ms later, by motion capture 30 ms later). Replaying
+  // the measured acceleration over the telemetered span, the prediction
+  // error after the push is a fraction of the model-only one.
+  const double with = predictionErrorAfterPush(true), without = predictionErrorAfterPush(false);
+  EXPECT_LT(with, 0.25 * without) << "mean prediction error after the push: with the IMU " << with << " m, without "
+                                  << without << " m";
+  EXPECT_LT(with, 2e-4) << "m";
+  std::cout << "mean prediction error over 0.3 s after the push: with the IMU " << with * 1e3 << " mm, without "
+            << without * 1e3 << " mm" << std::endl;
 }
 
 }  // namespace

@@ -99,6 +99,12 @@ TEST(Scenario, BadValuesAreRefusedNamingTheField) {
   EXPECT_NE(e.find("position.disturbance_lead_s"), std::string::npos) << e;
   e = refusal("scenario:\n  duration_s: 1\n  position: {integral_gain: [0, 0, -1]}\n");
   EXPECT_NE(e.find("position.integral_gain.z"), std::string::npos) << e;
+  e = refusal("scenario:\n  duration_s: 1\n  predictor: {imu_telemetry: maybe}\n");
+  EXPECT_NE(e.find("scenario.predictor.imu_telemetry"), std::string::npos) << e;
+  e = refusal("scenario:\n  duration_s: 1\n  latency: {telemetry_delay_s: 0.0}\n");
+  EXPECT_NE(e.find("latency.telemetry_delay_s"), std::string::npos) << e;
+  e = refusal("scenario:\n  duration_s: 1\n  latency: {mocap_delay_jitter_s: -0.01}\n");
+  EXPECT_NE(e.find("mocap.delay_jitter_s"), std::string::npos) << e;
 }
 
 TEST(TruthPerturbation, RefusesFactorsOutOfRangeAndIdentityIsExact) {

@@ -278,6 +278,7 @@ LinksConfig loadLinks(const std::string& path, double dt) {
   c.uplink_delay_s = r.number(lat, "uplink_delay_s", "latency.uplink_delay_s");
   c.mocap.delay_jitter_s = r.number(lat, "mocap_delay_jitter_s", "latency.mocap_delay_jitter_s", c.mocap.delay_jitter_s);
   c.uplink_jitter_s = r.number(lat, "uplink_delay_jitter_s", "latency.uplink_delay_jitter_s", c.uplink_jitter_s);
+  c.telemetry_delay_s = r.number(lat, "telemetry_delay_s", "latency.telemetry_delay_s", c.telemetry_delay_s);
   const uint64_t seed = r.seed(lat, "jitter_seed", "latency.jitter_seed", 29);
   c.mocap.jitter_seed = seed;
   c.uplink_jitter_seed = seed + 1;  // its own stream
@@ -285,6 +286,7 @@ LinksConfig loadLinks(const std::string& path, double dt) {
   c.mocap.validate(chk, dt);
   chk.inRange("latency.uplink_delay_s", c.uplink_delay_s, 0.0, 1.0);
   chk.inRange("latency.uplink_delay_jitter_s", c.uplink_jitter_s, 0.0, 1.0);
+  chk.inRange("latency.telemetry_delay_s", c.telemetry_delay_s, dt, 1.0);
   r.check(chk);
   return c;
 }
@@ -381,6 +383,9 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   c.predictor.attitude_time_constant = r.number(pred, "attitude_time_constant", "predictor.attitude_time_constant");
   c.predictor.attitude_feedforward_lag =
       r.number(pred, "attitude_feedforward_lag", "predictor.attitude_feedforward_lag", c.predictor.attitude_feedforward_lag);
+  c.predictor.imu_telemetry = r.flag(pred, "imu_telemetry", "predictor.imu_telemetry", c.predictor.imu_telemetry);
+  c.predictor.imu_bias_time_constant =
+      r.number(pred, "imu_bias_time_constant", "predictor.imu_bias_time_constant", c.predictor.imu_bias_time_constant);
   c.predictor.reorder_depth = static_cast<int>(
       r.number(pred, "reorder_depth", "predictor.reorder_depth", static_cast<double>(c.predictor.reorder_depth)));
   c.predictor.alpha = r.number(pred, "alpha", "predictor.alpha");
@@ -544,6 +549,7 @@ kestrel::ChainConfig loadChain(const std::string& vehicle_file, const std::strin
   c.uplink_delay_s = links.uplink_delay_s;
   c.uplink_jitter_s = links.uplink_jitter_s;
   c.uplink_jitter_seed = links.uplink_jitter_seed;
+  c.telemetry_delay_s = links.telemetry_delay_s;
   c.estimator = ctl.estimator;
   c.attitude = ctl.attitude;
   c.position = ctl.position;

@@ -173,6 +173,7 @@ Scenario loadScenario(const std::string& path) {
     c.mocap.delay_jitter_s = r.number(l, "mocap_delay_jitter_s", "scenario.latency.mocap_delay_jitter_s", c.mocap.delay_jitter_s);
     c.uplink_delay_s = r.number(l, "uplink_delay_s", "scenario.latency.uplink_delay_s", c.uplink_delay_s);
     c.uplink_jitter_s = r.number(l, "uplink_delay_jitter_s", "scenario.latency.uplink_delay_jitter_s", c.uplink_jitter_s);
+    c.telemetry_delay_s = r.number(l, "telemetry_delay_s", "scenario.latency.telemetry_delay_s", c.telemetry_delay_s);
     if (r.has(l, "jitter_seed")) {
       c.mocap.jitter_seed = r.seed(l, "jitter_seed", "scenario.latency.jitter_seed", c.mocap.jitter_seed);
       c.uplink_jitter_seed = c.mocap.jitter_seed + 1;
@@ -180,7 +181,16 @@ Scenario loadScenario(const std::string& path) {
     c.mocap.validate(chk, dt);
     chk.inRange("latency.uplink_delay_s", c.uplink_delay_s, 0.0, 1.0);
     chk.inRange("latency.uplink_delay_jitter_s", c.uplink_jitter_s, 0.0, 1.0);
+    chk.inRange("latency.telemetry_delay_s", c.telemetry_delay_s, dt, 1.0);
     c.predictor.uplink_delay_s = c.uplink_delay_s + 0.5 * c.uplink_jitter_s;
+  }
+  if (r.has(sc, "predictor")) {
+    // Latency compensation on or off, and the onboard IMU as telemetry.
+    const YAML::Node p = sc["predictor"];
+    kestrel::PredictorParams& pr = s.chain.predictor;
+    pr.compensate = r.flag(p, "compensate", "scenario.predictor.compensate", pr.compensate);
+    pr.imu_telemetry = r.flag(p, "imu_telemetry", "scenario.predictor.imu_telemetry", pr.imu_telemetry);
+    pr.validate(chk);
   }
   if (r.has(sc, "esc_mode")) {
     const std::string mode = r.text(sc, "esc_mode", "scenario.esc_mode");

@@ -22,6 +22,8 @@ InProcessChain::InProcessChain(const ChainConfig& c)
                 static_cast<int>(std::lround(1.0 / (c.position_rate_hz * c.sim.dt)))),
       uplink_(static_cast<size_t>(std::lround(c.uplink_delay_s / c.sim.dt)), AttitudeSetpoint{},
               static_cast<size_t>(std::lround(c.uplink_jitter_s / c.sim.dt)), c.uplink_jitter_seed),
+      telemetry_(static_cast<size_t>(std::lround(c.telemetry_delay_s / c.sim.dt)), ImuSample{-1.0}),
+      imu_telemetry_(c.predictor.imu_telemetry),
       attitude_(c.nominal, c.estimator, c.attitude, c.sim.dt, c.allocation),
       esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {
   position_.setSetpointMode(c.setpoint_mode);
@@ -29,6 +31,10 @@ InProcessChain::InProcessChain(const ChainConfig& c)
 
 void InProcessChain::step() {
   const SensorFrame& f = world_.sense();
+  if (imu_telemetry_) {
+    const ImuSample& down = telemetry_.push(ImuSample{f.t, f.imu.gyro, f.imu.specific_force});
+    if (down.stamp >= 0.0) predictor_.addImu(down);
+  }
   estimate_ = predictor_.update(f.t, f.mocap);
   setpoint_ = position_.update(f.tick, estimate_);
   predictor_.addCommand(setpoint_);

@@ -13,6 +13,7 @@ void PredictorParams::validate(ParamCheck& check) const {
   check.inRange("predictor.beta", beta, 0.0, 2.0);
   check.inRange("predictor.max_horizon_s", max_horizon_s, 0.001, 5.0);
   check.inRange("predictor.reorder_depth", reorder_depth, 0.0, 1000.0);
+  check.positive("predictor.imu_bias_time_constant", imu_bias_time_constant);
   check.positive("predictor.gravity", gravity);
   check.finite("predictor.ground_height", ground_height);
 }
@@ -58,19 +59,48 @@ const Predictor::StampedCommand* Predictor::commandActingAt(double t) const {
   return acting;
 }
 
-void Predictor::propagate(ModelState& s, double until) const {
+void Predictor::propagate(ModelState& s, double until, bool learn) const {
   const long steps = std::lround((until - s.stamp) / p_.dt);
-  // Time only moves forward here, so the acting command is found by walking
-  // the (time-ordered) history once instead of searching it every step.
+  // Time only moves forward here, so the acting command (and the IMU
+  // sample) is found by walking the time-ordered history once instead of
+  // searching it every step.
   const ResponseCommand* acting = nullptr;
   size_t next = 0;
+  size_t imu = 0;
+  const bool use_imu = p_.imu_telemetry && !imu_.empty();
+  const double k_bias = std::min(1.0, p_.dt / p_.imu_bias_time_constant);
   for (long i = 0; i < steps; ++i) {
     // The command acting during (t, t+dt] is the one the vehicle holds at t.
     while (next < commands_.size() && commands_[next].stamp + p_.uplink_delay_s <= s.stamp + 1e-9)
       acting = &commands_[next++].command;
-    Eigen::Vector3d a = response_.step(s.response, acting);
-    a.z() -= p_.gravity;
-    a += s.acceleration_bias;
+    // The IMU sample measured at t, if telemetry has brought it.
+    const ImuSample* measured = nullptr;
+    if (use_imu) {
+      while (imu < imu_.size() && imu_[imu].stamp < s.stamp - 0.5 * p_.dt) ++imu;
+      if (imu < imu_.size() && imu_[imu].stamp <= s.stamp + 0.5 * p_.dt) measured = &imu_[imu];
+    }
+    Eigen::Vector3d a;
+    if (measured) {
+      // Measured: the body rate turns the attitude, the specific force is
+      // the acceleration; the response model's thrust state runs along so
+      // the modelled span after it starts from the commanded thrust.
+      const Eigen::Quaterniond q = s.response.attitude;
+      response_.step(s.response, acting);
+      a = q * measured->specific_force;
+      if (learn) {
+        const Eigen::Vector3d modelled = q * Eigen::Vector3d(0.0, 0.0, s.response.thrust / p_.mass);
+        s.acceleration_bias += k_bias * (a - modelled - s.acceleration_bias);
+      }
+      const Eigen::Vector3d turn = measured->gyro * p_.dt;
+      const double angle = turn.norm();
+      s.response.attitude =
+          angle > 1e-12 ? (q * Eigen::Quaterniond(Eigen::AngleAxisd(angle, turn / angle))).normalized() : q;
+      a.z() -= p_.gravity;
+    } else {
+      a = response_.step(s.response, acting);
+      a.z() -= p_.gravity;
+      a += s.acceleration_bias;
+    }
     s.velocity += a * p_.dt;
     s.position += s.velocity * p_.dt;
     if (s.position.z() <= p_.ground_height && a.z() <= 0.0) {
@@ -82,6 +112,16 @@ void Predictor::propagate(ModelState& s, double until) const {
   s.stamp = until;
 }
 
+void Predictor::addImu(const ImuSample& sample) {
+  if (!p_.imu_telemetry || !sample.gyro.allFinite() || !sample.specific_force.allFinite()) return;
+  if (!imu_.empty() && sample.stamp <= imu_.back().stamp) return;
+  imu_.push_back(sample);
+  // Samples inside the span the cached prediction covers change it.
+  if (cache_valid_ && sample.stamp < cached_.stamp) cache_valid_ = false;
+  const double oldest = history_.empty() ? fused_.stamp : history_.front().before.stamp;
+  while (imu_.size() > 1 && imu_[1].stamp <= oldest) imu_.pop_front();
+}
+
 // Fuse one measurement newer than the fused state.
 void Predictor::fuse(const PoseMeasurement& m) {
   if (p_.reorder_depth > 0) {
@@ -90,11 +130,12 @@ void Predictor::fuse(const PoseMeasurement& m) {
   }
   const double interval = m.stamp - fused_.stamp;
   ModelState s = fused_;
-  propagate(s, m.stamp);
+  propagate(s, m.stamp, true);
   const Eigen::Vector3d innovation = m.position - s.position;
   s.position += p_.alpha * innovation;
   s.velocity += (p_.beta / interval) * innovation;
-  s.acceleration_bias += (p_.gamma / (interval * interval)) * innovation;
+  // With IMU telemetry the model error is learnt from the IMU instead.
+  if (!p_.imu_telemetry) s.acceleration_bias += (p_.gamma / (interval * interval)) * innovation;
   s.response.attitude = m.attitude;
   fused_ = s;
 }

@@ -15,11 +15,13 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 
 #include "kestrel/predictor_loop.hpp"
 #include "kestrel_lcm/attitude_setpoint_t.hpp"
+#include "kestrel_lcm/imu_t.hpp"
 #include "kestrel_lcm/mocap_t.hpp"
 #include "kestrel_lcm/state_estimate_t.hpp"
 #include "kestrel_nodes/convert.hpp"
@@ -66,6 +68,29 @@ int main(int argc, char** argv) {
   kestrel::PredictorStatus last_status = kestrel::PredictorStatus::kNoMeasurement;
 
   bus.subscribe<kestrel_lcm::mocap_t>("mocap", [&](const auto& m) { mocaps.put(m, next); });
+  // The onboard IMU as telemetry (predictor.imu_telemetry): the sample of
+  // tick j is fed at tick j + telemetry delay, in sim time, as the batch
+  // runner does.
+  const bool imu_telemetry = setup.chain.predictor.imu_telemetry;
+  const int64_t telemetry_ticks = std::llround(setup.chain.telemetry_delay_s / setup.dt);
+  TickQueue<kestrel_lcm::imu_t> imus;
+  int64_t imu_fed_until = -1;
+  if (imu_telemetry) bus.subscribe<kestrel_lcm::imu_t>("imu", [&](const auto& m) { imus.put(m, imu_fed_until + 1); });
+  // Feeds every telemetered sample up to tick `due`; false (lockstep) when
+  // the sample of `due` has not come yet.
+  auto feedImu = [&](int64_t due, bool must_have) {
+    if (!imu_telemetry || due < 0 || due <= imu_fed_until) return true;
+    if (must_have && !imus.at(due) && (imus.empty() || imus.firstTick() <= due)) return false;
+    while (!imus.empty() && imus.firstTick() <= due) {
+      const kestrel_lcm::imu_t& u = *imus.at(imus.firstTick());
+      loop.addImu(kestrel::ImuSample{u.t, vec3(u.gyro), vec3(u.specific_force)});
+      imu_fed_until = u.tick;
+      imus.dropBefore(u.tick + 1);
+    }
+    imu_fed_until = std::max(imu_fed_until, due);
+    imus.takeResendRequest();
+    return true;
+  };
   bus.subscribe<kestrel_lcm::attitude_setpoint_t>("attitude_setpoint", [&](const auto& m) {
     commands.put(m, commands_added_until + 1);
   });
@@ -158,6 +183,7 @@ int main(int argc, char** argv) {
           commands.dropBefore(commands_added_until + 1);
         }
         if (next > 0 && commands_added_until < next - 1) break;
+        if (!feedImu(next - telemetry_ticks, true)) break;
         compute(*m);
         ++next;
         mocaps.dropBefore(next);
@@ -171,6 +197,7 @@ int main(int argc, char** argv) {
       }
       while (!mocaps.empty()) {
         const int64_t k = mocaps.firstTick();
+        feedImu(k - telemetry_ticks, false);
         compute(*mocaps.at(k));
         next = k + 1;
         mocaps.dropBefore(next);

@@ -210,3 +210,28 @@ TEST(Batch, JitteryLinkIsFlownDeterministicallyAndThePredictorKeepsTracking) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Batch, ImuTelemetryCutsTheGustPeak) {
+  // Seed 001's wind step with the onboard IMU fed to the predictor 10 ms
+  // late (seed001_helix_wind_imu.yaml) against the same flight without it:
+  // the disturbance observer learns the gust from the measured acceleration
+  // instead of from motion-capture innovations, so the peak and the RMSE
+  // over the helix come out lower, and the recovery criterion still holds.
+  const kestrel_config::Scenario with_imu =
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/seed001_helix_wind_imu.yaml");
+  ASSERT_TRUE(with_imu.chain.predictor.imu_telemetry);
+  kestrel_config::Scenario without = with_imu;
+  without.chain.predictor.imu_telemetry = false;
+  const kestrel_runner::BatchResult a = kestrel_runner::runScenario(with_imu, {});
+  const kestrel_runner::BatchResult b = kestrel_runner::runScenario(without, {});
+  EXPECT_EQ(a.mission, "completed");
+  EXPECT_LT(a.tracking.max_axis.maxCoeff(), 0.9 * b.tracking.max_axis.maxCoeff())
+      << "peak per axis with the IMU " << a.tracking.max_axis.transpose() << " m, without " << b.tracking.max_axis.transpose();
+  EXPECT_LT(a.tracking.rmse, 0.9 * b.tracking.rmse) << "RMSE with the IMU " << a.tracking.rmse << " m, without " << b.tracking.rmse;
+  EXPECT_GE(a.tracking.recovery_time, 0.0);
+  EXPECT_LT(a.tracking.recovery_time, 3.0) << "s from the step to the last excursion beyond 1 cm";
+}
+
+}  // namespace

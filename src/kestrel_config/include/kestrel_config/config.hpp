@@ -50,6 +50,7 @@ struct LinksConfig {
   double uplink_delay_s{0.005};
   double uplink_jitter_s{0.0};    // extra uplink delay, uniform in [0, jitter] [s]
   uint64_t uplink_jitter_seed{31};
+  double telemetry_delay_s{0.010};  // onboard IMU -> predictor [s]
   const Link& at(const std::string& name) const;
 };
 

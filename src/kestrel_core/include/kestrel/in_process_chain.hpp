@@ -28,6 +28,7 @@ struct ChainConfig {
   double uplink_delay_s{0.0};
   double uplink_jitter_s{0.0};  // extra uplink delay, uniform in [0, jitter] ticks (delay_line.hpp) [s]
   uint64_t uplink_jitter_seed{31};
+  double telemetry_delay_s{0.010};  // onboard IMU -> predictor (predictor.imu_telemetry) [s]
   ComplementaryFilterParams estimator;
   AttitudeLawParams attitude;  // every law's gains and the one that flies
   AllocationMode allocation{AllocationMode::kPriority};
@@ -66,6 +67,8 @@ class InProcessChain {
   PredictorLoop predictor_;
   PositionLoop position_;
   DelayLine<AttitudeSetpoint> uplink_;
+  DelayLine<ImuSample> telemetry_;  // the onboard IMU on its way down (used when the predictor takes it)
+  bool imu_telemetry_;
   AttitudeLoop attitude_;
   EscBank esc_;
   StateEstimate estimate_;

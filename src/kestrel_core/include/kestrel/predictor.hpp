@@ -13,6 +13,15 @@
 // position, i.e. white position noise and a random-walk acceleration
 // disturbance (the model error); attitude is taken from the measurement
 // (motion capture attitude is precise).
+// Onboard IMU as telemetry (imu_telemetry): the vehicle's gyro and
+// accelerometer arrive delayed (telemetry_delay, shorter than the motion
+// capture's in the seeds' setups). Over the span they cover, the replay
+// integrates the measured body rate and specific force (a = R f - g)
+// instead of the modelled response, so the prediction is right whatever
+// the model gets wrong there; the model-error state is then learnt from the
+// difference between measured and modelled acceleration at each sample
+// (first-order, imu_bias_time_constant) instead of from the innovations,
+// and carries the modelled span beyond the newest sample.
 // Out-of-order measurements (a jittery link): the filter keeps its state
 // after each of the last few fusions and the measurements since; a late
 // measurement rewinds to the state before its time stamp and the newer ones
@@ -47,6 +56,8 @@ struct PredictorParams {
   // How many fused measurements a late one can still be slotted in
   // between (out-of-order arrival); older than that it is dropped.
   int reorder_depth{16};
+  bool imu_telemetry{false};             // feed the delayed onboard IMU into the replay
+  double imu_bias_time_constant{0.01};   // [s] model-error learning from the IMU
   // false: no latency compensation, the filtered state at its measurement's
   // time stamp is handed on as it is (the baseline the benchmark compares).
   bool compensate{true};
@@ -64,6 +75,13 @@ struct IssuedCommand {
   double thrust{0.0};
   Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
   Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};  // body-rate feed-forward [rad/s]
+};
+
+// One onboard IMU sample as it arrives over telemetry.
+struct ImuSample {
+  double stamp{0.0};  // time it was measured [s]
+  Eigen::Vector3d gyro{Eigen::Vector3d::Zero()};            // body rate [rad/s]
+  Eigen::Vector3d specific_force{Eigen::Vector3d::Zero()};  // accelerometer, body [m/s^2]
 };
 
 struct PredictedState {
@@ -87,6 +105,9 @@ class Predictor {
   // in at its time stamp (and counted); one older than the reorder depth,
   // or a repeat of a fused stamp, is dropped (and counted).
   void addMeasurement(const PoseMeasurement& m);
+  // A telemetered IMU sample (used when imu_telemetry is on; in time order,
+  // older or repeated stamps are ignored).
+  void addImu(const ImuSample& s);
   // State at now + uplink delay.
   PredictorStatus predict(double now, PredictedState& out) const;
 
@@ -117,7 +138,9 @@ class Predictor {
     PoseMeasurement measurement;
   };
   const StampedCommand* commandActingAt(double t) const;
-  void propagate(ModelState& s, double until) const;
+  // learn: update the model-error state from the IMU samples on the way
+  // (the fusion path; predictions only read it).
+  void propagate(ModelState& s, double until, bool learn = false) const;
   void fuse(const PoseMeasurement& m);
   void pruneCommands();
 
@@ -125,6 +148,7 @@ class Predictor {
   VehicleResponseModel response_;
   std::deque<StampedCommand> commands_;
   std::deque<Fusion> history_;  // the last reorder_depth fusions, oldest first
+  std::deque<ImuSample> imu_;   // telemetered IMU samples from the oldest state a rewind may need
   std::vector<PoseMeasurement> refuse_;  // measurements being fused again after a late one
   ModelState fused_;
   // The last prediction, continued from on the next tick instead of from the

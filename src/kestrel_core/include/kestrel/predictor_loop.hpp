@@ -16,6 +16,8 @@ class PredictorLoop {
 
   // Every command the position controller issued, in order.
   void addCommand(const AttitudeSetpoint& sp);
+  // A telemetered onboard IMU sample (predictor.imu_telemetry).
+  void addImu(const ImuSample& s) { predictor_.addImu(s); }
   StateEstimate update(double now, const std::optional<PoseMeasurement>& m);
   PredictorStatus lastStatus() const { return status_; }
   const Predictor& predictor() const { return predictor_; }

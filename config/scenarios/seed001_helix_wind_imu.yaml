@@ -1,0 +1,39 @@
+# seed001_helix_wind.yaml with the onboard IMU as telemetry
+# (predictor.imu_telemetry): the predictor integrates the measured body rate
+# and specific force over the span the telemetry covers and learns the model
+# error from measured vs modelled acceleration, so the disturbance observer
+# sees the gust 10 ms after it hits instead of through the motion capture's
+# innovations. test_batch_runner and tests/integration/imu_lockstep.sh fly it.
+scenario:
+  vehicle: vehicles/ardrone.yaml
+  controllers: controllers/ardrone.yaml
+  links: links.yaml
+  dt: 0.001
+  duration_s: 0
+  max_duration_s: 120
+  initial_position: [1.0, 0.0, 0.0]
+  # This project's best law flies with the disturbance observer (the
+  # predictor's model-error estimate cancelled, controllers file) and an
+  # envelope for the seed's wind: holding station against 5, 5, 5 m/s takes
+  # 47-57 degrees of tilt with this vehicle's drag (seed001_helix_wind.yaml).
+  # The observer's estimate is led by its own lag (beta T / gamma = 30 ms,
+  # low-pass 20 ms, motion capture 10 ms, uplink 5 ms: 65 ms): around the
+  # helix the drag changes with the vehicle's velocity, and the lagging
+  # estimate left 2 cm of error. The observer replaces the integral: both
+  # remove a steady error, and together the integral winds up in the wind
+  # step and unwinds for 10 s.
+  position: {max_tilt_deg: 60.0, max_horizontal_accel: 17.0, disturbance_compensation: true, disturbance_time_constant: 0.02,
+             disturbance_rate_time_constant: 0.3, disturbance_lead_s: 0.065, integral_gain: [0.0, 0.0, 0.0]}
+  # The onboard IMU comes down as telemetry 10 ms late (links.yaml) and is
+  # replayed by the predictor over the span it covers.
+  predictor: {imu_telemetry: true}
+  aerodynamics: {rotor_drag: true, body_drag: true, axial_inflow: true}
+  wind:
+    step: [5.0, 5.0, 5.0]
+    step_time_s: 29.78
+mission:
+  start_delay_s: 0.5
+  steps:
+    - {action: takeoff, height: 1.0, hold_s: 3.0, wait: false}   # timed: a law with a steady offset (mass +20 %) still starts the helix
+    - {action: trajectory, type: helix, center: [0.0, 0.0, 1.0], radius: 1.0, angular_rate: 0.5, climb_rate: 0.1,
+       duration_s: 50.0, ramp_s: 2.0, yaw_deg: 0.0, hold_s: 1.0}
