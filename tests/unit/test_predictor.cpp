@@ -510,3 +510,43 @@ TEST(Predictor, ImuTelemetryPredictsThroughWhatTheModelMisses) {
 }
 
 }  // namespace
+
+#include "kestrel_config/config.hpp"
+#include "vehicle_yaml_fixture.hpp"
+
+namespace {
+
+using vehicle_yaml::readFile;
+using vehicle_yaml::TempYaml;
+
+TEST(PredictorConfig, RefusesBadFieldsNamingFieldAndLimit) {
+  const std::string dir = KESTREL_CONFIG_DIR;
+  const std::string text = readFile(dir + "/controllers/ardrone.yaml");
+  auto error = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const size_t at = t.find(from);
+    if (at == std::string::npos) return std::string("pattern not found: ") + from;
+    t.replace(at, from.size(), to);
+    TempYaml y("predictor_config", t);
+    const kestrel::VehicleParams v = kestrel_config::loadVehicle(dir + "/vehicles/ardrone.yaml");
+    try {
+      kestrel_config::loadControllers(y.path, v, kestrel_config::loadLinks(dir + "/links.yaml", 1e-3), 1e-3);
+    } catch (const kestrel_config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  std::string e = error("  reorder_depth: 16", "  reorder_depth: 2.5");
+  EXPECT_NE(e.find("predictor.reorder_depth"), std::string::npos) << e;
+  e = error("  reorder_depth: 16", "  reorder_depth: -3");
+  EXPECT_NE(e.find("predictor.reorder_depth"), std::string::npos) << e;
+  e = error("  attitude_feedforward_lag: 0.013", "  attitude_feedforward_lag: 0.5");
+  EXPECT_NE(e.find("predictor.attitude_feedforward_lag"), std::string::npos) << e;
+  EXPECT_NE(e.find("0.06"), std::string::npos) << "names the limit (the attitude time constant): " << e;
+  e = error("  imu_bias_time_constant: 0.01", "  imu_bias_time_constant: 0");
+  EXPECT_NE(e.find("predictor.imu_bias_time_constant"), std::string::npos) << e;
+  e = error("  imu_telemetry: false", "  imu_telemetry: perhaps");
+  EXPECT_NE(e.find("predictor.imu_telemetry"), std::string::npos) << e;
+}
+
+}  // namespace

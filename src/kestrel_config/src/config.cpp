@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "yaml_reader.hpp"
@@ -386,8 +387,11 @@ ControllerConfig loadControllers(const std::string& path, const kestrel::Vehicle
   c.predictor.imu_telemetry = r.flag(pred, "imu_telemetry", "predictor.imu_telemetry", c.predictor.imu_telemetry);
   c.predictor.imu_bias_time_constant =
       r.number(pred, "imu_bias_time_constant", "predictor.imu_bias_time_constant", c.predictor.imu_bias_time_constant);
-  c.predictor.reorder_depth = static_cast<int>(
-      r.number(pred, "reorder_depth", "predictor.reorder_depth", static_cast<double>(c.predictor.reorder_depth)));
+  const double depth = r.number(pred, "reorder_depth", "predictor.reorder_depth", c.predictor.reorder_depth);
+  if (depth != std::floor(depth))
+    throw ConfigError(path + ": field 'predictor.reorder_depth' must be a whole number of fusions (got " +
+                      std::to_string(depth) + ")");
+  c.predictor.reorder_depth = static_cast<int>(std::clamp(depth, -1.0, 1e6));
   c.predictor.alpha = r.number(pred, "alpha", "predictor.alpha");
   c.predictor.beta = r.number(pred, "beta", "predictor.beta");
   c.predictor.max_horizon_s = r.number(pred, "max_horizon_s", "predictor.max_horizon_s");

@@ -80,10 +80,12 @@ void LatencyEstimator::addMeasurement(double arrival_time, double stamp, const E
   // same forgetting as the cost): a jittery link then neither corrupts the
   // measured velocity nor, arriving out of order, breaks its sequence.
   const double delay = arrival_time - stamp;
+  const double since = measurement_delay_count_ == 0 ? 0.0 : std::max(0.0, arrival_time - last_arrival_);
   measurement_delay_ = measurement_delay_count_ == 0
                            ? delay
-                           : measurement_delay_ + (delay - measurement_delay_) * std::min(1.0, 0.005 / p_.averaging_time_s);
+                           : measurement_delay_ + (delay - measurement_delay_) * std::min(1.0, since / p_.averaging_time_s);
   ++measurement_delay_count_;
+  last_arrival_ = arrival_time;
   if (!have_last_ || stamp <= last_stamp_) {
     if (!have_last_) {
       have_last_ = true;

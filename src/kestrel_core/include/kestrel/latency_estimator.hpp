@@ -98,6 +98,7 @@ class LatencyEstimator {
   bool have_last_{false};
   double last_stamp_{0.0};
   double measurement_delay_{0.0};  // mean arrival - stamp [s]
+  double last_arrival_{0.0};
   long measurement_delay_count_{0};
   Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};
   int used_{0};
