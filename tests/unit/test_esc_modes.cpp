@@ -181,20 +181,7 @@ TEST(EscModes, ShippedThrustModelLoadsAndBadValuesAreRefused) {
   EXPECT_DOUBLE_EQ(r.c.esc_thrust.estimator.rotor.thrust_coefficient, r.c.esc.thrust_coefficient);
   EXPECT_DOUBLE_EQ(r.c.esc_thrust.estimator.rotor.blade_lift_constant, 6.98e-4);
   const std::string text = readFile(dir + "/controllers/ardrone.yaml");
-  auto error = [&](const std::string& from, const std::string& to) {
-    std::string t = text;
-    const size_t at = t.find(from);
-    if (at == std::string::npos) return std::string("pattern not found: ") + from;
-    t.replace(at, from.size(), to);
-    TempYaml y("esc_modes", t);
-    kestrel::VehicleParams v = kestrel_config::loadVehicle(dir + "/vehicles/ardrone.yaml");
-    try {
-      kestrel_config::loadControllers(y.path, v, kestrel_config::loadLinks(dir + "/links.yaml", 1e-3), 1e-3);
-    } catch (const kestrel_config::ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
+  const auto error = vehicle_yaml::controllersRefusal;
   std::string e = error("    resistance: 1.0955949304", "    resistance: -1");
   EXPECT_NE(e.find("esc.thrust_model.resistance"), std::string::npos) << e;
   e = error("    induced_power_factor: 1.15", "    induced_power_factor: 0.2");

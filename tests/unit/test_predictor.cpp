@@ -516,26 +516,8 @@ TEST(Predictor, ImuTelemetryPredictsThroughWhatTheModelMisses) {
 
 namespace {
 
-using vehicle_yaml::readFile;
-using vehicle_yaml::TempYaml;
-
 TEST(PredictorConfig, RefusesBadFieldsNamingFieldAndLimit) {
-  const std::string dir = KESTREL_CONFIG_DIR;
-  const std::string text = readFile(dir + "/controllers/ardrone.yaml");
-  auto error = [&](const std::string& from, const std::string& to) {
-    std::string t = text;
-    const size_t at = t.find(from);
-    if (at == std::string::npos) return std::string("pattern not found: ") + from;
-    t.replace(at, from.size(), to);
-    TempYaml y("predictor_config", t);
-    const kestrel::VehicleParams v = kestrel_config::loadVehicle(dir + "/vehicles/ardrone.yaml");
-    try {
-      kestrel_config::loadControllers(y.path, v, kestrel_config::loadLinks(dir + "/links.yaml", 1e-3), 1e-3);
-    } catch (const kestrel_config::ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
+  const auto error = vehicle_yaml::controllersRefusal;
   std::string e = error("  reorder_depth: 16", "  reorder_depth: 2.5");
   EXPECT_NE(e.find("predictor.reorder_depth"), std::string::npos) << e;
   e = error("  reorder_depth: 16", "  reorder_depth: -3");

@@ -1,5 +1,6 @@
-// Test helpers for the vehicle loader: the shipped AR.Drone file with one
-// substring replaced, written to a temporary file, and the refusal text.
+// Test helpers for the vehicle and controllers loaders: the shipped AR.Drone
+// file with one substring replaced, written to a temporary file, and the
+// refusal text.
 #pragma once
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -50,6 +51,24 @@ inline std::string loadError(const std::string& text) {
     return e.what();
   }
   return "";
+}
+
+// The ConfigError text loadControllers gives for the shipped AR.Drone
+// controllers file with `from` replaced by `to`; "accepted" when it loads.
+inline std::string controllersRefusal(const std::string& from, const std::string& to) {
+  const std::string dir = KESTREL_CONFIG_DIR;
+  std::string t = readFile(dir + "/controllers/ardrone.yaml");
+  const size_t at = t.find(from);
+  if (at == std::string::npos) return std::string("pattern not found: ") + from;
+  t.replace(at, from.size(), to);
+  TempYaml y("controllers", t);
+  const kestrel::VehicleParams v = kestrel_config::loadVehicle(kVehicleFile);
+  try {
+    kestrel_config::loadControllers(y.path, v, kestrel_config::loadLinks(dir + "/links.yaml", 1e-3), 1e-3);
+  } catch (const kestrel_config::ConfigError& e) {
+    return std::string(e.what());
+  }
+  return "accepted";
 }
 
 }  // namespace vehicle_yaml
