@@ -282,6 +282,48 @@ TEST(Predictor, MeasurementOlderThanTheReorderDepthOrRepeatedIsDroppedAndCounted
   EXPECT_EQ(after.horizon, before.horizon);
 }
 
+TEST(Predictor, MissingMeasurementsAreBridgedByTheReplay) {
+  // The constant-acceleration flight above with the motion capture gone for
+  // 0.2 s (40 samples): the replay carries the prediction through the gap,
+  // the horizon grows by the gap and shrinks back when measurements return,
+  // and with a perfect model the prediction stays on the truth.
+  const double uplink = 0.020;
+  const long meas_delay = 30;
+  const PredictorParams p = params(uplink);
+  Predictor pred(p);
+  const double phi = 10.0 * M_PI / 180.0;
+  IssuedCommand cmd;
+  cmd.thrust = 1.05 * p.mass * p.gravity / std::cos(phi);
+  cmd.attitude = Quaterniond(AngleAxisd(phi, Vector3d::UnitX()));
+  const Vector3d a(0.0, -cmd.thrust / p.mass * std::sin(phi), cmd.thrust / p.mass * std::cos(phi) - p.gravity);
+  const Vector3d p0(1.0, 2.0, 1.5);
+  const long ks = 100;
+  auto truthAt = [&](long k) -> Vector3d {
+    const double n = static_cast<double>(k - ks);
+    return p0 + a * kDt * kDt * n * (n + 1.0) / 2.0;
+  };
+  double worst = 0.0, longest = 0.0, last_horizon = 0.0;
+  for (long k = 0; k <= ks + 1500; ++k) {
+    if (k % 10 == 0) {
+      cmd.stamp = tickTime(k);
+      pred.addCommand(cmd);
+    }
+    const long sample = k - meas_delay;
+    const bool gap = sample >= ks + 700 && sample < ks + 900;
+    if (sample >= ks && sample % 5 == 0 && !gap) pred.addMeasurement({tickTime(sample), truthAt(sample), cmd.attitude});
+    if (k >= ks + 500) {
+      PredictedState out;
+      ASSERT_EQ(pred.predict(tickTime(k), out), PredictorStatus::kOk) << "tick " << k;
+      worst = std::max(worst, (out.position - truthAt(k + 20)).norm());
+      longest = std::max(longest, out.horizon);
+      last_horizon = out.horizon;
+    }
+  }
+  EXPECT_LT(worst, 1e-6) << "m, predicted position vs truth at now + 20 ms, through the gap";
+  EXPECT_GT(longest, 0.2 + uplink) << "the horizon grew over the gap";
+  EXPECT_LT(last_horizon, uplink + 0.036) << "and is back to delay + uplink + one sample interval";
+}
+
 TEST(Predictor, HorizonLimit) {
   const PredictorParams p = params(0.005);  // max_horizon_s = 0.5
   ASSERT_DOUBLE_EQ(p.max_horizon_s, 0.5);
