@@ -122,30 +122,41 @@ TEST(Predictor, NoUplinkDelayMatchesReferenceIntegration) {
   EXPECT_GT((history.back().position - history.front().position).norm(), 0.5) << "the truth moved";
 }
 
+// Constant command: 10 deg roll, 5 % more than the thrust that holds height.
+// a = (T / m) R e3 - g e3 with R e3 = (0, -sin phi, cos phi):
+// a = (0, -1.05 g tan phi, 0.05 g) = (0, -1.8163, 0.4905) m/s^2. The vehicle
+// has flown this command long enough for both lags to have settled; it is at
+// rest at p0 at t_s = 0.1 s (the first measurement). Truth = closed form of
+// the model's semi-implicit Euler recursion from rest, v_n = n a dt,
+// p_n = p0 + a dt^2 n (n + 1) / 2 (it differs from the continuous
+// p0 + a t^2 / 2 by a dt t / 2, which is not what is tested).
+struct ConstantAccelerationFlight {
+  explicit ConstantAccelerationFlight(double uplink) : p(params(uplink)) {
+    const double phi = 10.0 * M_PI / 180.0;
+    cmd.thrust = 1.05 * p.mass * p.gravity / std::cos(phi);
+    cmd.attitude = Quaterniond(AngleAxisd(phi, Vector3d::UnitX()));
+    a = Vector3d(0.0, -cmd.thrust / p.mass * std::sin(phi), cmd.thrust / p.mass * std::cos(phi) - p.gravity);
+  }
+  Vector3d truthAt(long k) const {
+    const double n = static_cast<double>(k - ks);
+    return p0 + a * kDt * kDt * n * (n + 1.0) / 2.0;
+  }
+  PredictorParams p;
+  IssuedCommand cmd;
+  Vector3d a;
+  Vector3d p0{1.0, 2.0, 1.5};
+  long ks{100};
+};
+
 TEST(Predictor, PredictsToNowPlusUplinkUnderConstantAcceleration) {
   const double uplink = 0.020;
   const long meas_delay = 30;  // 30 ms
-  const PredictorParams p = params(uplink);
-  Predictor pred(p);
-  // Constant command: 10 deg roll, 5 % more than the thrust that holds height.
-  const double phi = 10.0 * M_PI / 180.0;
-  IssuedCommand cmd;
-  cmd.thrust = 1.05 * p.mass * p.gravity / std::cos(phi);
-  cmd.attitude = Quaterniond(AngleAxisd(phi, Vector3d::UnitX()));
-  // a = (T / m) R e3 - g e3 with R e3 = (0, -sin phi, cos phi):
-  // a = (0, -1.05 g tan phi, 0.05 g) = (0, -1.8163, 0.4905) m/s^2.
-  const Vector3d a(0.0, -cmd.thrust / p.mass * std::sin(phi), cmd.thrust / p.mass * std::cos(phi) - p.gravity);
-  // The vehicle has flown this command long enough for both lags to have
-  // settled; it is at rest at p0 at t_s = 0.1 s (the first measurement).
-  // Truth = closed form of the model's semi-implicit Euler recursion from
-  // rest, v_n = n a dt, p_n = p0 + a dt^2 n (n + 1) / 2 (it differs from the
-  // continuous p0 + a t^2 / 2 by a dt t / 2, which is not what is tested).
-  const Vector3d p0(1.0, 2.0, 1.5);
-  const long ks = 100;
-  auto truthAt = [&](long k) -> Vector3d {
-    const double n = static_cast<double>(k - ks);
-    return p0 + a * kDt * kDt * n * (n + 1.0) / 2.0;
-  };
+  ConstantAccelerationFlight f(uplink);
+  Predictor pred(f.p);
+  IssuedCommand& cmd = f.cmd;
+  const Vector3d a = f.a, p0 = f.p0;
+  const long ks = f.ks;
+  auto truthAt = [&](long k) { return f.truthAt(k); };
   double worst = 0.0;
   for (long k = 0; k <= ks + 2000; ++k) {
     if (k % 10 == 0) {
@@ -289,19 +300,11 @@ TEST(Predictor, MissingMeasurementsAreBridgedByTheReplay) {
   // and with a perfect model the prediction stays on the truth.
   const double uplink = 0.020;
   const long meas_delay = 30;
-  const PredictorParams p = params(uplink);
-  Predictor pred(p);
-  const double phi = 10.0 * M_PI / 180.0;
-  IssuedCommand cmd;
-  cmd.thrust = 1.05 * p.mass * p.gravity / std::cos(phi);
-  cmd.attitude = Quaterniond(AngleAxisd(phi, Vector3d::UnitX()));
-  const Vector3d a(0.0, -cmd.thrust / p.mass * std::sin(phi), cmd.thrust / p.mass * std::cos(phi) - p.gravity);
-  const Vector3d p0(1.0, 2.0, 1.5);
-  const long ks = 100;
-  auto truthAt = [&](long k) -> Vector3d {
-    const double n = static_cast<double>(k - ks);
-    return p0 + a * kDt * kDt * n * (n + 1.0) / 2.0;
-  };
+  ConstantAccelerationFlight f(uplink);
+  Predictor pred(f.p);
+  IssuedCommand& cmd = f.cmd;
+  const long ks = f.ks;
+  auto truthAt = [&](long k) { return f.truthAt(k); };
   double worst = 0.0, longest = 0.0, last_horizon = 0.0;
   for (long k = 0; k <= ks + 1500; ++k) {
     if (k % 10 == 0) {
