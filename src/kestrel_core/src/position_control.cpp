@@ -29,8 +29,8 @@ Eigen::Vector3d proportionalGain(const PdPositionParams& p) { return p.natural_f
 Eigen::Vector3d derivativeGain(const PdPositionParams& p) { return 2.0 * p.damping.cwiseProduct(p.natural_frequency); }
 }  // namespace
 
-LinearHoverPositionController::LinearHoverPositionController(const PdPositionParams& p, double mass, double gravity,
-                                                             double min_thrust, double max_thrust)
+PdPositionCore::PdPositionCore(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                               double max_thrust)
     : p_(p),
       mass_(mass),
       gravity_(gravity),
@@ -39,11 +39,22 @@ LinearHoverPositionController::LinearHoverPositionController(const PdPositionPar
       kp_(proportionalGain(p)),
       kd_(derivativeGain(p)) {}
 
+Eigen::Vector3d PdPositionCore::demand(const PositionEstimate& x, const PositionReference& ref) const {
+  Eigen::Vector3d a = kp_.cwiseProduct(ref.position - x.position) + kd_.cwiseProduct(ref.velocity - x.velocity) +
+                      ref.acceleration + p_.integral_gain.cwiseProduct(integral_);
+  if (p_.disturbance_compensation) a -= x.external_acceleration;
+  return a;
+}
+
+void PdPositionCore::integrate(const Eigen::Vector3d& e, double dt, const bool held[3]) {
+  for (int i = 0; i < 3; ++i)
+    if (!held[i] && p_.integral_gain[i] > 0.0)
+      integral_[i] = std::clamp(integral_[i] + e[i] * dt, -p_.integral_limit[i], p_.integral_limit[i]);
+}
+
 ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
   const Eigen::Vector3d e = ref.position - x.position;
-  Eigen::Vector3d a = kp_.cwiseProduct(e) + kd_.cwiseProduct(ref.velocity - x.velocity) + ref.acceleration +
-                      p_.integral_gain.cwiseProduct(integral_);
-  if (p_.disturbance_compensation) a -= x.external_acceleration;
+  Eigen::Vector3d a = demand(x, ref);
   a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
   // Seed 001 eq. 3.4: small-angle roll and pitch for the horizontal command.
   const double s = std::sin(ref.yaw), c = std::cos(ref.yaw);
@@ -55,9 +66,8 @@ ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, c
                                     Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
                                     Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
   out.acceleration_cmd = a;
-  for (int i = 0; i < 3; ++i)
-    if (p_.integral_gain[i] > 0.0)
-      integral_[i] = std::clamp(integral_[i] + e[i] * dt, -p_.integral_limit[i], p_.integral_limit[i]);
+  const bool held[3] = {false, false, false};
+  integrate(e, dt, held);
   return out;
 }
 
@@ -91,21 +101,9 @@ void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Ve
   alpha = (ep + em) / (h * h);
 }
 
-PdPositionController::PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust,
-                                           double max_thrust)
-    : p_(p),
-      mass_(mass),
-      gravity_(gravity),
-      min_thrust_(min_thrust),
-      max_thrust_(max_thrust),
-      kp_(proportionalGain(p)),
-      kd_(derivativeGain(p)) {}
-
 ThrustCommand PdPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
   const Eigen::Vector3d e = ref.position - x.position;
-  Eigen::Vector3d a = kp_.cwiseProduct(e) + kd_.cwiseProduct(ref.velocity - x.velocity) + ref.acceleration +
-                      p_.integral_gain.cwiseProduct(integral_);
-  if (p_.disturbance_compensation) a -= x.external_acceleration;
+  Eigen::Vector3d a = demand(x, ref);
   const Eigen::Vector3d unlimited = a;
   a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
   // Horizontal limit from the acceleration bound and from the tilt bound
@@ -128,12 +126,12 @@ ThrustCommand PdPositionController::update(const PositionEstimate& x, const Posi
   out.acceleration_cmd = f / mass_ - Eigen::Vector3d(0.0, 0.0, gravity_);
   // Anti-windup: an axis held at a limit does not integrate further in the
   // direction that pushes it there.
+  bool held[3];
   for (int i = 0; i < 3; ++i) {
     const double cut = unlimited[i] - out.acceleration_cmd[i];
-    const bool held = std::abs(cut) > 1e-9 && (cut > 0.0) == (e[i] > 0.0);
-    if (!held && p_.integral_gain[i] > 0.0)
-      integral_[i] = std::clamp(integral_[i] + e[i] * dt, -p_.integral_limit[i], p_.integral_limit[i]);
+    held[i] = std::abs(cut) > 1e-9 && (cut > 0.0) == (e[i] > 0.0);
   }
+  integrate(e, dt, held);
   if (p_.flatness_feed_forward) {
     // The attitude the plan calls for carries the compensated disturbance
     // too (at 50 degrees of tilt in a crosswind it is most of the attitude).

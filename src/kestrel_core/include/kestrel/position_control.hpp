@@ -95,15 +95,21 @@ class PositionLaw {
   virtual void reset() {}
 };
 
-class PdPositionController : public PositionLaw {
+// What both PD laws share: gains kp = wn^2, kd = 2 zeta wn per axis, the
+// integral state, and the commanded acceleration before any limit,
+// a = kp e + kd e_dot + a_ref + Ki int(e) (- the estimated disturbance).
+class PdPositionCore : public PositionLaw {
  public:
-  PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust);
-
-  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
   void reset() override { integral_.setZero(); }
   const Eigen::Vector3d& integral() const { return integral_; }
 
- private:
+ protected:
+  PdPositionCore(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust);
+  Eigen::Vector3d demand(const PositionEstimate& x, const PositionReference& ref) const;
+  // Integral of the error on the axes with a gain, clamped to the limit,
+  // except where `held` (anti-windup).
+  void integrate(const Eigen::Vector3d& e, double dt, const bool held[3]);
+
   PdPositionParams p_;
   double mass_;
   double gravity_;
@@ -114,21 +120,22 @@ class PdPositionController : public PositionLaw {
   Eigen::Vector3d integral_{Eigen::Vector3d::Zero()};
 };
 
+class PdPositionController : public PdPositionCore {
+ public:
+  PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust)
+      : PdPositionCore(p, mass, gravity, min_thrust, max_thrust) {}
+  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
+};
+
 // Seed 000 / seed 001's linearised hover law: the same PD (and integral)
 // on the position error, then roll and pitch from the horizontal command at
 // small angles and the collective from the vertical one, tilt clamped.
-class LinearHoverPositionController : public PositionLaw {
+class LinearHoverPositionController : public PdPositionCore {
  public:
   LinearHoverPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust,
-                                double max_thrust);
+                                double max_thrust)
+      : PdPositionCore(p, mass, gravity, min_thrust, max_thrust) {}
   ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
-  void reset() override { integral_.setZero(); }
-
- private:
-  PdPositionParams p_;
-  double mass_, gravity_, min_thrust_, max_thrust_;
-  Eigen::Vector3d kp_, kd_;
-  Eigen::Vector3d integral_{Eigen::Vector3d::Zero()};
 };
 
 std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double mass, double gravity, double min_thrust,
