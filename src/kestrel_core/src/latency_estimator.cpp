@@ -23,7 +23,6 @@ LatencyEstimator::LatencyEstimator(const LatencyEstimatorParams& p)
   const size_t n = static_cast<size_t>(std::lround(p.max_delay_s / p.dt)) + 200;
   velocity_.assign(n, Eigen::Vector2d::Zero());
   velocity_time_.assign(n, 0.0);
-  hp_model_.assign(candidates_, HighPass{});
   s_mc_.assign(candidates_, 0.0);
   s_cc_.assign(candidates_, 0.0);
   cost_.assign(candidates_, 0.0);
@@ -44,7 +43,10 @@ void LatencyEstimator::tick(double t) {
   const Eigen::Vector3d a = response_.step(state_, &command_);
   v_model_ += a.head<2>() * p_.dt;
   t_ = t;
-  velocity_[head_] = v_model_;
+  // Kept high-passed (the same two stages as the measurement's): the filter
+  // is linear and time-invariant, so the high-passed velocity delayed by a
+  // candidate is the delayed high-passed velocity, one filter for all.
+  velocity_[head_] = hp_model_.apply(v_model_, p_.dt, p_.highpass_time_constant_s);
   velocity_time_[head_] = t;
   head_ = (head_ + 1) % velocity_.size();
   filled_ = std::min(filled_ + 1, velocity_.size());
@@ -64,10 +66,16 @@ Eigen::Vector2d LatencyEstimator::modelledVelocityAt(double t) const {
   return (1.0 - f) * v0 + f * v1;
 }
 
-// Two first-order high-pass stages: y = a (y_prev + x - x_prev).
-Eigen::Vector2d LatencyEstimator::HighPass::apply(const Eigen::Vector2d& x, double a) {
-  const Eigen::Vector2d y1 = a * (out1 + x - in);
-  const Eigen::Vector2d y2 = a * (out2 + y1 - out1);
+// Two first-order high-pass stages, each tau s / (tau s + 1) discretised by
+// the bilinear (Tustin) map: y = a y_prev + b (x - x_prev), a = (2 tau - T) /
+// (2 tau + T), b = 2 tau / (2 tau + T). Unlike the backward difference it
+// adds no half-sample delay, so the measurement's filter (T = the 5 ms
+// motion-capture interval) and the model's (T = one tick) have the same
+// phase to O((w T)^2): a difference there would read as latency.
+Eigen::Vector2d LatencyEstimator::HighPass::apply(const Eigen::Vector2d& x, double T, double tau) {
+  const double a = (2.0 * tau - T) / (2.0 * tau + T), b = 2.0 * tau / (2.0 * tau + T);
+  const Eigen::Vector2d y1 = a * out1 + b * (x - in);
+  const Eigen::Vector2d y2 = a * out2 + b * (y1 - out1);
   in = x;
   out1 = y1;
   out2 = y2;
@@ -103,16 +111,36 @@ void LatencyEstimator::addMeasurement(double arrival_time, double stamp, const E
   last_position_ = position;
   // Not before the model has the history every candidate needs.
   if (!has_command_ || static_cast<double>(filled_) * p_.dt < p_.max_delay_s + interval + 0.01) return;
-  const double a_hp = p_.highpass_time_constant_s / (p_.highpass_time_constant_s + interval);
   const double forget = std::exp(-interval / p_.averaging_time_s);
   weight_ = forget * weight_ + 1.0;
-  const Eigen::Vector2d m = hp_meas_.apply(v_meas, a_hp);
+  const Eigen::Vector2d m = hp_meas_.apply(v_meas, interval, p_.highpass_time_constant_s);
   s_mm_ = forget * s_mm_ + m.squaredNorm();
-  for (int c = 0; c < candidates_; ++c) {
-    const Eigen::Vector2d v = hp_model_[c].apply(modelledVelocityAt(mid - c * p_.resolution_s), a_hp);
-    s_mc_[c] = forget * s_mc_[c] + m.dot(v);
-    s_cc_[c] = forget * s_cc_[c] + v.squaredNorm();
-    cost_[c] = s_cc_[c] > 0.0 ? s_mm_ - s_mc_[c] * s_mc_[c] / s_cc_[c] : s_mm_;
+  const double step = p_.resolution_s / p_.dt;
+  const long ticks_per_candidate = std::lround(step);
+  const double back = (t_ - mid) / p_.dt;
+  const long span = static_cast<long>(std::floor(back)) + (candidates_ - 1) * ticks_per_candidate + 1;
+  if (std::abs(step - static_cast<double>(ticks_per_candidate)) < 1e-9 && back >= 0.0 &&
+      span < static_cast<long>(filled_)) {
+    // Candidates a whole number of ticks apart: the same interpolation
+    // weight for all, walking back through the ring buffer.
+    const size_t n = velocity_.size();
+    const long i0 = static_cast<long>(std::floor(back));
+    const double f = back - static_cast<double>(i0);
+    size_t at = (head_ + n - 1 - static_cast<size_t>(i0) % n) % n;  // the sample i0 ticks before the newest
+    const size_t stride = static_cast<size_t>(ticks_per_candidate) % n;
+    for (int c = 0; c < candidates_; ++c) {
+      const size_t before = at == 0 ? n - 1 : at - 1;
+      const Eigen::Vector2d v = (1.0 - f) * velocity_[at] + f * velocity_[before];
+      s_mc_[c] = forget * s_mc_[c] + m.dot(v);
+      s_cc_[c] = forget * s_cc_[c] + v.squaredNorm();
+      at = at >= stride ? at - stride : at + n - stride;
+    }
+  } else {
+    for (int c = 0; c < candidates_; ++c) {
+      const Eigen::Vector2d v = modelledVelocityAt(mid - c * p_.resolution_s);
+      s_mc_[c] = forget * s_mc_[c] + m.dot(v);
+      s_cc_[c] = forget * s_cc_[c] + v.squaredNorm();
+    }
   }
   ++used_;
 }
@@ -120,6 +148,8 @@ void LatencyEstimator::addMeasurement(double arrival_time, double stamp, const E
 bool LatencyEstimator::estimate(double& delay_s) const {
   // A few high-pass time constants of data first (the filters' start-up).
   if (weight_ <= 0.0 || used_ < 50) return false;
+  // The residual after the best gain per candidate, S_mm - S_mc^2 / S_cc.
+  for (int c = 0; c < candidates_; ++c) cost_[c] = s_cc_[c] > 0.0 ? s_mm_ - s_mc_[c] * s_mc_[c] / s_cc_[c] : s_mm_;
   const auto it = std::min_element(cost_.begin(), cost_.end());
   const int i = static_cast<int>(it - cost_.begin());
   double mean = 0.0;

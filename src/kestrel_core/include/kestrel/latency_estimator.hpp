@@ -76,24 +76,24 @@ class LatencyEstimator {
   ResponseCommand command_;
   ResponseState state_;
   bool has_command_{false};
-  // Modelled horizontal velocity at every tick (ring buffer).
+  // Modelled horizontal velocity at every tick, high-passed (ring buffer).
   std::vector<Eigen::Vector2d> velocity_;
   std::vector<double> velocity_time_;
   size_t head_{0};
   size_t filled_{0};
   Eigen::Vector2d v_model_{Eigen::Vector2d::Zero()};
   double t_{0.0};
-  // High-pass states (two first-order stages, 2 axes): the measurement's,
-  // and each candidate's delayed model velocity; the sums of products.
+  // High-pass states (two first-order stages, 2 axes): the measurement's
+  // and the modelled velocity's; the sums of products per candidate.
   struct HighPass {
     Eigen::Vector2d in{Eigen::Vector2d::Zero()}, out1{Eigen::Vector2d::Zero()}, out2{Eigen::Vector2d::Zero()};
-    Eigen::Vector2d apply(const Eigen::Vector2d& x, double a);
+    Eigen::Vector2d apply(const Eigen::Vector2d& x, double T, double tau);
   };
   HighPass hp_meas_;
-  std::vector<HighPass> hp_model_;
+  HighPass hp_model_;
   double s_mm_{0.0};
   std::vector<double> s_mc_, s_cc_;
-  std::vector<double> cost_;
+  mutable std::vector<double> cost_;  // filled by estimate()
   double weight_{0.0};
   bool have_last_{false};
   double last_stamp_{0.0};
