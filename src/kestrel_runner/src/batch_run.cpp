@@ -47,7 +47,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   // Mean total latency (uniform jitter adds half its width on average).
   const double configured_latency =
       s.chain.mocap.delay_s + 0.5 * s.chain.mocap.delay_jitter_s + s.chain.uplink_delay_s + 0.5 * s.chain.uplink_jitter_s;
-  double trajectory_start = -1.0, latency_error = 0.0;
+  double trajectory_start = -1.0, latency_error = 0.0, latency = std::nan("");
   bool latency_judged = false;
   const auto t0 = Clock::now();
   while (chain.sim().tick() < last_tick) {
@@ -70,10 +70,11 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
       if (trajectory_start < 0.0) trajectory_start = t;
     }
     // The latency estimate, judged from 5 s into the trajectory to its end.
-    double latency = std::nan("");
-    if (tick % 100 == 0 || log) {
+    // (Sampled every 0.1 s, as the predictor node publishes it; the log
+    // holds the last sample.)
+    if (tick % 100 == 0) {
       if (!chain.predictor().latencyEstimate(latency)) latency = std::nan("");
-      if (tick % 100 == 0 && flying_trajectory && t >= trajectory_start + 5.0) {
+      if (flying_trajectory && t >= trajectory_start + 5.0) {
         if (std::isfinite(latency)) latency_error = std::max(latency_error, std::abs(latency - configured_latency));
         else ++result.latency_estimate_missing;
         latency_judged = true;
