@@ -26,6 +26,17 @@ class FlightClient {
     odom_sub_ = nh_.subscribe("ground_truth/odometry", 1000, &FlightClient::onOdometry, this);
     rotor_sub_ = nh_.subscribe("rotor_speeds", 100, &FlightClient::onRotors, this);
   }
+  // The spinner threads may be inside a callback when the client goes: shut
+  // the subscriptions down first (that waits for running callbacks), before
+  // the members they write are destroyed (seen once as a double free at the
+  // end of the estop test).
+  ~FlightClient() {
+    status_sub_.shutdown();
+    odom_sub_.shutdown();
+    rotor_sub_.shutdown();
+  }
+  FlightClient(const FlightClient&) = delete;
+  FlightClient& operator=(const FlightClient&) = delete;
 
   // Waits (sim time) until pred() holds; false after sim_timeout or 120 s wall.
   bool waitFor(const std::function<bool()>& pred, double sim_timeout) {
