@@ -9,14 +9,18 @@
 // then, with predictor/set_compensation off, the same legs again.
 // With ~report_file set, writes the figures as JSON.
 #include <geometry_msgs/Point.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <kestrel_msgs/FlightStatus.h>
+#include <visualization_msgs/MarkerArray.h>
 #include <kestrel_msgs/StartTrajectory.h>
 #include <std_srvs/SetBool.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "flight_client.hpp"
@@ -139,7 +143,83 @@ TEST_F(Latency, B_WithoutItTheSameLegsAreMeasurablyWorse) {
             << without_predictor.rmse_m << " m" << std::endl;
 }
 
-TEST_F(Latency, C_Land) {
+TEST_F(Latency, C_TheDelayedMeasurementAndTheHorizonAreDrawn) {
+  // What rviz shows beside the truth, over one more leg with the
+  // compensation back on: mocap/pose is the truth of its time stamp (25 ms
+  // old when it arrives, not the present pose), and the horizon markers are
+  // an arrow from the newest delayed measurement to the prediction,
+  // labelled with the horizon (25 ms measurement + 25 ms uplink, plus up to
+  // one 5 ms sample interval).
+  std_srvs::SetBool on;
+  on.request.data = true;
+  ASSERT_TRUE(client->callService("predictor/set_compensation", on));
+  ASSERT_TRUE(client->waitSim(1.0));
+  std::mutex lock;
+  std::vector<ReferenceSample> poses;
+  visualization_msgs::MarkerArray horizon;
+  bool have_horizon = false;
+  ros::Subscriber pose_sub = client->nh().subscribe<geometry_msgs::PoseStamped>(
+      "mocap/pose", 1000, [&](const geometry_msgs::PoseStamped::ConstPtr& p) {
+        std::lock_guard<std::mutex> l(lock);
+        poses.push_back({p->header.stamp.toSec(), Eigen::Vector3d(p->pose.position.x, p->pose.position.y, p->pose.position.z)});
+      });
+  ros::Subscriber horizon_sub = client->nh().subscribe<visualization_msgs::MarkerArray>(
+      "estimate/horizon_markers", 10, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(lock);
+        horizon = *m;
+        have_horizon = true;
+      });
+  const double start = ros::Time::now().toSec();
+  kestrel_msgs::StartTrajectory leg;
+  leg.request.type = "quintic";
+  leg.request.duration = 2.5;
+  leg.request.waypoints = {point(Eigen::Vector3d(0.0, 0.0, 1.0)), point(Eigen::Vector3d(1.0, 0.0, 1.0))};
+  ASSERT_TRUE(client->callService("start_trajectory", leg));
+  ASSERT_TRUE(leg.response.accepted) << leg.response.message;
+  ASSERT_TRUE(client->waitSim(3.0));
+  pose_sub.shutdown();
+  horizon_sub.shutdown();
+  const std::vector<kestrel::TrajectorySample> truth = client->samplesSince(start - 1.0);
+  auto truthAt = [&](double t, Eigen::Vector3d& p) {
+    auto it = std::lower_bound(truth.begin(), truth.end(), t,
+                               [](const kestrel::TrajectorySample& s, double x) { return s.t < x; });
+    if (it == truth.begin() || it == truth.end()) return false;
+    const double w = it->t > (it - 1)->t ? (t - (it - 1)->t) / (it->t - (it - 1)->t) : 0.0;
+    p = (1.0 - w) * (it - 1)->position + w * it->position;
+    return true;
+  };
+  std::lock_guard<std::mutex> l(lock);
+  double at_stamp = 0.0, at_arrival = 0.0;
+  int n = 0;
+  for (const ReferenceSample& m : poses) {
+    Eigen::Vector3d then, arrived;
+    if (!truthAt(m.t, then) || !truthAt(m.t + 0.025, arrived)) continue;
+    at_stamp += (m.position - then).norm();
+    at_arrival += (m.position - arrived).norm();
+    ++n;
+  }
+  ASSERT_GT(n, 100) << "mocap/pose samples over the leg";
+  at_stamp /= n;
+  at_arrival /= n;
+  EXPECT_LT(at_stamp, 0.001) << "mean distance of mocap/pose from the truth at its stamp [m]";
+  EXPECT_GT(at_arrival, 5.0 * at_stamp) << "it must be the delayed pose: mean distance from the truth 25 ms later "
+                                        << at_arrival << " m";
+  std::cout << "mocap/pose over a leg: " << at_stamp * 1e3 << " mm from the truth at its stamp, " << at_arrival * 1e3
+            << " mm from the truth 25 ms later" << std::endl;
+  ASSERT_TRUE(have_horizon) << "no estimate/horizon_markers";
+  ASSERT_EQ(horizon.markers.size(), 2u);
+  EXPECT_EQ(horizon.markers[0].type, visualization_msgs::Marker::ARROW);
+  EXPECT_EQ(horizon.markers[0].points.size(), 2u);
+  const std::string label = horizon.markers[1].text;
+  const size_t at = label.find("horizon ");
+  ASSERT_NE(at, std::string::npos) << label;
+  const double ms = std::stod(label.substr(at + 8));
+  EXPECT_GE(ms, 50.0) << label;
+  EXPECT_LE(ms, 56.0) << label;
+  std::cout << "horizon label: " << label << std::endl;
+}
+
+TEST_F(Latency, D_Land) {
   const auto r = client->trigger("land");
   EXPECT_TRUE(r.success) << r.message;
   EXPECT_TRUE(client->waitState("landed", 30.0)) << "expected landed, got " << client->state();
