@@ -26,11 +26,13 @@ position:                     # PD + gravity compensation (offboard)
   flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude (seed 004)
   # Disturbance observer: cancel the predictor's model-error estimate (its
   # alpha-beta-gamma acceleration state: wind, mass or thrust error),
-  # low-passed with the time constant. Off here: with 0.5 mm motion-capture
-  # noise it triples the rotor-thrust jitter in hover (full_stack: 0.13 N
-  # vs 0.044 N sd at 0.3 s); the seed 001 benchmarks switch it on.
-  disturbance_compensation: false
-  disturbance_time_constant: 0.05   # [s]
+  # low-passed with the time constant. On: hovering in a steady 3 m/s
+  # crosswind (steady_wind_hover.yaml, 0.5 mm motion-capture noise) the
+  # vehicle holds 15 mm mean error instead of drifting 430 mm downwind (the
+  # drag over kp), at 11 % more rotor-thrust jitter (0.050 vs 0.045 N sd)
+  # with the 0.4 s low-pass (0.05 s: about twice the jitter).
+  disturbance_compensation: true
+  disturbance_time_constant: 0.4    # [s]
   # The estimate lags a changing disturbance (observer ramp lag beta T / gamma
   # = 30 ms at 200 Hz, the low-pass, the 10 ms motion-capture delay, the
   # uplink): it is extrapolated along its rate (low-passed with the second

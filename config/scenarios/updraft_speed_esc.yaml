@@ -14,6 +14,9 @@ scenario:
   aerodynamics: {axial_inflow: true}
   esc_mode: speed
   esc_calibration: static_thrust_test
+  # The ESC comparison: the position loop's disturbance observer would take
+  # the updraft out above the ESC (both modes alike), so it is off here.
+  position: {disturbance_compensation: false}
   wind:
     step: [0.0, 0.0, 2.0]
     step_time_s: 8.0

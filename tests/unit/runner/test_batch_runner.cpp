@@ -235,3 +235,57 @@ TEST(Batch, ImuTelemetryCutsTheGustPeak) {
 }
 
 }  // namespace
+
+namespace {
+
+struct HoldFigures {
+  double mean_error_m{0.0};
+  double thrust_sd_n{0.0};
+};
+
+// Mean distance from the reference and the standard deviation of rotor 0's
+// thrust setpoint over 15-30 s of steady_wind_hover.yaml.
+HoldFigures holdInSteadyWind(bool compensate) {
+  kestrel_config::Scenario s =
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/steady_wind_hover.yaml");
+  s.chain.position.disturbance_compensation = compensate;
+  kestrel::InProcessChain chain(s.chain);
+  chain.position().setMission(*s.mission);
+  double sum = 0.0, sum_t = 0.0, sum_t2 = 0.0;
+  int n = 0;
+  for (int k = 0; k < 30000; ++k) {
+    chain.step();
+    const double t = chain.sim().time();
+    if (t < 15.0) continue;
+    sum += (chain.sim().state().position - chain.position().supervisor().reference().position).norm();
+    const double thrust = chain.thrustSetpoint().thrust[0];
+    sum_t += thrust;
+    sum_t2 += thrust * thrust;
+    ++n;
+  }
+  HoldFigures f;
+  f.mean_error_m = sum / n;
+  f.thrust_sd_n = std::sqrt(std::max(0.0, sum_t2 / n - (sum_t / n) * (sum_t / n)));
+  return f;
+}
+
+TEST(Batch, ShippedControllersHoldStationInASteadyCrosswind) {
+  // The shipped controllers file flies the disturbance observer: hovering
+  // in a steady 3 m/s crosswind with turbulence and 0.5 mm motion-capture
+  // noise, the vehicle stays near its reference; without the observer the
+  // drag over kp pushes it tens of centimetres downwind. The price is a
+  // little more rotor-thrust jitter.
+  const kestrel_config::Scenario s =
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/steady_wind_hover.yaml");
+  ASSERT_TRUE(s.chain.position.disturbance_compensation) << "the shipped controllers switch the observer on";
+  const HoldFigures on = holdInSteadyWind(true), off = holdInSteadyWind(false);
+  EXPECT_LT(on.mean_error_m, 0.03) << "mean error in the crosswind with the observer [m]";
+  EXPECT_GT(off.mean_error_m, 10.0 * on.mean_error_m) << "without it: " << off.mean_error_m << " m";
+  EXPECT_LT(on.thrust_sd_n, 1.3 * off.thrust_sd_n)
+      << "rotor thrust sd with the observer " << on.thrust_sd_n << " N, without " << off.thrust_sd_n << " N";
+  std::cout << "steady crosswind hover: mean error " << on.mean_error_m * 1e3 << " mm with the observer, "
+            << off.mean_error_m * 1e3 << " mm without; thrust sd " << on.thrust_sd_n << " vs " << off.thrust_sd_n << " N"
+            << std::endl;
+}
+
+}  // namespace
