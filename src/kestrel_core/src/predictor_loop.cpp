@@ -8,6 +8,15 @@ void PredictorLoop::addCommand(const AttitudeSetpoint& sp) {
   c.thrust = sp.armed ? sp.thrust : 0.0;
   c.attitude = sp.attitude;
   c.angular_velocity = sp.armed ? sp.angular_velocity : Eigen::Vector3d::Zero();
+  // The position loop holds its command between updates (100 Hz) and it is
+  // handed on every tick: a repeat of the last one changes nothing the
+  // replay or the estimator does (the earlier entry acts on), so it is not
+  // stored again.
+  if (has_last_ && c.thrust == last_command_.thrust && c.attitude.coeffs() == last_command_.attitude.coeffs() &&
+      c.angular_velocity == last_command_.angular_velocity && c.stamp >= last_command_.stamp)
+    return;
+  last_command_ = c;
+  has_last_ = true;
   predictor_.addCommand(c);
   latency_.setCommand(c.thrust, c.attitude, c.angular_velocity);
 }

@@ -32,6 +32,8 @@ class PredictorLoop {
   LatencyEstimator latency_;
   PredictorStatus status_{PredictorStatus::kNoMeasurement};
   std::optional<PoseMeasurement> last_;  // forwarded to the vehicle's estimator
+  IssuedCommand last_command_;
+  bool has_last_{false};
 };
 
 }  // namespace kestrel
