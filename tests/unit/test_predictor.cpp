@@ -413,10 +413,11 @@ namespace {
 // sampled at 200 Hz with a 5 % thrust-scale error: the estimate is the sum.
 double estimatedLatency(double uplink, double measurement, double duration, bool& ok) {
   kestrel::LatencyEstimatorParams p;
-  p.dt = kDt;
-  p.mass = 0.335;
+  p.response.dt = kDt;
+  p.response.mass = 0.335;
   kestrel::LatencyEstimator est(p);
-  const double k_t = 1.0 - std::exp(-kDt / p.thrust_time_constant), k_a = 1.0 - std::exp(-kDt / p.attitude_time_constant);
+  const double k_t = 1.0 - std::exp(-kDt / p.response.thrust_time_constant),
+               k_a = 1.0 - std::exp(-kDt / p.response.attitude_time_constant);
   std::deque<std::pair<double, Quaterniond>> uplinked;  // commands in flight
   std::deque<std::tuple<double, double, Vector3d>> measured;  // positions in flight: arrival, stamp
   double thrust = 0.335 * 9.81;
@@ -438,7 +439,7 @@ double estimatedLatency(double uplink, double measurement, double duration, bool
                            .vec() * 2.0;
     est.setCommand(0.335 * 9.81, cmd, w);
     est.tick(t);
-    const Vector3d lead = w * p.attitude_time_constant;
+    const Vector3d lead = w * p.response.attitude_time_constant;
     uplinked.emplace_back(t + uplink, lead.norm() > 0.0 ? Quaterniond(cmd * AngleAxisd(lead.norm(), lead.normalized())) : cmd);
     while (!uplinked.empty() && uplinked.front().first <= t + 1e-9) {
       att_cmd = uplinked.front().second;
@@ -473,7 +474,7 @@ TEST(LatencyEstimator, FindsTheTotalDelayOfTheCommandResponse) {
 
 TEST(LatencyEstimator, NoEstimateWithoutExcitation) {
   kestrel::LatencyEstimatorParams p;
-  p.dt = kDt;
+  p.response.dt = kDt;
   kestrel::LatencyEstimator est(p);
   for (long k = 0; k <= 10000; ++k) {  // 10 s of hover: nothing to match
     est.setCommand(9.81, Quaterniond::Identity());

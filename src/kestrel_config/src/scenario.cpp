@@ -182,7 +182,7 @@ Scenario loadScenario(const std::string& path) {
     chk.inRange("latency.uplink_delay_s", c.uplink_delay_s, 0.0, 1.0);
     chk.inRange("latency.uplink_delay_jitter_s", c.uplink_jitter_s, 0.0, 1.0);
     chk.inRange("latency.telemetry_delay_s", c.telemetry_delay_s, dt, 1.0);
-    c.predictor.uplink_delay_s = c.uplink_delay_s + 0.5 * c.uplink_jitter_s;
+    c.predictor.uplink_delay_s = c.meanUplinkDelay();
   }
   if (r.has(sc, "predictor")) {
     // Latency compensation on or off, and the onboard IMU as telemetry.

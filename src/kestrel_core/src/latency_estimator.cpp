@@ -6,23 +6,21 @@
 namespace kestrel {
 
 void LatencyEstimatorParams::validate(ParamCheck& check) const {
-  check.inRange("latency_estimator.dt", dt, 1e-5, 0.02);
   check.inRange("latency_estimator.max_delay_s", max_delay_s, 0.001, 2.0);
-  check.inRange("latency_estimator.resolution_s", resolution_s, dt, max_delay_s);
+  check.inRange("latency_estimator.resolution_s", resolution_s, response.dt, max_delay_s);
   check.positive("latency_estimator.highpass_time_constant_s", highpass_time_constant_s);
   check.positive("latency_estimator.averaging_time_s", averaging_time_s);
   check.inRange("latency_estimator.min_contrast", min_contrast, 0.0, 1.0);
-  response().validate(check, "latency_estimator");
+  response.validate(check, "latency_estimator");
 }
 
 LatencyEstimator::LatencyEstimator(const LatencyEstimatorParams& p)
     : p_(p),
       candidates_(static_cast<int>(std::lround(p.max_delay_s / p.resolution_s)) + 1),
-      response_(p.response()) {
+      response_(p.response) {
   // History: the longest candidate plus two measurement intervals of slack.
-  const size_t n = static_cast<size_t>(std::lround(p.max_delay_s / p.dt)) + 200;
+  const size_t n = static_cast<size_t>(std::lround(p.max_delay_s / p.response.dt)) + 200;
   velocity_.assign(n, Eigen::Vector2d::Zero());
-  velocity_time_.assign(n, 0.0);
   s_mc_.assign(candidates_, 0.0);
   s_cc_.assign(candidates_, 0.0);
   cost_.assign(candidates_, 0.0);
@@ -41,20 +39,19 @@ void LatencyEstimator::setCommand(double thrust, const Eigen::Quaterniond& attit
 void LatencyEstimator::tick(double t) {
   // The predictor's response model, without the delay.
   const Eigen::Vector3d a = response_.step(state_, &command_);
-  v_model_ += a.head<2>() * p_.dt;
+  v_model_ += a.head<2>() * p_.response.dt;
   t_ = t;
   // Kept high-passed (the same two stages as the measurement's): the filter
   // is linear and time-invariant, so the high-passed velocity delayed by a
   // candidate is the delayed high-passed velocity, one filter for all.
-  velocity_[head_] = hp_model_.apply(v_model_, p_.dt, p_.highpass_time_constant_s);
-  velocity_time_[head_] = t;
+  velocity_[head_] = hp_model_.apply(v_model_, p_.response.dt, p_.highpass_time_constant_s);
   head_ = (head_ + 1) % velocity_.size();
   filled_ = std::min(filled_ + 1, velocity_.size());
 }
 
 Eigen::Vector2d LatencyEstimator::modelledVelocityAt(double t) const {
   // Ticks are evenly spaced: index from the newest, linear interpolation.
-  const double back = (t_ - t) / p_.dt;
+  const double back = (t_ - t) / p_.response.dt;
   const double max_back = static_cast<double>(filled_) - 1.0;
   const double b = std::clamp(back, 0.0, max_back);
   const size_t i0 = static_cast<size_t>(std::floor(b));
@@ -110,14 +107,14 @@ void LatencyEstimator::addMeasurement(double arrival_time, double stamp, const E
   last_stamp_ = stamp;
   last_position_ = position;
   // Not before the model has the history every candidate needs.
-  if (!has_command_ || static_cast<double>(filled_) * p_.dt < p_.max_delay_s + interval + 0.01) return;
+  if (!has_command_ || static_cast<double>(filled_) * p_.response.dt < p_.max_delay_s + interval + 0.01) return;
   const double forget = std::exp(-interval / p_.averaging_time_s);
   weight_ = forget * weight_ + 1.0;
   const Eigen::Vector2d m = hp_meas_.apply(v_meas, interval, p_.highpass_time_constant_s);
   s_mm_ = forget * s_mm_ + m.squaredNorm();
-  const double step = p_.resolution_s / p_.dt;
+  const double step = p_.resolution_s / p_.response.dt;
   const long ticks_per_candidate = std::lround(step);
-  const double back = (t_ - mid) / p_.dt;
+  const double back = (t_ - mid) / p_.response.dt;
   const long span = static_cast<long>(std::floor(back)) + (candidates_ - 1) * ticks_per_candidate + 1;
   if (std::abs(step - static_cast<double>(ticks_per_candidate)) < 1e-9 && back >= 0.0 &&
       span < static_cast<long>(filled_)) {

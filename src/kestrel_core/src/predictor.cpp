@@ -18,7 +18,8 @@ void PredictorParams::validate(ParamCheck& check) const {
   check.finite("predictor.ground_height", ground_height);
 }
 
-Predictor::Predictor(const PredictorParams& p) : p_(p), response_(p.response()) {
+Predictor::Predictor(const PredictorParams& p)
+    : p_(p), response_(p.response()), history_(static_cast<size_t>(std::max(0, p.reorder_depth))) {
   refuse_.reserve(static_cast<size_t>(std::max(0, p.reorder_depth)) + 1);
 }
 
@@ -124,10 +125,7 @@ void Predictor::addImu(const ImuSample& sample) {
 
 // Fuse one measurement newer than the fused state.
 void Predictor::fuse(const PoseMeasurement& m) {
-  if (p_.reorder_depth > 0) {
-    history_.push_back(Fusion{fused_, m});
-    while (static_cast<int>(history_.size()) > p_.reorder_depth) history_.pop_front();
-  }
+  history_.push_back(Fusion{fused_, m});  // the oldest goes when full
   const double interval = m.stamp - fused_.stamp;
   ModelState s = fused_;
   propagate(s, m.stamp, true);
@@ -171,7 +169,7 @@ void Predictor::addMeasurement(const PoseMeasurement& m) {
     refuse_.push_back(m);
     for (size_t k = i; k < history_.size(); ++k) refuse_.push_back(history_[k].measurement);
     fused_ = history_[i].before;
-    history_.erase(history_.begin() + static_cast<long>(i), history_.end());
+    history_.truncate(i);
     for (const PoseMeasurement& r : refuse_) fuse(r);
   }
   cache_valid_ = false;

@@ -23,11 +23,7 @@ void PredictorLoop::addCommand(const AttitudeSetpoint& sp) {
 
 LatencyEstimatorParams PredictorLoop::latencyParams(const PredictorParams& p) {
   LatencyEstimatorParams l;
-  l.dt = p.dt;
-  l.thrust_time_constant = p.thrust_time_constant;
-  l.attitude_time_constant = p.attitude_time_constant;
-  l.attitude_feedforward_lag = p.attitude_feedforward_lag;
-  l.mass = p.mass;
+  l.response = p.response();
   return l;
 }
 

@@ -44,9 +44,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
                                                                                                      : -1.0);
   BatchResult result;
   TickRecord rec;
-  // Mean total latency (uniform jitter adds half its width on average).
-  const double configured_latency =
-      s.chain.mocap.delay_s + 0.5 * s.chain.mocap.delay_jitter_s + s.chain.uplink_delay_s + 0.5 * s.chain.uplink_jitter_s;
+  const double configured_latency = s.chain.meanTotalLatency();
   double trajectory_start = -1.0, latency_error = 0.0, latency = std::nan("");
   bool latency_judged = false;
   const auto t0 = Clock::now();

@@ -29,6 +29,9 @@ struct ChainConfig {
   double uplink_jitter_s{0.0};  // extra uplink delay, uniform in [0, jitter] ticks (delay_line.hpp) [s]
   uint64_t uplink_jitter_seed{31};
   double telemetry_delay_s{0.010};  // onboard IMU -> predictor (predictor.imu_telemetry) [s]
+  // Mean delays of the jittery links (uniform jitter adds half its width) [s].
+  double meanUplinkDelay() const { return uplink_delay_s + 0.5 * uplink_jitter_s; }
+  double meanTotalLatency() const { return mocap.delay_s + 0.5 * mocap.delay_jitter_s + meanUplinkDelay(); }
   ComplementaryFilterParams estimator;
   AttitudeLawParams attitude;  // every law's gains and the one that flies
   AllocationMode allocation{AllocationMode::kPriority};

@@ -32,20 +32,13 @@
 namespace kestrel {
 
 struct LatencyEstimatorParams {
-  double dt{0.001};                   // tick [s]
+  VehicleResponseParams response;     // the predictor's response model; its dt is the tick [s]
   double max_delay_s{0.2};            // largest candidate [s]
   double resolution_s{0.001};         // candidate spacing [s]
   double highpass_time_constant_s{1.0};
   double averaging_time_s{10.0};      // forgetting of the residual mean square [s]
   double min_contrast{0.2};           // (mean - min) / mean of the curve needed to report
-  double thrust_time_constant{0.03};  // the predictor's response model
-  double attitude_time_constant{0.06};
-  double attitude_feedforward_lag{0.0};  // residual lag on a feed-forward turn (vehicle_response_model.hpp) [s]
-  double mass{1.0};
   void validate(ParamCheck& check) const;
-  VehicleResponseParams response() const {
-    return {dt, thrust_time_constant, attitude_time_constant, attitude_feedforward_lag, mass};
-  }
 };
 
 class LatencyEstimator {
@@ -78,7 +71,6 @@ class LatencyEstimator {
   bool has_command_{false};
   // Modelled horizontal velocity at every tick, high-passed (ring buffer).
   std::vector<Eigen::Vector2d> velocity_;
-  std::vector<double> velocity_time_;
   size_t head_{0};
   size_t filled_{0};
   Eigen::Vector2d v_model_{Eigen::Vector2d::Zero()};

@@ -36,6 +36,7 @@
 
 #include "kestrel/motion_capture.hpp"
 #include "kestrel/param_check.hpp"
+#include "kestrel/ring_buffer.hpp"
 #include "kestrel/vehicle_response_model.hpp"
 
 namespace kestrel {
@@ -147,7 +148,7 @@ class Predictor {
   PredictorParams p_;
   VehicleResponseModel response_;
   std::deque<StampedCommand> commands_;
-  std::deque<Fusion> history_;  // the last reorder_depth fusions, oldest first
+  RingBuffer<Fusion> history_;  // the last reorder_depth fusions, oldest first
   std::deque<ImuSample> imu_;   // telemetered IMU samples from the oldest state a rewind may need
   std::vector<PoseMeasurement> refuse_;  // measurements being fused again after a late one
   ModelState fused_;
