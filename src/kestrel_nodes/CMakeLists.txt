@@ -3,7 +3,7 @@ project(kestrel_nodes CXX)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2_ros
-  kestrel_core kestrel_config kestrel_runner kestrel_lcm kestrel_msgs)
+  kestrel_core kestrel_config kestrel_log kestrel_lcm kestrel_msgs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED lcm)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -29,6 +29,21 @@ foreach(node simulator esc attitude predictor position)
   add_dependencies(${node}_node kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
 endforeach()
 
+# Nodes fly: they never reach the evaluation library or the batch runner
+# (nor do the libraries they pick up through catkin).
+foreach(lib IN LISTS catkin_LIBRARIES)
+  if(lib MATCHES "kestrel_(eval|runner)")
+    message(FATAL_ERROR "layering: the nodes would link ${lib} (find_package components of kestrel_nodes)")
+  endif()
+endforeach()
+file(GLOB_RECURSE KESTREL_NODE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/include/*.hpp)
+foreach(f IN LISTS KESTREL_NODE_SOURCES)
+  file(STRINGS ${f} bad REGEX "#include \"(kestrel/eval/|kestrel_runner/)")
+  if(bad)
+    message(FATAL_ERROR "layering: ${f} includes ${bad}: nodes may not use the evaluation library or the runner")
+  endif()
+endforeach()
+
 # Integration tests: rostest files and their test nodes live in the
 # workspace's top-level tests/integration/.
 if(CATKIN_ENABLE_TESTING)
@@ -38,7 +53,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(src ${KESTREL_IT_NODES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} EXCLUDE_FROM_ALL ${src})
-    target_link_libraries(${name} kestrel_node_common ${GTEST_LIBRARIES})
+    target_link_libraries(${name} kestrel_node_common kestrel_eval ${GTEST_LIBRARIES})
     target_include_directories(${name} PRIVATE ${KESTREL_IT_DIR})
     add_dependencies(${name} kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
     add_dependencies(tests ${name})

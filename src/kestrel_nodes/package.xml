@@ -16,7 +16,7 @@
   <depend>tf2_ros</depend>
   <depend>kestrel_core</depend>
   <depend>kestrel_config</depend>
-  <depend>kestrel_runner</depend>
+  <depend>kestrel_log</depend>
   <depend>kestrel_lcm</depend>
   <depend>kestrel_msgs</depend>
   <test_depend>rostest</test_depend>

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(kestrel_runner CXX)
 
-find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config)
+find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config kestrel_eval kestrel_log)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 if(NOT CMAKE_BUILD_TYPE)
@@ -14,10 +14,10 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES kestrel_runner
-  CATKIN_DEPENDS kestrel_core kestrel_config
+  CATKIN_DEPENDS kestrel_core kestrel_config kestrel_eval kestrel_log
 )
 
-add_library(kestrel_runner src/tick_log.cpp src/batch_run.cpp src/esc_benchmark.cpp)
+add_library(kestrel_runner src/batch_run.cpp src/esc_benchmark.cpp)
 target_include_directories(kestrel_runner PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(kestrel_runner PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen)
 set_target_properties(kestrel_runner PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -40,17 +40,3 @@ target_compile_definitions(kestrel_predictor_bench PRIVATE KESTREL_CONFIG_DIR="$
 add_executable(kestrel_esc_bench src/esc_bench_main.cpp)
 target_link_libraries(kestrel_esc_bench kestrel_runner)
 target_compile_definitions(kestrel_esc_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
-
-# Unit tests of the batch runner (tests/unit/runner/, gtest, no ROS).
-if(CATKIN_ENABLE_TESTING)
-  set(KESTREL_RUNNER_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/unit/runner)
-  file(GLOB KESTREL_RUNNER_TESTS CONFIGURE_DEPENDS ${KESTREL_RUNNER_TEST_DIR}/test_*.cpp)
-  foreach(t ${KESTREL_RUNNER_TESTS})
-    get_filename_component(name ${t} NAME_WE)
-    catkin_add_gtest(${name} ${t})
-    if(TARGET ${name})
-      target_link_libraries(${name} kestrel_runner gtest_main)
-      target_compile_definitions(${name} PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
-    endif()
-  endforeach()
-endif()

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "kestrel/step_metrics.hpp"
+#include "kestrel/eval/step_metrics.hpp"
 
 class FlightClient {
  public:

@@ -7,7 +7,7 @@
 #include <mutex>
 
 #include "flight_client.hpp"
-#include "kestrel/attitude_law.hpp"
+#include "kestrel/attitude/attitude_law.hpp"
 #include "kestrel_msgs/SetAttitudeLaw.h"
 
 namespace {

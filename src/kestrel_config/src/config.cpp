@@ -1,7 +1,7 @@
 #include "kestrel_config/config.hpp"
 
-#include "kestrel/periodic_trajectories.hpp"
-#include "kestrel/polynomial_trajectories.hpp"
+#include "kestrel/trajectory/periodic_trajectories.hpp"
+#include "kestrel/trajectory/polynomial_trajectories.hpp"
 
 #include <yaml-cpp/yaml.h>
 

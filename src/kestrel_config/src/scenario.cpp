@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "kestrel/static_thrust_test.hpp"
+#include "kestrel/calibration/static_thrust_test.hpp"
 #include "yaml_reader.hpp"
 
 namespace kestrel_config {

@@ -1,13 +1,13 @@
 // Typed reads from one YAML file that name the file and the field on
 // failure. Private to kestrel_config.
 #pragma once
-#include "kestrel/attitude_laws.hpp"
+#include "kestrel/attitude/law_registry.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
 #include <string>
 
-#include "kestrel/param_check.hpp"
+#include "kestrel/common/param_check.hpp"
 #include "kestrel_config/config.hpp"
 
 namespace kestrel_config {

@@ -10,9 +10,9 @@
 
 #include <atomic>
 
-#include "kestrel/attitude_loop.hpp"
+#include "kestrel/attitude/attitude_loop.hpp"
 #include "kestrel_msgs/SetAttitudeLaw.h"
-#include "kestrel/delay_line.hpp"
+#include "kestrel/common/delay_line.hpp"
 #include "kestrel_lcm/attitude_setpoint_t.hpp"
 #include "kestrel_lcm/imu_t.hpp"
 #include "kestrel_lcm/rotor_thrust_setpoint_t.hpp"

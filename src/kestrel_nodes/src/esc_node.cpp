@@ -10,7 +10,7 @@
 #include <cmath>
 #include <std_msgs/String.h>
 
-#include "kestrel/esc_bank.hpp"
+#include "kestrel/esc/esc_bank.hpp"
 #include "kestrel_msgs/EscTelemetry.h"
 #include "kestrel_lcm/motor_command_t.hpp"
 #include "kestrel_lcm/rotor_feedback_t.hpp"

@@ -13,8 +13,8 @@
 #include <fstream>
 #include <mutex>
 
-#include "kestrel/position_loop.hpp"
-#include "kestrel/so3.hpp"
+#include "kestrel/position/position_loop.hpp"
+#include "kestrel/common/so3.hpp"
 #include "kestrel_lcm/attitude_setpoint_t.hpp"
 #include "kestrel_lcm/state_estimate_t.hpp"
 #include "kestrel_msgs/FlightStatus.h"

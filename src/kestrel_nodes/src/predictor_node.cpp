@@ -19,7 +19,7 @@
 #include <atomic>
 #include <cstdio>
 
-#include "kestrel/predictor_loop.hpp"
+#include "kestrel/predictor/predictor_loop.hpp"
 #include "kestrel_lcm/attitude_setpoint_t.hpp"
 #include "kestrel_lcm/imu_t.hpp"
 #include "kestrel_lcm/mocap_t.hpp"

@@ -17,8 +17,8 @@
 #include <fstream>
 #include <memory>
 
-#include "kestrel/in_process_chain.hpp"
-#include "kestrel/simulated_world.hpp"
+#include "kestrel/chain/in_process_chain.hpp"
+#include "kestrel/sim/simulated_world.hpp"
 #include "kestrel_lcm/imu_t.hpp"
 #include "kestrel_lcm/mocap_t.hpp"
 #include "kestrel_lcm/motor_command_t.hpp"
@@ -26,7 +26,7 @@
 #include "kestrel_nodes/convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/node_setup.hpp"
-#include "kestrel_runner/tick_log.hpp"
+#include "kestrel_log/tick_log.hpp"
 
 using namespace kestrel_nodes;
 
@@ -60,7 +60,7 @@ class SimulatorNode {
     clock_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (clock_rate * s.dt))));
     std::string log_file;
     if (pnh.getParam("log_file", log_file) && !log_file.empty()) {
-      log_ = std::make_unique<kestrel_runner::TickLog>(log_file, s.chain.truth.rotorCount(), false);
+      log_ = std::make_unique<kestrel_log::TickLog>(log_file, s.chain.truth.rotorCount(), false);
       if (!log_->good()) {
         ROS_FATAL("simulator: cannot write ~log_file %s", log_file.c_str());
         std::exit(2);
@@ -130,7 +130,7 @@ class SimulatorNode {
   }
 
   void advance() {
-    if (log_) log_->write(kestrel_runner::simulatorRecord(sim_, commands_, world_.wind()));
+    if (log_) log_->write(kestrel_log::simulatorRecord(sim_, commands_, world_.wind()));
     world_.step(commands_);
   }
 
@@ -257,7 +257,7 @@ class SimulatorNode {
   int resend_timeout_ms_{200};
   int viz_every_{20};
   int clock_every_{4};
-  std::unique_ptr<kestrel_runner::TickLog> log_;
+  std::unique_ptr<kestrel_log::TickLog> log_;
   ros::Publisher clock_pub_, odom_pub_, path_pub_, markers_pub_, rotor_pub_;
   tf2_ros::TransformBroadcaster tf_;
   nav_msgs::Path path_;

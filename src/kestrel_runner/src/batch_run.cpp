@@ -1,6 +1,6 @@
 #include "kestrel_runner/batch_run.hpp"
 
-#include "kestrel/so3.hpp"
+#include "kestrel/common/so3.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -11,11 +11,15 @@
 #include <stdexcept>
 #include <vector>
 
-#include "kestrel/in_process_chain.hpp"
-#include "kestrel/simulator.hpp"
-#include "kestrel_runner/tick_log.hpp"
+#include "kestrel/chain/in_process_chain.hpp"
+#include "kestrel/sim/simulator.hpp"
+#include "kestrel_log/tick_log.hpp"
 
 namespace kestrel_runner {
+
+using kestrel_log::simulatorRecord;
+using kestrel_log::TickLog;
+using kestrel_log::TickRecord;
 namespace {
 
 using Clock = std::chrono::steady_clock;

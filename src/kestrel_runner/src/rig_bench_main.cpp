@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "kestrel/rig_experiment.hpp"
+#include "kestrel/eval/rig_experiment.hpp"
 #include "kestrel_config/scenario.hpp"
 
 namespace {

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "kestrel/truth_perturbation.hpp"
+#include "kestrel/sim/truth_perturbation.hpp"
 #include "kestrel_config/scenario.hpp"
 #include "kestrel_runner/batch_run.hpp"
 #include "kestrel_runner/bench_io.hpp"

@@ -6,17 +6,17 @@
 #include <stdexcept>
 #include <string>
 
-#include "kestrel/attitude_laws.hpp"
-#include "kestrel/in_process_chain.hpp"
-#include "kestrel/attitude_estimator.hpp"
-#include "kestrel/esc_bank.hpp"
-#include "kestrel/esc_speed_loop.hpp"
-#include "kestrel/flight_supervisor.hpp"
-#include "kestrel/mission.hpp"
-#include "kestrel/motion_capture.hpp"
-#include "kestrel/position_control.hpp"
-#include "kestrel/predictor.hpp"
-#include "kestrel/vehicle_params.hpp"
+#include "kestrel/attitude/law_registry.hpp"
+#include "kestrel/chain/in_process_chain.hpp"
+#include "kestrel/attitude/attitude_estimator.hpp"
+#include "kestrel/esc/esc_bank.hpp"
+#include "kestrel/esc/esc_speed_loop.hpp"
+#include "kestrel/supervisor/flight_supervisor.hpp"
+#include "kestrel/supervisor/mission.hpp"
+#include "kestrel/sim/motion_capture.hpp"
+#include "kestrel/position/position_control.hpp"
+#include "kestrel/predictor/predictor.hpp"
+#include "kestrel/model/vehicle_params.hpp"
 
 namespace kestrel_config {
 

@@ -10,9 +10,9 @@
 #include <optional>
 #include <string>
 
-#include "kestrel/in_process_chain.hpp"
-#include "kestrel/mission.hpp"
-#include "kestrel/truth_perturbation.hpp"
+#include "kestrel/chain/in_process_chain.hpp"
+#include "kestrel/supervisor/mission.hpp"
+#include "kestrel/sim/truth_perturbation.hpp"
 #include "kestrel_config/config.hpp"
 
 namespace kestrel_config {

@@ -1,7 +1,7 @@
 // The LCM messages of the chain <-> the core library's loop messages. One
 // definition per message so every node reads and writes the same fields.
 #pragma once
-#include "kestrel/loop_messages.hpp"
+#include "kestrel/common/loop_messages.hpp"
 #include "kestrel_lcm/attitude_setpoint_t.hpp"
 #include "kestrel_lcm/state_estimate_t.hpp"
 #include "kestrel_nodes/convert.hpp"

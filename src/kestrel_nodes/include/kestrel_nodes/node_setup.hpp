@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "kestrel/in_process_chain.hpp"
+#include "kestrel/chain/in_process_chain.hpp"
 #include "kestrel_config/config.hpp"
 #include "kestrel_config/scenario.hpp"
 

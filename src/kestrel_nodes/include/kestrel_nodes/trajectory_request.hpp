@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "kestrel/periodic_trajectories.hpp"
-#include "kestrel/polynomial_trajectories.hpp"
+#include "kestrel/trajectory/periodic_trajectories.hpp"
+#include "kestrel/trajectory/polynomial_trajectories.hpp"
 #include "kestrel_msgs/StartTrajectory.h"
 
 namespace kestrel_nodes {

@@ -3,9 +3,9 @@
 #pragma once
 #include <string>
 
-#include "kestrel/flight_metrics.hpp"
-#include "kestrel/tracking_metrics.hpp"
-#include "kestrel/vehicle_params.hpp"
+#include "kestrel/eval/flight_metrics.hpp"
+#include "kestrel/eval/tracking_metrics.hpp"
+#include "kestrel/model/vehicle_params.hpp"
 #include "kestrel_config/scenario.hpp"
 
 namespace kestrel_runner {

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "kestrel/esc_stand_test.hpp"
-#include "kestrel/static_thrust_test.hpp"
+#include "kestrel/eval/esc_stand_test.hpp"
+#include "kestrel/calibration/static_thrust_test.hpp"
 #include "kestrel_config/config.hpp"
 
 namespace kestrel_runner {

@@ -1,0 +1,56 @@
+// One interface for the onboard attitude control laws: estimated attitude
+// and body rate plus the reference in, body torque out. Every law is a class
+// of its own file with a parameter struct; AttitudeLawParams holds the gains
+// of all of them so that the loop can switch laws in flight.
+//
+// Inputs are checked before any law sees them: a non-finite number or a
+// quaternion far from unit norm is refused (ok = false, zero torque), so no
+// law ever returns a NaN torque.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kestrel/common/param_check.hpp"
+
+namespace kestrel {
+
+struct AttitudeReference {
+  Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
+  Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};      // feed-forward, desired body frame [rad/s]
+  Eigen::Vector3d angular_acceleration{Eigen::Vector3d::Zero()};  // feed-forward, desired body frame [rad/s^2]
+};
+
+enum class AttitudeLawType { kQuaternionPd, kEulerPid, kBackstepping, kSlidingMode, kGeometric, kReducedAttitude };
+// "quaternion_pd", "euler_pid", "backstepping", "sliding_mode", "geometric", "reduced_attitude".
+const char* toString(AttitudeLawType t);
+bool parseAttitudeLaw(const std::string& name, AttitudeLawType& t);
+const std::vector<AttitudeLawType>& allAttitudeLaws();
+std::string attitudeLawNames();  // "quaternion_pd, euler_pid, ..." for messages
+
+struct AttitudeLawOutput {
+  Eigen::Vector3d torque{Eigen::Vector3d::Zero()};  // body [N m]
+  bool ok{true};                                    // false: inputs refused, torque zero
+};
+
+class AttitudeLaw {
+ public:
+  virtual ~AttitudeLaw() = default;
+  virtual AttitudeLawType type() const = 0;
+
+  // dt: loop period [s]; unallocated: the torque the mixer could not produce
+  // last tick (body, N m), so integrators stop winding up against it.
+  AttitudeLawOutput update(const Eigen::Quaterniond& attitude, const Eigen::Vector3d& angular_velocity,
+                           const AttitudeReference& ref, double dt,
+                           const Eigen::Vector3d& unallocated = Eigen::Vector3d::Zero());
+  // Clears integrators and filters (a law taking over in flight starts clean).
+  virtual void reset() {}
+
+ protected:
+  virtual Eigen::Vector3d compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, const AttitudeReference& ref,
+                                  double dt, const Eigen::Vector3d& unallocated) = 0;
+};
+
+}  // namespace kestrel

@@ -1,0 +1,29 @@
+// The gains of every attitude law, which one flies, and the factory that
+// builds a law by type (so the loop can switch laws in flight).
+#pragma once
+#include <memory>
+
+#include "kestrel/attitude/laws/backstepping_law.hpp"
+#include "kestrel/attitude/laws/euler_pid_law.hpp"
+#include "kestrel/attitude/laws/geometric_law.hpp"
+#include "kestrel/attitude/laws/quaternion_pd_law.hpp"
+#include "kestrel/attitude/laws/reduced_attitude_law.hpp"
+#include "kestrel/attitude/laws/sliding_mode_law.hpp"
+
+namespace kestrel {
+
+struct AttitudeLawParams {
+  AttitudeLawType law{AttitudeLawType::kQuaternionPd};
+  QuaternionPdParams quaternion_pd;
+  EulerPidParams euler_pid;
+  BacksteppingParams backstepping;
+  SlidingModeParams sliding_mode;
+  GeometricParams geometric;
+  ReducedAttitudeParams reduced_attitude;
+  void validate(ParamCheck& check) const;  // every law's gains, whichever flies
+};
+
+std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const AttitudeLawParams& p,
+                                             const Eigen::Matrix3d& inertia);
+
+}  // namespace kestrel

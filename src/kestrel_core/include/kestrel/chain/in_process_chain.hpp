@@ -1,0 +1,83 @@
+// The whole hierarchy in one process, in the same tick order as the
+// lockstep multi-process chain:
+//   sim(k) -> predictor(k) -> position(k) -> uplink delay -> attitude(k)
+//   -> ESC(k) -> sim integrates k -> k+1.
+// Used by tests and, later, by the batch runner.
+#pragma once
+#include <optional>
+
+#include "kestrel/attitude/attitude_loop.hpp"
+#include "kestrel/common/delay_line.hpp"
+#include "kestrel/esc/esc_bank.hpp"
+#include "kestrel/sim/motion_capture.hpp"
+#include "kestrel/position/position_loop.hpp"
+#include "kestrel/predictor/predictor_loop.hpp"
+#include "kestrel/sim/simulated_world.hpp"
+#include "kestrel/sim/simulator.hpp"
+
+namespace kestrel {
+
+struct ChainConfig {
+  VehicleParams truth;
+  VehicleParams nominal;
+  SimulatorOptions sim;
+  MotionCaptureParams mocap;
+  WindParams wind;
+  ImuNoiseParams imu;
+  RotorFeedbackParams rotor_feedback;
+  double uplink_delay_s{0.0};
+  double uplink_jitter_s{0.0};  // extra uplink delay, uniform in [0, jitter] ticks (delay_line.hpp) [s]
+  uint64_t uplink_jitter_seed{31};
+  double telemetry_delay_s{0.010};  // onboard IMU -> predictor (predictor.imu_telemetry) [s]
+  // Mean delays of the jittery links (uniform jitter adds half its width) [s].
+  double meanUplinkDelay() const { return uplink_delay_s + 0.5 * uplink_jitter_s; }
+  double meanTotalLatency() const { return mocap.delay_s + 0.5 * mocap.delay_jitter_s + meanUplinkDelay(); }
+  ComplementaryFilterParams estimator;
+  AttitudeLawParams attitude;  // every law's gains and the one that flies
+  AllocationMode allocation{AllocationMode::kPriority};
+  PdPositionParams position;
+  double position_rate_hz{100.0};
+  AttitudeSetpointMode setpoint_mode{AttitudeSetpointMode::kAttitudeThrust};
+  EscSpeedParams esc;
+  EscBankParams esc_bank;
+  EscThrustParams esc_thrust;
+  bool esc_thrust_model{false};  // esc_thrust was configured (required by the thrust mode)
+  PredictorParams predictor;
+  SupervisorParams supervisor;
+};
+
+// The world part of a chain configuration (what the simulator node runs).
+WorldConfig worldConfig(const ChainConfig& c);
+
+class InProcessChain {
+ public:
+  explicit InProcessChain(const ChainConfig& c);
+
+  void step();  // one tick of the whole chain
+  const Simulator& sim() const { return world_.sim(); }
+  const SimulatedWorld& world() const { return world_; }
+  PositionLoop& position() { return position_; }
+  const AttitudeLoop& attitude() const { return attitude_; }
+  const StateEstimate& estimate() const { return estimate_; }
+  const PredictorLoop& predictor() const { return predictor_; }
+  const AttitudeSetpoint& attitudeSetpoint() const { return setpoint_; }
+  const RotorThrustSetpoint& thrustSetpoint() const { return thrusts_; }
+  const Eigen::VectorXd& motorCommands() const { return commands_; }
+  const Eigen::Vector3d& wind() const { return world_.wind(); }
+
+ private:
+  SimulatedWorld world_;
+  PredictorLoop predictor_;
+  PositionLoop position_;
+  DelayLine<AttitudeSetpoint> uplink_;
+  DelayLine<ImuSample> telemetry_;  // the onboard IMU on its way down (used when the predictor takes it)
+  bool imu_telemetry_;
+  AttitudeLoop attitude_;
+  EscBank esc_;
+  StateEstimate estimate_;
+  AttitudeSetpoint setpoint_;
+  RotorThrustSetpoint thrusts_;
+  Eigen::VectorXd commands_;
+};
+
+}  // namespace kestrel

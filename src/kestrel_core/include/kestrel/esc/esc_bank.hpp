@@ -1,0 +1,63 @@
+// The ESCs of a vehicle: one loop per rotor, per-rotor thrust setpoints and
+// measured rotor speeds in, motor commands out. Modes:
+//   open_loop: thrust -> command through the identified static map
+//              (w = sqrt(T / k_F), then the command map), as a stock ESC;
+//   speed:     the PI speed loop of EscSpeedLoop;
+//   thrust:    the thrust PI of EscThrustLoop on the thrust estimated from
+//              rotor speed and electrical power (seed 004).
+// A watchdog cuts to the configured failsafe (motors stopped, or idle) when
+// the thrust setpoint is older than its timeout, and releases as soon as a
+// fresh setpoint arrives.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "kestrel/esc/esc_speed_loop.hpp"
+#include "kestrel/esc/esc_thrust_loop.hpp"
+#include "kestrel/common/loop_messages.hpp"
+
+namespace kestrel {
+
+enum class EscMode { kOpenLoop, kSpeed, kThrust };
+enum class EscFailsafe { kStop, kIdle };
+const char* toString(EscMode m);
+const char* toString(EscFailsafe f);
+bool parseEscMode(const std::string& s, EscMode& m);
+bool parseEscFailsafe(const std::string& s, EscFailsafe& f);
+
+struct EscBankParams {
+  EscMode mode{EscMode::kSpeed};
+  double watchdog_timeout_s{0.05};
+  EscFailsafe failsafe{EscFailsafe::kStop};
+  void validate(ParamCheck& check) const;
+};
+
+class EscBank {
+ public:
+  EscBank(const EscSpeedParams& loop, const EscThrustParams& thrust, const EscBankParams& bank, size_t rotors,
+          double dt);
+
+  // setpoint_age: how long ago the thrust setpoint was issued [s];
+  // rotor_power: measured electrical power per rotor [W] (needed by the
+  // thrust mode; nullptr reads as zero). Returns the motor commands (kept in
+  // the bank: no allocation per tick).
+  const Eigen::VectorXd& update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& rotor_speeds,
+                                double setpoint_age = 0.0, const Eigen::VectorXd* rotor_power = nullptr);
+  const std::vector<EscOutput>& outputs() const { return last_; }
+  bool watchdogTripped() const { return tripped_; }
+  const EscBankParams& params() const { return bank_; }
+
+ private:
+  EscOutput openLoop(double thrust, bool armed) const;
+
+  EscSpeedParams loop_params_;
+  EscBankParams bank_;
+  std::vector<EscSpeedLoop> loops_;
+  std::vector<EscThrustLoop> thrust_loops_;
+  std::vector<EscOutput> last_;
+  Eigen::VectorXd commands_;
+  double dt_;
+  bool tripped_{false};
+};
+
+}  // namespace kestrel

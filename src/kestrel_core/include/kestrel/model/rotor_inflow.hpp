@@ -1,0 +1,80 @@
+// One rotor in axial flow: blade-element thrust closed with momentum theory
+// and the power balance of seed 004 ("Control on Electronic Speed
+// Controller", mu ~ 0). Dimensional form, per rotor:
+//
+//   blade element   T = a w^2 - K w u            u = v_i + v_c, total inflow
+//   momentum        T = 2 rho A v_i u            (v_c: axial velocity of the
+//                                                 rotor relative to the air,
+//                                                 > 0 climbing, < 0 in an updraft)
+//   power           P = k_P w^3 + T (kappa v_i + v_c)   profile + induced + climb
+//
+// K = 1/2 N_b rho c R^2 C_la is the blade's lift constant, kappa the induced
+// power factor (1 for an ideal rotor). The two remaining constants follow
+// from the static thrust test (v_c = 0): with T = k_F w^2 and P = k_M w^3 at
+// every speed,
+//   a   = k_F + K sqrt(k_F / (2 rho A))
+//   k_P = k_M - kappa k_F^(3/2) / sqrt(2 rho A)
+// so a rotor at zero airspeed has exactly the static coefficients that the
+// rest of the model uses, and the inflow changes thrust and power from there.
+// T, u follow in closed form (a quadratic in u); momentum theory is used
+// through the vortex-ring region as well (it has no physical closure there:
+// an approximation, smooth and monotonic, documented as such).
+//
+// The simulator evaluates this with the vehicle's truth; the thrust-control
+// ESC inverts it with its own, identified constants (seed 004: "computes
+// C_T in real time on the electronic speed controller").
+#pragma once
+#include <string>
+
+#include "kestrel/common/param_check.hpp"
+
+namespace kestrel {
+
+struct RotorInflowParams {
+  double thrust_coefficient{5.7231e-6};   // static k_F [N s^2]
+  double torque_coefficient{1.7169e-7};   // static k_M [N m s^2]
+  double rotor_radius{0.1};               // R [m]
+  double air_density{1.225};              // rho [kg/m^3]
+  double blade_lift_constant{6.98e-4};    // K [N per (rad/s * m/s)]
+  double induced_power_factor{1.15};      // kappa [-]
+  // Fields "<prefix>.rotor_radius", ...; k_F and k_M under their own names;
+  // k_M must leave a positive profile power.
+  void validate(ParamCheck& check, const std::string& prefix, const std::string& thrust_field,
+                const std::string& torque_field) const;
+  // The rotor's own constants alone (radius, density, K, kappa).
+  void validateRotor(ParamCheck& check, const std::string& prefix) const;
+};
+
+struct RotorAxialFlow {
+  double thrust{0.0};             // T [N], >= 0
+  double induced_velocity{0.0};   // v_i [m/s]
+  double power{0.0};              // aerodynamic shaft power P [W]
+  double torque{0.0};             // P / w [N m] (0 at w = 0)
+};
+
+class RotorInflowModel {
+ public:
+  explicit RotorInflowModel(const RotorInflowParams& p);
+
+  // Thrust, induced velocity and power at rotor speed w >= 0 [rad/s] and
+  // axial velocity relative to the air v_c [m/s].
+  RotorAxialFlow at(double speed, double axial_velocity) const;
+  // Rotor speed that gives `thrust` at axial velocity v_c (closed form).
+  double speedForThrust(double thrust, double axial_velocity) const;
+  // Axial velocity in [-limit, limit] at which the rotor at speed w draws
+  // aerodynamic power P, found by bisection (P falls monotonically with v_c
+  // at fixed w; the bracket end is returned when P lies outside it).
+  double axialVelocityForPower(double speed, double power, double limit) const;
+
+  double bladeThrustConstant() const { return a_; }    // a [N s^2]
+  double profilePowerConstant() const { return kp_; }  // k_P [N m s^2]
+  const RotorInflowParams& params() const { return p_; }
+
+ private:
+  RotorInflowParams p_;
+  double rho_a_;  // rho A
+  double a_;
+  double kp_;
+};
+
+}  // namespace kestrel

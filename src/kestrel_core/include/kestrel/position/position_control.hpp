@@ -1,0 +1,121 @@
+// Position controller: PD (optionally PID) with gravity compensation and
+// acceleration feed-forward (seed 000 sec. 4, seed 003), turned into a thrust
+// vector, then into collective thrust and an attitude with the desired yaw
+// (seed 004: u1 = m |mu + g e3|). Limits keep vertical control first:
+// horizontal acceleration is cut to respect the maximum tilt before the
+// vertical demand is touched.
+//
+// Integral action: a += Ki int(e dt), clamped per axis, and frozen on an
+// axis while the command is held at a limit in the error's direction.
+// Flatness feed-forward (seed 004, differential flatness): the body rate
+// and angular acceleration of the planned attitude R^p(t) (the attitude map
+// of the reference's acceleration and yaw, expanded to second order in time
+// with its jerk, snap and yaw derivatives) go to the attitude loop.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "kestrel/position/disturbance_filter.hpp"
+#include "kestrel/common/param_check.hpp"
+#include "kestrel/common/loop_messages.hpp"
+
+namespace kestrel {
+
+// Which position law flies (position.law): `nonlinear`, the thrust-vector
+// law above (seeds 003, 004); `linear_hover`, seed 000's and seed 001's
+// hover-linearised PD (phi_c, theta_c from the commanded accelerations at
+// small angles, u1 = m (g + z_ddot_c), seed 001 eq. 3.4-3.5).
+enum class PositionLawType { kNonlinear, kLinearHover };
+const char* toString(PositionLawType t);
+bool parsePositionLaw(const std::string& s, PositionLawType& t);
+
+struct PdPositionParams {
+  PositionLawType law{PositionLawType::kNonlinear};
+  Eigen::Vector3d natural_frequency{2.2, 2.2, 3.0};  // [rad/s] x, y, z
+  Eigen::Vector3d damping{0.9, 0.9, 0.9};
+  double max_horizontal_accel{6.0};  // [m/s^2]
+  double max_up_accel{6.0};          // [m/s^2]
+  double max_down_accel{5.0};        // [m/s^2]
+  double max_tilt{0.6};              // [rad]
+  Eigen::Vector3d integral_gain{Eigen::Vector3d::Zero()};   // Ki [1/s^3]; 0: PD
+  Eigen::Vector3d integral_limit{0.5, 0.5, 0.5};            // |int e| <= [m s]
+  bool flatness_feed_forward{false};                         // body rate / angular acceleration of the plan
+  // Cancel the estimate's external acceleration (a disturbance observer:
+  // the predictor learns it from the innovations of its replay model).
+  bool disturbance_compensation{false};
+  DisturbanceFilterParams disturbance;  // how the position loop conditions that estimate
+  void validate(ParamCheck& check) const;
+};
+
+struct ThrustCommand {
+  double thrust{0.0};  // collective [N]
+  Eigen::Quaterniond attitude{Eigen::Quaterniond::Identity()};
+  Eigen::Vector3d acceleration_cmd{Eigen::Vector3d::Zero()};  // world, after limits [m/s^2]
+  Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};      // flatness feed-forward, body [rad/s]
+  Eigen::Vector3d angular_acceleration{Eigen::Vector3d::Zero()};  // flatness feed-forward, body [rad/s^2]
+};
+
+// Body rate and angular acceleration of the attitude that the flat outputs
+// (acceleration, jerk, snap, yaw and its rates) call for (central
+// differences of the attitude map over +/- 10 ms of the Taylor expansion).
+void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& angular_velocity,
+                         Eigen::Vector3d& angular_acceleration);
+
+// The position laws' interface: estimate and reference in, thrust command out.
+class PositionLaw {
+ public:
+  virtual ~PositionLaw() = default;
+  // dt: time since the last update (integral) [s].
+  virtual ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) = 0;
+  virtual void reset() {}
+};
+
+// What both PD laws share: gains kp = wn^2, kd = 2 zeta wn per axis, the
+// integral state, and the commanded acceleration before any limit,
+// a = kp e + kd e_dot + a_ref + Ki int(e) (- the estimated disturbance).
+class PdPositionCore : public PositionLaw {
+ public:
+  void reset() override { integral_.setZero(); }
+  const Eigen::Vector3d& integral() const { return integral_; }
+
+ protected:
+  PdPositionCore(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust);
+  Eigen::Vector3d demand(const PositionEstimate& x, const PositionReference& ref) const;
+  // Integral of the error on the axes with a gain, clamped to the limit,
+  // except where `held` (anti-windup).
+  void integrate(const Eigen::Vector3d& e, double dt, const bool held[3]);
+
+  PdPositionParams p_;
+  double mass_;
+  double gravity_;
+  double min_thrust_;
+  double max_thrust_;
+  Eigen::Vector3d kp_;
+  Eigen::Vector3d kd_;
+  Eigen::Vector3d integral_{Eigen::Vector3d::Zero()};
+};
+
+class PdPositionController : public PdPositionCore {
+ public:
+  PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust)
+      : PdPositionCore(p, mass, gravity, min_thrust, max_thrust) {}
+  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
+};
+
+// Seed 000 / seed 001's linearised hover law: the same PD (and integral)
+// on the position error, then roll and pitch from the horizontal command at
+// small angles and the collective from the vertical one, tilt clamped.
+class LinearHoverPositionController : public PdPositionCore {
+ public:
+  LinearHoverPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                                double max_thrust)
+      : PdPositionCore(p, mass, gravity, min_thrust, max_thrust) {}
+  ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
+};
+
+std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                                             double max_thrust);
+
+}  // namespace kestrel

@@ -1,0 +1,49 @@
+// The offboard position loop: flight supervisor (and an optional scripted
+// mission) producing the reference, the PD law producing collective thrust
+// and attitude. Runs every `decimation` ticks and holds its output between.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "kestrel/position/disturbance_filter.hpp"
+#include "kestrel/supervisor/flight_supervisor.hpp"
+#include "kestrel/common/loop_messages.hpp"
+#include "kestrel/supervisor/mission.hpp"
+#include "kestrel/position/position_control.hpp"
+#include "kestrel/model/vehicle_params.hpp"
+
+namespace kestrel {
+
+class PositionLoop {
+ public:
+  PositionLoop(const VehicleParams& nominal, const PdPositionParams& law, const SupervisorParams& sup, double dt,
+               int decimation);
+
+  void setMission(const MissionParams& m) { mission_.emplace(m); }
+  // How the command goes to the vehicle (loop_messages.hpp); default attitude + thrust.
+  void setSetpointMode(AttitudeSetpointMode m) { setpoint_mode_ = m; }
+
+  // Called every tick with the (predicted) state for tick k.
+  AttitudeSetpoint update(int64_t tick, const StateEstimate& x);
+
+  FlightSupervisor& supervisor() { return supervisor_; }
+  const FlightSupervisor& supervisor() const { return supervisor_; }
+  const MissionSequencer* mission() const { return mission_ ? &*mission_ : nullptr; }
+  const ThrustCommand& lastCommand() const { return last_cmd_; }
+  // The time the supervisor's current reference is for (see update()).
+  double referenceTime() const { return reference_time_; }
+
+ private:
+  FlightSupervisor supervisor_;
+  std::unique_ptr<PositionLaw> law_;
+  std::optional<MissionSequencer> mission_;
+  double dt_;
+  int decimation_;
+  AttitudeSetpoint held_;
+  ThrustCommand last_cmd_;
+  double reference_time_{0.0};
+  DisturbanceFilter disturbance_;
+  AttitudeSetpointMode setpoint_mode_{AttitudeSetpointMode::kAttitudeThrust};
+};
+
+}  // namespace kestrel

@@ -1,0 +1,109 @@
+// Flight state machine of the position controller. It owns the reference
+// the position loop tracks and the armed flag that reaches the ESCs, and
+// refuses commands that make no sense in the current state.
+//
+//   LANDED --arm--> ARMED (on the ground, rotors at idle) --disarm--> LANDED
+//   LANDED or ARMED --takeoff--> TAKING_OFF --(at height, settled)--> FLYING
+//   FLYING --goto--> FLYING (new goal)      FLYING/TAKING_OFF --land--> LANDING
+//   FLYING --trajectory--> FLYING (following it; at its end the goal is its
+//   end point; goto, land or another trajectory take over at once)
+//   LANDING --(on ground, still)--> LANDED  any --estop--> EMERGENCY (motors cut)
+//   EMERGENCY --takeoff (once at rest on the ground)--> TAKING_OFF
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "kestrel/common/param_check.hpp"
+#include "kestrel/common/loop_messages.hpp"
+#include "kestrel/trajectory/trajectory.hpp"
+
+namespace kestrel {
+
+enum class FlightState { kLanded = 0, kTakingOff = 1, kFlying = 2, kLanding = 3, kEmergency = 4, kArmed = 5 };
+const char* toString(FlightState s);
+
+struct SupervisorParams {
+  double takeoff_height{1.0};     // [m] above ground
+  double climb_rate{0.6};         // takeoff reference speed [m/s]
+  double climb_accel{1.0};        // acceleration and braking of the takeoff reference [m/s^2]
+  double descent_rate{0.4};       // landing reference speed [m/s]
+  double ground_height{0.0};
+  double arrival_tolerance{0.05}; // [m] "at the goal"
+  double landed_height{0.03};     // [m] above ground counts as touched down
+  double landed_time{0.5};        // [s] still on the ground before disarming
+  Eigen::Vector3d fence_min{-10.0, -10.0, 0.0};
+  Eigen::Vector3d fence_max{10.0, 10.0, 5.0};
+  double max_trajectory_start_offset{0.2};  // [m] from the current goal
+  void validate(ParamCheck& check) const;
+};
+
+struct CommandResult {
+  bool accepted{false};
+  std::string message;
+};
+
+class FlightSupervisor {
+ public:
+  explicit FlightSupervisor(const SupervisorParams& p) : p_(p) {}
+
+  CommandResult takeoff(double height);  // height <= 0: the configured default
+  CommandResult arm();     // landed and at rest only
+  CommandResult disarm();  // armed on the ground only
+  CommandResult land();
+  CommandResult goTo(const Eigen::Vector3d& target, double yaw);
+  CommandResult emergencyStop();
+  // Follow a trajectory from the next update on (flying only). Its start
+  // must be within max_trajectory_start_offset of the current goal, and
+  // every point (sampled every 0.1 s) inside the geofence and finite.
+  CommandResult followTrajectory(std::shared_ptr<const Trajectory> trajectory);
+  // Stop where the vehicle is (flying only): the goal becomes the current
+  // position and heading; a trajectory in progress ends.
+  CommandResult hold();
+  bool followingTrajectory() const { return trajectory_ != nullptr; }
+  const char* trajectoryName() const { return trajectory_ ? trajectory_->name() : ""; }
+  // The trajectory in progress sampled at any time t (the supervisor's
+  // clock): false when none is being followed. Tracking metrics compare the
+  // vehicle with it at the vehicle's own time, whatever time the position
+  // loop evaluates its reference for.
+  bool trajectoryAt(double t, FlatReference& out) const;
+
+  // Advances the state machine with the current estimate; returns the
+  // reference for the position loop.
+  const PositionReference& update(double t, const PositionEstimate& x, double dt);
+
+  FlightState state() const { return state_; }
+  bool armed() const {
+    return state_ == FlightState::kArmed || state_ == FlightState::kTakingOff || state_ == FlightState::kFlying ||
+           state_ == FlightState::kLanding;
+  }
+  // Armed but on the ground: the rotors idle, no thrust is commanded.
+  bool idleOnGround() const { return state_ == FlightState::kArmed; }
+  const Eigen::Vector3d& goal() const { return goal_; }
+  double goalYaw() const { return goal_yaw_; }
+  const PositionReference& reference() const { return ref_; }
+  // True while the estimate has stayed within arrival_tolerance of the goal.
+  bool atGoal() const { return at_goal_; }
+
+ private:
+  CommandResult refuse(const std::string& why) const { return {false, why}; }
+  bool inFence(const Eigen::Vector3d& p) const;
+  bool atRestOnGround() const;
+
+  SupervisorParams p_;
+  FlightState state_{FlightState::kLanded};
+  PositionReference ref_;
+  std::shared_ptr<const Trajectory> trajectory_;
+  double trajectory_start_{-1.0};  // [s]; < 0: starts at the next update
+  bool pending_trajectory_{false};
+  Eigen::Vector3d goal_{Eigen::Vector3d::Zero()};
+  double goal_yaw_{0.0};
+  bool pending_takeoff_{false};
+  bool pending_land_{false};
+  bool at_goal_{false};
+  double still_time_{0.0};
+  double climb_speed_{0.0};
+  PositionEstimate last_;
+};
+
+}  // namespace kestrel

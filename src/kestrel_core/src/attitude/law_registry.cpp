@@ -1,0 +1,33 @@
+#include "kestrel/attitude/law_registry.hpp"
+
+namespace kestrel {
+
+void AttitudeLawParams::validate(ParamCheck& check) const {
+  quaternion_pd.validate(check);
+  euler_pid.validate(check);
+  backstepping.validate(check);
+  sliding_mode.validate(check);
+  geometric.validate(check);
+  reduced_attitude.validate(check);
+}
+
+std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const AttitudeLawParams& p,
+                                             const Eigen::Matrix3d& inertia) {
+  switch (type) {
+    case AttitudeLawType::kQuaternionPd:
+      return std::make_unique<QuaternionPdLaw>(p.quaternion_pd, inertia);
+    case AttitudeLawType::kEulerPid:
+      return std::make_unique<EulerPidLaw>(p.euler_pid, inertia);
+    case AttitudeLawType::kBackstepping:
+      return std::make_unique<BacksteppingLaw>(p.backstepping, inertia);
+    case AttitudeLawType::kSlidingMode:
+      return std::make_unique<SlidingModeLaw>(p.sliding_mode, inertia);
+    case AttitudeLawType::kGeometric:
+      return std::make_unique<GeometricLaw>(p.geometric, inertia);
+    case AttitudeLawType::kReducedAttitude:
+      return std::make_unique<ReducedAttitudeLaw>(p.reduced_attitude, inertia);
+  }
+  return nullptr;
+}
+
+}  // namespace kestrel

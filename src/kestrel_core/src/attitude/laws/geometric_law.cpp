@@ -1,0 +1,32 @@
+#include "kestrel/attitude/laws/geometric_law.hpp"
+
+namespace kestrel {
+
+void GeometricParams::validate(ParamCheck& check) const {
+  const char* ax[3] = {"roll", "pitch", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    check.inRange(std::string("attitude.geometric.natural_frequency.") + ax[i], natural_frequency[i], 0.1, 200.0);
+    check.inRange(std::string("attitude.geometric.damping.") + ax[i], damping[i], 0.1, 5.0);
+  }
+}
+
+GeometricLaw::GeometricLaw(const GeometricParams& p, const Eigen::Matrix3d& inertia) : inertia_(inertia) {
+  const Eigen::Vector3d j = inertia.diagonal();
+  kp_ = j.cwiseProduct(p.natural_frequency.cwiseProduct(p.natural_frequency));
+  kd_ = j.cwiseProduct(2.0 * p.damping.cwiseProduct(p.natural_frequency));
+}
+
+Eigen::Vector3d GeometricLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
+                                      const AttitudeReference& ref, double, const Eigen::Vector3d&) {
+  const Eigen::Matrix3d rt = ref.attitude.toRotationMatrix().transpose() * q.toRotationMatrix();  // R~
+  const Eigen::Matrix3d skew = rt - rt.transpose();
+  const Eigen::Vector3d vrp(skew(2, 1), skew(0, 2), skew(1, 0));
+  const Eigen::Vector3d w_star = rt.transpose() * ref.angular_velocity;  // W* in the current body frame
+  const Eigen::Vector3d w_err = w - w_star;
+  const Eigen::Vector3d u2 = -0.5 * kp_.cwiseProduct(vrp) - kd_.cwiseProduct(w_err);
+  const Eigen::Vector3d feed_forward =
+      inertia_ * (rt.transpose() * ref.angular_acceleration - w.cross(w_star)) + w.cross(inertia_ * w);
+  return feed_forward + u2;
+}
+
+}  // namespace kestrel

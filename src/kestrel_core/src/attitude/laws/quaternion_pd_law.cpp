@@ -1,0 +1,31 @@
+#include "kestrel/attitude/laws/quaternion_pd_law.hpp"
+
+#include "kestrel/common/so3.hpp"
+
+namespace kestrel {
+
+void QuaternionPdParams::validate(ParamCheck& check) const {
+  const char* ax[3] = {"roll", "pitch", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    check.inRange(std::string("attitude.quaternion_pd.natural_frequency.") + ax[i], natural_frequency[i], 0.1, 200.0);
+    check.inRange(std::string("attitude.quaternion_pd.damping.") + ax[i], damping[i], 0.1, 5.0);
+    check.positive(std::string("attitude.quaternion_pd.max_rate.") + ax[i], max_rate[i]);
+  }
+}
+
+QuaternionPdLaw::QuaternionPdLaw(const QuaternionPdParams& p, const Eigen::Matrix3d& inertia)
+    : p_(p), inertia_(inertia) {
+  kp_ = p.natural_frequency.cwiseProduct(p.natural_frequency);
+  kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
+}
+
+Eigen::Vector3d QuaternionPdLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
+                                         const AttitudeReference& ref, double, const Eigen::Vector3d&) {
+  const Eigen::Vector3d e = attitudeError(q, ref.attitude);
+  const Eigen::Vector3d rate_ref =
+      (kp_.cwiseQuotient(kd_).cwiseProduct(e) + ref.angular_velocity).cwiseMax(-p_.max_rate).cwiseMin(p_.max_rate);
+  const Eigen::Vector3d alpha = kd_.cwiseProduct(rate_ref - w) + ref.angular_acceleration;
+  return inertia_ * alpha + w.cross(inertia_ * w);
+}
+
+}  // namespace kestrel

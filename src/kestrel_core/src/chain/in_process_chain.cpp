@@ -1,0 +1,47 @@
+#include "kestrel/chain/in_process_chain.hpp"
+
+#include <cmath>
+
+namespace kestrel {
+
+WorldConfig worldConfig(const ChainConfig& c) {
+  WorldConfig w;
+  w.truth = c.truth;
+  w.sim = c.sim;
+  w.wind = c.wind;
+  w.imu = c.imu;
+  w.mocap = c.mocap;
+  w.rotor_feedback = c.rotor_feedback;
+  return w;
+}
+
+InProcessChain::InProcessChain(const ChainConfig& c)
+    : world_(worldConfig(c)),
+      predictor_(c.predictor),
+      position_(c.nominal, c.position, c.supervisor, c.sim.dt,
+                static_cast<int>(std::lround(1.0 / (c.position_rate_hz * c.sim.dt)))),
+      uplink_(static_cast<size_t>(std::lround(c.uplink_delay_s / c.sim.dt)), AttitudeSetpoint{},
+              static_cast<size_t>(std::lround(c.uplink_jitter_s / c.sim.dt)), c.uplink_jitter_seed),
+      telemetry_(static_cast<size_t>(std::lround(c.telemetry_delay_s / c.sim.dt)), ImuSample{-1.0}),
+      imu_telemetry_(c.predictor.imu_telemetry),
+      attitude_(c.nominal, c.estimator, c.attitude, c.sim.dt, c.allocation),
+      esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {
+  position_.setSetpointMode(c.setpoint_mode);
+}
+
+void InProcessChain::step() {
+  const SensorFrame& f = world_.sense();
+  if (imu_telemetry_) {
+    const ImuSample& down = telemetry_.push(ImuSample{f.t, f.imu.gyro, f.imu.specific_force});
+    if (down.stamp >= 0.0) predictor_.addImu(down);
+  }
+  estimate_ = predictor_.update(f.t, f.mocap);
+  setpoint_ = position_.update(f.tick, estimate_);
+  predictor_.addCommand(setpoint_);
+  const AttitudeSetpoint& arrived = uplink_.push(setpoint_);
+  thrusts_ = attitude_.update(f.imu, arrived, f.t, &world_.sim().state());
+  commands_ = esc_.update(thrusts_, f.rotor_speed, 0.0, &f.rotor_power);
+  world_.step(commands_);
+}
+
+}  // namespace kestrel

@@ -1,0 +1,87 @@
+#include "kestrel/esc/esc_bank.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kestrel {
+
+const char* toString(EscMode m) {
+  switch (m) {
+    case EscMode::kOpenLoop:
+      return "open_loop";
+    case EscMode::kSpeed:
+      return "speed";
+    case EscMode::kThrust:
+      return "thrust";
+  }
+  return "unknown";
+}
+const char* toString(EscFailsafe f) { return f == EscFailsafe::kStop ? "stop" : "idle"; }
+
+bool parseEscMode(const std::string& s, EscMode& m) {
+  if (s == "open_loop") m = EscMode::kOpenLoop;
+  else if (s == "speed") m = EscMode::kSpeed;
+  else if (s == "thrust") m = EscMode::kThrust;
+  else return false;
+  return true;
+}
+
+bool parseEscFailsafe(const std::string& s, EscFailsafe& f) {
+  if (s == "stop") f = EscFailsafe::kStop;
+  else if (s == "idle") f = EscFailsafe::kIdle;
+  else return false;
+  return true;
+}
+
+void EscBankParams::validate(ParamCheck& check) const {
+  check.inRange("esc.watchdog_timeout_s", watchdog_timeout_s, 0.002, 1.0);
+}
+
+EscBank::EscBank(const EscSpeedParams& loop, const EscThrustParams& thrust, const EscBankParams& bank, size_t rotors,
+                 double dt)
+    : loop_params_(loop),
+      bank_(bank),
+      loops_(rotors, EscSpeedLoop(loop)),
+      thrust_loops_(rotors, EscThrustLoop(loop, thrust)),
+      last_(rotors),
+      commands_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors))),
+      dt_(dt) {}
+
+EscOutput EscBank::openLoop(double thrust, bool armed) const {
+  EscOutput o;
+  if (!armed) return o;
+  o.speed_setpoint = std::sqrt(std::max(thrust, 0.0) / loop_params_.thrust_coefficient);
+  const double c = loop_params_.command_map.commandForSpeed(o.speed_setpoint);
+  o.command = std::max(c, loop_params_.idle_command);
+  o.saturated = c >= loop_params_.command_map.command_max;
+  o.thrust_estimate = std::max(thrust, 0.0);  // open loop: what the map promises
+  return o;
+}
+
+const Eigen::VectorXd& EscBank::update(const RotorThrustSetpoint& sp, const Eigen::VectorXd& speeds,
+                                      double setpoint_age, const Eigen::VectorXd* power) {
+  const Eigen::Index n = static_cast<Eigen::Index>(loops_.size());
+  tripped_ = setpoint_age > bank_.watchdog_timeout_s;
+  const bool have = sp.thrust.size() == n;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    EscOutput& o = last_[static_cast<size_t>(i)];
+    if (tripped_) {
+      // Failsafe: no stale setpoint reaches the motor; the loop restarts clean.
+      loops_[static_cast<size_t>(i)].reset();
+      thrust_loops_[static_cast<size_t>(i)].reset();
+      o = EscOutput{};
+      if (bank_.failsafe == EscFailsafe::kIdle && sp.armed) o.command = loop_params_.idle_command;
+    } else if (bank_.mode == EscMode::kOpenLoop) {
+      o = openLoop(have ? sp.thrust[i] : 0.0, sp.armed && have);
+    } else if (bank_.mode == EscMode::kThrust) {
+      const double p = power && power->size() == n ? (*power)[i] : 0.0;
+      o = thrust_loops_[static_cast<size_t>(i)].update(have ? sp.thrust[i] : 0.0, speeds[i], p, sp.armed && have, dt_);
+    } else {
+      o = loops_[static_cast<size_t>(i)].update(have ? sp.thrust[i] : 0.0, speeds[i], sp.armed && have, dt_);
+    }
+    commands_[i] = o.command;
+  }
+  return commands_;
+}
+
+}  // namespace kestrel

@@ -1,0 +1,85 @@
+#include "kestrel/esc/rotor_thrust_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kestrel {
+
+void EscPowerModelParams::validate(ParamCheck& check, const std::string& prefix) const {
+  check.positive(prefix + ".volts_per_command", volts_per_command);
+  check.positive(prefix + ".voltage_max", voltage_max);
+  check.positive(prefix + ".resistance", resistance);
+  check.nonNegative(prefix + ".friction", friction);
+  check.positive(prefix + ".rotor_inertia", rotor_inertia);
+}
+
+double EscPowerModelParams::voltage(double command, double command_min) const {
+  if (!(command >= command_min)) return 0.0;
+  return std::clamp(command * volts_per_command, 0.0, voltage_max);
+}
+
+void RotorThrustEstimatorParams::validate(ParamCheck& check, const std::string& prefix) const {
+  rotor.validate(check, prefix, "esc.thrust_coefficient", prefix + ".torque_coefficient");
+  motor.validate(check, prefix);
+  check.inRange(prefix + ".filter_time_constant", filter_time_constant, 1e-3, 1.0);
+  check.inRange(prefix + ".observer_time_constant", observer_time_constant, 1e-3, 10.0);
+  check.positive(prefix + ".acceleration_gate", acceleration_gate);
+  check.inRange(prefix + ".axial_velocity_limit", axial_velocity_limit, 0.5, 50.0);
+  check.nonNegative(prefix + ".min_speed", min_speed);
+  check.nonNegative(prefix + ".min_voltage", min_voltage);
+}
+
+RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical_power, double voltage, double dt) {
+  const double w = std::max(speed, 0.0);
+  const EscPowerModelParams& m = p_.motor;
+  const bool usable = w >= p_.min_speed && voltage >= p_.min_voltage && std::isfinite(electrical_power);
+  if (usable) {
+    const double current = electrical_power / voltage;
+    const double shaft = electrical_power - current * current * m.resistance - m.friction * w * w;
+    const double raw = shaft - rotor_.at(w, axial_velocity_).power;  // still holds J_r w w_dot
+    const double energy = 0.5 * m.rotor_inertia * w * w;
+    if (!started_) {
+      // (Re)start: the filters begin at rest (no residual, no acceleration)
+      // and the observer waits until they have seen five time constants of
+      // readings, so a spin-up does not reach v_c_hat as a false updraft.
+      residual1_ = residual2_ = 0.0;
+      energy1_ = energy2_ = energy2_prev_ = energy;
+      warmup_left_ = 5.0 * p_.filter_time_constant;
+      started_ = true;
+    }
+    const double g = 1.0 - std::exp(-dt / p_.filter_time_constant);
+    residual1_ += g * (raw - residual1_);
+    residual2_ += g * (residual1_ - residual2_);
+    const double e2_prev = energy2_, e2_prev2 = energy2_prev_;
+    energy1_ += g * (energy - energy1_);
+    energy2_ += g * (energy1_ - energy2_);
+    energy2_prev_ = e2_prev;
+    // d/dt H(E) = H(J_r w w_dot) at the reading's instant (the power is read
+    // at the end of the tick): second-order backward difference, since H
+    // commutes with differencing and the first-order one lags half a tick.
+    const double accel_power = (3.0 * energy2_ - 4.0 * e2_prev + e2_prev2) / (2.0 * dt);
+    residual_ = residual2_ - accel_power;
+    // dP/dv_c at the estimate (negative: power falls as the rotor climbs).
+    const double h = 0.01;
+    const double slope = (rotor_.at(w, axial_velocity_ + h).power - rotor_.at(w, axial_velocity_ - h).power) / (2.0 * h);
+    // While the rotor accelerates hard the residual is a small difference of
+    // large terms (J_r w w_dot reaches 10 W in a thrust step against the
+    // 0.1 W per m/s that v_c changes the power by): v_c_hat is held then.
+    warmup_left_ -= dt;
+    if (slope < 0.0 && warmup_left_ <= 0.0 && std::abs(accel_power) <= p_.acceleration_gate) {
+      axial_velocity_ += dt / p_.observer_time_constant * residual_ / slope;
+      axial_velocity_ = std::clamp(axial_velocity_, -p_.axial_velocity_limit, p_.axial_velocity_limit);
+    }
+  } else {
+    // Stopped, idling or no voltage: nothing to learn the inflow from; the
+    // filters restart from the next usable reading, v_c_hat is held.
+    started_ = false;
+  }
+  RotorThrustEstimate e;
+  e.axial_velocity = axial_velocity_;
+  e.power_residual = residual_;
+  e.thrust = rotor_.at(w, axial_velocity_).thrust;
+  return e;
+}
+
+}  // namespace kestrel

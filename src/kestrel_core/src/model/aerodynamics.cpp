@@ -1,0 +1,98 @@
+#include "kestrel/model/aerodynamics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kestrel/model/rotor_inflow.hpp"
+#include "kestrel/model/vehicle_params.hpp"
+
+namespace kestrel {
+
+RotorInflowParams inflowParams(const AxialInflowParams& p, double thrust_coefficient, double torque_coefficient) {
+  RotorInflowParams r;
+  r.thrust_coefficient = thrust_coefficient;
+  r.torque_coefficient = torque_coefficient;
+  r.rotor_radius = p.rotor_radius;
+  r.air_density = p.air_density;
+  r.blade_lift_constant = p.blade_lift_constant;
+  r.induced_power_factor = p.induced_power_factor;
+  return r;
+}
+
+void AeroParams::validate(ParamCheck& check, double thrust_coefficient, double torque_coefficient) const {
+  check.inRange("aerodynamics.rotor_drag.coefficient", rotor_drag.coefficient, 0.0, 1.0);
+  for (int k = 0; k < 3; ++k)
+    check.inRange("aerodynamics.body_drag.coefficient[" + std::to_string(k) + "]", body_drag.coefficient[k], 0.0, 100.0);
+  check.inRange("aerodynamics.ground_effect.rotor_radius", ground_effect.rotor_radius, 1e-3, 10.0);
+  check.inRange("aerodynamics.ground_effect.max_gain", ground_effect.max_gain, 1.0, 10.0);
+  // k_F and k_M are the vehicle's fields, checked (and reported) there; the
+  // consistency of the rotor with them matters only when the effect is on.
+  const RotorInflowParams r = inflowParams(axial_inflow, thrust_coefficient, torque_coefficient);
+  if (axial_inflow.enabled && thrust_coefficient > 0.0 && torque_coefficient > 0.0)
+    r.validate(check, "aerodynamics.axial_inflow", "thrust_coefficient", "torque_coefficient");
+  else
+    r.validateRotor(check, "aerodynamics.axial_inflow");
+}
+
+double groundEffectGain(const GroundEffectParams& p, double height) {
+  if (!(height > 0.25 * p.rotor_radius)) return p.max_gain;  // at or inside the pole (also NaN)
+  const double r = p.rotor_radius / (4.0 * height);
+  return std::min(1.0 / (1.0 - r * r), p.max_gain);
+}
+
+void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, const RigidBodyState& state,
+                         const Eigen::VectorXd& rotor_speeds, const Eigen::Vector3d& wind_world, double ground_height,
+                         AeroOutput& out) {
+  const Eigen::Index n = static_cast<Eigen::Index>(vehicle.rotors.size());
+  out.rotor_thrust.resize(n);
+  out.ground_effect_gain.setOnes(n);
+  out.rotor_inflow_torque.setZero(n);
+  out.force_body.setZero();
+  out.torque_body.setZero();
+  const Eigen::Matrix3d rot = state.attitude.toRotationMatrix();  // body -> world
+  const bool inflow = aero.axial_inflow.enabled;
+  const RotorInflowModel rotor(
+      inflowParams(aero.axial_inflow, vehicle.thrust_coefficient, vehicle.torque_coefficient));
+  out.air_velocity_body = rot.transpose() * (state.velocity - wind_world);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Vector3d& r = vehicle.rotors[static_cast<size_t>(i)].position;
+    const double w = rotor_speeds[i];
+    double thrust = vehicle.thrust_coefficient * w * w;
+    if (!aero.rotor_drag.enabled && !aero.axial_inflow.enabled && !aero.ground_effect.enabled) {
+      out.rotor_thrust[i] = thrust;
+      continue;
+    }
+    const Eigen::Vector3d v_hub = out.air_velocity_body + state.angular_velocity.cross(r);
+    if (inflow) {
+      const RotorAxialFlow f = rotor.at(w, v_hub.z());
+      thrust = f.thrust;
+      out.rotor_inflow_torque[i] = f.torque - vehicle.torque_coefficient * w * w;
+    }
+    if (aero.ground_effect.enabled) {
+      const double h = (state.position + rot * r).z() - ground_height;
+      out.ground_effect_gain[i] = groundEffectGain(aero.ground_effect, h);
+      thrust *= out.ground_effect_gain[i];
+    }
+    out.rotor_thrust[i] = thrust;
+    if (aero.rotor_drag.enabled) {
+      const Eigen::Vector3d f(-aero.rotor_drag.coefficient * w * v_hub.x(), -aero.rotor_drag.coefficient * w * v_hub.y(),
+                              0.0);
+      out.force_body += f;
+      out.torque_body += r.cross(f);
+    }
+  }
+  if (aero.body_drag.enabled) {
+    const Eigen::Vector3d& v = out.air_velocity_body;
+    out.force_body -= aero.body_drag.coefficient.cwiseProduct(v.cwiseProduct(v.cwiseAbs()));
+  }
+}
+
+AeroOutput computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, const RigidBodyState& state,
+                               const Eigen::VectorXd& rotor_speeds, const Eigen::Vector3d& wind_world,
+                               double ground_height) {
+  AeroOutput out;
+  computeAerodynamics(aero, vehicle, state, rotor_speeds, wind_world, ground_height, out);
+  return out;
+}
+
+}  // namespace kestrel

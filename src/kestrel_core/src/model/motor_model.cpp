@@ -1,0 +1,179 @@
+#include "kestrel/model/motor_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kestrel {
+
+const char* motorTypeName(MotorType type) {
+  switch (type) {
+    case MotorType::kIdeal:
+      return "ideal";
+    case MotorType::kFirstOrder:
+      return "first_order";
+    case MotorType::kElectromechanical:
+      return "electromechanical";
+  }
+  return "unknown";
+}
+
+bool parseMotorType(const std::string& name, MotorType& type) {
+  for (MotorType t : {MotorType::kIdeal, MotorType::kFirstOrder, MotorType::kElectromechanical}) {
+    if (name == motorTypeName(t)) {
+      type = t;
+      return true;
+    }
+  }
+  return false;
+}
+
+void ElectromechanicalParams::validate(ParamCheck& check, const std::string& prefix) const {
+  check.positive(prefix + ".volts_per_command", volts_per_command);
+  check.positive(prefix + ".voltage_max", voltage_max);
+  check.positive(prefix + ".back_emf_constant", back_emf_constant);
+  check.positive(prefix + ".resistance", resistance);
+  check.nonNegative(prefix + ".friction", friction);
+  check.positive(prefix + ".speed_max", speed_max);
+}
+
+namespace {
+
+// Equilibrium of k_e (V - k_e w) / R = k_M w^2 + b w, the positive root of
+// k_M w^2 + (b + k_e^2 / R) w - k_e V / R = 0, written without cancellation.
+double electromechanicalStaticSpeed(const MotorParams& m, double voltage) {
+  const ElectromechanicalParams& e = m.electromechanical;
+  const double c = e.back_emf_constant * voltage / e.resistance;
+  if (!(c > 0.0)) return 0.0;
+  const double b = e.friction + e.back_emf_constant * e.back_emf_constant / e.resistance;
+  const double w = 2.0 * c / (b + std::sqrt(b * b + 4.0 * m.load_torque_coefficient * c));
+  return std::min(w, e.speed_max);
+}
+
+}  // namespace
+
+double MotorParams::linearSteadySpeed(double command) const {
+  if (!(command >= command_min)) return 0.0;  // also catches NaN
+  const double c = std::min(command, command_max);
+  return speed_per_command * c + speed_at_zero_command;
+}
+
+double MotorParams::voltage(double command) const {
+  if (!(command >= command_min)) return 0.0;  // stopped (also NaN)
+  const double c = std::min(command, command_max);
+  return std::clamp(c * electromechanical.volts_per_command, 0.0, electromechanical.voltage_max);
+}
+
+double MotorParams::steadySpeed(double command) const {
+  if (type == MotorType::kElectromechanical) return electromechanicalStaticSpeed(*this, voltage(command));
+  return linearSteadySpeed(command);
+}
+
+double MotorParams::commandForSpeed(double speed) const {
+  if (type == MotorType::kElectromechanical) {
+    // Closed-form inverse of the static map: V = k_e w + R (k_M w^2 + b w) / k_e.
+    const ElectromechanicalParams& e = electromechanical;
+    const double w = std::clamp(speed, 0.0, e.speed_max);
+    const double v = e.back_emf_constant * w +
+                     e.resistance * (load_torque_coefficient * w * w + e.friction * w) / e.back_emf_constant;
+    const double hi = std::min(command_max, e.voltage_max / e.volts_per_command);
+    return std::clamp(v / e.volts_per_command, command_min, std::max(hi, command_min));
+  }
+  const double c = (speed - speed_at_zero_command) / speed_per_command;
+  return std::clamp(c, command_min, command_max);
+}
+
+void MotorParams::validate(ParamCheck& check) const {
+  check.positive("motor.speed_per_command", speed_per_command);
+  check.finite("motor.speed_at_zero_command", speed_at_zero_command);
+  check.nonNegative("motor.command_min", command_min);
+  if (check.finite("motor.command_max", command_max) && !(command_max > command_min))
+    check.fail("motor.command_max", "must be > motor.command_min (" + std::to_string(command_min) + ")");
+  check.positive("motor.time_constant_up", time_constant_up);
+  check.positive("motor.time_constant_down", time_constant_down);
+  check.nonNegative("motor.load_torque_coefficient", load_torque_coefficient);
+  check.nonNegative("motor.rotor_inertia", rotor_inertia);
+  if (type == MotorType::kElectromechanical) {
+    ParamCheck em;
+    electromechanical.validate(em, "motor.electromechanical");
+    check.merge(em);
+    if (!(load_torque_coefficient > 0.0))
+      check.fail("motor.load_torque_coefficient",
+                 "the electromechanical motor needs the rotor's torque coefficient k_M > 0 as its load");
+    if (!(rotor_inertia > 0.0))
+      check.fail("motor.rotor_inertia", "the electromechanical motor needs the rotor inertia J_r > 0");
+    if (em.ok() && std::isfinite(command_max) && !(voltage(command_max) > 0.0))
+      check.fail("motor.electromechanical.volts_per_command", "the voltage at motor.command_max must be > 0 V");
+  } else if (std::isfinite(speed_at_zero_command) && std::isfinite(command_min) && speed_per_command > 0 &&
+             linearSteadySpeed(command_min) <= 0.0) {
+    check.fail("motor.speed_at_zero_command", "speed at motor.command_min must be > 0 rad/s");
+  }
+}
+
+MotorModel::MotorModel(const MotorParams& p) : p_(p) {
+  const ElectromechanicalParams& e = p.electromechanical;
+  if (p.type == MotorType::kElectromechanical && p.rotor_inertia > 0.0 && e.resistance > 0.0) {
+    // d(w_dot)/dw = -(k_e^2 / R + 2 k_M w + b) / J_r, largest at speed_max.
+    fastest_rate_ = (e.back_emf_constant * e.back_emf_constant / e.resistance +
+                     2.0 * p.load_torque_coefficient * e.speed_max + e.friction) /
+                    p.rotor_inertia;
+  }
+}
+
+double MotorModel::acceleration(double speed, double voltage, double extra_load) const {
+  const ElectromechanicalParams& e = p_.electromechanical;
+  const double current = (voltage - e.back_emf_constant * speed) / e.resistance;
+  return (e.back_emf_constant * current - p_.load_torque_coefficient * speed * speed - e.friction * speed -
+          extra_load) /
+         p_.rotor_inertia;
+}
+
+int MotorModel::substeps(double dt) const {
+  // RK4 is stable for |lambda| h < 2.78; |lambda| h <= 0.5 also keeps it
+  // accurate. At least two substeps: the local error (lambda h)^5 / 120 is
+  // then below 1e-11 for the AR.Drone motor (lambda dt = 0.024 at 1 ms).
+  const double n = std::ceil(fastest_rate_ * dt / 0.5);
+  return static_cast<int>(std::clamp(n, 2.0, 100000.0));
+}
+
+MotorOutput MotorModel::advance(double speed, double command, double dt, double extra_load) const {
+  MotorOutput o;
+  switch (p_.type) {
+    case MotorType::kIdeal:
+      o.speed = p_.steadySpeed(command);
+      break;
+    case MotorType::kFirstOrder: {
+      const double target = p_.steadySpeed(command);
+      const double tau = target >= speed ? p_.time_constant_up : p_.time_constant_down;
+      o.speed = target + (speed - target) * std::exp(-dt / tau);
+      break;
+    }
+    case MotorType::kElectromechanical: {
+      const ElectromechanicalParams& e = p_.electromechanical;
+      const double v = p_.voltage(command);
+      const int n = substeps(dt);
+      const double h = dt / n;
+      double w = std::clamp(speed, 0.0, e.speed_max);
+      for (int k = 0; k < n; ++k) {
+        const double k1 = acceleration(w, v, extra_load);
+        const double k2 = acceleration(w + 0.5 * h * k1, v, extra_load);
+        const double k3 = acceleration(w + 0.5 * h * k2, v, extra_load);
+        const double k4 = acceleration(w + h * k3, v, extra_load);
+        w = std::clamp(w + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), 0.0, e.speed_max);
+      }
+      o.speed = w;
+      o.voltage = v;
+      o.current = (v - e.back_emf_constant * w) / e.resistance;
+      o.electrical_power = v * o.current;
+      break;
+    }
+  }
+  o.speed_derivative = (o.speed - speed) / dt;
+  if (p_.type != MotorType::kElectromechanical) {
+    const double w1 = o.speed;
+    o.electrical_power =
+        (p_.load_torque_coefficient * w1 * w1 + extra_load) * w1 + p_.rotor_inertia * (w1 * w1 - speed * speed) / (2.0 * dt);
+  }
+  return o;
+}
+
+}  // namespace kestrel

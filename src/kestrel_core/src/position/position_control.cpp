@@ -1,0 +1,150 @@
+#include "kestrel/position/position_control.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kestrel/common/so3.hpp"
+
+namespace kestrel {
+
+const char* toString(PositionLawType t) { return t == PositionLawType::kNonlinear ? "nonlinear" : "linear_hover"; }
+
+bool parsePositionLaw(const std::string& s, PositionLawType& t) {
+  if (s == "nonlinear") t = PositionLawType::kNonlinear;
+  else if (s == "linear_hover") t = PositionLawType::kLinearHover;
+  else return false;
+  return true;
+}
+
+std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                                             double max_thrust) {
+  if (p.law == PositionLawType::kLinearHover)
+    return std::make_unique<LinearHoverPositionController>(p, mass, gravity, min_thrust, max_thrust);
+  return std::make_unique<PdPositionController>(p, mass, gravity, min_thrust, max_thrust);
+}
+
+namespace {
+// Second-order error dynamics per axis: kp = wn^2, kd = 2 zeta wn.
+Eigen::Vector3d proportionalGain(const PdPositionParams& p) { return p.natural_frequency.cwiseProduct(p.natural_frequency); }
+Eigen::Vector3d derivativeGain(const PdPositionParams& p) { return 2.0 * p.damping.cwiseProduct(p.natural_frequency); }
+}  // namespace
+
+PdPositionCore::PdPositionCore(const PdPositionParams& p, double mass, double gravity, double min_thrust,
+                               double max_thrust)
+    : p_(p),
+      mass_(mass),
+      gravity_(gravity),
+      min_thrust_(min_thrust),
+      max_thrust_(max_thrust),
+      kp_(proportionalGain(p)),
+      kd_(derivativeGain(p)) {}
+
+Eigen::Vector3d PdPositionCore::demand(const PositionEstimate& x, const PositionReference& ref) const {
+  Eigen::Vector3d a = kp_.cwiseProduct(ref.position - x.position) + kd_.cwiseProduct(ref.velocity - x.velocity) +
+                      ref.acceleration + p_.integral_gain.cwiseProduct(integral_);
+  if (p_.disturbance_compensation) a -= x.external_acceleration;
+  return a;
+}
+
+void PdPositionCore::integrate(const Eigen::Vector3d& e, double dt, const bool held[3]) {
+  for (int i = 0; i < 3; ++i)
+    if (!held[i] && p_.integral_gain[i] > 0.0)
+      integral_[i] = std::clamp(integral_[i] + e[i] * dt, -p_.integral_limit[i], p_.integral_limit[i]);
+}
+
+ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
+  const Eigen::Vector3d e = ref.position - x.position;
+  Eigen::Vector3d a = demand(x, ref);
+  a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
+  // Seed 001 eq. 3.4: small-angle roll and pitch for the horizontal command.
+  const double s = std::sin(ref.yaw), c = std::cos(ref.yaw);
+  const double roll = std::clamp((a.x() * s - a.y() * c) / gravity_, -p_.max_tilt, p_.max_tilt);
+  const double pitch = std::clamp((a.x() * c + a.y() * s) / gravity_, -p_.max_tilt, p_.max_tilt);
+  ThrustCommand out;
+  out.thrust = std::clamp(mass_ * (gravity_ + a.z()), min_thrust_, max_thrust_);  // eq. 3.5
+  out.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(ref.yaw, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+  out.acceleration_cmd = a;
+  const bool held[3] = {false, false, false};
+  integrate(e, dt, held);
+  return out;
+}
+
+void PdPositionParams::validate(ParamCheck& check) const {
+  const char* ax[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    check.inRange(std::string("position.natural_frequency.") + ax[i], natural_frequency[i], 0.05, 50.0);
+    check.inRange(std::string("position.damping.") + ax[i], damping[i], 0.1, 5.0);
+  }
+  check.positive("position.max_horizontal_accel", max_horizontal_accel);
+  check.positive("position.max_up_accel", max_up_accel);
+  check.positive("position.max_down_accel", max_down_accel);
+  check.inRange("position.max_tilt", max_tilt, 0.05, 1.4);
+  for (int i = 0; i < 3; ++i) {
+    check.inRange(std::string("position.integral_gain.") + ax[i], integral_gain[i], 0.0, 100.0);
+    check.inRange(std::string("position.integral_limit.") + ax[i], integral_limit[i], 0.0, 100.0);
+  }
+  disturbance.validate(check);
+}
+
+void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& w, Eigen::Vector3d& alpha) {
+  const double h = 0.01;
+  auto attitudeAt = [&](double dt) {
+    const Eigen::Vector3d a = ref.acceleration + ref.jerk * dt + 0.5 * ref.snap * dt * dt;
+    const double yaw = ref.yaw + ref.yaw_rate * dt + 0.5 * ref.yaw_acceleration * dt * dt;
+    return attitudeFromThrustAndYaw(a + Eigen::Vector3d(0.0, 0.0, gravity), yaw);
+  };
+  const Eigen::Quaterniond r0 = attitudeAt(0.0);
+  const Eigen::Vector3d ep = attitudeError(r0, attitudeAt(h)), em = attitudeError(r0, attitudeAt(-h));
+  w = (ep - em) / (2.0 * h);
+  alpha = (ep + em) / (h * h);
+}
+
+ThrustCommand PdPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
+  const Eigen::Vector3d e = ref.position - x.position;
+  Eigen::Vector3d a = demand(x, ref);
+  const Eigen::Vector3d unlimited = a;
+  a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
+  // Horizontal limit from the acceleration bound and from the tilt bound
+  // at the vertical demand (vertical first).
+  const double vertical = a.z() + gravity_;
+  const double h_max = std::min(p_.max_horizontal_accel, vertical * std::tan(p_.max_tilt));
+  const double h = a.head<2>().norm();
+  if (h > h_max) a.head<2>() *= h_max / h;
+
+  // Thrust saturation: keep the vertical component (up to the maximum) and
+  // give the horizontal one what is left.
+  Eigen::Vector3d f = mass_ * (a + Eigen::Vector3d(0.0, 0.0, gravity_));
+  if (f.norm() > max_thrust_) {
+    f.z() = std::min(f.z(), max_thrust_);
+    const double h_room = std::sqrt(std::max(0.0, max_thrust_ * max_thrust_ - f.z() * f.z()));
+    const double h_now = f.head<2>().norm();
+    if (h_now > h_room) f.head<2>() *= h_room / h_now;
+  }
+  ThrustCommand out;
+  out.acceleration_cmd = f / mass_ - Eigen::Vector3d(0.0, 0.0, gravity_);
+  // Anti-windup: an axis held at a limit does not integrate further in the
+  // direction that pushes it there.
+  bool held[3];
+  for (int i = 0; i < 3; ++i) {
+    const double cut = unlimited[i] - out.acceleration_cmd[i];
+    held[i] = std::abs(cut) > 1e-9 && (cut > 0.0) == (e[i] > 0.0);
+  }
+  integrate(e, dt, held);
+  if (p_.flatness_feed_forward) {
+    // The attitude the plan calls for carries the compensated disturbance
+    // too (at 50 degrees of tilt in a crosswind it is most of the attitude).
+    PositionReference plan = ref;
+    if (p_.disturbance_compensation) {
+      plan.acceleration -= x.external_acceleration;
+      plan.jerk -= x.external_jerk;
+    }
+    flatnessFeedForward(plan, gravity_, out.angular_velocity, out.angular_acceleration);
+  }
+  out.thrust = std::clamp(f.norm(), min_thrust_, max_thrust_);
+  out.attitude = attitudeFromThrustAndYaw(f, ref.yaw);
+  return out;
+}
+
+}  // namespace kestrel

@@ -1,0 +1,257 @@
+#include "kestrel/supervisor/flight_supervisor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "kestrel/common/so3.hpp"
+
+namespace kestrel {
+
+const char* toString(FlightState s) {
+  switch (s) {
+    case FlightState::kLanded: return "landed";
+    case FlightState::kTakingOff: return "taking_off";
+    case FlightState::kFlying: return "flying";
+    case FlightState::kLanding: return "landing";
+    case FlightState::kEmergency: return "emergency";
+    case FlightState::kArmed: return "armed";
+  }
+  return "?";
+}
+
+void SupervisorParams::validate(ParamCheck& check) const {
+  check.inRange("supervisor.takeoff_height", takeoff_height, 0.1, 100.0);
+  check.positive("supervisor.climb_rate", climb_rate);
+  check.positive("supervisor.climb_accel", climb_accel);
+  check.positive("supervisor.descent_rate", descent_rate);
+  check.finite("supervisor.ground_height", ground_height);
+  check.positive("supervisor.arrival_tolerance", arrival_tolerance);
+  check.positive("supervisor.landed_height", landed_height);
+  check.positive("supervisor.landed_time", landed_time);
+  if (check.finite("supervisor.fence_min", fence_min) && check.finite("supervisor.fence_max", fence_max)) {
+    for (int i = 0; i < 3; ++i)
+      if (!(fence_max[i] > fence_min[i])) check.fail("supervisor.fence_max", "must exceed supervisor.fence_min on every axis");
+  }
+}
+
+bool FlightSupervisor::atRestOnGround() const {
+  return last_.position.z() - p_.ground_height < p_.landed_height && last_.velocity.norm() < 0.1;
+}
+
+bool FlightSupervisor::inFence(const Eigen::Vector3d& p) const {
+  return (p.array() >= p_.fence_min.array()).all() && (p.array() <= p_.fence_max.array()).all();
+}
+
+CommandResult FlightSupervisor::takeoff(double height) {
+  if (!std::isfinite(height)) return refuse("takeoff refused: height must be finite");
+  if (state_ != FlightState::kLanded && state_ != FlightState::kEmergency && state_ != FlightState::kArmed)
+    return refuse(std::string("takeoff refused: vehicle is ") + toString(state_) + ", not landed");
+  if (state_ == FlightState::kEmergency && !atRestOnGround())
+    return refuse("takeoff refused: after an emergency stop the vehicle must first be at rest on the ground");
+  const double h = height > 0.0 ? height : p_.takeoff_height;
+  Eigen::Vector3d target = last_.position;
+  target.z() = p_.ground_height + h;
+  if (!inFence(target)) return refuse("takeoff refused: target height outside the geofence");
+  pending_takeoff_ = true;
+  goal_ = target;
+  goal_yaw_ = yawOf(last_.attitude);
+  std::ostringstream os;
+  os << "taking off to " << h << " m";
+  return {true, os.str()};
+}
+
+CommandResult FlightSupervisor::land() {
+  if (state_ != FlightState::kFlying && state_ != FlightState::kTakingOff)
+    return refuse(std::string("land refused: vehicle is ") + toString(state_));
+  pending_land_ = true;
+  trajectory_.reset();
+  pending_trajectory_ = false;
+  return {true, "landing"};
+}
+
+CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) {
+  if (!target.allFinite() || !std::isfinite(yaw))
+    return refuse("goto refused: target and yaw must be finite numbers; goal unchanged");
+  if (!inFence(target)) {
+    std::ostringstream os;
+    os << "goto refused: target (" << target.transpose() << ") outside the geofence [" << p_.fence_min.transpose()
+       << "] .. [" << p_.fence_max.transpose() << "]; goal unchanged";
+    return refuse(os.str());
+  }
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("goto refused: vehicle is ") + toString(state_) + ", goto needs flying");
+  goal_ = target;
+  goal_yaw_ = yaw;
+  at_goal_ = false;
+  trajectory_.reset();  // a go-to takes over from a trajectory
+  pending_trajectory_ = false;
+  return {true, "goal accepted"};
+}
+
+CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajectory> tr) {
+  if (!tr) return refuse("trajectory refused: none given");
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("trajectory refused: only while flying (state ") + toString(state_) + ")");
+  const double T = tr->duration();
+  if (!std::isfinite(T) || T < 0.0) return refuse("trajectory refused: duration must be finite and >= 0 s");
+  for (double t = 0.0;; t = std::min(t + 0.1, T)) {
+    const FlatReference r = tr->at(t);
+    if (!r.position.allFinite() || !r.velocity.allFinite() || !r.acceleration.allFinite() || !std::isfinite(r.yaw))
+      return refuse("trajectory refused: non-finite reference at t = " + std::to_string(t) + " s; nothing changed");
+    if (!inFence(r.position))
+      return refuse("trajectory refused: leaves the geofence at t = " + std::to_string(t) + " s; nothing changed");
+    if (t >= T) break;
+  }
+  const double offset = (tr->at(0.0).position - goal_).norm();
+  if (offset > p_.max_trajectory_start_offset)
+    return refuse("trajectory refused: starts " + std::to_string(offset) + " m from the current goal (limit " +
+                  std::to_string(p_.max_trajectory_start_offset) + " m)");
+  trajectory_ = std::move(tr);
+  pending_trajectory_ = true;
+  return {true, std::string("following ") + trajectory_->name() + " for " + std::to_string(T) + " s"};
+}
+
+CommandResult FlightSupervisor::arm() {
+  if (state_ != FlightState::kLanded) return refuse(std::string("arm refused: vehicle is ") + toString(state_));
+  if (!atRestOnGround()) return refuse("arm refused: the vehicle must be at rest on the ground");
+  state_ = FlightState::kArmed;
+  return {true, "armed: rotors at idle"};
+}
+
+CommandResult FlightSupervisor::disarm() {
+  if (state_ != FlightState::kArmed)
+    return refuse(std::string("disarm refused: vehicle is ") + toString(state_) +
+                  (state_ == FlightState::kFlying || state_ == FlightState::kTakingOff ? "; land first" : ""));
+  state_ = FlightState::kLanded;
+  return {true, "disarmed"};
+}
+
+CommandResult FlightSupervisor::hold() {
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("hold refused: only while flying (state ") + toString(state_) + ")");
+  if (!inFence(last_.position)) return refuse("hold refused: the vehicle is outside the geofence; goal unchanged");
+  goal_ = last_.position;
+  goal_yaw_ = yawOf(last_.attitude);
+  at_goal_ = false;
+  trajectory_.reset();
+  pending_trajectory_ = false;
+  return {true, "holding here"};
+}
+
+CommandResult FlightSupervisor::emergencyStop() {
+  trajectory_.reset();
+  state_ = FlightState::kEmergency;
+  pending_takeoff_ = pending_land_ = false;
+  return {true, "emergency stop: motors cut"};
+}
+
+bool FlightSupervisor::trajectoryAt(double t, FlatReference& out) const {
+  if (!trajectory_ || pending_trajectory_) return false;
+  out = trajectory_->at(std::clamp(t - trajectory_start_, 0.0, trajectory_->duration()));
+  return true;
+}
+
+const PositionReference& FlightSupervisor::update(double t, const PositionEstimate& x, double dt) {
+  last_ = x;
+  if (pending_trajectory_) {
+    pending_trajectory_ = false;
+    trajectory_start_ = t;
+  }
+  const bool still = atRestOnGround();
+  if (pending_takeoff_) {
+    pending_takeoff_ = false;
+    state_ = FlightState::kTakingOff;
+    ref_.position = x.position;
+    ref_.position.z() = std::max(x.position.z(), p_.ground_height);
+    ref_.yaw = goal_yaw_;
+    climb_speed_ = 0.0;
+  }
+  if (pending_land_) {
+    pending_land_ = false;
+    state_ = FlightState::kLanding;
+    ref_.position = x.position;
+    still_time_ = 0.0;
+  }
+  ref_.velocity.setZero();
+  ref_.acceleration.setZero();
+  ref_.jerk.setZero();
+  ref_.snap.setZero();
+  ref_.yaw_rate = ref_.yaw_acceleration = 0.0;
+  if (state_ != FlightState::kFlying) trajectory_.reset();
+  switch (state_) {
+    case FlightState::kLanded:
+    case FlightState::kArmed:
+    case FlightState::kEmergency:
+      ref_.position = x.position;
+      ref_.yaw = yawOf(x.attitude);
+      break;
+    case FlightState::kTakingOff: {
+      // Trapezoidal climb: accelerate and brake at climb_accel, cruise at
+      // climb_rate; position, velocity and acceleration go to the position
+      // loop so the vehicle follows without lag or overshoot.
+      const double remaining = goal_.z() - ref_.position.z();
+      double speed;
+      if (remaining > 0.0 && climb_speed_ * climb_speed_ >= 2.0 * p_.climb_accel * remaining) {
+        // Brake with exactly the deceleration that stops at the height.
+        speed = std::max(0.0, climb_speed_ - climb_speed_ * climb_speed_ / (2.0 * remaining) * dt);
+      } else {
+        speed = std::min(p_.climb_rate, climb_speed_ + p_.climb_accel * dt);
+      }
+      const double step = 0.5 * (speed + climb_speed_) * dt;
+      if (remaining > step && remaining > 1e-4) {
+        ref_.position.z() += step;
+        ref_.velocity.z() = speed;
+        ref_.acceleration.z() = (speed - climb_speed_) / dt;
+        climb_speed_ = speed;
+      } else {
+        ref_.position.z() = goal_.z();
+        climb_speed_ = 0.0;
+      }
+      if (remaining <= step && std::abs(x.position.z() - goal_.z()) < p_.arrival_tolerance &&
+          std::abs(x.velocity.z()) < 0.1) {
+        state_ = FlightState::kFlying;
+        ref_.position = goal_;
+      }
+      break;
+    }
+    case FlightState::kFlying:
+      if (trajectory_) {
+        const double tau = t - trajectory_start_;
+        const FlatReference r = trajectory_->at(tau);
+        ref_.position = r.position;
+        ref_.velocity = r.velocity;
+        ref_.acceleration = r.acceleration;
+        ref_.jerk = r.jerk;
+        ref_.snap = r.snap;
+        ref_.yaw = r.yaw;
+        ref_.yaw_rate = r.yaw_rate;
+        ref_.yaw_acceleration = r.yaw_acceleration;
+        if (tau >= trajectory_->duration()) {  // done: hold its end point
+          goal_ = r.position;
+          goal_yaw_ = r.yaw;
+          trajectory_.reset();
+        }
+        break;
+      }
+      ref_.position = goal_;
+      ref_.yaw = goal_yaw_;
+      break;
+    case FlightState::kLanding: {
+      // Descend at a fixed rate to slightly below the ground so the vehicle
+      // settles with thrust under its weight, then disarm once still.
+      const double floor = p_.ground_height - 0.1;
+      if (ref_.position.z() > floor) {
+        ref_.position.z() = std::max(floor, ref_.position.z() - p_.descent_rate * dt);
+        ref_.velocity.z() = ref_.position.z() > floor ? -p_.descent_rate : 0.0;
+      }
+      still_time_ = still ? still_time_ + dt : 0.0;
+      if (still_time_ >= p_.landed_time) state_ = FlightState::kLanded;
+      break;
+    }
+  }
+  at_goal_ = state_ == FlightState::kFlying && (x.position - goal_).norm() < p_.arrival_tolerance;
+  return ref_;
+}
+
+}  // namespace kestrel

@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.10)
+project(kestrel_tests CXX)
+
+# The unit tests live in the workspace's tests/unit/<folder>/, one folder per
+# library: a core subsystem (kestrel_<folder>), eval, config or runner. Each
+# test links the library of its folder; a test that loads the shipped YAML
+# (includes kestrel_config/) also links the loader, one that measures a
+# flight (includes kestrel/eval/) the evaluation library.
+find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config kestrel_eval kestrel_runner)
+catkin_package()
+
+if(NOT CATKIN_ENABLE_TESTING)
+  return()
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+set(KESTREL_UNIT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/unit)
+set(KESTREL_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../config)
+file(GLOB KESTREL_UNIT_TESTS CONFIGURE_DEPENDS ${KESTREL_UNIT_DIR}/*/test_*.cpp)
+foreach(t IN LISTS KESTREL_UNIT_TESTS)
+  get_filename_component(name ${t} NAME_WE)
+  get_filename_component(dir ${t} DIRECTORY)
+  get_filename_component(folder ${dir} NAME)
+  if(folder IN_LIST KESTREL_LAYERS)
+    set(libs kestrel_${folder})
+  elseif(folder STREQUAL "eval" OR folder STREQUAL "config" OR folder STREQUAL "runner")
+    set(libs kestrel_${folder})
+  else()
+    message(FATAL_ERROR "tests/unit/${folder}/: no library of that name (folders: ${KESTREL_LAYERS} eval config runner)")
+  endif()
+  file(STRINGS ${t} uses_config REGEX "#include \"kestrel_config/")
+  file(STRINGS ${t} uses_eval REGEX "#include \"kestrel/eval/")
+  if(uses_config)
+    list(APPEND libs kestrel_config)
+  endif()
+  if(uses_eval)
+    list(APPEND libs kestrel_eval)
+  endif()
+  catkin_add_gtest(${name} ${t})
+  if(TARGET ${name})
+    target_link_libraries(${name} ${libs} gtest_main)
+    target_include_directories(${name} PRIVATE ${KESTREL_UNIT_DIR}/fixtures ${catkin_INCLUDE_DIRS})
+    target_compile_definitions(${name} PRIVATE KESTREL_CONFIG_DIR="${KESTREL_CONFIG_DIR}")
+  endif()
+endforeach()
