@@ -1,12 +1,12 @@
 #include "kestrel_config/scenario.hpp"
 
-#include <cmath>
-
 #include "kestrel/calibration/static_thrust_test.hpp"
-#include "yaml_reader.hpp"
+#include "section.hpp"
 
 namespace kestrel_config {
 namespace {
+
+using kestrel::kDegreesToRadians;
 
 std::string dirOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -26,64 +26,46 @@ std::string resolve(const std::string& scenario_path, const std::string& p) {
   return dirOf(dirOf(scenario_path)) + "/" + p;
 }
 
-void readTruth(const YamlReader& r, const YAML::Node& n, kestrel::TruthPerturbation& t) {
-  t.mass = r.number(n, "mass", "scenario.truth.mass", t.mass);
-  t.inertia = r.number(n, "inertia", "scenario.truth.inertia", t.inertia);
-  t.thrust_coefficient = r.number(n, "thrust_coefficient", "scenario.truth.thrust_coefficient", t.thrust_coefficient);
-  t.torque_coefficient = r.number(n, "torque_coefficient", "scenario.truth.torque_coefficient", t.torque_coefficient);
-  t.rotor_inertia = r.number(n, "rotor_inertia", "scenario.truth.rotor_inertia", t.rotor_inertia);
-  t.motor_speed_gain = r.number(n, "motor_speed_gain", "scenario.truth.motor_speed_gain", t.motor_speed_gain);
-  t.motor_time_constant =
-      r.number(n, "motor_time_constant", "scenario.truth.motor_time_constant", t.motor_time_constant);
-  t.rotor_aerodynamics = r.number(n, "rotor_aerodynamics", "scenario.truth.rotor_aerodynamics", t.rotor_aerodynamics);
+// The ESC as the user's static thrust test identifies it on this vehicle
+// (the truth, as built): k_F, k_M, command map, motor lag.
+void calibrateEsc(const Section& sc, const std::string& controllers, kestrel::ChainConfig& c) {
+  const std::string how = sc.text("esc_calibration", "config");
+  if (how == "config") return;
+  if (how != "static_thrust_test") sc.fail("esc_calibration", "must be config or static_thrust_test (got '" + how + "')");
+  if (c.truth.motor.type != kestrel::MotorType::kElectromechanical)
+    sc.fail("esc_calibration", "static_thrust_test needs motor_type electromechanical (the test reads the electrical power)");
+  if (!c.esc_thrust_model)
+    sc.fail("esc_calibration", "needs 'esc.thrust_model' in " + controllers + " (its motor constants convert the electrical power)");
+  const kestrel::StaticThrustResult id =
+      kestrel::runStaticThrustTest(c.truth, c.esc_thrust.estimator.motor, c.rotor_feedback, {});
+  kestrel::applyStaticThrustResult(id, c.esc, c.esc_thrust);
+  kestrel::ParamCheck esc_check("esc");
+  c.esc.validate(esc_check);
+  c.esc_thrust.validate(esc_check);
+  if (!esc_check.ok()) throw ConfigError(sc.file() + ": the static thrust test gave an impossible ESC: " + esc_check.summary());
 }
 
-void readWind(const YamlReader& r, const YAML::Node& n, kestrel::WindParams& w) {
-  w.constant = r.vec3(n, "constant", "scenario.wind.constant", w.constant);
-  w.step = r.vec3(n, "step", "scenario.wind.step", w.step);
-  w.step_time = r.number(n, "step_time_s", "scenario.wind.step_time_s", w.step_time);
-  w.seed = r.seed(n, "seed", "scenario.wind.seed", w.seed);
-  if (r.has(n, "turbulence")) {
-    const YAML::Node t = n["turbulence"];
-    w.turbulence.enabled = r.flag(t, "enabled", "scenario.wind.turbulence.enabled", true);
-    w.turbulence.sigma = r.vec3(t, "sigma", "scenario.wind.turbulence.sigma", w.turbulence.sigma);
-    w.turbulence.length_scale = r.vec3(t, "length_scale", "scenario.wind.turbulence.length_scale", w.turbulence.length_scale);
-    w.turbulence.airspeed = r.number(t, "airspeed", "scenario.wind.turbulence.airspeed", w.turbulence.airspeed);
-  }
-}
-
-void readSensors(const YamlReader& r, const YAML::Node& n, kestrel::ChainConfig& c) {
-  if (r.has(n, "imu")) {
-    const YAML::Node i = n["imu"];
-    kestrel::ImuNoiseParams& p = c.imu;
-    p.enabled = r.flag(i, "enabled", "scenario.sensors.imu.enabled", true);
-    p.gyro_noise_density = r.number(i, "gyro_noise_density", "scenario.sensors.imu.gyro_noise_density", p.gyro_noise_density);
-    p.gyro_bias_random_walk =
-        r.number(i, "gyro_bias_random_walk", "scenario.sensors.imu.gyro_bias_random_walk", p.gyro_bias_random_walk);
-    p.gyro_bias_initial = r.vec3(i, "gyro_bias_initial", "scenario.sensors.imu.gyro_bias_initial", p.gyro_bias_initial);
-    p.accel_noise_density =
-        r.number(i, "accel_noise_density", "scenario.sensors.imu.accel_noise_density", p.accel_noise_density);
-    p.accel_bias_random_walk =
-        r.number(i, "accel_bias_random_walk", "scenario.sensors.imu.accel_bias_random_walk", p.accel_bias_random_walk);
-    p.accel_bias_initial = r.vec3(i, "accel_bias_initial", "scenario.sensors.imu.accel_bias_initial", p.accel_bias_initial);
-    p.seed = r.seed(i, "seed", "scenario.sensors.imu.seed", p.seed);
-  }
-  if (r.has(n, "mocap")) {
-    const YAML::Node m = n["mocap"];
-    c.mocap.position_noise_sigma =
-        r.number(m, "position_noise_sigma", "scenario.sensors.mocap.position_noise_sigma", c.mocap.position_noise_sigma);
-    c.mocap.attitude_noise_sigma =
-        r.number(m, "attitude_noise_sigma_deg", "scenario.sensors.mocap.attitude_noise_sigma_deg", 0.0) * M_PI / 180.0;
-    c.mocap.seed = r.seed(m, "seed", "scenario.sensors.mocap.seed", c.mocap.seed);
-  }
-  if (r.has(n, "rotor_feedback")) {
-    const YAML::Node f = n["rotor_feedback"];
-    kestrel::RotorFeedbackParams& p = c.rotor_feedback;
-    p.enabled = r.flag(f, "enabled", "scenario.sensors.rotor_feedback.enabled", true);
-    p.speed_noise_sigma = r.number(f, "speed_noise_sigma", "scenario.sensors.rotor_feedback.speed_noise_sigma", p.speed_noise_sigma);
-    p.power_noise_sigma = r.number(f, "power_noise_sigma", "scenario.sensors.rotor_feedback.power_noise_sigma", p.power_noise_sigma);
-    p.seed = r.seed(f, "seed", "scenario.sensors.rotor_feedback.seed", p.seed);
-  }
+// A scenario section's own values: run length, the initial state, and the
+// choices it may switch (laws, allocation, ESC mode, motor model); its
+// blocks (position, latency, wind, ...) are read through their structs' tables.
+kestrel::FieldTable<Scenario> scenarioFields() {
+  using S = Scenario;
+  using kestrel::Need;
+  return kestrel::FieldTable<S>()
+      .number("duration_s", &S::duration_s, kestrel::nonNegative(), Need::kOptional)
+      .number("max_duration_s", &S::max_duration_s, kestrel::positive(), Need::kOptional)
+      .nest("", std::function<kestrel::SimulatorOptions&(S&)>([](S& s) -> kestrel::SimulatorOptions& { return s.chain.sim; }),
+            kestrel::SimulatorOptions::fields())
+      .choice<kestrel::MotorType>("motor_type", [](S& s) -> kestrel::MotorType& { return s.chain.nominal.motor.type; },
+                                  kestrel::kMotorTypeNames, Need::kOptional)
+      .choice<kestrel::AttitudeLawType>("attitude_law", [](S& s) -> kestrel::AttitudeLawType& { return s.chain.attitude.law; },
+                                        kestrel::kAttitudeLawNames, Need::kOptional)
+      .choice<kestrel::AllocationMode>("allocation", [](S& s) -> kestrel::AllocationMode& { return s.chain.allocation; },
+                                       kestrel::kAllocationModeNames, Need::kOptional)
+      .choice<kestrel::PositionLawType>("position_law", [](S& s) -> kestrel::PositionLawType& { return s.chain.position.law; },
+                                        kestrel::kPositionLawNames, Need::kOptional)
+      .choice<kestrel::EscMode>("esc_mode", [](S& s) -> kestrel::EscMode& { return s.chain.esc_bank.mode; },
+                                kestrel::kEscModeNames, Need::kOptional);
 }
 
 }  // namespace
@@ -91,178 +73,108 @@ void readSensors(const YamlReader& r, const YAML::Node& n, kestrel::ChainConfig&
 Scenario defaultScenario(const std::string& vehicle_file, const std::string& controllers_file,
                          const std::string& links_file, double dt) {
   Scenario s;
-  s.path = "";
   s.name = "default";
   s.chain = loadChain(vehicle_file, controllers_file, links_file, dt);
-  s.links = loadLinks(links_file, dt);
+  s.links = loadLinks(links_file);
   return s;
 }
 
 Scenario loadScenario(const std::string& path) {
-  YamlReader r(path);
-  const YAML::Node& root = r.root();
-  const YAML::Node sc = r.has(root, "scenario") ? root["scenario"] : YAML::Node(YAML::NodeType::Map);
-  const double dt = r.number(sc, "dt", "scenario.dt", 0.001);
-  kestrel::ParamCheck chk;
-  chk.inRange("scenario.dt", dt, 1e-5, 0.02);
-  r.check(chk);
-  const std::string vehicle = resolve(path, r.has(sc, "vehicle") ? r.text(sc, "vehicle", "scenario.vehicle") : "vehicles/ardrone.yaml");
-  const std::string controllers =
-      resolve(path, r.has(sc, "controllers") ? r.text(sc, "controllers", "scenario.controllers") : "controllers/ardrone.yaml");
-  const std::string links = resolve(path, r.has(sc, "links") ? r.text(sc, "links", "scenario.links") : "links.yaml");
-
-  Scenario s = defaultScenario(vehicle, controllers, links, dt);
+  const Section root = Section::load(path);
+  root.onlyKeys({"scenario", "mission"});
+  const Section sc = root.has("scenario") ? root.child("scenario") : Section(path, YAML::Node(YAML::NodeType::Map), "scenario");
+  const double dt = sc.number("dt", 0.001);
+  kestrel::ParamCheck chk(sc.path());
+  chk.inRange("dt", dt, 1e-5, 0.02);
+  sc.check(chk);
+  const std::string controllers = resolve(path, sc.text("controllers", "controllers/ardrone.yaml"));
+  Scenario s = defaultScenario(resolve(path, sc.text("vehicle", "vehicles/ardrone.yaml")), controllers,
+                               resolve(path, sc.text("links", "links.yaml")), dt);
   s.path = path;
   s.name = stem(path);
-  s.duration_s = r.number(sc, "duration_s", "scenario.duration_s", 0.0);
-  s.max_duration_s = r.number(sc, "max_duration_s", "scenario.max_duration_s", 300.0);
-  kestrel::SimulatorOptions& sim = s.chain.sim;
-  sim.initial_position = r.vec3(sc, "initial_position", "scenario.initial_position", sim.initial_position);
-  sim.initial_yaw = r.number(sc, "initial_yaw_deg", "scenario.initial_yaw_deg", 0.0) * M_PI / 180.0;
-  sim.initial_roll = r.number(sc, "initial_roll_deg", "scenario.initial_roll_deg", 0.0) * M_PI / 180.0;
-  sim.initial_pitch = r.number(sc, "initial_pitch_deg", "scenario.initial_pitch_deg", 0.0) * M_PI / 180.0;
-  sim.constrained_rig = r.flag(sc, "constrained_rig", "scenario.constrained_rig", false);
-  if (r.has(sc, "motor_type")) {
-    // The vehicle file's own parameters for that motor model are used.
-    const std::string type = r.text(sc, "motor_type", "scenario.motor_type");
-    if (!kestrel::parseMotorType(type, s.chain.nominal.motor.type))
-      throw ConfigError(path + ": field 'scenario.motor_type' must be ideal, first_order or electromechanical (got '" +
-                        type + "')");
+  kestrel::ChainConfig& c = s.chain;
+  // A motor_type switch uses the vehicle file's own parameters for that model.
+  sc.read(scenarioFields(), s, true,
+          {"vehicle", "controllers", "links", "dt", "attitude_gains", "position", "latency", "predictor",
+           "esc_calibration", "aerodynamics", "truth", "wind", "sensors"});
+  if (const auto g = sc.optionalChild("attitude_gains")) readAttitudeGains(*g, false, c.attitude);
+  // Overrides of what the controllers and links files gave: any field of the
+  // struct's table, none required.
+  if (const auto p = sc.optionalChild("position")) p->read(kestrel::PdPositionParams::fields().optional(), c.position, true);
+  if (const auto l = sc.optionalChild("latency")) {
+    const uint64_t seed = c.mocap.jitter_seed;
+    l->read(kestrel::ChainConfig::latencyFields().optional(), c, true);
+    if (c.mocap.jitter_seed != seed) c.uplink_jitter_seed = c.mocap.jitter_seed + 1;
+    kestrel::ParamCheck lc(l->path());
+    c.validateLatency(lc);
+    l->check(lc);
   }
-  if (r.has(sc, "attitude_law")) {
-    const std::string law = r.text(sc, "attitude_law", "scenario.attitude_law");
-    if (!kestrel::parseAttitudeLaw(law, s.chain.attitude.law))
-      throw ConfigError(path + ": field 'scenario.attitude_law' must be one of " + kestrel::attitudeLawNames() +
-                        " (got '" + law + "')");
-  }
-  if (r.has(sc, "attitude_gains")) readAttitudeGains(r, sc["attitude_gains"], "scenario.attitude_gains", false, s.chain.attitude);
-  if (r.has(sc, "allocation")) {
-    const std::string a = r.text(sc, "allocation", "scenario.allocation");
-    if (!kestrel::parseAllocationMode(a, s.chain.allocation))
-      throw ConfigError(path + ": field 'scenario.allocation' must be priority or minimum_thrust (got '" + a + "')");
-  }
-  if (r.has(sc, "position_law")) {
-    const std::string l = r.text(sc, "position_law", "scenario.position_law");
-    if (!kestrel::parsePositionLaw(l, s.chain.position.law))
-      throw ConfigError(path + ": field 'scenario.position_law' must be nonlinear or linear_hover (got '" + l + "')");
-  }
-  if (r.has(sc, "position")) {
-    // The position envelope, disturbance compensation and integral a benchmark flies
-    // with (the rest of the law comes from the controllers file).
-    const YAML::Node p = sc["position"];
-    kestrel::PdPositionParams& pos = s.chain.position;
-    pos.max_tilt = r.number(p, "max_tilt_deg", "scenario.position.max_tilt_deg", pos.max_tilt * 180.0 / M_PI) * M_PI / 180.0;
-    pos.max_horizontal_accel =
-        r.number(p, "max_horizontal_accel", "scenario.position.max_horizontal_accel", pos.max_horizontal_accel);
-    pos.disturbance_compensation =
-        r.flag(p, "disturbance_compensation", "scenario.position.disturbance_compensation", pos.disturbance_compensation);
-    kestrel::DisturbanceFilterParams& d = pos.disturbance;
-    d.time_constant = r.number(p, "disturbance_time_constant", "scenario.position.disturbance_time_constant", d.time_constant);
-    d.rate_time_constant = r.number(p, "disturbance_rate_time_constant", "scenario.position.disturbance_rate_time_constant",
-                                    d.rate_time_constant);
-    d.lead_s = r.number(p, "disturbance_lead_s", "scenario.position.disturbance_lead_s", d.lead_s);
-    pos.integral_gain = r.vec3(p, "integral_gain", "scenario.position.integral_gain", pos.integral_gain);
-    pos.validate(chk);
-  }
-  if (r.has(sc, "latency")) {
-    // The link latencies a benchmark flies with (links file otherwise); the
-    // predictor acts for the mean uplink delay, as with the links file.
-    const YAML::Node l = sc["latency"];
-    kestrel::ChainConfig& c = s.chain;
-    c.mocap.delay_s = r.number(l, "mocap_delay_s", "scenario.latency.mocap_delay_s", c.mocap.delay_s);
-    c.mocap.delay_jitter_s = r.number(l, "mocap_delay_jitter_s", "scenario.latency.mocap_delay_jitter_s", c.mocap.delay_jitter_s);
-    c.uplink_delay_s = r.number(l, "uplink_delay_s", "scenario.latency.uplink_delay_s", c.uplink_delay_s);
-    c.uplink_jitter_s = r.number(l, "uplink_delay_jitter_s", "scenario.latency.uplink_delay_jitter_s", c.uplink_jitter_s);
-    c.telemetry_delay_s = r.number(l, "telemetry_delay_s", "scenario.latency.telemetry_delay_s", c.telemetry_delay_s);
-    if (r.has(l, "jitter_seed")) {
-      c.mocap.jitter_seed = r.seed(l, "jitter_seed", "scenario.latency.jitter_seed", c.mocap.jitter_seed);
-      c.uplink_jitter_seed = c.mocap.jitter_seed + 1;
-    }
-    c.mocap.validate(chk, dt);
-    chk.inRange("latency.uplink_delay_s", c.uplink_delay_s, 0.0, 1.0);
-    chk.inRange("latency.uplink_delay_jitter_s", c.uplink_jitter_s, 0.0, 1.0);
-    chk.inRange("latency.telemetry_delay_s", c.telemetry_delay_s, dt, 1.0);
-    c.predictor.uplink_delay_s = c.meanUplinkDelay();
-  }
-  if (r.has(sc, "predictor")) {
-    // Latency compensation on or off, and the onboard IMU as telemetry.
-    const YAML::Node p = sc["predictor"];
-    kestrel::PredictorParams& pr = s.chain.predictor;
-    pr.compensate = r.flag(p, "compensate", "scenario.predictor.compensate", pr.compensate);
-    pr.imu_telemetry = r.flag(p, "imu_telemetry", "scenario.predictor.imu_telemetry", pr.imu_telemetry);
-    pr.validate(chk);
-  }
-  if (r.has(sc, "esc_mode")) {
-    const std::string mode = r.text(sc, "esc_mode", "scenario.esc_mode");
-    if (!kestrel::parseEscMode(mode, s.chain.esc_bank.mode))
-      throw ConfigError(path + ": field 'scenario.esc_mode' must be open_loop, speed or thrust (got '" + mode + "')");
-    if (s.chain.esc_bank.mode == kestrel::EscMode::kThrust && !s.chain.esc_thrust_model)
-      throw ConfigError(path + ": field 'scenario.esc_mode' thrust needs 'esc.thrust_model' in " + controllers);
-  }
-  if (r.has(sc, "aerodynamics")) {
+  if (const auto p = sc.optionalChild("predictor")) p->read(kestrel::PredictorParams::fields().optional(), c.predictor, true);
+  if (c.esc_bank.mode == kestrel::EscMode::kThrust && !c.esc_thrust_model)
+    sc.fail("esc_mode", "thrust needs 'esc.thrust_model' in " + controllers);
+  if (const auto a = sc.optionalChild("aerodynamics")) {
     // Switches effects on or off; coefficients come from the vehicle file.
-    const YAML::Node a = sc["aerodynamics"];
-    kestrel::AeroParams& aero = s.chain.nominal.aero;
-    aero.rotor_drag.enabled = r.flag(a, "rotor_drag", "scenario.aerodynamics.rotor_drag", aero.rotor_drag.enabled);
-    aero.body_drag.enabled = r.flag(a, "body_drag", "scenario.aerodynamics.body_drag", aero.body_drag.enabled);
-    aero.ground_effect.enabled =
-        r.flag(a, "ground_effect", "scenario.aerodynamics.ground_effect", aero.ground_effect.enabled);
-    aero.axial_inflow.enabled = r.flag(a, "axial_inflow", "scenario.aerodynamics.axial_inflow", aero.axial_inflow.enabled);
+    a->onlyKeys({"rotor_drag", "body_drag", "ground_effect", "axial_inflow"});
+    kestrel::AeroParams& aero = c.nominal.aero;
+    aero.rotor_drag.enabled = a->flag("rotor_drag", aero.rotor_drag.enabled);
+    aero.body_drag.enabled = a->flag("body_drag", aero.body_drag.enabled);
+    aero.ground_effect.enabled = a->flag("ground_effect", aero.ground_effect.enabled);
+    aero.axial_inflow.enabled = a->flag("axial_inflow", aero.axial_inflow.enabled);
   }
-  if (r.has(sc, "truth")) readTruth(r, sc["truth"], s.truth);
-  if (r.has(sc, "wind")) readWind(r, sc["wind"], s.chain.wind);
-  if (r.has(sc, "sensors")) readSensors(r, sc["sensors"], s.chain);
+  if (const auto t = sc.optionalChild("truth")) t->read(kestrel::TruthPerturbation::fields(), s.truth);
+  if (const auto w = sc.optionalChild("wind")) {
+    w->read(kestrel::WindParams::fields(), c.wind, false, {"turbulence"});
+    if (const auto t = w->optionalChild("turbulence")) {
+      c.wind.turbulence.enabled = true;
+      t->read(kestrel::WindParams::turbulenceFields(), c.wind.turbulence);
+    }
+  }
+  if (const auto n = sc.optionalChild("sensors")) {
+    n->onlyKeys({"imu", "mocap", "rotor_feedback"});
+    if (const auto i = n->optionalChild("imu")) {
+      c.imu.enabled = true;
+      i->read(kestrel::ImuNoiseParams::fields(), c.imu);
+    }
+    if (const auto m = n->optionalChild("mocap"))
+      m->read(kestrel::MotionCaptureParams::fields().subset({"position_noise_sigma", "attitude_noise_sigma_deg", "seed"}),
+              c.mocap);
+    if (const auto f = n->optionalChild("rotor_feedback")) {
+      c.rotor_feedback.enabled = true;
+      f->read(kestrel::RotorFeedbackParams::fields(), c.rotor_feedback);
+    }
+  }
 
-  chk.nonNegative("scenario.duration_s", s.duration_s);
-  chk.positive("scenario.max_duration_s", s.max_duration_s);
-  sim.validate(chk);
-  s.truth.validate(chk);
-  s.chain.attitude.validate(chk);
-  s.chain.wind.validate(chk);
-  s.chain.imu.validate(chk, dt);
-  s.chain.mocap.validate(chk, dt);
-  s.chain.rotor_feedback.validate(chk);
-  r.check(chk);
-  s.chain.nominal.syncMotorLoad();
-  const kestrel::ParamCheck nominal_check = s.chain.nominal.validate();
+  scenarioFields().subset({"duration_s", "max_duration_s"}).check(s, chk);  // the rest: sim.validate
+  c.sim.validate(chk);
+  auto part = [&chk](const char* name, const auto& validate) {
+    kestrel::ParamCheck p(name);
+    validate(p);
+    chk.merge(p);
+  };
+  part("truth", [&](kestrel::ParamCheck& p) { s.truth.validate(p); });
+  part("position", [&](kestrel::ParamCheck& p) { c.position.validate(p); });
+  part("predictor", [&](kestrel::ParamCheck& p) { c.predictor.validate(p); });
+  part("attitude", [&](kestrel::ParamCheck& p) { c.attitude.validate(p); });
+  part("wind", [&](kestrel::ParamCheck& p) { c.wind.validate(p); });
+  part("sensors.imu", [&](kestrel::ParamCheck& p) { c.imu.validate(p, dt); });
+  part("sensors.mocap", [&](kestrel::ParamCheck& p) { c.mocap.validate(p, dt); });
+  part("sensors.rotor_feedback", [&](kestrel::ParamCheck& p) { c.rotor_feedback.validate(p); });
+  sc.check(chk);
+  c.nominal.syncMotorLoad();
+  const kestrel::ParamCheck nominal_check = c.nominal.validate();
   if (!nominal_check.ok()) throw ConfigError(path + ": " + nominal_check.summary());
-  s.chain.truth = kestrel::perturbTruth(s.chain.nominal, s.truth);
-  const kestrel::ParamCheck truth_check = s.chain.truth.validate();
+  c.truth = kestrel::perturbTruth(c.nominal, s.truth);
+  const kestrel::ParamCheck truth_check = c.truth.validate();
   if (!truth_check.ok()) throw ConfigError(path + ": perturbed truth vehicle is impossible: " + truth_check.summary());
 
-  // The ESC as the user's static thrust test identifies it on this vehicle
-  // (the truth, as built): k_F, k_M, command map, motor lag.
-  if (r.has(sc, "esc_calibration")) {
-    const std::string how = r.text(sc, "esc_calibration", "scenario.esc_calibration");
-    if (how == "static_thrust_test") {
-      if (s.chain.truth.motor.type != kestrel::MotorType::kElectromechanical)
-        throw ConfigError(path + ": field 'scenario.esc_calibration' static_thrust_test needs motor_type "
-                                 "electromechanical (the test reads the electrical power)");
-      if (!s.chain.esc_thrust_model)
-        throw ConfigError(path + ": field 'scenario.esc_calibration' needs 'esc.thrust_model' in " + controllers +
-                          " (its motor constants convert the electrical power)");
-      kestrel::RotorFeedbackParams readings = s.chain.rotor_feedback;
-      const kestrel::StaticThrustResult id =
-          kestrel::runStaticThrustTest(s.chain.truth, s.chain.esc_thrust.estimator.motor, readings, {});
-      kestrel::applyStaticThrustResult(id, s.chain.esc, s.chain.esc_thrust);
-      kestrel::ParamCheck esc_check;
-      s.chain.esc.validate(esc_check);
-      s.chain.esc_thrust.validate(esc_check);
-      if (!esc_check.ok())
-        throw ConfigError(path + ": the static thrust test gave an impossible ESC: " + esc_check.summary());
-    } else if (how != "config") {
-      throw ConfigError(path + ": field 'scenario.esc_calibration' must be config or static_thrust_test (got '" + how +
-                        "')");
-    }
-  }
-  if (s.chain.esc_bank.mode == kestrel::EscMode::kThrust &&
-      s.chain.truth.motor.type != kestrel::MotorType::kElectromechanical)
+  calibrateEsc(sc, controllers, c);
+  if (c.esc_bank.mode == kestrel::EscMode::kThrust && c.truth.motor.type != kestrel::MotorType::kElectromechanical)
     throw ConfigError(path + ": esc mode thrust needs motor_type electromechanical (its thrust estimate reads the "
                              "electrical power, which only that motor model has)");
+  c.derive();
 
-  if (r.has(root, "mission")) s.mission = loadMission(path);
-  if (s.duration_s <= 0.0 && !s.mission)
-    throw ConfigError(path + ": field 'scenario.duration_s' must be > 0 when there is no mission");
+  if (root.has("mission")) s.mission = loadMission(path);
+  if (s.duration_s <= 0.0 && !s.mission) sc.fail("duration_s", "must be > 0 when there is no mission");
   return s;
 }
 

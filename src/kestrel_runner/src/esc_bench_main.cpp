@@ -36,8 +36,7 @@ int main(int argc, char** argv) {
   }
   try {
     const kestrel::VehicleParams v = kestrel_config::loadVehicle(vehicle);
-    const kestrel_config::LinksConfig links = kestrel_config::loadLinks(config + "/links.yaml", 1e-3);
-    const kestrel_config::ControllerConfig c = kestrel_config::loadControllers(controllers, v, links, 1e-3);
+    const kestrel::ControllerConfig c = kestrel_config::loadControllers(controllers, v, 1e-3);
     kestrel::RotorFeedbackParams feedback;  // the sensor model's default noise: 2 rad/s, 0.1 W
     feedback.enabled = true;
     const kestrel_runner::EscBenchmarkResult r = kestrel_runner::runEscBenchmark(v, c, feedback);

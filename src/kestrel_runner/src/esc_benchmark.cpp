@@ -50,7 +50,7 @@ EscModeFigures measure(const kestrel::VehicleParams& truth, const kestrel::EscSp
 }  // namespace
 
 EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& vehicle,
-                                   const kestrel_config::ControllerConfig& controllers,
+                                   const kestrel::ControllerConfig& controllers,
                                    const kestrel::RotorFeedbackParams& feedback) {
   if (!controllers.esc_thrust_model)
     throw std::invalid_argument("esc benchmark: the controllers file has no esc.thrust_model");

@@ -104,7 +104,7 @@ TEST(Scenario, BadValuesAreRefusedNamingTheField) {
   e = refusal("scenario:\n  duration_s: 1\n  latency: {telemetry_delay_s: 0.0}\n");
   EXPECT_NE(e.find("latency.telemetry_delay_s"), std::string::npos) << e;
   e = refusal("scenario:\n  duration_s: 1\n  latency: {mocap_delay_jitter_s: -0.01}\n");
-  EXPECT_NE(e.find("mocap.delay_jitter_s"), std::string::npos) << e;
+  EXPECT_NE(e.find("scenario.latency.mocap_delay_jitter_s"), std::string::npos) << e;
 }
 
 TEST(TruthPerturbation, RefusesFactorsOutOfRangeAndIdentityIsExact) {
@@ -114,7 +114,7 @@ TEST(TruthPerturbation, RefusesFactorsOutOfRangeAndIdentityIsExact) {
   t.validate(c);
   EXPECT_TRUE(c.ok());
   t.mass = 10.0;
-  kestrel::ParamCheck c2;
+  kestrel::ParamCheck c2("truth");
   t.validate(c2);
   ASSERT_FALSE(c2.ok());
   EXPECT_NE(c2.summary().find("truth.mass"), std::string::npos) << c2.summary();

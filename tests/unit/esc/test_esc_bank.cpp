@@ -13,11 +13,10 @@ namespace {
 using kestrel::EscBank;
 using kestrel::EscBankParams;
 
-kestrel_config::ControllerConfig ardroneControllers(kestrel::VehicleParams& v) {
+kestrel::ControllerConfig ardroneControllers(kestrel::VehicleParams& v) {
   const std::string dir = KESTREL_CONFIG_DIR;
   v = kestrel_config::loadVehicle(dir + "/vehicles/ardrone.yaml");
-  const kestrel_config::LinksConfig links = kestrel_config::loadLinks(dir + "/links.yaml", 1e-3);
-  return kestrel_config::loadControllers(dir + "/controllers/ardrone.yaml", v, links, 1e-3);
+  return kestrel_config::loadControllers(dir + "/controllers/ardrone.yaml", v, 1e-3);
 }
 
 kestrel::RotorThrustSetpoint setpoint(double thrust, bool armed = true) {
@@ -29,7 +28,7 @@ kestrel::RotorThrustSetpoint setpoint(double thrust, bool armed = true) {
 
 TEST(EscBank, ShippedConfigIsSpeedModeWith50msStopWatchdog) {
   kestrel::VehicleParams v;
-  const kestrel_config::ControllerConfig c = ardroneControllers(v);
+  const kestrel::ControllerConfig c = ardroneControllers(v);
   EXPECT_EQ(c.esc_bank.mode, kestrel::EscMode::kSpeed);
   EXPECT_DOUBLE_EQ(c.esc_bank.watchdog_timeout_s, 0.05);
   EXPECT_EQ(c.esc_bank.failsafe, kestrel::EscFailsafe::kStop);
@@ -40,7 +39,7 @@ TEST(EscBank, OpenLoopUsesTheSeed002MapAndSettlesOnTheThrust) {
   // w = 0.724 n + 125.9 with T = b w^2). On a first-order motor with the same
   // map the rotor settles exactly on sqrt(T / k_F).
   kestrel::VehicleParams v;
-  const kestrel_config::ControllerConfig c = ardroneControllers(v);
+  const kestrel::ControllerConfig c = ardroneControllers(v);
   EscBankParams p = c.esc_bank;
   p.mode = kestrel::EscMode::kOpenLoop;
   EscBank esc(c.esc, c.esc_thrust, p, 4, 1e-3);
@@ -57,7 +56,7 @@ TEST(EscBank, OpenLoopUsesTheSeed002MapAndSettlesOnTheThrust) {
 
 TEST(EscBank, WatchdogTripsAtTheTimeoutAndReleasesOnAFreshSetpoint) {
   kestrel::VehicleParams v;
-  const kestrel_config::ControllerConfig c = ardroneControllers(v);
+  const kestrel::ControllerConfig c = ardroneControllers(v);
   for (const auto failsafe : {kestrel::EscFailsafe::kStop, kestrel::EscFailsafe::kIdle}) {
     EscBankParams p = c.esc_bank;
     p.failsafe = failsafe;
@@ -80,7 +79,7 @@ TEST(EscBank, WatchdogTripsAtTheTimeoutAndReleasesOnAFreshSetpoint) {
 TEST(EscBank, BadModeOrTimeoutIsRefusedNamingTheField) {
   EscBankParams p;
   p.watchdog_timeout_s = 0.0;
-  kestrel::ParamCheck check;
+  kestrel::ParamCheck check("esc");  // the section the caller reads it from
   p.validate(check);
   ASSERT_FALSE(check.ok());
   EXPECT_NE(check.summary().find("esc.watchdog_timeout_s"), std::string::npos) << check.summary();

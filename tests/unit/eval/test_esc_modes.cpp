@@ -20,7 +20,7 @@ using vehicle_yaml::TempYaml;
 
 struct Rig {
   kestrel::VehicleParams truth;       // the stand: electromechanical motor, axial inflow on
-  kestrel_config::ControllerConfig c;  // shipped ESC configuration
+  kestrel::ControllerConfig c;  // shipped ESC configuration
   kestrel::RotorFeedbackParams feedback;
 };
 
@@ -28,8 +28,7 @@ Rig ardroneRig() {
   const std::string dir = KESTREL_CONFIG_DIR;
   Rig r;
   r.truth = kestrel_config::loadVehicle(dir + "/vehicles/ardrone.yaml");
-  const kestrel_config::LinksConfig links = kestrel_config::loadLinks(dir + "/links.yaml", 1e-3);
-  r.c = kestrel_config::loadControllers(dir + "/controllers/ardrone.yaml", r.truth, links, 1e-3);
+  r.c = kestrel_config::loadControllers(dir + "/controllers/ardrone.yaml", r.truth, 1e-3);
   r.truth.motor.type = kestrel::MotorType::kElectromechanical;
   r.truth.aero.axial_inflow.enabled = true;
   r.truth.syncMotorLoad();
@@ -197,7 +196,7 @@ TEST(EscModes, ShippedThrustModelLoadsAndBadValuesAreRefused) {
   TempYaml y("esc_no_model", t);
   kestrel::VehicleParams v = kestrel_config::loadVehicle(dir + "/vehicles/ardrone.yaml");
   try {
-    kestrel_config::loadControllers(y.path, v, kestrel_config::loadLinks(dir + "/links.yaml", 1e-3), 1e-3);
+    kestrel_config::loadControllers(y.path, v, 1e-3);
     ADD_FAILURE() << "thrust mode without esc.thrust_model was accepted";
   } catch (const kestrel_config::ConfigError& ex) {
     EXPECT_NE(std::string(ex.what()).find("esc.thrust_model"), std::string::npos) << ex.what();

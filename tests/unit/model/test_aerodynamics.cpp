@@ -441,7 +441,7 @@ TEST(AeroConfig, BadValuesAreRefusedWithTheField) {
   e = loadError(shippedWith("rotor_radius: 0.1", "rotor_radius: 0"));
   EXPECT_NE(e.find("aerodynamics.ground_effect.rotor_radius"), std::string::npos) << e;
   e = loadError(shippedWith("coefficient: [0.031, 0.031, 0.022]", "coefficient: [0.031, -1, 0.022]"));
-  EXPECT_NE(e.find("aerodynamics.body_drag.coefficient[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("aerodynamics.body_drag.coefficient.y"), std::string::npos) << e;
   e = loadError(shippedWith("coefficient: [0.031, 0.031, 0.022]", "coefficient: 0.03"));
   EXPECT_NE(e.find("aerodynamics.body_drag.coefficient"), std::string::npos) << e;
   e = loadError(shippedWith("blade_lift_constant: 6.98e-4", "blade_lift_constant: .nan"));

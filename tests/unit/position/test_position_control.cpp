@@ -453,14 +453,14 @@ TEST(DisturbanceFilter, StepDoesNotKickThroughTheRate) {
 TEST(DisturbanceFilter, RefusesOutOfRangeParameters) {
   kestrel::DisturbanceFilterParams p;
   p.lead_s = -0.1;
-  kestrel::ParamCheck check;
+  kestrel::ParamCheck check("disturbance");
   p.validate(check);
-  EXPECT_NE(check.summary().find("position.disturbance_lead_s"), std::string::npos) << check.summary();
+  EXPECT_NE(check.summary().find("disturbance.lead_s: must be in [0, 1]"), std::string::npos) << check.summary();
   p.lead_s = 0.0;
   p.rate_time_constant = -1.0;
-  kestrel::ParamCheck check2;
+  kestrel::ParamCheck check2("disturbance");
   p.validate(check2);
-  EXPECT_NE(check2.summary().find("position.disturbance_rate_time_constant"), std::string::npos) << check2.summary();
+  EXPECT_NE(check2.summary().find("disturbance.rate_time_constant: must be in [0, 10]"), std::string::npos) << check2.summary();
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "kestrel/chain/in_process_chain.hpp"
 #include "kestrel_config/config.hpp"
 #include "kestrel_runner/batch_run.hpp"
 

@@ -125,7 +125,7 @@ TEST(ImuSensor, ValidateNamesFieldAndLimit) {
   p.accel_noise_density = 1.0;  // 31.6 m/s^2 per sample at 1 kHz
   p.gyro_bias_random_walk = std::nan("");
   p.accel_bias_initial.z() = 9.81;
-  kestrel::ParamCheck c;
+  kestrel::ParamCheck c("imu_noise");
   p.validate(c, kDt);
   EXPECT_EQ(c.errors().size(), 4u) << c.summary();
   for (const char* f : {"imu_noise.gyro_noise_density", "imu_noise.accel_noise_density",
@@ -133,7 +133,7 @@ TEST(ImuSensor, ValidateNamesFieldAndLimit) {
     EXPECT_TRUE(hasError(c, f)) << "expected an error naming " << f << "; got: " << c.summary();
   EXPECT_TRUE(hasError(c, "must be in [-5, 5]")) << c.summary();
 
-  kestrel::ParamCheck bad_dt;
+  kestrel::ParamCheck bad_dt("imu_noise");
   imuParams(1).validate(bad_dt, 0.0);
   EXPECT_TRUE(hasError(bad_dt, "imu_noise.dt")) << bad_dt.summary();
 }
@@ -255,12 +255,12 @@ TEST(MotionCaptureNoise, ValidateNamesFieldAndLimit) {
   p.validate(ok, kDt);
   EXPECT_TRUE(ok.ok()) << ok.summary();
   p.position_noise_sigma = -0.001;
-  p.attitude_noise_sigma = 1.0;
-  kestrel::ParamCheck c;
+  p.attitude_noise_sigma = 1.0;  // rad: 57 deg
+  kestrel::ParamCheck c("mocap");
   p.validate(c, kDt);
   EXPECT_EQ(c.errors().size(), 2u) << c.summary();
   EXPECT_TRUE(hasError(c, "mocap.position_noise_sigma: must be in [0, 0.1]")) << c.summary();
-  EXPECT_TRUE(hasError(c, "mocap.attitude_noise_sigma: must be in [0, 0.2]")) << c.summary();
+  EXPECT_TRUE(hasError(c, "mocap.attitude_noise_sigma_deg: must be in [0, 11.4]")) << c.summary();
 }
 
 TEST(MotionCaptureNoise, ZeroSigmaIsExact) {
@@ -360,7 +360,7 @@ TEST(RotorFeedback, ValidateNamesFieldAndLimit) {
   EXPECT_TRUE(ok.ok()) << ok.summary();
   p.speed_noise_sigma = -1.0;
   p.power_noise_sigma = INFINITY;
-  kestrel::ParamCheck c;
+  kestrel::ParamCheck c("rotor_feedback");
   p.validate(c);
   EXPECT_EQ(c.errors().size(), 2u) << c.summary();
   EXPECT_TRUE(hasError(c, "rotor_feedback.speed_noise_sigma: must be in [0, 100]")) << c.summary();

@@ -46,7 +46,7 @@ TEST(Wind, DefaultsValidateAndBadValuesNameTheField) {
   p.turbulence.sigma.z() = -0.1;
   p.turbulence.length_scale.x() = 0.0;
   p.turbulence.airspeed = -1.0;
-  kestrel::ParamCheck c;
+  kestrel::ParamCheck c("wind");
   p.validate(c);
   EXPECT_EQ(c.errors().size(), 5u) << c.summary();
   for (const char* f : {"wind.constant.y", "wind.step_time", "wind.turbulence.sigma.z",

@@ -1,22 +1,15 @@
 // Loading of the YAML files under config/ into the core library's parameter
-// structs, in one place for every node and tool. Each loader validates what
-// it read and throws ConfigError naming the file, the field and the limit.
+// structs, in one place for every node and tool. Sections are read through
+// the structs' field tables (kestrel/common/field_table.hpp), so each
+// loader validates what it read and throws ConfigError naming the file, the
+// field and the limit.
 #pragma once
 #include <map>
 #include <stdexcept>
 #include <string>
 
-#include "kestrel/attitude/law_registry.hpp"
-#include "kestrel/chain/in_process_chain.hpp"
-#include "kestrel/attitude/attitude_estimator.hpp"
-#include "kestrel/esc/esc_bank.hpp"
-#include "kestrel/esc/esc_speed_loop.hpp"
-#include "kestrel/supervisor/flight_supervisor.hpp"
+#include "kestrel/chain/chain_config.hpp"
 #include "kestrel/supervisor/mission.hpp"
-#include "kestrel/sim/motion_capture.hpp"
-#include "kestrel/position/position_control.hpp"
-#include "kestrel/predictor/predictor.hpp"
-#include "kestrel/model/vehicle_params.hpp"
 
 namespace kestrel_config {
 
@@ -25,44 +18,29 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct ControllerConfig {
-  kestrel::ComplementaryFilterParams estimator;
-  kestrel::AttitudeLawParams attitude;  // every law's gains and the one that flies
-  kestrel::PdPositionParams position;
-  double position_rate_hz{100.0};
-  kestrel::AttitudeSetpointMode setpoint_mode{kestrel::AttitudeSetpointMode::kAttitudeThrust};
-  kestrel::EscSpeedParams esc;
-  kestrel::EscBankParams esc_bank;
-  kestrel::EscThrustParams esc_thrust;  // thrust mode (esc.thrust_model)
-  bool esc_thrust_model{false};         // esc.thrust_model given
-  kestrel::PredictorParams predictor;  // mass, gravity, delays filled from vehicle and links
-  kestrel::SupervisorParams supervisor;
-};
-
+// One LCM link: the channel (without the vehicle prefix) and its provider URL.
 struct Link {
-  std::string channel;  // without the vehicle prefix
-  std::string url;      // LCM provider URL
+  std::string channel;
+  std::string url;
 };
 
+// The LCM transport of config/links.yaml (its `links:` block). The link
+// delays of the same file are part of the chain configuration.
 struct LinksConfig {
   std::map<std::string, Link> links;
-  kestrel::MotionCaptureParams mocap;
-  double uplink_delay_s{0.005};
-  double uplink_jitter_s{0.0};    // extra uplink delay, uniform in [0, jitter] [s]
-  uint64_t uplink_jitter_seed{31};
-  double telemetry_delay_s{0.010};  // onboard IMU -> predictor [s]
   const Link& at(const std::string& name) const;
 };
 
 kestrel::VehicleParams loadVehicle(const std::string& path);
 // The vehicle supplies mass and gravity to the laws that need them.
-ControllerConfig loadControllers(const std::string& path, const kestrel::VehicleParams& vehicle,
-                                 const LinksConfig& links, double dt);
-LinksConfig loadLinks(const std::string& path, double dt);
+kestrel::ControllerConfig loadControllers(const std::string& path, const kestrel::VehicleParams& vehicle, double dt);
+LinksConfig loadLinks(const std::string& path);
+// The `latency:` block of the links file into the chain's mocap timing and link delays.
+void loadLatency(const std::string& path, kestrel::ChainConfig& c);
 kestrel::MissionParams loadMission(const std::string& path);
 
 // Everything the in-process chain needs, from the three files (the truth
-// and the nominal vehicle are the same file here).
+// and the nominal vehicle are the same file here), derived values set.
 kestrel::ChainConfig loadChain(const std::string& vehicle_file, const std::string& controllers_file,
                                const std::string& links_file, double dt = 0.001);
 

@@ -10,9 +10,9 @@
 #include <optional>
 #include <string>
 
-#include "kestrel/chain/in_process_chain.hpp"
-#include "kestrel/supervisor/mission.hpp"
+#include "kestrel/chain/chain_config.hpp"
 #include "kestrel/sim/truth_perturbation.hpp"
+#include "kestrel/supervisor/mission.hpp"
 #include "kestrel_config/config.hpp"
 
 namespace kestrel_config {
@@ -20,9 +20,9 @@ namespace kestrel_config {
 struct Scenario {
   std::string path;
   std::string name;                       // file name without extension
-  kestrel::ChainConfig chain;             // truth already perturbed
+  kestrel::ChainConfig chain;             // truth already perturbed, derived values set
   kestrel::TruthPerturbation truth;
-  LinksConfig links;
+  LinksConfig links;                      // the LCM transport
   std::optional<kestrel::MissionParams> mission;
   double duration_s{0.0};                 // 0: until the mission ends
   double max_duration_s{300.0};           // hard stop

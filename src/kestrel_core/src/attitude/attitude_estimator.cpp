@@ -6,35 +6,19 @@
 
 namespace kestrel {
 
-const char* toString(AttitudeSource s) {
-  switch (s) {
-    case AttitudeSource::kImu:
-      return "imu";
-    case AttitudeSource::kImuMocap:
-      return "imu_mocap";
-    case AttitudeSource::kTruth:
-      return "truth";
-  }
-  return "unknown";
+FieldTable<ComplementaryFilterParams> ComplementaryFilterParams::fields() {
+  using P = ComplementaryFilterParams;
+  return FieldTable<P>()
+      .choice("source", &P::source, kAttitudeSourceNames)
+      .number("k_p", &P::k_p, between(1e-3, 100.0))
+      .number("k_i", &P::k_i, nonNegative())
+      .number("k_mocap", &P::k_mocap, nonNegative())
+      .number("accel_gate", &P::accel_gate, between(0.0, 1.0))
+      .number("history_s", &P::history_s, between(0.0, 5.0), Need::kOptional)
+      .number("gravity", &P::gravity, positive(), Need::kDerived);
 }
 
-bool parseAttitudeSource(const std::string& s, AttitudeSource& out) {
-  for (AttitudeSource a : {AttitudeSource::kImu, AttitudeSource::kImuMocap, AttitudeSource::kTruth})
-    if (s == toString(a)) {
-      out = a;
-      return true;
-    }
-  return false;
-}
-
-void ComplementaryFilterParams::validate(ParamCheck& check) const {
-  check.inRange("estimator.k_p", k_p, 1e-3, 100.0);
-  check.nonNegative("estimator.k_i", k_i);
-  check.nonNegative("estimator.k_mocap", k_mocap);
-  check.inRange("estimator.accel_gate", accel_gate, 0.0, 1.0);
-  check.positive("estimator.gravity", gravity);
-  check.inRange("estimator.history_s", history_s, 0.0, 5.0);
-}
+void ComplementaryFilterParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 void ComplementaryFilter::addAttitudeMeasurement(const Eigen::Quaterniond& m, double stamp) {
   if (p_.source != AttitudeSource::kImuMocap || !initialised_ || !(stamp > last_mocap_stamp_) ||

@@ -4,46 +4,6 @@
 
 namespace kestrel {
 
-const std::vector<AttitudeLawType>& allAttitudeLaws() {
-  static const std::vector<AttitudeLawType> all = {AttitudeLawType::kQuaternionPd,  AttitudeLawType::kEulerPid,
-                                                   AttitudeLawType::kBackstepping,  AttitudeLawType::kSlidingMode,
-                                                   AttitudeLawType::kGeometric,     AttitudeLawType::kReducedAttitude};
-  return all;
-}
-
-const char* toString(AttitudeLawType t) {
-  switch (t) {
-    case AttitudeLawType::kQuaternionPd:
-      return "quaternion_pd";
-    case AttitudeLawType::kEulerPid:
-      return "euler_pid";
-    case AttitudeLawType::kBackstepping:
-      return "backstepping";
-    case AttitudeLawType::kSlidingMode:
-      return "sliding_mode";
-    case AttitudeLawType::kGeometric:
-      return "geometric";
-    case AttitudeLawType::kReducedAttitude:
-      return "reduced_attitude";
-  }
-  return "unknown";
-}
-
-bool parseAttitudeLaw(const std::string& name, AttitudeLawType& t) {
-  for (const AttitudeLawType l : allAttitudeLaws())
-    if (name == toString(l)) {
-      t = l;
-      return true;
-    }
-  return false;
-}
-
-std::string attitudeLawNames() {
-  std::string s;
-  for (const AttitudeLawType l : allAttitudeLaws()) s += (s.empty() ? "" : ", ") + std::string(toString(l));
-  return s;
-}
-
 AttitudeLawOutput AttitudeLaw::update(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
                                       const AttitudeReference& ref, double dt, const Eigen::Vector3d& unallocated) {
   AttitudeLawOutput out;

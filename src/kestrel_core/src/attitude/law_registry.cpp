@@ -3,12 +3,15 @@
 namespace kestrel {
 
 void AttitudeLawParams::validate(ParamCheck& check) const {
-  quaternion_pd.validate(check);
-  euler_pid.validate(check);
-  backstepping.validate(check);
-  sliding_mode.validate(check);
-  geometric.validate(check);
-  reduced_attitude.validate(check);
+  ParamCheck q("quaternion_pd"), e("euler_pid"), b("backstepping"), s("sliding_mode"), g("geometric"),
+      r("reduced_attitude");
+  quaternion_pd.validate(q);
+  euler_pid.validate(e);
+  backstepping.validate(b);
+  sliding_mode.validate(s);
+  geometric.validate(g);
+  reduced_attitude.validate(r);
+  for (const ParamCheck* c : {&q, &e, &b, &s, &g, &r}) check.merge(*c);
 }
 
 std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const AttitudeLawParams& p,

@@ -6,15 +6,6 @@
 
 namespace kestrel {
 
-const char* toString(AllocationMode m) { return m == AllocationMode::kPriority ? "priority" : "minimum_thrust"; }
-
-bool parseAllocationMode(const std::string& s, AllocationMode& m) {
-  if (s == "priority") m = AllocationMode::kPriority;
-  else if (s == "minimum_thrust") m = AllocationMode::kMinimumThrust;
-  else return false;
-  return true;
-}
-
 AllocationResult Mixer::allocateMinimumThrust(const Eigen::Vector4d& u) const {
   const Eigen::VectorXd torque_part = A_pinv_.rightCols<3>() * u.tail<3>();
   const Eigen::VectorXd c = A_pinv_.col(0);

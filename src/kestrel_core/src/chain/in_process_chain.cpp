@@ -4,17 +4,6 @@
 
 namespace kestrel {
 
-WorldConfig worldConfig(const ChainConfig& c) {
-  WorldConfig w;
-  w.truth = c.truth;
-  w.sim = c.sim;
-  w.wind = c.wind;
-  w.imu = c.imu;
-  w.mocap = c.mocap;
-  w.rotor_feedback = c.rotor_feedback;
-  return w;
-}
-
 InProcessChain::InProcessChain(const ChainConfig& c)
     : world_(worldConfig(c)),
       predictor_(c.predictor),

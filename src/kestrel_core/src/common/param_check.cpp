@@ -50,7 +50,7 @@ bool ParamCheck::finite(const std::string& field, const Eigen::Ref<const Eigen::
 }
 
 void ParamCheck::merge(const ParamCheck& other) {
-  errors_.insert(errors_.end(), other.errors_.begin(), other.errors_.end());
+  for (const std::string& e : other.errors_) errors_.push_back(prefix_.empty() ? e : prefix_ + "." + e);
 }
 
 }  // namespace kestrel

@@ -5,37 +5,15 @@
 
 namespace kestrel {
 
-const char* toString(EscMode m) {
-  switch (m) {
-    case EscMode::kOpenLoop:
-      return "open_loop";
-    case EscMode::kSpeed:
-      return "speed";
-    case EscMode::kThrust:
-      return "thrust";
-  }
-  return "unknown";
-}
-const char* toString(EscFailsafe f) { return f == EscFailsafe::kStop ? "stop" : "idle"; }
-
-bool parseEscMode(const std::string& s, EscMode& m) {
-  if (s == "open_loop") m = EscMode::kOpenLoop;
-  else if (s == "speed") m = EscMode::kSpeed;
-  else if (s == "thrust") m = EscMode::kThrust;
-  else return false;
-  return true;
+FieldTable<EscBankParams> EscBankParams::fields() {
+  using P = EscBankParams;
+  return FieldTable<P>()
+      .choice("mode", &P::mode, kEscModeNames, Need::kOptional)
+      .choice("failsafe", &P::failsafe, kEscFailsafeNames, Need::kOptional)
+      .number("watchdog_timeout_s", &P::watchdog_timeout_s, between(0.002, 1.0), Need::kOptional);
 }
 
-bool parseEscFailsafe(const std::string& s, EscFailsafe& f) {
-  if (s == "stop") f = EscFailsafe::kStop;
-  else if (s == "idle") f = EscFailsafe::kIdle;
-  else return false;
-  return true;
-}
-
-void EscBankParams::validate(ParamCheck& check) const {
-  check.inRange("esc.watchdog_timeout_s", watchdog_timeout_s, 0.002, 1.0);
-}
+void EscBankParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 EscBank::EscBank(const EscSpeedParams& loop, const EscThrustParams& thrust, const EscBankParams& bank, size_t rotors,
                  double dt)

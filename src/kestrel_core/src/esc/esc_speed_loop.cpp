@@ -5,19 +5,24 @@
 
 namespace kestrel {
 
+FieldTable<EscSpeedParams> EscSpeedParams::fields() {
+  using P = EscSpeedParams;
+  return FieldTable<P>()
+      .number("thrust_coefficient", &P::thrust_coefficient, positive())
+      .nest("", &P::command_map, MotorParams::mapFields())
+      .number("motor_time_constant", &P::motor_time_constant, between(1e-3, 1.0))
+      .number("kp", &P::kp, nonNegative())
+      .number("ki", &P::ki, nonNegative())
+      .number("idle_command", &P::idle_command, finiteOnly());
+}
+
 void EscSpeedParams::validate(ParamCheck& check) const {
-  check.positive("esc.thrust_coefficient", thrust_coefficient);
-  ParamCheck map;
-  command_map.validate(map);
-  for (const auto& e : map.errors()) check.fail("esc", e);
-  check.inRange("esc.motor_time_constant", motor_time_constant, 1e-3, 1.0);
-  check.nonNegative("esc.kp", kp);
-  check.nonNegative("esc.ki", ki);
-  if (check.finite("esc.idle_command", idle_command) &&
-      (idle_command < command_map.command_min || idle_command > command_map.command_max))
-    check.fail("esc.idle_command", "must be in [motor.command_min, motor.command_max] = [" +
-                                       std::to_string(command_map.command_min) + ", " +
-                                       std::to_string(command_map.command_max) + "]");
+  fields().check(*this, check);
+  if (std::isfinite(command_map.command_max) && !(command_map.command_max > command_map.command_min))
+    check.fail("command_max", "must be > command_min (" + std::to_string(command_map.command_min) + ")");
+  if (std::isfinite(idle_command) && (idle_command < command_map.command_min || idle_command > command_map.command_max))
+    check.fail("idle_command", "must be in [command_min, command_max] = [" + std::to_string(command_map.command_min) +
+                                   ", " + std::to_string(command_map.command_max) + "]");
 }
 
 EscOutput EscSpeedLoop::update(double thrust_setpoint, double measured_speed, bool armed, double dt) {

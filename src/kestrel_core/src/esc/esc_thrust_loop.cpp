@@ -5,10 +5,20 @@
 
 namespace kestrel {
 
+FieldTable<EscThrustParams> EscThrustParams::fields() {
+  using P = EscThrustParams;
+  return FieldTable<P>()
+      .nest("", &P::estimator, RotorThrustEstimatorParams::fields())
+      .number("kp", &P::kp, nonNegative())
+      .number("ki", &P::ki, nonNegative());
+}
+
 void EscThrustParams::validate(ParamCheck& check) const {
-  estimator.validate(check, "esc.thrust_model");
-  check.nonNegative("esc.thrust_model.kp", kp);
-  check.nonNegative("esc.thrust_model.ki", ki);
+  estimator.validate(check, "thrust_model");
+  ParamCheck c("thrust_model");
+  c.nonNegative("kp", kp);
+  c.nonNegative("ki", ki);
+  check.merge(c);
 }
 
 void EscThrustLoop::reset() {

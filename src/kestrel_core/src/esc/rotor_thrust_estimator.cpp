@@ -5,12 +5,20 @@
 
 namespace kestrel {
 
+FieldTable<EscPowerModelParams> EscPowerModelParams::fields() {
+  using P = EscPowerModelParams;
+  return FieldTable<P>()
+      .number("volts_per_command", &P::volts_per_command, positive())
+      .number("voltage_max", &P::voltage_max, positive())
+      .number("resistance", &P::resistance, positive())
+      .number("friction", &P::friction, nonNegative())
+      .number("rotor_inertia", &P::rotor_inertia, positive());
+}
+
 void EscPowerModelParams::validate(ParamCheck& check, const std::string& prefix) const {
-  check.positive(prefix + ".volts_per_command", volts_per_command);
-  check.positive(prefix + ".voltage_max", voltage_max);
-  check.positive(prefix + ".resistance", resistance);
-  check.nonNegative(prefix + ".friction", friction);
-  check.positive(prefix + ".rotor_inertia", rotor_inertia);
+  ParamCheck c(prefix);
+  fields().check(*this, c);
+  check.merge(c);
 }
 
 double EscPowerModelParams::voltage(double command, double command_min) const {
@@ -18,15 +26,29 @@ double EscPowerModelParams::voltage(double command, double command_min) const {
   return std::clamp(command * volts_per_command, 0.0, voltage_max);
 }
 
+FieldTable<RotorThrustEstimatorParams> RotorThrustEstimatorParams::fields() {
+  using P = RotorThrustEstimatorParams;
+  return FieldTable<P>()
+      .number("torque_coefficient", [](P& p) -> double& { return p.rotor.torque_coefficient; }, finiteOnly())
+      .number("rotor_radius", [](P& p) -> double& { return p.rotor.rotor_radius; }, finiteOnly())
+      .number("air_density", [](P& p) -> double& { return p.rotor.air_density; }, finiteOnly())
+      .number("blade_lift_constant", [](P& p) -> double& { return p.rotor.blade_lift_constant; }, finiteOnly())
+      .number("induced_power_factor", [](P& p) -> double& { return p.rotor.induced_power_factor; }, finiteOnly())
+      .nest("", &P::motor, EscPowerModelParams::fields())
+      .number("filter_time_constant", &P::filter_time_constant, between(1e-3, 1.0))
+      .number("observer_time_constant", &P::observer_time_constant, between(1e-3, 10.0))
+      .number("acceleration_gate", &P::acceleration_gate, positive())
+      .number("axial_velocity_limit", &P::axial_velocity_limit, between(0.5, 50.0), Need::kOptional)
+      .number("min_speed", &P::min_speed, nonNegative(), Need::kOptional)
+      .number("min_voltage", &P::min_voltage, nonNegative(), Need::kOptional);
+}
+
 void RotorThrustEstimatorParams::validate(ParamCheck& check, const std::string& prefix) const {
-  rotor.validate(check, prefix, "esc.thrust_coefficient", prefix + ".torque_coefficient");
-  motor.validate(check, prefix);
-  check.inRange(prefix + ".filter_time_constant", filter_time_constant, 1e-3, 1.0);
-  check.inRange(prefix + ".observer_time_constant", observer_time_constant, 1e-3, 10.0);
-  check.positive(prefix + ".acceleration_gate", acceleration_gate);
-  check.inRange(prefix + ".axial_velocity_limit", axial_velocity_limit, 0.5, 50.0);
-  check.nonNegative(prefix + ".min_speed", min_speed);
-  check.nonNegative(prefix + ".min_voltage", min_voltage);
+  // The rotor's own cross-checks (k_P > 0) on top of the table's limits.
+  rotor.validate(check, prefix, "thrust_coefficient", prefix + ".torque_coefficient");
+  ParamCheck c(prefix);
+  fields().check(*this, c);
+  check.merge(c);
 }
 
 RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical_power, double voltage, double dt) {

@@ -19,12 +19,40 @@ RotorInflowParams inflowParams(const AxialInflowParams& p, double thrust_coeffic
   return r;
 }
 
+FieldTable<RotorDragParams> RotorDragParams::fields() {
+  using P = RotorDragParams;
+  return FieldTable<P>().flag("enabled", &P::enabled, Need::kRequired).number("coefficient", &P::coefficient, between(0.0, 1.0));
+}
+
+FieldTable<BodyDragParams> BodyDragParams::fields() {
+  using P = BodyDragParams;
+  return FieldTable<P>().flag("enabled", &P::enabled, Need::kRequired).vector("coefficient", &P::coefficient, between(0.0, 100.0));
+}
+
+FieldTable<GroundEffectParams> GroundEffectParams::fields() {
+  using P = GroundEffectParams;
+  return FieldTable<P>()
+      .flag("enabled", &P::enabled, Need::kRequired)
+      .number("rotor_radius", &P::rotor_radius, between(1e-3, 10.0))
+      .number("max_gain", &P::max_gain, between(1.0, 10.0), Need::kOptional);
+}
+
+FieldTable<AxialInflowParams> AxialInflowParams::fields() {
+  using P = AxialInflowParams;
+  return FieldTable<P>()
+      .flag("enabled", &P::enabled, Need::kRequired)
+      .number("rotor_radius", &P::rotor_radius, finiteOnly())
+      .number("air_density", &P::air_density, finiteOnly())
+      .number("blade_lift_constant", &P::blade_lift_constant, finiteOnly())
+      .number("induced_power_factor", &P::induced_power_factor, finiteOnly());
+}
+
 void AeroParams::validate(ParamCheck& check, double thrust_coefficient, double torque_coefficient) const {
-  check.inRange("aerodynamics.rotor_drag.coefficient", rotor_drag.coefficient, 0.0, 1.0);
-  for (int k = 0; k < 3; ++k)
-    check.inRange("aerodynamics.body_drag.coefficient[" + std::to_string(k) + "]", body_drag.coefficient[k], 0.0, 100.0);
-  check.inRange("aerodynamics.ground_effect.rotor_radius", ground_effect.rotor_radius, 1e-3, 10.0);
-  check.inRange("aerodynamics.ground_effect.max_gain", ground_effect.max_gain, 1.0, 10.0);
+  ParamCheck rd("aerodynamics.rotor_drag"), bd("aerodynamics.body_drag"), ge("aerodynamics.ground_effect");
+  RotorDragParams::fields().check(rotor_drag, rd);
+  BodyDragParams::fields().check(body_drag, bd);
+  GroundEffectParams::fields().check(ground_effect, ge);
+  for (const ParamCheck* c : {&rd, &bd, &ge}) check.merge(*c);
   // k_F and k_M are the vehicle's fields, checked (and reported) there; the
   // consistency of the rotor with them matters only when the effect is on.
   const RotorInflowParams r = inflowParams(axial_inflow, thrust_coefficient, torque_coefficient);

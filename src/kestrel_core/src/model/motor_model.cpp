@@ -5,35 +5,32 @@
 
 namespace kestrel {
 
-const char* motorTypeName(MotorType type) {
-  switch (type) {
-    case MotorType::kIdeal:
-      return "ideal";
-    case MotorType::kFirstOrder:
-      return "first_order";
-    case MotorType::kElectromechanical:
-      return "electromechanical";
-  }
-  return "unknown";
-}
-
-bool parseMotorType(const std::string& name, MotorType& type) {
-  for (MotorType t : {MotorType::kIdeal, MotorType::kFirstOrder, MotorType::kElectromechanical}) {
-    if (name == motorTypeName(t)) {
-      type = t;
-      return true;
-    }
-  }
-  return false;
+FieldTable<ElectromechanicalParams> ElectromechanicalParams::fields() {
+  using P = ElectromechanicalParams;
+  return FieldTable<P>()
+      .number("volts_per_command", &P::volts_per_command, positive())
+      .number("voltage_max", &P::voltage_max, positive())
+      .number("back_emf_constant", &P::back_emf_constant, positive())
+      .number("resistance", &P::resistance, positive())
+      .number("friction", &P::friction, nonNegative(), Need::kOptional)
+      .number("speed_max", &P::speed_max, positive(), Need::kOptional);
 }
 
 void ElectromechanicalParams::validate(ParamCheck& check, const std::string& prefix) const {
-  check.positive(prefix + ".volts_per_command", volts_per_command);
-  check.positive(prefix + ".voltage_max", voltage_max);
-  check.positive(prefix + ".back_emf_constant", back_emf_constant);
-  check.positive(prefix + ".resistance", resistance);
-  check.nonNegative(prefix + ".friction", friction);
-  check.positive(prefix + ".speed_max", speed_max);
+  ParamCheck c(prefix);
+  fields().check(*this, c);
+  check.merge(c);
+}
+
+FieldTable<MotorParams> MotorParams::mapFields() {
+  using P = MotorParams;
+  return FieldTable<P>()
+      .number("speed_per_command", &P::speed_per_command, positive())
+      .number("speed_at_zero_command", &P::speed_at_zero_command, finiteOnly())
+      .number("command_min", &P::command_min, nonNegative())
+      .number("command_max", &P::command_max, finiteOnly())
+      .number("time_constant_up", &P::time_constant_up, positive(), Need::kOptional)
+      .number("time_constant_down", &P::time_constant_down, positive(), Need::kOptional);
 }
 
 namespace {
@@ -83,13 +80,13 @@ double MotorParams::commandForSpeed(double speed) const {
 }
 
 void MotorParams::validate(ParamCheck& check) const {
-  check.positive("motor.speed_per_command", speed_per_command);
-  check.finite("motor.speed_at_zero_command", speed_at_zero_command);
-  check.nonNegative("motor.command_min", command_min);
-  if (check.finite("motor.command_max", command_max) && !(command_max > command_min))
+  {
+    ParamCheck map("motor");
+    mapFields().check(*this, map);
+    check.merge(map);
+  }
+  if (std::isfinite(command_max) && !(command_max > command_min))
     check.fail("motor.command_max", "must be > motor.command_min (" + std::to_string(command_min) + ")");
-  check.positive("motor.time_constant_up", time_constant_up);
-  check.positive("motor.time_constant_down", time_constant_down);
   check.nonNegative("motor.load_torque_coefficient", load_torque_coefficient);
   check.nonNegative("motor.rotor_inertia", rotor_inertia);
   if (type == MotorType::kElectromechanical) {

@@ -26,11 +26,20 @@ double VehicleParams::hoverRotorSpeed() const {
   return std::sqrt(mass * gravity / (thrust_coefficient * static_cast<double>(rotors.size())));
 }
 
+FieldTable<VehicleParams> VehicleParams::fields() {
+  using P = VehicleParams;
+  return FieldTable<P>()
+      .number("mass", &P::mass, positive())
+      .number("gravity", &P::gravity, positive(), Need::kOptional)
+      .number("thrust_coefficient", &P::thrust_coefficient, positive())
+      .number("torque_coefficient", &P::torque_coefficient, positive())
+      .number("rotor_inertia", &P::rotor_inertia, nonNegative());
+}
+
 ParamCheck VehicleParams::validate() const {
   ParamCheck c;
   if (name.empty()) c.fail("name", "must not be empty");
-  c.positive("mass", mass);
-  c.positive("gravity", gravity);
+  fields().check(*this, c);
   const char* axes[3] = {"inertia.xx", "inertia.yy", "inertia.zz"};
   bool inertia_ok = true;
   for (int i = 0; i < 3; ++i) inertia_ok &= c.positive(axes[i], inertia_diag[i]);
@@ -45,9 +54,6 @@ ParamCheck VehicleParams::validate() const {
       }
     }
   }
-  c.positive("thrust_coefficient", thrust_coefficient);
-  c.positive("torque_coefficient", torque_coefficient);
-  c.nonNegative("rotor_inertia", rotor_inertia);
   if (rotors.size() < 4) c.fail("rotors", "needs at least 4 rotors (got " + std::to_string(rotors.size()) + ")");
   for (size_t i = 0; i < rotors.size(); ++i) {
     const std::string f = "rotors[" + std::to_string(i) + "]";

@@ -4,11 +4,15 @@
 
 namespace kestrel {
 
-void DisturbanceFilterParams::validate(ParamCheck& check) const {
-  check.inRange("position.disturbance_time_constant", time_constant, 0.0, 10.0);
-  check.inRange("position.disturbance_rate_time_constant", rate_time_constant, 0.0, 10.0);
-  check.inRange("position.disturbance_lead_s", lead_s, 0.0, 1.0);
+FieldTable<DisturbanceFilterParams> DisturbanceFilterParams::fields() {
+  using P = DisturbanceFilterParams;
+  return FieldTable<P>()
+      .number("time_constant", &P::time_constant, between(0.0, 10.0), Need::kOptional)
+      .number("rate_time_constant", &P::rate_time_constant, between(0.0, 10.0), Need::kOptional)
+      .number("lead_s", &P::lead_s, between(0.0, 1.0), Need::kOptional);
 }
+
+void DisturbanceFilterParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 namespace {
 double gainFor(double dt, double tau) { return tau > 0.0 ? std::min(1.0, dt / tau) : 1.0; }

@@ -7,15 +7,6 @@
 
 namespace kestrel {
 
-const char* toString(PositionLawType t) { return t == PositionLawType::kNonlinear ? "nonlinear" : "linear_hover"; }
-
-bool parsePositionLaw(const std::string& s, PositionLawType& t) {
-  if (s == "nonlinear") t = PositionLawType::kNonlinear;
-  else if (s == "linear_hover") t = PositionLawType::kLinearHover;
-  else return false;
-  return true;
-}
-
 std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double mass, double gravity, double min_thrust,
                                              double max_thrust) {
   if (p.law == PositionLawType::kLinearHover)
@@ -71,22 +62,24 @@ ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, c
   return out;
 }
 
-void PdPositionParams::validate(ParamCheck& check) const {
-  const char* ax[3] = {"x", "y", "z"};
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("position.natural_frequency.") + ax[i], natural_frequency[i], 0.05, 50.0);
-    check.inRange(std::string("position.damping.") + ax[i], damping[i], 0.1, 5.0);
-  }
-  check.positive("position.max_horizontal_accel", max_horizontal_accel);
-  check.positive("position.max_up_accel", max_up_accel);
-  check.positive("position.max_down_accel", max_down_accel);
-  check.inRange("position.max_tilt", max_tilt, 0.05, 1.4);
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("position.integral_gain.") + ax[i], integral_gain[i], 0.0, 100.0);
-    check.inRange(std::string("position.integral_limit.") + ax[i], integral_limit[i], 0.0, 100.0);
-  }
-  disturbance.validate(check);
+FieldTable<PdPositionParams> PdPositionParams::fields() {
+  using P = PdPositionParams;
+  return FieldTable<P>()
+      .choice("law", &P::law, kPositionLawNames, Need::kOptional)
+      .vector("natural_frequency", &P::natural_frequency, between(0.05, 50.0))
+      .vector("damping", &P::damping, between(0.1, 5.0))
+      .number("max_horizontal_accel", &P::max_horizontal_accel, positive())
+      .number("max_up_accel", &P::max_up_accel, positive())
+      .number("max_down_accel", &P::max_down_accel, positive())
+      .number("max_tilt_deg", &P::max_tilt, between(3.0, 80.0), Need::kRequired, kDegreesToRadians)
+      .vector("integral_gain", &P::integral_gain, between(0.0, 100.0), Need::kOptional)
+      .vector("integral_limit", &P::integral_limit, between(0.0, 100.0), Need::kOptional)
+      .flag("flatness_feed_forward", &P::flatness_feed_forward)
+      .flag("disturbance_compensation", &P::disturbance_compensation)
+      .nest("disturbance_", &P::disturbance, DisturbanceFilterParams::fields());
 }
+
+void PdPositionParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& w, Eigen::Vector3d& alpha) {
   const double h = 0.01;

@@ -5,17 +5,31 @@
 
 namespace kestrel {
 
+FieldTable<PredictorParams> PredictorParams::fields() {
+  using P = PredictorParams;
+  return FieldTable<P>()
+      .number("thrust_time_constant", &P::thrust_time_constant, positive())
+      .number("attitude_time_constant", &P::attitude_time_constant, positive())
+      .number("attitude_feedforward_lag", &P::attitude_feedforward_lag, nonNegative(), Need::kOptional)
+      .number("alpha", &P::alpha, between(0.0, 1.0))
+      .number("beta", &P::beta, between(0.0, 2.0))
+      .number("gamma", &P::gamma, between(0.0, 1.0), Need::kOptional)
+      .number("max_horizon_s", &P::max_horizon_s, between(0.001, 5.0))
+      .number("imu_bias_time_constant", &P::imu_bias_time_constant, positive(), Need::kOptional)
+      .count("reorder_depth", &P::reorder_depth, between(0.0, 1000.0))  // fusions kept for late measurements
+      .flag("imu_telemetry", &P::imu_telemetry)
+      .flag("compensate", &P::compensate)
+      .number("dt", &P::dt, between(1e-5, 0.02), Need::kDerived)
+      .number("uplink_delay_s", &P::uplink_delay_s, between(0.0, 1.0), Need::kDerived)
+      .number("mass", &P::mass, positive(), Need::kDerived)
+      .number("gravity", &P::gravity, positive(), Need::kDerived)
+      .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);
+}
+
 void PredictorParams::validate(ParamCheck& check) const {
-  check.inRange("predictor.uplink_delay_s", uplink_delay_s, 0.0, 1.0);
-  response().validate(check, "predictor");
-  check.inRange("predictor.gamma", gamma, 0.0, 1.0);
-  check.inRange("predictor.alpha", alpha, 0.0, 1.0);
-  check.inRange("predictor.beta", beta, 0.0, 2.0);
-  check.inRange("predictor.max_horizon_s", max_horizon_s, 0.001, 5.0);
-  check.inRange("predictor.reorder_depth", reorder_depth, 0.0, 1000.0);
-  check.positive("predictor.imu_bias_time_constant", imu_bias_time_constant);
-  check.positive("predictor.gravity", gravity);
-  check.finite("predictor.ground_height", ground_height);
+  fields().check(*this, check);
+  if (attitude_feedforward_lag > attitude_time_constant)  // at most the whole lag is led
+    check.inRange("attitude_feedforward_lag", attitude_feedforward_lag, 0.0, attitude_time_constant);
 }
 
 Predictor::Predictor(const PredictorParams& p)

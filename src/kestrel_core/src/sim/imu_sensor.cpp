@@ -8,17 +8,27 @@ namespace {
 const char* const kAxis[3] = {"x", "y", "z"};
 }
 
+FieldTable<ImuNoiseParams> ImuNoiseParams::fields() {
+  using P = ImuNoiseParams;
+  return FieldTable<P>()
+      .flag("enabled", &P::enabled)
+      .number("gyro_noise_density", &P::gyro_noise_density, nonNegative(), Need::kOptional)
+      .number("gyro_bias_random_walk", &P::gyro_bias_random_walk, between(0.0, 1.0), Need::kOptional)
+      .vector("gyro_bias_initial", &P::gyro_bias_initial, between(-1.0, 1.0), Need::kOptional)
+      .number("accel_noise_density", &P::accel_noise_density, nonNegative(), Need::kOptional)
+      .number("accel_bias_random_walk", &P::accel_bias_random_walk, between(0.0, 10.0), Need::kOptional)
+      .vector("accel_bias_initial", &P::accel_bias_initial, between(-5.0, 5.0), Need::kOptional)
+      .seed("seed", &P::seed);
+}
+
 void ImuNoiseParams::validate(ParamCheck& check, double dt) const {
-  if (!check.positive("imu_noise.dt", dt)) return;
-  const double root_dt = std::sqrt(dt);
-  check.inRange("imu_noise.gyro_noise_density", gyro_noise_density, 0.0, 1.0 * root_dt);
-  check.inRange("imu_noise.gyro_bias_random_walk", gyro_bias_random_walk, 0.0, 1.0);
-  check.inRange("imu_noise.accel_noise_density", accel_noise_density, 0.0, 10.0 * root_dt);
-  check.inRange("imu_noise.accel_bias_random_walk", accel_bias_random_walk, 0.0, 10.0);
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("imu_noise.gyro_bias_initial.") + kAxis[i], gyro_bias_initial[i], -1.0, 1.0);
-    check.inRange(std::string("imu_noise.accel_bias_initial.") + kAxis[i], accel_bias_initial[i], -5.0, 5.0);
-  }
+  fields().check(*this, check);
+  // A per-sample sigma above 1 rad/s or 10 m/s^2 is no IMU.
+  if (!check.positive("dt", dt)) return;
+  if (gyro_noise_density > 1.0 * std::sqrt(dt))
+    check.inRange("gyro_noise_density", gyro_noise_density, 0.0, 1.0 * std::sqrt(dt));
+  if (accel_noise_density > 10.0 * std::sqrt(dt))
+    check.inRange("accel_noise_density", accel_noise_density, 0.0, 10.0 * std::sqrt(dt));
 }
 
 ImuSensor::ImuSensor(const ImuNoiseParams& p, double dt)

@@ -8,12 +8,21 @@
 
 namespace kestrel {
 
+FieldTable<MotionCaptureParams> MotionCaptureParams::fields() {
+  using P = MotionCaptureParams;
+  return FieldTable<P>()
+      .number("rate_hz", &P::rate_hz, between(1.0, 1e5))
+      .number("delay_s", &P::delay_s, between(0.0, 1.0))
+      .number("delay_jitter_s", &P::delay_jitter_s, between(0.0, 1.0), Need::kOptional)
+      .number("position_noise_sigma", &P::position_noise_sigma, between(0.0, 0.1), Need::kOptional)
+      .number("attitude_noise_sigma_deg", &P::attitude_noise_sigma, between(0.0, 11.4), Need::kOptional, kDegreesToRadians)
+      .seed("seed", &P::seed)
+      .seed("jitter_seed", &P::jitter_seed);
+}
+
 void MotionCaptureParams::validate(ParamCheck& check, double dt) const {
-  check.inRange("mocap.rate_hz", rate_hz, 1.0, 1.0 / dt);
-  check.inRange("mocap.delay_s", delay_s, 0.0, 1.0);
-  check.inRange("mocap.delay_jitter_s", delay_jitter_s, 0.0, 1.0);
-  check.inRange("mocap.position_noise_sigma", position_noise_sigma, 0.0, 0.1);
-  check.inRange("mocap.attitude_noise_sigma", attitude_noise_sigma, 0.0, 0.2);
+  fields().check(*this, check);
+  if (rate_hz > 1.0 / dt) check.inRange("rate_hz", rate_hz, 1.0, 1.0 / dt);  // at most one sample a tick
 }
 
 MotionCaptureSensor::MotionCaptureSensor(const MotionCaptureParams& p, double dt)

@@ -2,10 +2,16 @@
 
 namespace kestrel {
 
-void RotorFeedbackParams::validate(ParamCheck& check) const {
-  check.inRange("rotor_feedback.speed_noise_sigma", speed_noise_sigma, 0.0, 100.0);
-  check.inRange("rotor_feedback.power_noise_sigma", power_noise_sigma, 0.0, 100.0);
+FieldTable<RotorFeedbackParams> RotorFeedbackParams::fields() {
+  using P = RotorFeedbackParams;
+  return FieldTable<P>()
+      .flag("enabled", &P::enabled)
+      .number("speed_noise_sigma", &P::speed_noise_sigma, between(0.0, 100.0), Need::kOptional)
+      .number("power_noise_sigma", &P::power_noise_sigma, between(0.0, 100.0), Need::kOptional)
+      .seed("seed", &P::seed);
 }
+
+void RotorFeedbackParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 RotorFeedbackSensor::RotorFeedbackSensor(const RotorFeedbackParams& p) : p_(p), rng_(p.seed) {}
 

@@ -3,12 +3,14 @@
 namespace kestrel {
 
 void WorldConfig::validate(ParamCheck& check) const {
-  check.merge(truth.validate());
+  ParamCheck t("truth"), w("wind"), i("imu"), m("mocap"), f("rotor_feedback");
+  t.merge(truth.validate());
   sim.validate(check);
-  wind.validate(check);
-  imu.validate(check, sim.dt);
-  mocap.validate(check, sim.dt);
-  rotor_feedback.validate(check);
+  wind.validate(w);
+  imu.validate(i, sim.dt);
+  mocap.validate(m, sim.dt);
+  rotor_feedback.validate(f);
+  for (const ParamCheck* c : {&t, &w, &i, &m, &f}) check.merge(*c);
 }
 
 SimulatedWorld::SimulatedWorld(const WorldConfig& c)

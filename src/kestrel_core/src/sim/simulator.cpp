@@ -8,16 +8,23 @@
 
 namespace kestrel {
 
+FieldTable<SimulatorOptions> SimulatorOptions::fields() {
+  using P = SimulatorOptions;
+  return FieldTable<P>()
+      .vector("initial_position", &P::initial_position, finiteOnly(), Need::kOptional)
+      .number("initial_yaw_deg", &P::initial_yaw, finiteOnly(), Need::kOptional, kDegreesToRadians)
+      .number("initial_roll_deg", &P::initial_roll, between(-180.0, 180.0), Need::kOptional, kDegreesToRadians)
+      .number("initial_pitch_deg", &P::initial_pitch, between(-90.0, 90.0), Need::kOptional, kDegreesToRadians)
+      .flag("constrained_rig", &P::constrained_rig)
+      .number("dt", &P::dt, between(1e-5, 0.02), Need::kDerived)
+      .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);
+}
+
 void SimulatorOptions::validate(ParamCheck& check) const {
-  check.inRange("sim.dt", dt, 1e-5, 0.02);
-  check.finite("sim.ground_height", ground_height);
-  check.finite("sim.initial_position", initial_position);
-  check.finite("sim.initial_yaw", initial_yaw);
-  check.inRange("sim.initial_roll", initial_roll, -M_PI, M_PI);
-  check.inRange("sim.initial_pitch", initial_pitch, -M_PI / 2.0, M_PI / 2.0);
+  fields().check(*this, check);
   if (!constrained_rig && std::isfinite(initial_position.z()) && std::isfinite(ground_height) &&
       initial_position.z() < ground_height)
-    check.fail("sim.initial_position", "z must be >= sim.ground_height (unless sim.constrained_rig)");
+    check.fail("initial_position", "z must be >= ground_height (unless constrained_rig)");
 }
 
 Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options)

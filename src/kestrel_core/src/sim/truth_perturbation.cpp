@@ -2,14 +2,21 @@
 
 namespace kestrel {
 
-void TruthPerturbation::validate(ParamCheck& check) const {
-  const char* names[] = {"truth.mass", "truth.inertia", "truth.thrust_coefficient", "truth.torque_coefficient",
-                         "truth.rotor_inertia", "truth.motor_speed_gain", "truth.motor_time_constant",
-                         "truth.rotor_aerodynamics"};
-  const double values[] = {mass, inertia, thrust_coefficient, torque_coefficient,
-                           rotor_inertia, motor_speed_gain, motor_time_constant, rotor_aerodynamics};
-  for (int i = 0; i < 8; ++i) check.inRange(names[i], values[i], 0.2, 5.0);
+FieldTable<TruthPerturbation> TruthPerturbation::fields() {
+  using P = TruthPerturbation;
+  const Limit factor = between(0.2, 5.0);
+  return FieldTable<P>()
+      .number("mass", &P::mass, factor, Need::kOptional)
+      .number("inertia", &P::inertia, factor, Need::kOptional)
+      .number("thrust_coefficient", &P::thrust_coefficient, factor, Need::kOptional)
+      .number("torque_coefficient", &P::torque_coefficient, factor, Need::kOptional)
+      .number("rotor_inertia", &P::rotor_inertia, factor, Need::kOptional)
+      .number("motor_speed_gain", &P::motor_speed_gain, factor, Need::kOptional)
+      .number("motor_time_constant", &P::motor_time_constant, factor, Need::kOptional)
+      .number("rotor_aerodynamics", &P::rotor_aerodynamics, factor, Need::kOptional);
 }
+
+void TruthPerturbation::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 bool TruthPerturbation::identity() const {
   return mass == 1.0 && inertia == 1.0 && thrust_coefficient == 1.0 && torque_coefficient == 1.0 &&

@@ -8,16 +8,29 @@ namespace {
 const char* const kAxis[3] = {"x", "y", "z"};
 }
 
+FieldTable<WindParams::Turbulence> WindParams::turbulenceFields() {
+  using P = WindParams::Turbulence;
+  return FieldTable<P>()
+      .flag("enabled", &P::enabled)
+      .vector("sigma", &P::sigma, between(0.0, 20.0), Need::kOptional)
+      .vector("length_scale", &P::length_scale, between(0.01, 1.0e4), Need::kOptional)
+      .number("airspeed", &P::airspeed, between(0.01, 100.0), Need::kOptional);
+}
+
+FieldTable<WindParams> WindParams::fields() {
+  using P = WindParams;
+  return FieldTable<P>()
+      .vector("constant", &P::constant, between(-50.0, 50.0), Need::kOptional)
+      .vector("step", &P::step, between(-50.0, 50.0), Need::kOptional)
+      .number("step_time_s", &P::step_time, finiteOnly(), Need::kOptional)
+      .seed("seed", &P::seed);
+}
+
 void WindParams::validate(ParamCheck& check) const {
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("wind.constant.") + kAxis[i], constant[i], -50.0, 50.0);
-    check.inRange(std::string("wind.step.") + kAxis[i], step[i], -50.0, 50.0);
-    check.inRange(std::string("wind.turbulence.sigma.") + kAxis[i], turbulence.sigma[i], 0.0, 20.0);
-    check.inRange(std::string("wind.turbulence.length_scale.") + kAxis[i], turbulence.length_scale[i], 0.01,
-                  1.0e4);
-  }
-  check.finite("wind.step_time", step_time);
-  check.inRange("wind.turbulence.airspeed", turbulence.airspeed, 0.01, 100.0);
+  fields().check(*this, check);
+  ParamCheck t("turbulence");
+  turbulenceFields().check(turbulence, t);
+  check.merge(t);
 }
 
 WindModel::WindModel(const WindParams& p, double dt) : p_(p), dt_(dt), rng_(p.seed) {

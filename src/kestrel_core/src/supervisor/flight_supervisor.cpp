@@ -20,19 +20,27 @@ const char* toString(FlightState s) {
   return "?";
 }
 
+FieldTable<SupervisorParams> SupervisorParams::fields() {
+  using P = SupervisorParams;
+  return FieldTable<P>()
+      .number("takeoff_height", &P::takeoff_height, between(0.1, 100.0))
+      .number("climb_rate", &P::climb_rate, positive())
+      .number("climb_accel", &P::climb_accel, positive())
+      .number("descent_rate", &P::descent_rate, positive())
+      .number("arrival_tolerance", &P::arrival_tolerance, positive())
+      .number("landed_height", &P::landed_height, positive())
+      .number("landed_time", &P::landed_time, positive())
+      .vector("fence_min", &P::fence_min, finiteOnly())
+      .vector("fence_max", &P::fence_max, finiteOnly())
+      .number("max_trajectory_start_offset", &P::max_trajectory_start_offset, positive(), Need::kOptional)
+      .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);
+}
+
 void SupervisorParams::validate(ParamCheck& check) const {
-  check.inRange("supervisor.takeoff_height", takeoff_height, 0.1, 100.0);
-  check.positive("supervisor.climb_rate", climb_rate);
-  check.positive("supervisor.climb_accel", climb_accel);
-  check.positive("supervisor.descent_rate", descent_rate);
-  check.finite("supervisor.ground_height", ground_height);
-  check.positive("supervisor.arrival_tolerance", arrival_tolerance);
-  check.positive("supervisor.landed_height", landed_height);
-  check.positive("supervisor.landed_time", landed_time);
-  if (check.finite("supervisor.fence_min", fence_min) && check.finite("supervisor.fence_max", fence_max)) {
+  fields().check(*this, check);
+  if (fence_min.allFinite() && fence_max.allFinite())
     for (int i = 0; i < 3; ++i)
-      if (!(fence_max[i] > fence_min[i])) check.fail("supervisor.fence_max", "must exceed supervisor.fence_min on every axis");
-  }
+      if (!(fence_max[i] > fence_min[i])) check.fail("fence_max", "must exceed fence_min on every axis");
 }
 
 bool FlightSupervisor::atRestOnGround() const {

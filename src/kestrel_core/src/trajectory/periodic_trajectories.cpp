@@ -47,15 +47,24 @@ FlatReference WarpedPathTrajectory::at(double t) const {
   return r;
 }
 
+FieldTable<HelixParams> HelixParams::fields() {
+  using P = HelixParams;
+  return FieldTable<P>()
+      .vector("center", &P::center, finiteOnly(), Need::kOptional)
+      .number("radius", &P::radius, between(0.01, 100.0), Need::kOptional)
+      .number("angular_rate", &P::angular_rate, between(-10.0, 10.0), Need::kOptional)
+      .number("climb_rate", &P::climb_rate, between(-5.0, 5.0), Need::kOptional)
+      .number("duration_s", &P::duration, between(0.1, 3600.0), Need::kOptional)
+      .number("ramp_s", &P::ramp_time, nonNegative(), Need::kOptional)
+      .number("start_angle_deg", &P::start_angle, finiteOnly(), Need::kOptional, kDegreesToRadians)
+      .number("yaw_deg", &P::yaw, finiteOnly(), Need::kOptional, kDegreesToRadians);
+}
+
 void HelixParams::validate(ParamCheck& check, const std::string& f) const {
-  check.finite(f + ".center", center);
-  check.inRange(f + ".radius", radius, 0.01, 100.0);
-  check.inRange(f + ".angular_rate", angular_rate, -10.0, 10.0);
-  check.inRange(f + ".climb_rate", climb_rate, -5.0, 5.0);
-  check.inRange(f + ".duration", duration, 0.1, 3600.0);
-  check.inRange(f + ".ramp_time", ramp_time, 0.0, duration);
-  check.finite(f + ".start_angle", start_angle);
-  check.finite(f + ".yaw", yaw);
+  ParamCheck c(f);
+  fields().check(*this, c);
+  c.inRange("ramp_s", ramp_time, 0.0, duration);
+  check.merge(c);
 }
 
 Eigen::Vector3d HelixTrajectory::path(double s, int d) const {
@@ -66,13 +75,22 @@ Eigen::Vector3d HelixTrajectory::path(double s, int d) const {
   return v;
 }
 
+FieldTable<FigureEightParams> FigureEightParams::fields() {
+  using P = FigureEightParams;
+  return FieldTable<P>()
+      .vector("center", &P::center, finiteOnly(), Need::kOptional)
+      .number("amplitude", &P::amplitude, between(0.01, 100.0), Need::kOptional)
+      .number("angular_rate", &P::angular_rate, between(-10.0, 10.0), Need::kOptional)
+      .number("duration_s", &P::duration, between(0.1, 3600.0), Need::kOptional)
+      .number("ramp_s", &P::ramp_time, nonNegative(), Need::kOptional)
+      .number("yaw_deg", &P::yaw, finiteOnly(), Need::kOptional, kDegreesToRadians);
+}
+
 void FigureEightParams::validate(ParamCheck& check, const std::string& f) const {
-  check.finite(f + ".center", center);
-  check.inRange(f + ".amplitude", amplitude, 0.01, 100.0);
-  check.inRange(f + ".angular_rate", angular_rate, -10.0, 10.0);
-  check.inRange(f + ".duration", duration, 0.1, 3600.0);
-  check.inRange(f + ".ramp_time", ramp_time, 0.0, duration);
-  check.finite(f + ".yaw", yaw);
+  ParamCheck c(f);
+  fields().check(*this, c);
+  c.inRange("ramp_s", ramp_time, 0.0, duration);
+  check.merge(c);
 }
 
 Eigen::Vector3d FigureEightTrajectory::path(double s, int d) const {

@@ -39,7 +39,7 @@ struct EscBenchmarkResult {
 // truth: the vehicle (its motor is run as electromechanical, axial inflow on);
 // controllers: the ESC configuration before identification.
 EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& truth,
-                                   const kestrel_config::ControllerConfig& controllers,
+                                   const kestrel::ControllerConfig& controllers,
                                    const kestrel::RotorFeedbackParams& feedback);
 
 void writeEscBenchmarkJson(const std::string& path, const EscBenchmarkResult& r);

@@ -18,13 +18,16 @@
 #include <vector>
 #include <string>
 
+#include "kestrel/common/field_table.hpp"
+#include "kestrel/common/enum_names.hpp"
 #include "kestrel/common/param_check.hpp"
 
 namespace kestrel {
 
 enum class AttitudeSource { kImu, kImuMocap, kTruth };
-const char* toString(AttitudeSource s);
-bool parseAttitudeSource(const std::string& s, AttitudeSource& out);
+inline constexpr EnumNames<AttitudeSource, 3> kAttitudeSourceNames{{{{AttitudeSource::kImu, "imu"}, {AttitudeSource::kImuMocap, "imu_mocap"}, {AttitudeSource::kTruth, "truth"}}}};
+inline const char* toString(AttitudeSource s) { return kAttitudeSourceNames.toString(s); }
+inline bool parseAttitudeSource(const std::string& s, AttitudeSource& out) { return kAttitudeSourceNames.parse(s, out); }
 
 struct ComplementaryFilterParams {
   AttitudeSource source{AttitudeSource::kImuMocap};
@@ -35,6 +38,7 @@ struct ComplementaryFilterParams {
   double gravity{9.81};
   double history_s{0.25};     // how far back the estimate is kept for delayed samples [s]
   void validate(ParamCheck& check) const;
+  static FieldTable<ComplementaryFilterParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class ComplementaryFilter {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/enum_names.hpp"
 #include "kestrel/common/param_check.hpp"
 
 namespace kestrel {
@@ -25,10 +26,15 @@ struct AttitudeReference {
 
 enum class AttitudeLawType { kQuaternionPd, kEulerPid, kBackstepping, kSlidingMode, kGeometric, kReducedAttitude };
 // "quaternion_pd", "euler_pid", "backstepping", "sliding_mode", "geometric", "reduced_attitude".
-const char* toString(AttitudeLawType t);
-bool parseAttitudeLaw(const std::string& name, AttitudeLawType& t);
-const std::vector<AttitudeLawType>& allAttitudeLaws();
-std::string attitudeLawNames();  // "quaternion_pd, euler_pid, ..." for messages
+inline constexpr EnumNames<AttitudeLawType, 6> kAttitudeLawNames{{{{AttitudeLawType::kQuaternionPd, "quaternion_pd"}, {AttitudeLawType::kEulerPid, "euler_pid"}, {AttitudeLawType::kBackstepping, "backstepping"}, {AttitudeLawType::kSlidingMode, "sliding_mode"}, {AttitudeLawType::kGeometric, "geometric"}, {AttitudeLawType::kReducedAttitude, "reduced_attitude"}}}};
+inline const char* toString(AttitudeLawType t) { return kAttitudeLawNames.toString(t); }
+inline bool parseAttitudeLaw(const std::string& name, AttitudeLawType& t) { return kAttitudeLawNames.parse(name, t); }
+inline std::string attitudeLawNames() { return kAttitudeLawNames.list(); }
+inline std::vector<AttitudeLawType> allAttitudeLaws() {
+  std::vector<AttitudeLawType> all;
+  for (const auto& e : kAttitudeLawNames.entries()) all.push_back(e.first);
+  return all;
+}
 
 struct AttitudeLawOutput {
   Eigen::Vector3d torque{Eigen::Vector3d::Zero()};  // body [N m]

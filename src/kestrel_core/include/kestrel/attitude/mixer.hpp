@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "kestrel/common/enum_names.hpp"
 #include "kestrel/model/vehicle_params.hpp"
 
 namespace kestrel {
@@ -16,8 +17,9 @@ namespace kestrel {
 // collective is free: the least total thrust that produces the torques with
 // every rotor at or above its minimum.
 enum class AllocationMode { kPriority, kMinimumThrust };
-const char* toString(AllocationMode m);
-bool parseAllocationMode(const std::string& s, AllocationMode& m);
+inline constexpr EnumNames<AllocationMode, 2> kAllocationModeNames{{{{AllocationMode::kPriority, "priority"}, {AllocationMode::kMinimumThrust, "minimum_thrust"}}}};
+inline const char* toString(AllocationMode m) { return kAllocationModeNames.toString(m); }
+inline bool parseAllocationMode(const std::string& s, AllocationMode& m) { return kAllocationModeNames.parse(s, m); }
 
 struct AllocationResult {
   Eigen::VectorXd rotor_thrusts;                              // [N], within limits

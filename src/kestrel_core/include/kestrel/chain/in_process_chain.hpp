@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "kestrel/attitude/attitude_loop.hpp"
+#include "kestrel/chain/chain_config.hpp"
 #include "kestrel/common/delay_line.hpp"
 #include "kestrel/esc/esc_bank.hpp"
 #include "kestrel/sim/motion_capture.hpp"
@@ -17,37 +18,8 @@
 
 namespace kestrel {
 
-struct ChainConfig {
-  VehicleParams truth;
-  VehicleParams nominal;
-  SimulatorOptions sim;
-  MotionCaptureParams mocap;
-  WindParams wind;
-  ImuNoiseParams imu;
-  RotorFeedbackParams rotor_feedback;
-  double uplink_delay_s{0.0};
-  double uplink_jitter_s{0.0};  // extra uplink delay, uniform in [0, jitter] ticks (delay_line.hpp) [s]
-  uint64_t uplink_jitter_seed{31};
-  double telemetry_delay_s{0.010};  // onboard IMU -> predictor (predictor.imu_telemetry) [s]
-  // Mean delays of the jittery links (uniform jitter adds half its width) [s].
-  double meanUplinkDelay() const { return uplink_delay_s + 0.5 * uplink_jitter_s; }
-  double meanTotalLatency() const { return mocap.delay_s + 0.5 * mocap.delay_jitter_s + meanUplinkDelay(); }
-  ComplementaryFilterParams estimator;
-  AttitudeLawParams attitude;  // every law's gains and the one that flies
-  AllocationMode allocation{AllocationMode::kPriority};
-  PdPositionParams position;
-  double position_rate_hz{100.0};
-  AttitudeSetpointMode setpoint_mode{AttitudeSetpointMode::kAttitudeThrust};
-  EscSpeedParams esc;
-  EscBankParams esc_bank;
-  EscThrustParams esc_thrust;
-  bool esc_thrust_model{false};  // esc_thrust was configured (required by the thrust mode)
-  PredictorParams predictor;
-  SupervisorParams supervisor;
-};
-
 // The world part of a chain configuration (what the simulator node runs).
-WorldConfig worldConfig(const ChainConfig& c);
+inline const WorldConfig& worldConfig(const ChainConfig& c) { return c; }
 
 class InProcessChain {
  public:

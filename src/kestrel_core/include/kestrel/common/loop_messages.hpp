@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "kestrel/common/enum_names.hpp"
 namespace kestrel {
 
 // How the position controller states the attitude it wants: an attitude
@@ -14,8 +15,9 @@ namespace kestrel {
 // exact heading) and, as collective, the vector's component along its own
 // current body z (so a tilt still in progress does not over-lift).
 enum class AttitudeSetpointMode { kAttitudeThrust, kThrustVectorYaw };
-const char* toString(AttitudeSetpointMode m);
-bool parseAttitudeSetpointMode(const std::string& s, AttitudeSetpointMode& m);
+inline constexpr EnumNames<AttitudeSetpointMode, 2> kAttitudeSetpointModeNames{{{{AttitudeSetpointMode::kAttitudeThrust, "attitude_thrust"}, {AttitudeSetpointMode::kThrustVectorYaw, "thrust_vector_yaw"}}}};
+inline const char* toString(AttitudeSetpointMode m) { return kAttitudeSetpointModeNames.toString(m); }
+inline bool parseAttitudeSetpointMode(const std::string& s, AttitudeSetpointMode& m) { return kAttitudeSetpointModeNames.parse(s, m); }
 
 // Position controller -> attitude controller (over the uplink).
 struct AttitudeSetpoint {

@@ -25,7 +25,8 @@ class ParamCheck {
   bool inRange(const std::string& field, double v, double lo, double hi);
   bool finite(const std::string& field, const Eigen::Ref<const Eigen::MatrixXd>& m);
 
-  // Merge errors of a nested struct checked with its own prefix.
+  // Merge errors of a nested struct checked with its own prefix (this
+  // check's prefix goes in front of it).
   void merge(const ParamCheck& other);
 
  private:

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/field_table.hpp"
+#include "kestrel/common/enum_names.hpp"
 #include "kestrel/esc/esc_speed_loop.hpp"
 #include "kestrel/esc/esc_thrust_loop.hpp"
 #include "kestrel/common/loop_messages.hpp"
@@ -20,16 +22,19 @@ namespace kestrel {
 
 enum class EscMode { kOpenLoop, kSpeed, kThrust };
 enum class EscFailsafe { kStop, kIdle };
-const char* toString(EscMode m);
-const char* toString(EscFailsafe f);
-bool parseEscMode(const std::string& s, EscMode& m);
-bool parseEscFailsafe(const std::string& s, EscFailsafe& f);
+inline constexpr EnumNames<EscMode, 3> kEscModeNames{{{{EscMode::kOpenLoop, "open_loop"}, {EscMode::kSpeed, "speed"}, {EscMode::kThrust, "thrust"}}}};
+inline constexpr EnumNames<EscFailsafe, 2> kEscFailsafeNames{{{{EscFailsafe::kStop, "stop"}, {EscFailsafe::kIdle, "idle"}}}};
+inline const char* toString(EscMode m) { return kEscModeNames.toString(m); }
+inline const char* toString(EscFailsafe f) { return kEscFailsafeNames.toString(f); }
+inline bool parseEscMode(const std::string& s, EscMode& m) { return kEscModeNames.parse(s, m); }
+inline bool parseEscFailsafe(const std::string& s, EscFailsafe& f) { return kEscFailsafeNames.parse(s, f); }
 
 struct EscBankParams {
   EscMode mode{EscMode::kSpeed};
   double watchdog_timeout_s{0.05};
   EscFailsafe failsafe{EscFailsafe::kStop};
   void validate(ParamCheck& check) const;
+  static FieldTable<EscBankParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class EscBank {

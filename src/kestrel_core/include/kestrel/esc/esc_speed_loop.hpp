@@ -26,6 +26,7 @@ struct EscSpeedParams {
   double ki{70.0};                       // [command per rad]
   double idle_command{5.0};              // armed minimum
   void validate(ParamCheck& check) const;
+  static FieldTable<EscSpeedParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 struct EscOutput {

@@ -13,6 +13,7 @@
 // known inflow the rotor's speed fixes its power. The anti-windup stops the
 // thrust integral while the speed loop is saturated in the same direction.
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/esc/esc_speed_loop.hpp"
 #include "kestrel/esc/rotor_thrust_estimator.hpp"
 
@@ -22,7 +23,8 @@ struct EscThrustParams {
   RotorThrustEstimatorParams estimator;
   double kp{0.0};     // [rad/s per N]
   double ki{1000.0};  // [rad/s per N s]
-  void validate(ParamCheck& check) const;  // fields "esc.thrust_model.*", "esc.thrust_kp", ...
+  void validate(ParamCheck& check) const;  // fields "thrust_model.*"
+  static FieldTable<EscThrustParams> fields();  // the thrust_model block
 };
 
 class EscThrustLoop {

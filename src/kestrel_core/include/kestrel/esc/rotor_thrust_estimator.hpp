@@ -22,6 +22,7 @@
 // reaches 10 W in a thrust step against ~0.1 W per m/s of v_c, the observer
 // holds v_c_hat while the filtered acceleration power is above a gate.
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/model/rotor_inflow.hpp"
 
@@ -36,6 +37,7 @@ struct EscPowerModelParams {
   double friction{1e-7};                   // b [N m s/rad]
   double rotor_inertia{1.85e-5};           // J_r [kg m^2]
   void validate(ParamCheck& check, const std::string& prefix) const;
+  static FieldTable<EscPowerModelParams> fields();  // names, limits, units (field_table.hpp)
   double voltage(double command, double command_min) const;  // 0 below command_min
 };
 
@@ -49,6 +51,7 @@ struct RotorThrustEstimatorParams {
   double min_speed{100.0};             // below this speed the inflow estimate is held [rad/s]
   double min_voltage{1.0};             // below this voltage too [V]
   void validate(ParamCheck& check, const std::string& prefix) const;
+  static FieldTable<RotorThrustEstimatorParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 struct RotorThrustEstimate {

@@ -21,6 +21,7 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/model/rigid_body.hpp"
 
@@ -32,17 +33,21 @@ struct RotorInflowParams;
 struct RotorDragParams {
   bool enabled{false};
   double coefficient{0.0};  // c_rd [N per (rad/s * m/s)]
+  // Its block of a vehicle file: `enabled` first, the rest required when enabled.
+  static FieldTable<RotorDragParams> fields();
 };
 
 struct BodyDragParams {
   bool enabled{false};
   Eigen::Vector3d coefficient{Eigen::Vector3d::Zero()};  // c per body axis x, y, z [N/(m/s)^2]
+  static FieldTable<BodyDragParams> fields();
 };
 
 struct GroundEffectParams {
   bool enabled{false};
   double rotor_radius{0.1};  // R_rotor [m]
   double max_gain{1.5};      // cap of the thrust gain, >= 1
+  static FieldTable<GroundEffectParams> fields();
 };
 
 struct AxialInflowParams {
@@ -53,6 +58,8 @@ struct AxialInflowParams {
   double air_density{1.225};           // rho [kg/m^3]
   double blade_lift_constant{0.0};     // K = 1/2 N_b rho c R^2 C_la [N per (rad/s * m/s)]
   double induced_power_factor{1.15};   // kappa [-]
+  // Keys and kinds only: the rotor constants are checked by RotorInflowParams.
+  static FieldTable<AxialInflowParams> fields();
 };
 
 struct AeroParams {

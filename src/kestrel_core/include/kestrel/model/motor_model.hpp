@@ -28,6 +28,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "kestrel/common/enum_names.hpp"
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 
 namespace kestrel {
@@ -35,9 +37,9 @@ namespace kestrel {
 enum class MotorType { kIdeal, kFirstOrder, kElectromechanical };
 
 // "ideal", "first_order", "electromechanical".
-const char* motorTypeName(MotorType type);
-// Parses the names above; false (and `type` unchanged) for anything else.
-bool parseMotorType(const std::string& name, MotorType& type);
+inline constexpr EnumNames<MotorType, 3> kMotorTypeNames{{{{MotorType::kIdeal, "ideal"}, {MotorType::kFirstOrder, "first_order"}, {MotorType::kElectromechanical, "electromechanical"}}}};
+inline const char* motorTypeName(MotorType type) { return kMotorTypeNames.toString(type); }
+inline bool parseMotorType(const std::string& name, MotorType& type) { return kMotorTypeNames.parse(name, type); }
 
 // DC motor referred to the rotor shaft. Defaults: the AR.Drone on a 3S
 // battery, see config/vehicles/ardrone.yaml for the derivation.
@@ -50,6 +52,7 @@ struct ElectromechanicalParams {
   double speed_max{500.0};                 // hard speed limit [rad/s]
   // Fields are named "<prefix>.volts_per_command", ... (prefix e.g. "motor.electromechanical").
   void validate(ParamCheck& check, const std::string& prefix) const;
+  static FieldTable<ElectromechanicalParams> fields();
 };
 
 struct MotorParams {
@@ -82,6 +85,9 @@ struct MotorParams {
   // Static map of the linear (ideal / first_order) law, whatever `type` is.
   double linearSteadySpeed(double command) const;
   void validate(ParamCheck& check) const;  // fields "motor.*"
+  // The command -> speed map and the lags: the keys a vehicle file's motor block
+  // and an ESC block share.
+  static FieldTable<MotorParams> mapFields();
 };
 
 // What one rotor's motor did over one step.

@@ -9,6 +9,7 @@
 
 #include "kestrel/model/aerodynamics.hpp"
 #include "kestrel/model/motor_model.hpp"
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 
 namespace kestrel {
@@ -43,6 +44,9 @@ struct VehicleParams {
   double hoverRotorSpeed() const;  // equal-speed hover, all rotors, free air
   // Refuses non-finite or impossible values; each error names the field and the limit.
   ParamCheck validate() const;
+  // The file's scalar fields (name, inertia, rotors, motor and aerodynamics
+  // have their own blocks).
+  static FieldTable<VehicleParams> fields();
 };
 
 }  // namespace kestrel

@@ -19,6 +19,7 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 
 namespace kestrel {
@@ -28,6 +29,7 @@ struct DisturbanceFilterParams {
   double rate_time_constant{0.3};   // low-pass on its rate [s]; 0: none
   double lead_s{0.0};               // extrapolation along the rate [s]; 0: none
   void validate(ParamCheck& check) const;
+  static FieldTable<DisturbanceFilterParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class DisturbanceFilter {

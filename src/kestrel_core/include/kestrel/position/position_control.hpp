@@ -17,6 +17,8 @@
 #include <memory>
 #include <string>
 
+#include "kestrel/common/field_table.hpp"
+#include "kestrel/common/enum_names.hpp"
 #include "kestrel/position/disturbance_filter.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/loop_messages.hpp"
@@ -28,8 +30,9 @@ namespace kestrel {
 // hover-linearised PD (phi_c, theta_c from the commanded accelerations at
 // small angles, u1 = m (g + z_ddot_c), seed 001 eq. 3.4-3.5).
 enum class PositionLawType { kNonlinear, kLinearHover };
-const char* toString(PositionLawType t);
-bool parsePositionLaw(const std::string& s, PositionLawType& t);
+inline constexpr EnumNames<PositionLawType, 2> kPositionLawNames{{{{PositionLawType::kNonlinear, "nonlinear"}, {PositionLawType::kLinearHover, "linear_hover"}}}};
+inline const char* toString(PositionLawType t) { return kPositionLawNames.toString(t); }
+inline bool parsePositionLaw(const std::string& s, PositionLawType& t) { return kPositionLawNames.parse(s, t); }
 
 struct PdPositionParams {
   PositionLawType law{PositionLawType::kNonlinear};
@@ -47,6 +50,7 @@ struct PdPositionParams {
   bool disturbance_compensation{false};
   DisturbanceFilterParams disturbance;  // how the position loop conditions that estimate
   void validate(ParamCheck& check) const;
+  static FieldTable<PdPositionParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 struct ThrustCommand {

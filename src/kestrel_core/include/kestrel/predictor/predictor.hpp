@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/loop_messages.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/ring_buffer.hpp"
@@ -66,6 +67,7 @@ struct PredictorParams {
   double gravity{9.81};
   double ground_height{0.0};
   void validate(ParamCheck& check) const;
+  static FieldTable<PredictorParams> fields();  // names, limits, units (field_table.hpp)
   VehicleResponseParams response() const {
     return {dt, thrust_time_constant, attitude_time_constant, attitude_feedforward_lag, mass};
   }

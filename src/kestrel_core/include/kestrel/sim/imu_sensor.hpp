@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/random.hpp"
 #include "kestrel/common/loop_messages.hpp"  // ImuReading
@@ -36,6 +37,7 @@ struct ImuNoiseParams {
   // dt: the IMU sample period; the per-sample white noise density / sqrt(dt)
   // must stay below 1 rad/s (gyro) and 10 m/s^2 (accelerometer).
   void validate(ParamCheck& check, double dt) const;
+  static FieldTable<ImuNoiseParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class ImuSensor {

@@ -23,6 +23,7 @@
 #include <deque>
 #include <optional>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/random.hpp"
 #include "kestrel/model/rigid_body.hpp"
@@ -39,6 +40,7 @@ struct MotionCaptureParams {
   double attitude_noise_sigma{0.0};  // per body axis of the rotation vector [rad], in [0, 0.2]
   uint64_t seed{3};
   void validate(ParamCheck& check, double dt) const;
+  static FieldTable<MotionCaptureParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class MotionCaptureSensor {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/random.hpp"
 
@@ -18,6 +19,7 @@ struct RotorFeedbackParams {
   double power_noise_sigma{0.1};  // [W], in [0, 100]
   uint64_t seed{4};
   void validate(ParamCheck& check) const;
+  static FieldTable<RotorFeedbackParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class RotorFeedbackSensor {

@@ -25,6 +25,7 @@
 #include "kestrel/model/motor_model.hpp"
 #include "kestrel/model/rigid_body.hpp"
 #include "kestrel/model/vehicle_params.hpp"
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/loop_messages.hpp"
 
 namespace kestrel {
@@ -41,6 +42,7 @@ struct SimulatorOptions {
   // mass; no ground contact. The accelerometer then reads R^T (0, 0, g).
   bool constrained_rig{false};
   void validate(ParamCheck& check) const;
+  static FieldTable<SimulatorOptions> fields();  // a scenario's initial state and rig
 };
 
 class Simulator {

@@ -2,6 +2,7 @@
 // that controllers, ESCs and the predictor (which read the nominal file) face
 // the model mismatch a real vehicle has. Factor 1 everywhere: truth = nominal.
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/model/vehicle_params.hpp"
 
@@ -17,6 +18,7 @@ struct TruthPerturbation {
   double motor_time_constant{1.0};  // first-order lags
   double rotor_aerodynamics{1.0};   // rotor drag and axial inflow coefficients
   void validate(ParamCheck& check) const;
+  static FieldTable<TruthPerturbation> fields();  // names, limits, units (field_table.hpp)
   bool identity() const;
 };
 

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/random.hpp"
 
@@ -45,6 +46,8 @@ struct WindParams {
   } turbulence;
   uint64_t seed{1};
   void validate(ParamCheck& check) const;
+  static FieldTable<WindParams> fields();
+  static FieldTable<Turbulence> turbulenceFields();  // names, limits, units (field_table.hpp)
 };
 
 class WindModel {

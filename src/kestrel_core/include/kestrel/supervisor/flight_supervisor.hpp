@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/loop_messages.hpp"
 #include "kestrel/trajectory/trajectory.hpp"
@@ -36,6 +37,7 @@ struct SupervisorParams {
   Eigen::Vector3d fence_max{10.0, 10.0, 5.0};
   double max_trajectory_start_offset{0.2};  // [m] from the current goal
   void validate(ParamCheck& check) const;
+  static FieldTable<SupervisorParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 struct CommandResult {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/enum_names.hpp"
 #include "kestrel/supervisor/flight_supervisor.hpp"
 #include "kestrel/trajectory/trajectory.hpp"
 
@@ -23,6 +24,10 @@ struct MissionStep {
   double timeout_s{30.0};                             // step fails after this long
   std::shared_ptr<const Trajectory> trajectory;       // kTrajectory: followed to its end, then hold_s
 };
+
+inline constexpr EnumNames<MissionStep::Action, 5> kMissionActionNames{
+    {{{MissionStep::Action::kTakeoff, "takeoff"}, {MissionStep::Action::kGoTo, "goto"}, {MissionStep::Action::kHold, "hold"},
+      {MissionStep::Action::kLand, "land"}, {MissionStep::Action::kTrajectory, "trajectory"}}}};
 
 struct MissionParams {
   double start_delay_s{0.5};

@@ -10,6 +10,7 @@
 #pragma once
 #include <limits>
 
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/trajectory/trajectory.hpp"
 
@@ -39,6 +40,7 @@ struct HelixParams {
   double start_angle{0.0};                // [rad]; the start point is center + r (cos, sin, 0)
   double yaw{0.0};                        // held [rad]
   void validate(ParamCheck& check, const std::string& prefix) const;
+  static FieldTable<HelixParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class HelixTrajectory : public WarpedPathTrajectory {
@@ -61,6 +63,7 @@ struct FigureEightParams {
   double ramp_time{2.0};
   double yaw{0.0};
   void validate(ParamCheck& check, const std::string& prefix) const;
+  static FieldTable<FigureEightParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class FigureEightTrajectory : public WarpedPathTrajectory {

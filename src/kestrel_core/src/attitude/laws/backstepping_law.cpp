@@ -4,13 +4,14 @@
 
 namespace kestrel {
 
-void BacksteppingParams::validate(ParamCheck& check) const {
-  const char* ax[3] = {"roll", "pitch", "yaw"};
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("attitude.backstepping.c_angle.") + ax[i], c_angle[i], 1e-3, 1e3);
-    check.inRange(std::string("attitude.backstepping.c_rate.") + ax[i], c_rate[i], 1e-3, 1e3);
-  }
+FieldTable<BacksteppingParams> BacksteppingParams::fields() {
+  using P = BacksteppingParams;
+  return FieldTable<P>()
+      .vector("c_angle", &P::c_angle, between(1e-3, 1e3), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("c_rate", &P::c_rate, between(1e-3, 1e3), Need::kRequired, Axes::kRollPitchYaw);
 }
+
+void BacksteppingParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 Eigen::Vector3d BacksteppingLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
                                          const AttitudeReference& ref, double, const Eigen::Vector3d&) {

@@ -6,16 +6,16 @@
 
 namespace kestrel {
 
-void EulerPidParams::validate(ParamCheck& check) const {
-  const char* ax[3] = {"roll", "pitch", "yaw"};
-  for (int i = 0; i < 3; ++i) {
-    const std::string a = ax[i];
-    check.inRange("attitude.euler_pid.kp." + a, kp[i], 0.0, 1e3);
-    check.inRange("attitude.euler_pid.ki." + a, ki[i], 0.0, 1e3);
-    check.inRange("attitude.euler_pid.kd." + a, kd[i], 0.0, 1e3);
-    check.inRange("attitude.euler_pid.integral_limit." + a, integral_limit[i], 0.0, 100.0);
-  }
+FieldTable<EulerPidParams> EulerPidParams::fields() {
+  using P = EulerPidParams;
+  return FieldTable<P>()
+      .vector("kp", &P::kp, between(0.0, 1e3), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("ki", &P::ki, between(0.0, 1e3), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("kd", &P::kd, between(0.0, 1e3), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("integral_limit", &P::integral_limit, between(0.0, 100.0), Need::kRequired, Axes::kRollPitchYaw);
 }
+
+void EulerPidParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 Eigen::Vector3d EulerPidLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
                                      const AttitudeReference& ref, double dt, const Eigen::Vector3d& unallocated) {

@@ -2,13 +2,14 @@
 
 namespace kestrel {
 
-void GeometricParams::validate(ParamCheck& check) const {
-  const char* ax[3] = {"roll", "pitch", "yaw"};
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("attitude.geometric.natural_frequency.") + ax[i], natural_frequency[i], 0.1, 200.0);
-    check.inRange(std::string("attitude.geometric.damping.") + ax[i], damping[i], 0.1, 5.0);
-  }
+FieldTable<GeometricParams> GeometricParams::fields() {
+  using P = GeometricParams;
+  return FieldTable<P>()
+      .vector("natural_frequency", &P::natural_frequency, between(0.1, 200.0), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("damping", &P::damping, between(0.1, 5.0), Need::kRequired, Axes::kRollPitchYaw);
 }
+
+void GeometricParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 GeometricLaw::GeometricLaw(const GeometricParams& p, const Eigen::Matrix3d& inertia) : inertia_(inertia) {
   const Eigen::Vector3d j = inertia.diagonal();

@@ -4,14 +4,15 @@
 
 namespace kestrel {
 
-void QuaternionPdParams::validate(ParamCheck& check) const {
-  const char* ax[3] = {"roll", "pitch", "yaw"};
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("attitude.quaternion_pd.natural_frequency.") + ax[i], natural_frequency[i], 0.1, 200.0);
-    check.inRange(std::string("attitude.quaternion_pd.damping.") + ax[i], damping[i], 0.1, 5.0);
-    check.positive(std::string("attitude.quaternion_pd.max_rate.") + ax[i], max_rate[i]);
-  }
+FieldTable<QuaternionPdParams> QuaternionPdParams::fields() {
+  using P = QuaternionPdParams;
+  return FieldTable<P>()
+      .vector("natural_frequency", &P::natural_frequency, between(0.1, 200.0), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("damping", &P::damping, between(0.1, 5.0), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("max_rate", &P::max_rate, positive(), Need::kRequired, Axes::kRollPitchYaw);
 }
+
+void QuaternionPdParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 QuaternionPdLaw::QuaternionPdLaw(const QuaternionPdParams& p, const Eigen::Matrix3d& inertia)
     : p_(p), inertia_(inertia) {

@@ -6,16 +6,16 @@
 
 namespace kestrel {
 
-void ReducedAttitudeParams::validate(ParamCheck& check) const {
-  check.inRange("attitude.reduced_attitude.tilt_time_constant", tilt_time_constant, 1e-3, 10.0);
-  check.inRange("attitude.reduced_attitude.yaw_time_constant", yaw_time_constant, 1e-3, 10.0);
-  const char* ax[3] = {"roll", "pitch", "yaw"};
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("attitude.reduced_attitude.rate_time_constant.") + ax[i], rate_time_constant[i], 1e-3,
-                  10.0);
-    check.positive(std::string("attitude.reduced_attitude.max_rate.") + ax[i], max_rate[i]);
-  }
+FieldTable<ReducedAttitudeParams> ReducedAttitudeParams::fields() {
+  using P = ReducedAttitudeParams;
+  return FieldTable<P>()
+      .number("tilt_time_constant", &P::tilt_time_constant, between(1e-3, 10.0))
+      .number("yaw_time_constant", &P::yaw_time_constant, between(1e-3, 10.0))
+      .vector("rate_time_constant", &P::rate_time_constant, between(1e-3, 10.0), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("max_rate", &P::max_rate, positive(), Need::kRequired, Axes::kRollPitchYaw);
 }
+
+void ReducedAttitudeParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 Eigen::Vector3d ReducedAttitudeLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
                                             const AttitudeReference& ref, double, const Eigen::Vector3d&) {

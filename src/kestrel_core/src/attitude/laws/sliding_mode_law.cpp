@@ -7,14 +7,15 @@
 
 namespace kestrel {
 
-void SlidingModeParams::validate(ParamCheck& check) const {
-  const char* ax[3] = {"roll", "pitch", "yaw"};
-  for (int i = 0; i < 3; ++i) {
-    check.inRange(std::string("attitude.sliding_mode.lambda.") + ax[i], lambda[i], 1e-3, 1e3);
-    check.inRange(std::string("attitude.sliding_mode.gain.") + ax[i], gain[i], 0.0, 1e4);
-    check.inRange(std::string("attitude.sliding_mode.boundary_layer.") + ax[i], boundary_layer[i], 0.0, 100.0);
-  }
+FieldTable<SlidingModeParams> SlidingModeParams::fields() {
+  using P = SlidingModeParams;
+  return FieldTable<P>()
+      .vector("lambda", &P::lambda, between(1e-3, 1e3), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("gain", &P::gain, between(0.0, 1e4), Need::kRequired, Axes::kRollPitchYaw)
+      .vector("boundary_layer", &P::boundary_layer, between(0.0, 100.0), Need::kRequired, Axes::kRollPitchYaw);
 }
+
+void SlidingModeParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
 Eigen::Vector3d SlidingModeLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
                                         const AttitudeReference& ref, double, const Eigen::Vector3d&) {

@@ -7,6 +7,7 @@
 // phi_dot; here the torque comes from the exact Euler inverse dynamics, so
 // the error dynamics hold at any attitude short of the gimbal lock.
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/attitude/attitude_law.hpp"
 
 namespace kestrel {
@@ -14,7 +15,8 @@ namespace kestrel {
 struct BacksteppingParams {
   Eigen::Vector3d c_angle{10.0, 10.0, 6.0};  // k1, k3, k5 [1/s] (seed 002 table 3, experimental)
   Eigen::Vector3d c_rate{3.0, 3.0, 2.0};     // k2, k4, k6 [1/s]
-  void validate(ParamCheck& check) const;    // fields "attitude.backstepping.*"
+  void validate(ParamCheck& check) const;  // through fields()
+  static FieldTable<BacksteppingParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class BacksteppingLaw : public AttitudeLaw {

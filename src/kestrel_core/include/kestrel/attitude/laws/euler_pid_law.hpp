@@ -8,6 +8,7 @@
 // clamped per axis and frozen on an axis while the mixer reports that axis's
 // torque as not allocated in the direction the integral pushes.
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/attitude/attitude_law.hpp"
 
 namespace kestrel {
@@ -17,7 +18,8 @@ struct EulerPidParams {
   Eigen::Vector3d ki{0.06, 0.06, 0.05};           // [N m/(rad s)]
   Eigen::Vector3d kd{0.05, 0.05, 0.05};           // [N m s/rad]
   Eigen::Vector3d integral_limit{0.5, 0.5, 0.5};  // |int e| <= [rad s]
-  void validate(ParamCheck& check) const;         // fields "attitude.euler_pid.*"
+  void validate(ParamCheck& check) const;  // through fields()
+  static FieldTable<EulerPidParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class EulerPidLaw : public AttitudeLaw {

@@ -8,6 +8,7 @@
 // decreases as -kD |W~|^2 (almost-global: only the 180-degree set is not
 // attracted). kP = J wn^2 and kD = J 2 zeta wn per axis.
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/attitude/attitude_law.hpp"
 
 namespace kestrel {
@@ -15,7 +16,8 @@ namespace kestrel {
 struct GeometricParams {
   Eigen::Vector3d natural_frequency{16.0, 16.0, 6.0};  // [rad/s]
   Eigen::Vector3d damping{0.9, 0.9, 0.9};
-  void validate(ParamCheck& check) const;              // fields "attitude.geometric.*"
+  void validate(ParamCheck& check) const;  // through fields()
+  static FieldTable<GeometricParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class GeometricLaw : public AttitudeLaw {

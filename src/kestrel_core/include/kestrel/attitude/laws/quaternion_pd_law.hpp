@@ -6,6 +6,7 @@
 // Written as a rate loop, the attitude error asks for a body rate limited to
 // max_rate, so large errors (up to 180 deg) are flown at a bounded rate.
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/attitude/attitude_law.hpp"
 
 namespace kestrel {
@@ -14,7 +15,8 @@ struct QuaternionPdParams {
   Eigen::Vector3d natural_frequency{18.0, 18.0, 6.0};  // [rad/s] roll, pitch, yaw
   Eigen::Vector3d damping{0.8, 0.8, 0.9};
   Eigen::Vector3d max_rate{6.0, 6.0, 3.0};             // body-rate reference clamp [rad/s]
-  void validate(ParamCheck& check) const;              // fields "attitude.quaternion_pd.*"
+  void validate(ParamCheck& check) const;  // through fields()
+  static FieldTable<QuaternionPdParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class QuaternionPdLaw : public AttitudeLaw {

@@ -12,6 +12,7 @@
 // error / tau_yaw. Then the body-rate loop of seed 000,
 //   tau = J (w_d - w) / tau_rate + w x J w.
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/attitude/attitude_law.hpp"
 
 namespace kestrel {
@@ -21,7 +22,8 @@ struct ReducedAttitudeParams {
   double yaw_time_constant{0.4};                      // [s]
   Eigen::Vector3d rate_time_constant{0.03, 0.03, 0.06};  // tau_p, tau_q, tau_r [s]
   Eigen::Vector3d max_rate{6.0, 6.0, 3.0};            // [rad/s]
-  void validate(ParamCheck& check) const;             // fields "attitude.reduced_attitude.*"
+  void validate(ParamCheck& check) const;  // through fields()
+  static FieldTable<ReducedAttitudeParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class ReducedAttitudeLaw : public AttitudeLaw {

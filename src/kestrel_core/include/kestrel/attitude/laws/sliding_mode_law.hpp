@@ -8,6 +8,7 @@
 // Torque from the exact Euler inverse dynamics (the seed's
 // u2 = I(-alpha + v) with p ~ phi_dot).
 #pragma once
+#include "kestrel/common/field_table.hpp"
 #include "kestrel/attitude/attitude_law.hpp"
 
 namespace kestrel {
@@ -16,7 +17,8 @@ struct SlidingModeParams {
   Eigen::Vector3d lambda{8.0, 8.0, 4.0};           // sliding surface slope [1/s]
   Eigen::Vector3d gain{30.0, 30.0, 10.0};          // K [rad/s^2]
   Eigen::Vector3d boundary_layer{0.5, 0.5, 0.5};   // phi [rad/s]; 0 = sign(s)
-  void validate(ParamCheck& check) const;          // fields "attitude.sliding_mode.*"
+  void validate(ParamCheck& check) const;  // through fields()
+  static FieldTable<SlidingModeParams> fields();  // names, limits, units (field_table.hpp)
 };
 
 class SlidingModeLaw : public AttitudeLaw {

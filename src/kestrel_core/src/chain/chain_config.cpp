@@ -1,0 +1,59 @@
+#include "kestrel/chain/chain_config.hpp"
+
+namespace kestrel {
+
+FieldTable<LinkDelays> LinkDelays::fields() {
+  using P = LinkDelays;
+  return FieldTable<P>()
+      .number("uplink_delay_s", &P::uplink_delay_s, between(0.0, 1.0))
+      .number("uplink_delay_jitter_s", &P::uplink_jitter_s, between(0.0, 1.0), Need::kOptional)
+      .number("telemetry_delay_s", &P::telemetry_delay_s, between(0.0, 1.0), Need::kOptional);
+}
+
+void LinkDelays::validate(ParamCheck& check, double dt) const {
+  fields().check(*this, check);
+  check.inRange("telemetry_delay_s", telemetry_delay_s, dt, 1.0);
+}
+
+FieldTable<ControllerConfig> ControllerConfig::positionFields() {
+  using C = ControllerConfig;
+  return FieldTable<C>()
+      .nest("", &C::position, PdPositionParams::fields())
+      .number("rate_hz", &C::position_rate_hz, between(1.0, 1e5))
+      .choice("setpoint_mode", &C::setpoint_mode, kAttitudeSetpointModeNames, Need::kOptional);
+}
+
+FieldTable<ControllerConfig> ControllerConfig::escFields() {
+  using C = ControllerConfig;
+  return FieldTable<C>().nest("", &C::esc, EscSpeedParams::fields()).nest("", &C::esc_bank, EscBankParams::fields());
+}
+
+FieldTable<ChainConfig> ChainConfig::latencyFields() {
+  using C = ChainConfig;
+  return FieldTable<C>()
+      .nest("mocap_", static_cast<MotionCaptureParams C::*>(&C::mocap),
+            MotionCaptureParams::fields().subset({"rate_hz", "delay_s", "delay_jitter_s"}))
+      .nest("", std::function<LinkDelays&(C&)>([](C& c) -> LinkDelays& { return c; }), LinkDelays::fields())
+      .seed("jitter_seed", [](C& c) -> uint64_t& { return c.mocap.jitter_seed; });
+}
+
+void ChainConfig::validateLatency(ParamCheck& check) const {
+  latencyFields().check(*this, check);
+  const double dt = sim.dt;
+  if (mocap.rate_hz > 1.0 / dt) check.inRange("mocap_rate_hz", mocap.rate_hz, 1.0, 1.0 / dt);  // one sample a tick
+  if (telemetry_delay_s < dt) check.inRange("telemetry_delay_s", telemetry_delay_s, dt, 1.0);
+}
+
+void ControllerConfig::derive(const VehicleParams& nominal, double dt) {
+  estimator.gravity = nominal.gravity;
+  predictor.dt = dt;
+  predictor.mass = nominal.mass;
+  predictor.gravity = nominal.gravity;
+}
+
+void ChainConfig::derive() {
+  ControllerConfig::derive(nominal, sim.dt);
+  predictor.uplink_delay_s = meanUplinkDelay();  // the predictor acts for the mean uplink delay
+}
+
+}  // namespace kestrel
