@@ -16,10 +16,10 @@
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)"
 export ROOT
 
-log() { printf '[%s] %s\n' "${QUAD_SCRIPT_NAME:-$(basename "$0")}" "$*" >&2; }
+log() { printf '[%s] %s\n' "${KESTREL_SCRIPT_NAME:-$(basename "$0")}" "$*" >&2; }
 
 # --- PATH: ROS tools need Debian's /usr/bin/python3, not a pyenv/venv python ---
-_quad_path_front() {   # /usr/bin first, then the rest of PATH without duplicates
+_kestrel_path_front() {   # /usr/bin first, then the rest of PATH without duplicates
     local out="/usr/bin:/bin:/usr/sbin:/sbin" d parts
     IFS=: read -ra parts <<<"$PATH"
     for d in "${parts[@]}"; do
@@ -28,7 +28,7 @@ _quad_path_front() {   # /usr/bin first, then the rest of PATH without duplicate
     done
     export PATH="$out"
 }
-_quad_path_front
+_kestrel_path_front
 unset PYTHONHOME VIRTUAL_ENV 2>/dev/null || true
 
 # --- ROS networking: everything stays on loopback -------------------------
@@ -41,58 +41,58 @@ export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROOT/logs/ros}"
 # --- catkin devel space ------------------------------------------------------
 if [ -f "$ROOT/devel/setup.bash" ]; then
     # catkin's setup scripts are not 'set -u' clean
-    case $- in *u*) _quad_had_u=1; set +u ;; *) _quad_had_u=0 ;; esac
+    case $- in *u*) _kestrel_had_u=1; set +u ;; *) _kestrel_had_u=0 ;; esac
     # source from inside a function so that the caller's arguments ("$@") are
     # not handed on to catkin's setup script, which would parse them
-    _quad_source_devel() {
+    _kestrel_source_devel() {
         # shellcheck disable=SC1091
         source "$ROOT/devel/setup.bash"
     }
-    _quad_source_devel
-    unset -f _quad_source_devel
-    [ "$_quad_had_u" = 1 ] && set -u
-    unset _quad_had_u
+    _kestrel_source_devel
+    unset -f _kestrel_source_devel
+    [ "$_kestrel_had_u" = 1 ] && set -u
+    unset _kestrel_had_u
     # setup.bash may prepend things; /usr/bin must still win over pyenv shims
-    _quad_path_front
+    _kestrel_path_front
 fi
 
 # --- loopback-only network namespace ---------------------------------------
-# QUAD_NETNS is exported to the child: "loopback" inside the private namespace,
+# KESTREL_NETNS is exported to the child: "loopback" inside the private namespace,
 # "host" when running in the host namespace (non-root, unshare failed, or disabled
-# with QUAD_NO_NETNS=1).  Scripts use it to avoid re-executing themselves twice.
+# with KESTREL_NO_NETNS=1).  Scripts use it to avoid re-executing themselves twice.
 in_loopback_netns() {
     if [ "$#" -eq 0 ]; then
         echo "in_loopback_netns: no command given" >&2
         return 2
     fi
-    if [ -n "${QUAD_NETNS:-}" ]; then
+    if [ -n "${KESTREL_NETNS:-}" ]; then
         "$@"               # already decided (nested call): just run it
         return $?
     fi
-    if [ "${QUAD_NO_NETNS:-0}" = 1 ]; then
-        log "QUAD_NO_NETNS=1: running in the host network namespace"
+    if [ "${KESTREL_NO_NETNS:-0}" = 1 ]; then
+        log "KESTREL_NO_NETNS=1: running in the host network namespace"
     elif [ "$(id -u)" -ne 0 ]; then
         log "not root: cannot create a loopback-only network namespace;" \
             "running in the host namespace (LCM URLs use ttl=0, so LCM stays host-local)"
     elif unshare -n -- true 2>/dev/null; then
-        QUAD_NETNS=loopback unshare -n -- /bin/bash -c '
+        KESTREL_NETNS=loopback unshare -n -- /bin/bash -c '
             set -e
             ip link set lo up
             ip link set lo multicast on
             ip route add 224.0.0.0/4 dev lo
-            export QUAD_NETNS_PID=$$    # the command keeps this pid after exec
+            export KESTREL_NETNS_PID=$$    # the command keeps this pid after exec
             exec "$@"' in_loopback_netns "$@"
         return $?
     else
         log "unshare -n failed (no CAP_SYS_ADMIN?): running in the host network namespace"
     fi
-    QUAD_NETNS=host "$@"
+    KESTREL_NETNS=host "$@"
 }
 
 reexec_in_loopback_netns() {
     # usage: reexec_in_loopback_netns "$0" "$@"   (returns only when already inside)
     local script="$1"; shift
-    if [ -z "${QUAD_NETNS:-}" ]; then
+    if [ -z "${KESTREL_NETNS:-}" ]; then
         in_loopback_netns /bin/bash "$script" "$@"
         exit $?
     fi
@@ -103,7 +103,7 @@ reexec_in_loopback_netns() {
 # the namespace's first process (the command given to in_loopback_netns); no-op
 # elsewhere, e.g. in the host namespace or in a test script run inside.
 netns_cleanup() {
-    [ "${QUAD_NETNS:-}" = loopback ] && [ "${QUAD_NETNS_PID:-}" = "$$" ] || return 0
+    [ "${KESTREL_NETNS:-}" = loopback ] && [ "${KESTREL_NETNS_PID:-}" = "$$" ] || return 0
     local sig p n pids
     for sig in TERM TERM KILL; do
         pids=()

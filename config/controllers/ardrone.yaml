@@ -8,8 +8,8 @@ estimator:                    # onboard complementary filter on SO(3) with gyro-
 attitude:                     # onboard attitude loop (1 kHz): `law` flies, every law keeps its gains
   law: quaternion_pd          # quaternion_pd | euler_pid | backstepping | sliding_mode | geometric | reduced_attitude
   quaternion_pd: {natural_frequency: [18.0, 18.0, 6.0], damping: [0.8, 0.8, 0.9], max_rate: [6.0, 6.0, 3.0]}   # rad/s, -, rad/s
-  euler_pid: {kp: [0.4, 0.4, 0.115], ki: [0.05, 0.05, 0.02], kd: [0.045, 0.045, 0.035], integral_limit: [0.1, 0.1, 0.1]}   # flight gains; seed 002 table 2's (rig) are in config/scenarios/seed002_rig.yaml
-  backstepping: {c_angle: [14, 14, 5], c_rate: [14, 14, 5]}   # k1 k3 k5 / k2 k4 k6 [1/s]: flight gains (s^2 + (c1+c2) s + c1 c2 + 1: 14 rad/s, critically damped); the seed's table 3 in seed002_rig.yaml
+  euler_pid: {kp: [0.4, 0.4, 0.115], ki: [0.05, 0.05, 0.02], kd: [0.045, 0.045, 0.035], integral_limit: [0.1, 0.1, 0.1]}   # flight gains; seed 002 table 2's (rig) are in config/scenarios/ardrone_rig.yaml
+  backstepping: {c_angle: [14, 14, 5], c_rate: [14, 14, 5]}   # k1 k3 k5 / k2 k4 k6 [1/s]: flight gains (s^2 + (c1+c2) s + c1 c2 + 1: 14 rad/s, critically damped); the seed's table 3 in ardrone_rig.yaml
   sliding_mode: {lambda: [8, 8, 4], gain: [30, 30, 10], boundary_layer: [0.5, 0.5, 0.5]}   # [1/s], [rad/s^2], [rad/s] (0 = sign)
   geometric: {natural_frequency: [16, 16, 6], damping: [0.9, 0.9, 0.9]}
   reduced_attitude: {tilt_time_constant: 0.12, yaw_time_constant: 0.4, rate_time_constant: [0.03, 0.03, 0.06], max_rate: [6.0, 6.0, 3.0]}   # [s]

@@ -11,7 +11,7 @@ attitude:                     # onboard attitude loop (1 kHz): `law` flies, ever
   law: quaternion_pd          # quaternion_pd | euler_pid | backstepping | sliding_mode | geometric | reduced_attitude
   quaternion_pd: {natural_frequency: [8.0, 8.0, 3.0], damping: [0.8, 0.8, 0.9], max_rate: [6.0, 6.0, 3.0]}   # rad/s, -, rad/s
   euler_pid: {kp: [17.78, 17.78, 5.111], ki: [0.9877, 0.9877, 0.3951], kd: [4.5, 4.5, 3.5], integral_limit: [0.1, 0.1, 0.1]}   # the AR.Drone's flight gains scaled by inertia and (8/18) in bandwidth
-  backstepping: {c_angle: [6.22, 6.22, 2.22], c_rate: [6.22, 6.22, 2.22]}   # k1 k3 k5 / k2 k4 k6 [1/s]: flight gains (s^2 + (c1+c2) s + c1 c2 + 1: 14 rad/s, critically damped); the seed's table 3 in seed002_rig.yaml
+  backstepping: {c_angle: [6.22, 6.22, 2.22], c_rate: [6.22, 6.22, 2.22]}   # k1 k3 k5 / k2 k4 k6 [1/s]: flight gains (s^2 + (c1+c2) s + c1 c2 + 1: 14 rad/s, critically damped); the seed's table 3 in ardrone_rig.yaml
   sliding_mode: {lambda: [3.56, 3.56, 1.78], gain: [13.3, 13.3, 4.44], boundary_layer: [0.5, 0.5, 0.5]}   # [1/s], [rad/s^2], [rad/s] (0 = sign)
   geometric: {natural_frequency: [7.11, 7.11, 2.67], damping: [0.9, 0.9, 0.9]}
   reduced_attitude: {tilt_time_constant: 0.27, yaw_time_constant: 0.9, rate_time_constant: [0.0675, 0.0675, 0.135], max_rate: [6.0, 6.0, 3.0]}   # [s]

@@ -2,7 +2,7 @@
 # motors, blade-element/momentum rotors (axial inflow), noisy rotor
 # feedback; the ESC calibrated by the static thrust test, thrust mode. The
 # pair with updraft_speed_esc.yaml (speed mode, otherwise identical) is
-# seed 004's "height comparison in updraft" (tests/integration/updraft_esc.sh).
+# multicopter_tutorial's "height comparison in updraft" (tests/integration/updraft_esc.sh).
 scenario:
   vehicle: vehicles/ardrone.yaml
   controllers: controllers/ardrone.yaml

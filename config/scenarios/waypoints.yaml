@@ -1,5 +1,5 @@
-# A minimum-snap flight through four waypoints (seed 004) and a quintic
-# point-to-point back (seed 003), then landing: the trajectory-tracking
+# A minimum-snap flight through four waypoints (multicopter_tutorial) and a quintic
+# point-to-point back (me425_hw2), then landing: the trajectory-tracking
 # scenario of issue 6 (test_batch_runner asserts RMSE < 2 cm).
 scenario:
   vehicle: vehicles/ardrone.yaml

@@ -29,9 +29,9 @@ add_executable(kestrel_rig_bench src/rig_bench_main.cpp)
 target_link_libraries(kestrel_rig_bench kestrel_runner)
 target_compile_definitions(kestrel_rig_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 
-add_executable(kestrel_seed001_bench src/seed001_bench_main.cpp)
-target_link_libraries(kestrel_seed001_bench kestrel_runner)
-target_compile_definitions(kestrel_seed001_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+add_executable(kestrel_helix_bench src/helix_bench_main.cpp)
+target_link_libraries(kestrel_helix_bench kestrel_runner)
+target_compile_definitions(kestrel_helix_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 
 add_executable(kestrel_predictor_bench src/predictor_bench_main.cpp)
 target_link_libraries(kestrel_predictor_bench kestrel_runner)

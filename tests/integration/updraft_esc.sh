@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Seed 004's "height comparison in updraft", on the whole stack (five nodes,
+# multicopter_tutorial's "height comparison in updraft", on the whole stack (five nodes,
 # LCM, lockstep): hover at 1 m, a 2 m/s updraft switches on at t = 8 s, with
 # the ESC in speed mode and then in thrust mode (config/scenarios/
 # updraft_{speed,thrust}_esc.yaml, otherwise identical). The altitude

@@ -43,7 +43,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   const int64_t last_tick = static_cast<int64_t>(std::llround(end / dt));
   const double hover_share = s.chain.nominal.mass * s.chain.nominal.gravity / static_cast<double>(rotors);
   kestrel::FlightMetrics metrics;
-  // The wind step is the disturbance whose recovery seed 001's table judges.
+  // The wind step is the disturbance whose recovery mishra2017's table judges.
   kestrel::TrackingMetrics tracking(s.chain.wind.step_time >= 0.0 && s.chain.wind.step.norm() > 0.0 ? s.chain.wind.step_time
                                                                                                      : -1.0);
   BatchResult result;

@@ -1,8 +1,8 @@
-// kestrel_rig_bench: seed 002's constrained-rig experiment for every attitude
-// law (scripts/bench key `seed002_rig`): released from a 23-degree pitch,
+// kestrel_rig_bench: ardrone_backstepping's constrained-rig experiment for every attitude
+// law (scripts/bench key `ardrone_rig`): released from a 23-degree pitch,
 // 2 % settling time of the pitch, with the seed's reported times beside.
 //   kestrel_rig_bench [--scenario FILE] --json OUT [--traces CSV]
-// Default scenario: config/scenarios/seed002_rig.yaml.
+// Default scenario: config/scenarios/ardrone_rig.yaml.
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -14,7 +14,7 @@
 #include "kestrel_config/scenario.hpp"
 
 namespace {
-// The key of a law in bench.json: seed 002 calls the Euler PID "PID".
+// The key of a law in bench.json: ardrone_backstepping calls the Euler PID "PID".
 std::string key(kestrel::AttitudeLawType t) {
   return t == kestrel::AttitudeLawType::kEulerPid ? "pid" : kestrel::toString(t);
 }
@@ -22,7 +22,7 @@ std::string key(kestrel::AttitudeLawType t) {
 
 int main(int argc, char** argv) {
   const std::string config = KESTREL_CONFIG_DIR;
-  std::string scenario = config + "/scenarios/seed002_rig.yaml";
+  std::string scenario = config + "/scenarios/ardrone_rig.yaml";
   std::string json, traces;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -30,7 +30,7 @@ const std::string kConfigDir = KESTREL_CONFIG_DIR;
 
 kestrel::ChainConfig ardrone() { return shipped::ardroneChain(); }
 
-kestrel::ChainConfig seed002Rig() { return kestrel_config::loadScenario(kConfigDir + "/scenarios/seed002_rig.yaml").chain; }
+kestrel::ChainConfig ardroneRig() { return kestrel_config::loadScenario(kConfigDir + "/scenarios/ardrone_rig.yaml").chain; }
 
 class EveryLaw : public ::testing::TestWithParam<AttitudeLawType> {};
 
@@ -147,7 +147,7 @@ TEST(AttitudeLaws, NamesParseAndShippedConfigFliesQuaternionPd) {
   EXPECT_EQ(c.attitude.law, AttitudeLawType::kQuaternionPd);
   // The rig scenario carries seed 002 table 2 (PID, experimental) and table 3
   // (backstepping, experimental); the other laws keep the controllers' gains.
-  const kestrel::ChainConfig rig = seed002Rig();
+  const kestrel::ChainConfig rig = ardroneRig();
   EXPECT_DOUBLE_EQ(rig.attitude.euler_pid.kp.x(), 0.1);
   EXPECT_DOUBLE_EQ(rig.attitude.euler_pid.kd.y(), 0.05);
   EXPECT_DOUBLE_EQ(rig.attitude.euler_pid.ki.z(), 0.05);
@@ -167,7 +167,7 @@ TEST(QuaternionPdLaw, OneDegreeRollTorqueIsIxxWnSquaredTimesError) {
 }
 
 TEST(EulerPidLaw, Seed002TorqueAndIntegralClampAndAntiWindup) {
-  const kestrel::ChainConfig c = seed002Rig();
+  const kestrel::ChainConfig c = ardroneRig();
   kestrel::EulerPidLaw law(c.attitude.euler_pid, c.nominal.inertia());
   kestrel::AttitudeReference ref;
   ref.attitude = kestrel::quaternionFromEuler(Vector3d(0.0, 10.0 * kDeg, 0.0));

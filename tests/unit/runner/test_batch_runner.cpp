@@ -119,13 +119,13 @@ TEST(Batch, MinimumSnapAndQuinticAreTrackedWithinTwoCentimetres) {
 namespace {
 
 TEST(Batch, DisturbanceObserverHoldsTheHelixInTheSeedsWind) {
-  // Seed 001's 5, 5, 5 m/s wind step on the helix (seed001_helix_wind.yaml,
+  // Seed 001's 5, 5, 5 m/s wind step on the helix (helix_wind.yaml,
   // rotor and body drag and axial inflow on): holding station needs about 50
   // degrees of tilt. Without the disturbance observer the PD law drifts
   // metres downwind (the steady drag over kp); with it the error peaks in
   // the step's first half second and then stays within a few centimetres.
   kestrel_config::Scenario s =
-      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/seed001_helix_wind.yaml");
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/helix_wind.yaml");
   ASSERT_TRUE(s.chain.position.disturbance_compensation) << "the scenario switches the observer on";
   const kestrel_runner::BatchResult with = kestrel_runner::runScenario(s, {});
   s.chain.position.disturbance_compensation = false;
@@ -215,12 +215,12 @@ namespace {
 
 TEST(Batch, ImuTelemetryCutsTheGustPeak) {
   // Seed 001's wind step with the onboard IMU fed to the predictor 10 ms
-  // late (seed001_helix_wind_imu.yaml) against the same flight without it:
+  // late (helix_wind_imu.yaml) against the same flight without it:
   // the disturbance observer learns the gust from the measured acceleration
   // instead of from motion-capture innovations, so the peak and the RMSE
   // over the helix come out lower, and the recovery criterion still holds.
   const kestrel_config::Scenario with_imu =
-      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/seed001_helix_wind_imu.yaml");
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/helix_wind_imu.yaml");
   ASSERT_TRUE(with_imu.chain.predictor.imu_telemetry);
   kestrel_config::Scenario without = with_imu;
   without.chain.predictor.imu_telemetry = false;

@@ -1,4 +1,4 @@
-# seed001_helix.yaml with seed 001's disturbance: a 5, 5, 5 m/s wind step
+# helix.yaml with mishra2017's disturbance: a 5, 5, 5 m/s wind step
 # 25 s into the helix (the helix starts at t = 4.78 s: step at 29.78 s).
 # Wind acts through the vehicle's aerodynamics, so rotor drag, body drag
 # and axial inflow are on (coefficients and their derivations in
@@ -16,7 +16,7 @@ scenario:
   # This project's best law flies with the disturbance observer (the
   # predictor's model-error estimate cancelled, controllers file) and an
   # envelope for the seed's wind: holding station against 5, 5, 5 m/s takes
-  # 47-57 degrees of tilt with this vehicle's drag (seed001_helix_wind.yaml).
+  # 47-57 degrees of tilt with this vehicle's drag (helix_wind.yaml).
   # The observer's estimate is led by its own lag (beta T / gamma = 30 ms,
   # low-pass 20 ms, motion capture 10 ms, uplink 5 ms: 65 ms): around the
   # helix the drag changes with the vehicle's velocity, and the lagging

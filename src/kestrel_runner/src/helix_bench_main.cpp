@@ -1,15 +1,15 @@
-// kestrel_seed001_bench: seed 001's table 4.1 (scripts/bench key
-// `seed001_table`): the helix of config/scenarios/seed001_helix.yaml flown
+// kestrel_helix_bench: mishra2017's table 4.1 (scripts/bench key
+// `helix_table`): the helix of config/scenarios/helix.yaml flown
 // with the seed's three laws and this project's best, without wind, with the
-// seed's 5, 5, 5 m/s wind step (seed001_helix_wind.yaml), and with the
+// seed's 5, 5, 5 m/s wind step (helix_wind.yaml), and with the
 // simulator's mass 20 % above the controllers' nominal value.
-//   pd:   seed 001 3.1, hover-linearised PD position + PD attitude (euler_pid, ki = 0)
-//   smc:  seed 001 3.2, the same position PD + sliding-mode attitude with sign(s)
-//   bsc:  seed 001 3.3, the same position PD + backstepping attitude
+//   pd:   mishra2017 section 3.1, hover-linearised PD position + PD attitude (euler_pid, ki = 0)
+//   smc:  mishra2017 section 3.2, the same position PD + sliding-mode attitude with sign(s)
+//   bsc:  mishra2017 section 3.3, the same position PD + backstepping attitude
 //   best: the nonlinear thrust-vector law with flatness feed-forward and
 //         the disturbance observer + quaternion attitude (the shipped law
 //         with the scenario's position envelope)
-//   kestrel_seed001_bench --json OUT
+//   kestrel_helix_bench --json OUT
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -25,10 +25,10 @@
 namespace {
 
 struct SeedRow {
-  double ex, ey, ez, epsi;  // seed 001 table 4.1; < 0: "infinity" (unstable)
+  double ex, ey, ez, epsi;  // mishra2017 table 4.1; < 0: "infinity" (unstable)
 };
 
-// Seed 001 table 4.1 (without / with disturbance).
+// mishra2017 table 4.1 (without / with disturbance).
 SeedRow seedRow(const std::string& law, bool wind) {
   if (law == "pd") return wind ? SeedRow{-1, -1, 0, -1} : SeedRow{0.0747, 0.0747, 0, 0.016};
   if (law == "smc") return wind ? SeedRow{0.03, 0.08, 0.06, 0.15} : SeedRow{0.01, 0.03, 0, 0.123};
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   const std::string config = KESTREL_CONFIG_DIR;
   const std::string json = kestrel_runner::jsonOutputArgument(argc, argv);
   if (json.empty()) {
-    std::cerr << "usage: kestrel_seed001_bench --json OUT\n";
+    std::cerr << "usage: kestrel_helix_bench --json OUT\n";
     return 2;
   }
   try {
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       o << "  \"" << cs << "\": {\n";
       for (size_t li = 0; li < laws.size(); ++li) {
         kestrel_config::Scenario s =
-            kestrel_config::loadScenario(config + (cs == "wind" ? "/scenarios/seed001_helix_wind.yaml" : "/scenarios/seed001_helix.yaml"));
+            kestrel_config::loadScenario(config + (cs == "wind" ? "/scenarios/helix_wind.yaml" : "/scenarios/helix.yaml"));
         configure(s.chain, laws[li]);
         if (cs == "mass_plus_20pct") {
           s.truth.mass = 1.2;
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
     }
     o << "}\n";
   } catch (const std::exception& e) {
-    std::cerr << "kestrel_seed001_bench: " << e.what() << "\n";
+    std::cerr << "kestrel_helix_bench: " << e.what() << "\n";
     return 1;
   }
   return 0;

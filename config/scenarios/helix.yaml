@@ -1,9 +1,10 @@
-# seed001_helix_wind.yaml with the onboard IMU as telemetry
-# (predictor.imu_telemetry): the predictor integrates the measured body rate
-# and specific force over the span the telemetry covers and learns the model
-# error from measured vs modelled acceleration, so the disturbance observer
-# sees the gust 10 ms after it hits instead of through the motion capture's
-# innovations. test_batch_runner and tests/integration/imu_lockstep.sh fly it.
+# mishra2017's benchmark trajectory (its table 4.1). The seed does not give the
+# helix's shape; issue 6 fixes it: radius 1 m, 0.5 rad/s, climb 0.1 m/s,
+# 50 s, yaw 0, starting from hover on the helix (the vehicle takes off at
+# the start point (1, 0, 1) and holds there). The helix starts from rest
+# with a 2 s smooth ramp (periodic_trajectories.hpp): a hovering vehicle
+# cannot take 0.51 m/s at once. No wind; helix_wind.yaml adds the
+# seed's 5, 5, 5 m/s wind step at 25 s into the helix.
 scenario:
   vehicle: vehicles/ardrone.yaml
   controllers: controllers/ardrone.yaml
@@ -15,7 +16,7 @@ scenario:
   # This project's best law flies with the disturbance observer (the
   # predictor's model-error estimate cancelled, controllers file) and an
   # envelope for the seed's wind: holding station against 5, 5, 5 m/s takes
-  # 47-57 degrees of tilt with this vehicle's drag (seed001_helix_wind.yaml).
+  # 47-57 degrees of tilt with this vehicle's drag (helix_wind.yaml).
   # The observer's estimate is led by its own lag (beta T / gamma = 30 ms,
   # low-pass 20 ms, motion capture 10 ms, uplink 5 ms: 65 ms): around the
   # helix the drag changes with the vehicle's velocity, and the lagging
@@ -24,13 +25,6 @@ scenario:
   # step and unwinds for 10 s.
   position: {max_tilt_deg: 60.0, max_horizontal_accel: 17.0, disturbance_compensation: true, disturbance_time_constant: 0.02,
              disturbance_rate_time_constant: 0.3, disturbance_lead_s: 0.065, integral_gain: [0.0, 0.0, 0.0]}
-  # The onboard IMU comes down as telemetry 10 ms late (links.yaml) and is
-  # replayed by the predictor over the span it covers.
-  predictor: {imu_telemetry: true}
-  aerodynamics: {rotor_drag: true, body_drag: true, axial_inflow: true}
-  wind:
-    step: [5.0, 5.0, 5.0]
-    step_time_s: 29.78
 mission:
   start_delay_s: 0.5
   steps:
