@@ -3,6 +3,7 @@ project(kestrel_runner CXX)
 
 find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config kestrel_eval kestrel_log)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.2 REQUIRED)  # Debian: nlohmann-json3-dev (header-only)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -19,24 +20,24 @@ catkin_package(
 
 add_library(kestrel_runner src/batch_run.cpp src/esc_benchmark.cpp)
 target_include_directories(kestrel_runner PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(kestrel_runner PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(kestrel_runner PUBLIC ${catkin_LIBRARIES} Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(kestrel_runner PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(kestrel_batch src/batch_main.cpp)
-target_link_libraries(kestrel_batch kestrel_runner)
+target_link_libraries(kestrel_batch kestrel_runner nlohmann_json::nlohmann_json)
 
 add_executable(kestrel_rig_bench src/rig_bench_main.cpp)
-target_link_libraries(kestrel_rig_bench kestrel_runner)
+target_link_libraries(kestrel_rig_bench kestrel_runner nlohmann_json::nlohmann_json)
 target_compile_definitions(kestrel_rig_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 
 add_executable(kestrel_helix_bench src/helix_bench_main.cpp)
-target_link_libraries(kestrel_helix_bench kestrel_runner)
+target_link_libraries(kestrel_helix_bench kestrel_runner nlohmann_json::nlohmann_json)
 target_compile_definitions(kestrel_helix_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 
 add_executable(kestrel_predictor_bench src/predictor_bench_main.cpp)
-target_link_libraries(kestrel_predictor_bench kestrel_runner)
+target_link_libraries(kestrel_predictor_bench kestrel_runner nlohmann_json::nlohmann_json)
 target_compile_definitions(kestrel_predictor_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 
 add_executable(kestrel_esc_bench src/esc_bench_main.cpp)
-target_link_libraries(kestrel_esc_bench kestrel_runner)
+target_link_libraries(kestrel_esc_bench kestrel_runner nlohmann_json::nlohmann_json)
 target_compile_definitions(kestrel_esc_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")

@@ -13,6 +13,7 @@
 
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -144,9 +145,11 @@ class FlightClient {
 };
 
 // gtest main for a ROS test node: async spinner, all tests, then (when the
-// ~report_file parameter is set) the node's figures as JSON for scripts/bench.
+// ~report_file parameter is set) the node's figures as JSON for scripts/bench
+// (nlohmann: non-finite numbers are written as null).
+using ReportJson = nlohmann::ordered_json;
 inline int runRosTests(int argc, char** argv, const char* node_name,
-                       const std::function<void(std::ostream&)>& report = nullptr) {
+                       const std::function<ReportJson()>& report = nullptr) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, node_name);
   ros::NodeHandle pnh("~");
@@ -156,7 +159,7 @@ inline int runRosTests(int argc, char** argv, const char* node_name,
   std::string path;
   if (report && pnh.getParam("report_file", path) && !path.empty()) {
     std::ofstream f(path);
-    report(f);
+    f << report().dump(2) << "\n";
   }
   ros::shutdown();
   return r;

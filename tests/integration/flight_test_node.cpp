@@ -133,9 +133,10 @@ TEST_F(Flight, D_LandStopsMotorsOnGround) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runRosTests(argc, argv, "flight_test", [](std::ostream& f) {
-    f << "{\"hover_max_error_m\": " << figures.hover_max_error_m << ", \"step_settling_s\": " << figures.step_settling_s
-      << ", \"step_overshoot_pct\": " << figures.step_overshoot_pct << ", \"step_final_error_m\": "
-      << figures.step_final_error_m << "}\n";
+  return runRosTests(argc, argv, "flight_test", [] {
+    return ReportJson{{"hover_max_error_m", figures.hover_max_error_m},
+                      {"step_settling_s", figures.step_settling_s},
+                      {"step_overshoot_pct", figures.step_overshoot_pct},
+                      {"step_final_error_m", figures.step_final_error_m}};
   });
 }

@@ -228,9 +228,10 @@ TEST_F(Latency, D_Land) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runRosTests(argc, argv, "latency_test", [](std::ostream& o) {
-    o << "{\"with_max_error_m\": " << with_predictor.max_error_m << ", \"with_rmse_m\": " << with_predictor.rmse_m
-      << ", \"without_max_error_m\": " << without_predictor.max_error_m
-      << ", \"without_rmse_m\": " << without_predictor.rmse_m << "}\n";
+  return runRosTests(argc, argv, "latency_test", [] {
+    return ReportJson{{"with_max_error_m", with_predictor.max_error_m},
+                      {"with_rmse_m", with_predictor.rmse_m},
+                      {"without_max_error_m", without_predictor.max_error_m},
+                      {"without_rmse_m", without_predictor.rmse_m}};
   });
 }

@@ -57,13 +57,9 @@ TEST(Rates, FastChannelsAt1kHzWhileFlying) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return runRosTests(argc, argv, "rates_test", [](std::ostream& f) {
-    f << "{";
-    bool first = true;
-    for (const auto& kv : stats) {
-      f << (first ? "" : ", ") << "\"" << kv.first << "_hz\": " << kv.second.rate();
-      first = false;
-    }
-    f << "}\n";
+  return runRosTests(argc, argv, "rates_test", [] {
+    ReportJson j = ReportJson::object();
+    for (const auto& kv : stats) j[kv.first + "_hz"] = kv.second.rate();
+    return j;
   });
 }

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +13,7 @@
 #include "kestrel/chain/in_process_chain.hpp"
 #include "kestrel/sim/simulator.hpp"
 #include "kestrel_log/tick_log.hpp"
+#include "kestrel_runner/bench_io.hpp"
 
 namespace kestrel_runner {
 
@@ -179,40 +179,44 @@ BatchResult replay(const kestrel::VehicleParams& vehicle, const kestrel::Simulat
 }
 
 void writeMetricsJson(const std::string& path, const std::string& scenario, const BatchResult& r) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write metrics " + path);
   const kestrel::FlightMetricsSummary& m = r.metrics;
-  f << std::setprecision(10);
-  auto v3 = [&](const Eigen::Vector3d& v) { f << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]"; };
-  f << "{\n  \"scenario\": \"" << scenario << "\",\n  \"mission\": \"" << r.mission << "\",\n";
-  f << "  \"ticks\": " << r.ticks << ",\n  \"sim_time_s\": " << r.sim_time << ",\n  \"wall_time_s\": " << r.wall_time
-    << ",\n  \"realtime_factor\": " << (r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0) << ",\n";
-  f << "  \"armed_time_s\": " << m.duration << ",\n  \"position_rmse_m\": " << m.rmse << ",\n  \"position_rmse_axis_m\": ";
-  v3(m.rmse_axis);
-  f << ",\n  \"position_max_error_m\": " << m.max_error << ",\n  \"position_max_error_axis_m\": ";
-  v3(m.max_axis);
-  f << ",\n  \"attitude_rmse_deg\": " << m.attitude_rmse_deg << ",\n  \"attitude_max_error_deg\": " << m.attitude_max_deg
-    << ",\n  \"settling_time_s\": " << m.settling_time << ",\n  \"control_effort_n\": " << m.control_effort
-    << ",\n  \"saturation_ticks\": " << m.saturation_ticks << ",\n";
   const kestrel::TrackingSummary& k = r.tracking;
-  f << "  \"trajectory\": {\"start_s\": " << k.start << ", \"tracked_s\": " << k.duration << ", \"max_error_axis_m\": ";
-  v3(k.max_axis);
-  f << ", \"max_yaw_error_deg\": " << k.max_yaw_deg << ", \"rmse_m\": " << k.rmse << ", \"recovery_time_s\": ";
-  if (k.recovery_time < 0.0) f << "null";
-  else f << k.recovery_time;
-  f << ", \"max_error_axis_after_event_m\": ";
-  v3(k.max_axis_after_event);
-  f << "},\n";
+  auto v3 = [](const Eigen::Vector3d& v) { return Json::array({finiteOrNull(v.x()), finiteOrNull(v.y()), finiteOrNull(v.z())}); };
+  Json j;
+  j["scenario"] = scenario;
+  j["mission"] = r.mission;
+  j["ticks"] = r.ticks;
+  j["sim_time_s"] = finiteOrNull(r.sim_time);
+  j["wall_time_s"] = finiteOrNull(r.wall_time);
+  j["realtime_factor"] = finiteOrNull(r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0);
+  j["armed_time_s"] = finiteOrNull(m.duration);
+  j["position_rmse_m"] = finiteOrNull(m.rmse);
+  j["position_rmse_axis_m"] = v3(m.rmse_axis);
+  j["position_max_error_m"] = finiteOrNull(m.max_error);
+  j["position_max_error_axis_m"] = v3(m.max_axis);
+  j["attitude_rmse_deg"] = finiteOrNull(m.attitude_rmse_deg);
+  j["attitude_max_error_deg"] = finiteOrNull(m.attitude_max_deg);
+  j["settling_time_s"] = finiteOrNull(m.settling_time);
+  j["control_effort_n"] = finiteOrNull(m.control_effort);
+  j["saturation_ticks"] = m.saturation_ticks;
+  j["trajectory"] = {{"start_s", finiteOrNull(k.start)},
+                     {"tracked_s", finiteOrNull(k.duration)},
+                     {"max_error_axis_m", v3(k.max_axis)},
+                     {"max_yaw_error_deg", finiteOrNull(k.max_yaw_deg)},
+                     {"rmse_m", finiteOrNull(k.rmse)},
+                     {"recovery_time_s", k.recovery_time < 0.0 ? Json(nullptr) : finiteOrNull(k.recovery_time)},
+                     {"max_error_axis_after_event_m", v3(k.max_axis_after_event)}};
   // The predictor's latency estimate (null: none) against the configured total.
-  auto numberOrNull = [&](double v) {
-    if (std::isfinite(v)) f << v;
-    else f << "null";
-  };
-  f << "  \"latency\": {\"configured_s\": " << r.latency_configured_s << ", \"estimate_s\": ";
-  numberOrNull(r.latency_estimate_s);
-  f << ", \"max_error_after_5s_s\": ";
-  numberOrNull(r.latency_estimate_missing > 0 ? std::nan("") : r.latency_estimate_max_error_s);
-  f << ", \"missing_after_5s\": " << r.latency_estimate_missing << "}\n}\n";
+  j["latency"] = {{"configured_s", finiteOrNull(r.latency_configured_s)},
+                  {"estimate_s", finiteOrNull(r.latency_estimate_s)},
+                  {"max_error_after_5s_s",
+                   finiteOrNull(r.latency_estimate_missing > 0 ? std::nan("") : r.latency_estimate_max_error_s)},
+                  {"missing_after_5s", r.latency_estimate_missing}};
+  try {
+    writeJsonFile(path, j);
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("cannot write metrics " + path);
+  }
 }
 
 }  // namespace kestrel_runner

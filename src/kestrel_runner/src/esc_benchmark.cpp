@@ -1,9 +1,10 @@
 #include "kestrel_runner/esc_benchmark.hpp"
 
+#include "kestrel_runner/bench_io.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <sstream>
 #include <stdexcept>
 
 namespace kestrel_runner {
@@ -105,61 +106,42 @@ EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& vehicle,
 
 namespace {
 
-void writeFigures(std::ostream& o, const EscModeFigures& f, const std::string& indent) {
-  auto num = [&](double v) {
-    if (!std::isfinite(v) || v < -0.5) return std::string("null");  // rise time -1: never reached
-    std::ostringstream s;
-    s << std::setprecision(6) << v;
-    return s.str();
+Json figuresJson(const EscModeFigures& f) {
+  auto num = [](double v) {
+    return !std::isfinite(v) || v < -0.5 ? Json(nullptr) : Json(v);  // rise time -1: never reached
   };
-  o << "{\n"
-    << indent << "  \"rise_time_s\": " << num(f.rise_time_s) << ",\n"
-    << indent << "  \"overshoot_pct\": " << num(f.overshoot_pct) << ",\n"
-    << indent << "  \"steady_error_pct\": " << num(f.steady_error_pct) << ",\n"
-    << indent << "  \"updraft_2ms_error_pct\": " << num(f.updraft_2ms_error_pct) << ",\n"
-    << indent << "  \"updraft_4ms_error_pct\": " << num(f.updraft_4ms_error_pct) << "\n"
-    << indent << "}";
+  return {{"rise_time_s", num(f.rise_time_s)},
+          {"overshoot_pct", num(f.overshoot_pct)},
+          {"steady_error_pct", num(f.steady_error_pct)},
+          {"updraft_2ms_error_pct", num(f.updraft_2ms_error_pct)},
+          {"updraft_4ms_error_pct", num(f.updraft_4ms_error_pct)}};
 }
 
-void writeTable(std::ostream& o, const std::vector<std::pair<std::string, EscModeFigures>>& rows,
-                const std::string& indent) {
-  o << "{\n";
-  for (size_t i = 0; i < rows.size(); ++i) {
-    o << indent << "  \"" << rows[i].first << "\": ";
-    writeFigures(o, rows[i].second, indent + "  ");
-    o << (i + 1 < rows.size() ? ",\n" : "\n");
-  }
-  o << indent << "}";
+Json tableJson(const std::vector<std::pair<std::string, EscModeFigures>>& rows) {
+  Json t = Json::object();
+  for (const auto& [name, f] : rows) t[name] = figuresJson(f);
+  return t;
 }
 
 }  // namespace
 
 void writeEscBenchmarkJson(const std::string& path, const EscBenchmarkResult& r) {
-  std::ofstream o(path);
-  if (!o) throw std::runtime_error("cannot write " + path);
-  o << std::setprecision(8);
   const kestrel::StaticThrustResult& id = r.identification;
-  o << "{\n  \"identification\": {\n"
-    << "    \"thrust_coefficient\": " << id.thrust_coefficient << ",\n"
-    << "    \"truth_thrust_coefficient\": " << r.truth_thrust_coefficient << ",\n"
-    << "    \"torque_coefficient\": " << id.torque_coefficient << ",\n"
-    << "    \"truth_torque_coefficient\": " << r.truth_torque_coefficient << ",\n"
-    << "    \"speed_per_command\": " << id.speed_per_command << ",\n"
-    << "    \"speed_at_zero_command\": " << id.speed_at_zero_command << ",\n"
-    << "    \"motor_time_constant_s\": " << id.motor_time_constant << ",\n"
-    << "    \"points\": " << id.points << "\n  },\n"
-    << "  \"hover_thrust_n\": " << r.hover_thrust << ",\n"
-    << "  \"step_n\": [" << kStepFrom << ", " << kStepTo << "],\n";
-  for (const auto& [name, f] : r.modes) {
-    o << "  \"" << name << "\": ";
-    writeFigures(o, f, "  ");
-    o << ",\n";
-  }
-  o << "  \"thrust_coefficient_10pct_off\": ";
-  writeTable(o, r.thrust_coefficient_10pct_off, "  ");
-  o << ",\n  \"thrust_mode_constant_10pct_off\": ";
-  writeTable(o, r.thrust_mode_constant_10pct_off, "  ");
-  o << "\n}\n";
+  Json j;
+  j["identification"] = {{"thrust_coefficient", finiteOrNull(id.thrust_coefficient)},
+                         {"truth_thrust_coefficient", finiteOrNull(r.truth_thrust_coefficient)},
+                         {"torque_coefficient", finiteOrNull(id.torque_coefficient)},
+                         {"truth_torque_coefficient", finiteOrNull(r.truth_torque_coefficient)},
+                         {"speed_per_command", finiteOrNull(id.speed_per_command)},
+                         {"speed_at_zero_command", finiteOrNull(id.speed_at_zero_command)},
+                         {"motor_time_constant_s", finiteOrNull(id.motor_time_constant)},
+                         {"points", id.points}};
+  j["hover_thrust_n"] = finiteOrNull(r.hover_thrust);
+  j["step_n"] = {kStepFrom, kStepTo};
+  for (const auto& [name, f] : r.modes) j[name] = figuresJson(f);
+  j["thrust_coefficient_10pct_off"] = tableJson(r.thrust_coefficient_10pct_off);
+  j["thrust_mode_constant_10pct_off"] = tableJson(r.thrust_mode_constant_10pct_off);
+  writeJsonFile(path, j);
 }
 
 void writeEscStepTracesCsv(const std::string& path, const EscBenchmarkResult& r) {

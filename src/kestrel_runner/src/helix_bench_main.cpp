@@ -11,8 +11,6 @@
 //         with the scenario's position envelope)
 //   kestrel_helix_bench --json OUT
 #include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -63,18 +61,19 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    using kestrel_runner::finiteOrNull;
+    using kestrel_runner::Json;
     const std::vector<std::string> laws = {"pd", "smc", "bsc", "best"};
     const std::vector<std::string> cases = {"no_wind", "wind", "mass_plus_20pct"};
-    std::ofstream o(json);
-    o << std::setprecision(6) << "{\n  \"laws\": [\"pd\", \"smc\", \"bsc\", \"best\"],\n"
-      << "  \"cases\": [\"no_wind\", \"wind\", \"mass_plus_20pct\"],\n";
-    for (size_t ci = 0; ci < cases.size(); ++ci) {
-      const std::string& cs = cases[ci];
-      o << "  \"" << cs << "\": {\n";
-      for (size_t li = 0; li < laws.size(); ++li) {
+    Json o;
+    o["laws"] = laws;
+    o["cases"] = cases;
+    for (const std::string& cs : cases) {
+      Json by_law = Json::object();
+      for (const std::string& law : laws) {
         kestrel_config::Scenario s =
             kestrel_config::loadScenario(config + (cs == "wind" ? "/scenarios/helix_wind.yaml" : "/scenarios/helix.yaml"));
-        configure(s.chain, laws[li]);
+        configure(s.chain, law);
         if (cs == "mass_plus_20pct") {
           s.truth.mass = 1.2;
           s.chain.truth = kestrel::perturbTruth(s.chain.nominal, s.truth);
@@ -82,34 +81,29 @@ int main(int argc, char** argv) {
         const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
         const kestrel::TrackingSummary& t = r.tracking;
         const bool tracked = t.duration > 0.0;
-        const SeedRow seed = seedRow(laws[li], cs == "wind");
-        o << "    \"" << laws[li] << "\": {\"max_ex_m\": ";
-        kestrel_runner::writeNumberOrNull(o, tracked ? t.max_axis.x() : std::nan(""));
-        o << ", \"max_ey_m\": ";
-        kestrel_runner::writeNumberOrNull(o, tracked ? t.max_axis.y() : std::nan(""));
-        o << ", \"max_ez_m\": ";
-        kestrel_runner::writeNumberOrNull(o, tracked ? t.max_axis.z() : std::nan(""));
-        o << ", \"max_epsi_deg\": ";
-        kestrel_runner::writeNumberOrNull(o, tracked ? t.max_yaw_deg : std::nan(""));
-        o << ", \"rmse_m\": ";
-        kestrel_runner::writeNumberOrNull(o, tracked ? t.rmse : std::nan(""));
-        o << ", \"recovery_1cm_s\": ";
-        kestrel_runner::writeNumberOrNull(o, t.recovery_time >= 0.0 ? t.recovery_time : std::nan(""));
-        o << ", \"mission\": \"" << r.mission << "\"";
-        if (cs != "mass_plus_20pct" && laws[li] != "best") {
-          o << ", \"seed\": {\"max_ex_m\": ";
-          kestrel_runner::writeNumberOrNull(o, seed.ex >= 0 ? seed.ex : std::nan(""));
-          o << ", \"max_ey_m\": ";
-          kestrel_runner::writeNumberOrNull(o, seed.ey >= 0 ? seed.ey : std::nan(""));
-          o << ", \"max_ez_m\": " << seed.ez << ", \"max_epsi_deg\": ";
-          kestrel_runner::writeNumberOrNull(o, seed.epsi >= 0 ? seed.epsi : std::nan(""));
-          o << (seed.ex < 0 ? ", \"unstable\": true" : "") << "}";
+        const SeedRow seed = seedRow(law, cs == "wind");
+        Json x;
+        x["max_ex_m"] = finiteOrNull(tracked ? t.max_axis.x() : std::nan(""));
+        x["max_ey_m"] = finiteOrNull(tracked ? t.max_axis.y() : std::nan(""));
+        x["max_ez_m"] = finiteOrNull(tracked ? t.max_axis.z() : std::nan(""));
+        x["max_epsi_deg"] = finiteOrNull(tracked ? t.max_yaw_deg : std::nan(""));
+        x["rmse_m"] = finiteOrNull(tracked ? t.rmse : std::nan(""));
+        x["recovery_1cm_s"] = finiteOrNull(t.recovery_time >= 0.0 ? t.recovery_time : std::nan(""));
+        x["mission"] = r.mission;
+        if (cs != "mass_plus_20pct" && law != "best") {
+          Json sd;
+          sd["max_ex_m"] = finiteOrNull(seed.ex >= 0 ? seed.ex : std::nan(""));
+          sd["max_ey_m"] = finiteOrNull(seed.ey >= 0 ? seed.ey : std::nan(""));
+          sd["max_ez_m"] = finiteOrNull(seed.ez);
+          sd["max_epsi_deg"] = finiteOrNull(seed.epsi >= 0 ? seed.epsi : std::nan(""));
+          if (seed.ex < 0) sd["unstable"] = true;
+          x["seed"] = sd;
         }
-        o << "}" << (li + 1 < laws.size() ? ",\n" : "\n");
+        by_law[law] = x;
       }
-      o << "  }" << (ci + 1 < cases.size() ? ",\n" : "\n");
+      o[cs] = by_law;
     }
-    o << "}\n";
+    kestrel_runner::writeJsonFile(json, o);
   } catch (const std::exception& e) {
     std::cerr << "kestrel_helix_bench: " << e.what() << "\n";
     return 1;

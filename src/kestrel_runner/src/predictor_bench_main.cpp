@@ -7,8 +7,6 @@
 // A run whose tracking error exceeds 1 m, or whose mission fails, diverged.
 //   kestrel_predictor_bench --json OUT
 #include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -26,11 +24,11 @@ int main(int argc, char** argv) {
   }
   try {
     const std::vector<int> latencies_ms = {0, 10, 20, 40, 60, 80, 100};
-    std::ofstream o(json);
-    o << std::setprecision(6) << "{\n  \"latencies_ms\": [0, 10, 20, 40, 60, 80, 100],\n";
-    for (size_t i = 0; i < latencies_ms.size(); ++i) {
-      const int total = latencies_ms[i];
-      o << "  \"" << total << "\": {";
+    using kestrel_runner::finiteOrNull;
+    kestrel_runner::Json o;
+    o["latencies_ms"] = latencies_ms;
+    for (const int total : latencies_ms) {
+      kestrel_runner::Json row = kestrel_runner::Json::object();
       for (const bool compensate : {true, false}) {
         kestrel_config::Scenario s = kestrel_config::loadScenario(config + "/scenarios/figure_eight.yaml");
         const double mocap = 1e-3 * (total / 2), uplink = 1e-3 * (total - total / 2);
@@ -40,27 +38,23 @@ int main(int argc, char** argv) {
         s.chain.predictor.compensate = compensate;
         const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
         const bool diverged = r.mission != "completed" || !(r.tracking.duration > 0.0) || r.tracking.max_axis.maxCoeff() > 1.0;
-        o << "\"rmse_" << (compensate ? "with" : "without") << "_m\": ";
-        kestrel_runner::writeNumberOrNull(o, diverged ? std::nan("") : r.tracking.rmse);
-        o << ", \"max_" << (compensate ? "with" : "without") << "_m\": ";
-        kestrel_runner::writeNumberOrNull(o, diverged ? std::nan("") : r.tracking.max_axis.maxCoeff());
+        const std::string with = compensate ? "with" : "without";
+        row["rmse_" + with + "_m"] = finiteOrNull(diverged ? std::nan("") : r.tracking.rmse);
+        row["max_" + with + "_m"] = finiteOrNull(diverged ? std::nan("") : r.tracking.max_axis.maxCoeff());
         if (compensate) {
           // The criterion: the largest error from 5 s into the
           // trajectory to its end (sampled every 0.1 s; null if there was
           // no estimate at some sample).
-          o << ", \"latency_estimate_error_ms\": ";
-          kestrel_runner::writeNumberOrNull(
-              o, r.latency_estimate_missing > 0 ? std::nan("") : 1e3 * r.latency_estimate_max_error_s);
+          row["latency_estimate_error_ms"] =
+              finiteOrNull(r.latency_estimate_missing > 0 ? std::nan("") : 1e3 * r.latency_estimate_max_error_s);
           // And the estimate at the end of the run, after the braking at the
           // trajectory's end (a transient the response model gets wrong).
-          o << ", \"latency_estimate_end_ms\": ";
-          kestrel_runner::writeNumberOrNull(o, 1e3 * r.latency_estimate_s);
-          o << ", ";
+          row["latency_estimate_end_ms"] = finiteOrNull(1e3 * r.latency_estimate_s);
         }
       }
-      o << "}" << (i + 1 < latencies_ms.size() ? ",\n" : "\n");
+      o[std::to_string(total)] = row;
     }
-    o << "}\n";
+    kestrel_runner::writeJsonFile(json, o);
   } catch (const std::exception& e) {
     std::cerr << "kestrel_predictor_bench: " << e.what() << "\n";
     return 1;

@@ -5,13 +5,13 @@
 // Default scenario: config/scenarios/ardrone_rig.yaml.
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "kestrel/eval/rig_experiment.hpp"
 #include "kestrel_config/scenario.hpp"
+#include "kestrel_runner/bench_io.hpp"
 
 namespace {
 // The key of a law in bench.json: ardrone_backstepping calls the Euler PID "PID".
@@ -49,20 +49,20 @@ int main(int argc, char** argv) {
     std::vector<std::pair<kestrel::AttitudeLawType, kestrel::RigExperimentResult>> results;
     for (const kestrel::AttitudeLawType law : kestrel::allAttitudeLaws())
       results.emplace_back(law, kestrel::runRigExperiment(c, law, p));
-    std::ofstream o(json);
-    o << std::setprecision(6) << "{\n  \"initial_pitch_deg\": " << c.sim.initial_pitch * 180.0 / M_PI
-      << ",\n  \"band_pct\": " << 100.0 * p.band_fraction << ",\n"
-      << "  \"seed_pid_settle_s\": 2.7,\n  \"seed_backstepping_settle_s\": 2.0,\n";
+    kestrel_runner::Json o;
+    o["initial_pitch_deg"] = kestrel_runner::finiteOrNull(c.sim.initial_pitch * 180.0 / M_PI);
+    o["band_pct"] = kestrel_runner::finiteOrNull(100.0 * p.band_fraction);
+    o["seed_pid_settle_s"] = 2.7;
+    o["seed_backstepping_settle_s"] = 2.0;
+    kestrel_runner::Json laws = kestrel_runner::Json::array();
     for (const auto& [law, r] : results) {
-      o << "  \"" << key(law) << "_settle_s\": ";
-      if (r.settling_time < 0.0) o << "null";
-      else o << r.settling_time;
-      o << ",\n  \"" << key(law) << "_overshoot_deg\": " << r.overshoot_deg << ",\n  \"" << key(law)
-        << "_peak_command\": " << r.peak_command << ",\n";
+      o[key(law) + "_settle_s"] = r.settling_time < 0.0 ? kestrel_runner::Json(nullptr) : kestrel_runner::finiteOrNull(r.settling_time);
+      o[key(law) + "_overshoot_deg"] = kestrel_runner::finiteOrNull(r.overshoot_deg);
+      o[key(law) + "_peak_command"] = kestrel_runner::finiteOrNull(r.peak_command);
+      laws.push_back(key(law));
     }
-    o << "  \"laws\": [";
-    for (size_t i = 0; i < results.size(); ++i) o << (i ? ", " : "") << "\"" << key(results[i].first) << "\"";
-    o << "]\n}\n";
+    o["laws"] = laws;
+    kestrel_runner::writeJsonFile(json, o);
     if (!traces.empty()) {
       std::ofstream t(traces);
       t << "t";

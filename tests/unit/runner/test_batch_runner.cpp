@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "kestrel_config/config.hpp"
 #include "kestrel_runner/batch_run.hpp"
 
@@ -95,6 +97,14 @@ TEST(Batch, DemoScenarioCompletesAndIsDeterministic) {
   for (const char* key : {"position_rmse_m", "position_rmse_axis_m", "position_max_error_m", "attitude_rmse_deg",
                           "settling_time_s", "control_effort_n", "saturation_ticks", "realtime_factor"})
     EXPECT_NE(ss.str().find(key), std::string::npos) << "metrics JSON lacks " << key;
+  // Valid JSON, the same numbers as the result (round trip), null where
+  // there is none (the demo flies no trajectory: no recovery time).
+  const nlohmann::json j = nlohmann::json::parse(ss.str());
+  EXPECT_EQ(j.at("mission").get<std::string>(), "completed");
+  EXPECT_EQ(j.at("ticks").get<int64_t>(), a.ticks);
+  EXPECT_EQ(j.at("position_rmse_m").get<double>(), a.metrics.rmse);
+  EXPECT_EQ(j.at("position_max_error_axis_m").at(2).get<double>(), a.metrics.max_axis.z());
+  EXPECT_TRUE(j.at("trajectory").at("recovery_time_s").is_null());
   std::remove(metrics.c_str());
 }
 

@@ -1,11 +1,18 @@
-// Small pieces the benchmark programs share: the `--json OUT` argument and
-// JSON numbers that are null when not finite (a diverged or missing run).
+// Small pieces the benchmark programs and the batch runner share: the
+// `--json OUT` argument and writing a JSON document (nlohmann::json, keys
+// in insertion order). nlohmann writes non-finite numbers (a diverged or
+// missing run) as null and escapes strings; finiteOrNull says so explicitly.
 #pragma once
 #include <cmath>
-#include <ostream>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace kestrel_runner {
+
+using Json = nlohmann::ordered_json;
 
 // The value after `--json`, or "" when it is not given.
 inline std::string jsonOutputArgument(int argc, char** argv) {
@@ -14,9 +21,14 @@ inline std::string jsonOutputArgument(int argc, char** argv) {
   return "";
 }
 
-inline void writeNumberOrNull(std::ostream& o, double v) {
-  if (std::isfinite(v)) o << v;
-  else o << "null";
+inline Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+// Writes `j` to `path`, indented by two, with a final newline.
+inline void writeJsonFile(const std::string& path, const Json& j) {
+  std::ofstream o(path);
+  if (!o) throw std::runtime_error("cannot write " + path);
+  o << j.dump(2) << "\n";
+  if (!o) throw std::runtime_error("error writing " + path);
 }
 
 }  // namespace kestrel_runner
