@@ -123,12 +123,85 @@ netns_cleanup() {
     done
 }
 
+# Runs the five-node chain in lockstep on a scenario until its mission ends:
+# lockstep_launch SCENARIO RESULT_FILE SIM_LOG LAUNCH_LOG [TIMEOUT_S]; returns
+# roslaunch's exit status (124: timed out, default 600 s).
+# Test hook, off by default: with KESTREL_TEST_KILL_NODE=NAME (simulator, esc,
+# attitude, predictor, position) the NAME_node process this launch started is
+# sent KESTREL_TEST_KILL_SIGNAL (default KILL; INT stops it as Ctrl-C does) by
+# pid, KESTREL_TEST_KILL_AFTER_S seconds (default 1) after it started: a run
+# cut short, which every equality test must reject.
+lockstep_launch() {
+    local rc pid killer=""
+    rm -f "$2"
+    timeout "${5:-600}" roslaunch "$ROOT/launch/chain.launch" mode:=lockstep scenario:="$1" exit_when_mission_ends:=true \
+        result_file:="$2" sim_log:="$3" >"$4" 2>&1 &
+    pid=$!
+    if [ -n "${KESTREL_TEST_KILL_NODE:-}" ]; then
+        _kestrel_kill_node_after "$pid" "$KESTREL_TEST_KILL_NODE" "${KESTREL_TEST_KILL_AFTER_S:-1}" &
+        killer=$!
+    fi
+    rc=0
+    wait "$pid" || rc=$?
+    if [ -n "$killer" ]; then
+        kill "$killer" 2>/dev/null || true
+        wait "$killer" 2>/dev/null || true
+    fi
+    return "$rc"
+}
+
+# _kestrel_node_pids ROOT_PID NAME: the pids of the processes named NAME_node
+# among the descendants of ROOT_PID.
+_kestrel_node_pids() {
+    local root="$1" node="$2" s p q line hops cmd
+    local -A parent=()
+    for s in /proc/[0-9]*/stat; do
+        p="${s#/proc/}"
+        p="${p%/stat}"
+        { read -r line <"$s"; } 2>/dev/null || continue
+        line="${line##*) }"            # the fields after "(comm) ": state ppid ...
+        read -r _ q _ <<<"$line"
+        parent[$p]="$q"
+    done
+    for p in "${!parent[@]}"; do
+        q="$p"
+        hops=0
+        while [ -n "$q" ] && [ "$q" -gt 1 ] && [ "$hops" -lt 64 ]; do
+            q="${parent[$q]:-}"
+            hops=$((hops + 1))
+            [ "$q" = "$root" ] || continue
+            cmd="$(tr '\0' '\n' <"/proc/$p/cmdline" 2>/dev/null | head -1 || true)"
+            [ "$(basename -- "$cmd")" = "${node}_node" ] && echo "$p"
+            break
+        done
+    done
+}
+
+# _kestrel_kill_node_after ROOT_PID NAME SECONDS: once NAME_node runs under
+# ROOT_PID (polled for up to 120 s), waits SECONDS and kills it (test hook).
+_kestrel_kill_node_after() {
+    local root="$1" node="$2" pids="" i
+    for ((i = 0; i < 1200; ++i)); do
+        pids="$(_kestrel_node_pids "$root" "$node" || true)"
+        [ -n "$pids" ] && break
+        sleep 0.1
+    done
+    if [ -z "$pids" ]; then
+        echo "[test hook] KESTREL_TEST_KILL_NODE=$node: no ${node}_node process started" >&2
+        return 0
+    fi
+    sleep "$3"
+    for i in $pids; do
+        echo "[test hook] KESTREL_TEST_KILL_NODE=$node: SIG${KESTREL_TEST_KILL_SIGNAL:-KILL} to ${node}_node (pid $i) $3 s after it started" >&2
+        kill -"${KESTREL_TEST_KILL_SIGNAL:-KILL}" "$i" 2>/dev/null || true
+    done
+}
+
 # Flies a scenario through the five-node chain in lockstep until its mission
 # ends: lockstep_mission SCENARIO RESULT_FILE SIM_LOG LAUNCH_LOG. Returns 1,
 # saying why and showing the launch log's tail, unless the mission completed.
 lockstep_mission() {
-    timeout 300 roslaunch "$ROOT/launch/chain.launch" mode:=lockstep scenario:="$1" exit_when_mission_ends:=true \
-        result_file:="$2" sim_log:="$3" >"$4" 2>&1 || true
+    lockstep_launch "$1" "$2" "$3" "$4" 300 || true
     if ! grep -q '^completed' "$2" 2>/dev/null; then
         echo "$(basename "$1"): mission did not complete (expected 'completed', got: $(cat "$2" 2>/dev/null || echo nothing))"
         tail -20 "$4"

@@ -8,8 +8,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/../../scripts/env.sh"
 scenario="${1:-$ROOT/config/scenarios/full_stack.yaml}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-timeout 600 roslaunch "$ROOT/launch/chain.launch" mode:=lockstep scenario:="$scenario" \
-  exit_when_mission_ends:=true result_file:="$work/result.txt" sim_log:="$work/lockstep.csv" > "$work/launch.log" 2>&1 || true
+lockstep_launch "$scenario" "$work/result.txt" "$work/lockstep.csv" "$work/launch.log" || true
 if [ ! -s "$work/lockstep.csv" ]; then
   echo "lockstep run wrote no log"; tail -20 "$work/launch.log"; exit 1
 fi
