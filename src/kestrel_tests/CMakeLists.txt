@@ -46,3 +46,22 @@ foreach(t IN LISTS KESTREL_UNIT_TESTS)
     target_compile_definitions(${name} PRIVATE KESTREL_CONFIG_DIR="${KESTREL_CONFIG_DIR}")
   endif()
 endforeach()
+
+# Shell integration tests: every tests/integration/*.sh is one ctest test
+# (_ctest_kestrel_tests_integration_sh_<file>.sh) through catkin's run_tests.py,
+# like the rostests of kestrel_nodes. scripts/run_sh_test runs the script from
+# the workspace root with a timeout ($SH_TEST_TIMEOUT, default 600 s) and
+# writes its JUnit XML under build/test_results/kestrel_tests/ (the last lines
+# of output on failure). They need the loopback namespace that scripts/test
+# provides (LCM multicast).
+set(KESTREL_IT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/integration)
+get_filename_component(KESTREL_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+file(GLOB KESTREL_SH_TESTS CONFIGURE_DEPENDS ${KESTREL_IT_DIR}/*.sh)
+list(SORT KESTREL_SH_TESTS)
+foreach(t IN LISTS KESTREL_SH_TESTS)
+  get_filename_component(name ${t} NAME)
+  get_filename_component(script ${t} ABSOLUTE)
+  set(results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
+  set(cmd "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_sh_test --cwd ${KESTREL_ROOT} --junit ${results}/sh-${name}.xml --log ${results}/sh-${name}.log ${script}")
+  catkin_run_tests_target("integration_sh" ${name} "sh-${name}.xml" COMMAND ${cmd} DEPENDENCIES tests)
+endforeach()
