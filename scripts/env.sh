@@ -170,7 +170,7 @@ _kestrel_node_pids() {
             q="${parent[$q]:-}"
             hops=$((hops + 1))
             [ "$q" = "$root" ] || continue
-            cmd="$(tr '\0' '\n' <"/proc/$p/cmdline" 2>/dev/null | head -1 || true)"
+            cmd="$({ tr '\0' '\n' <"/proc/$p/cmdline"; } 2>/dev/null | head -1 || true)"
             [ "$(basename -- "$cmd")" = "${node}_node" ] && echo "$p"
             break
         done
@@ -198,13 +198,17 @@ _kestrel_kill_node_after() {
 }
 
 # Flies a scenario through the five-node chain in lockstep until its mission
-# ends: lockstep_mission SCENARIO RESULT_FILE SIM_LOG LAUNCH_LOG. Returns 1,
-# saying why and showing the launch log's tail, unless the mission completed.
+# ends (or its duration): lockstep_mission SCENARIO RESULT_FILE SIM_LOG LAUNCH_LOG.
+# Returns 1, saying why and showing the launch log's tail, unless the run had
+# its full length and ended cleanly (tests/integration/lockstep_run_check.py:
+# roslaunch exit status 0, no node died, the mission result of the in-process
+# batch run of the same scenario ('completed' for a mission-ended run), at
+# least as many ticks as that batch run / the scenario's duration). The batch
+# run's metrics are kept beside SIM_LOG (<SIM_LOG without .csv>.batch.json).
 lockstep_mission() {
-    lockstep_launch "$1" "$2" "$3" "$4" 300 || true
-    if ! grep -q '^completed' "$2" 2>/dev/null; then
-        echo "$(basename "$1"): mission did not complete (expected 'completed', got: $(cat "$2" 2>/dev/null || echo nothing))"
-        tail -20 "$4"
-        return 1
-    fi
+    local rc=0 brc=0 metrics="${3%.csv}.batch.json"
+    lockstep_launch "$1" "$2" "$3" "$4" 600 || rc=$?
+    "$ROOT/devel/lib/kestrel_runner/kestrel_batch" --scenario "$1" --metrics "$metrics" >"${metrics%.json}.log" 2>&1 || brc=$?
+    /usr/bin/python3 "$ROOT/tests/integration/lockstep_run_check.py" --scenario "$1" --batch-metrics "$metrics" \
+        --batch-status "$brc" --sim-log "$3" --result "$2" --launch-log "$4" --launch-status "$rc"
 }

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Two lockstep runs of the demo mission must give identical state logs
 # (every tick: position, velocity, attitude, rates, rotor speeds, commands).
+# Each run must fly the whole mission ('completed', as many ticks as the
+# batch run of the same scenario) and end cleanly (lockstep_mission).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../../scripts/env.sh"
 work=$(mktemp -d)
