@@ -16,10 +16,10 @@
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)"
 export ROOT
 
-log() { printf '[%s] %s\n' "${QUAD_SCRIPT_NAME:-$(basename "$0")}" "$*" >&2; }
+log() { printf '[%s] %s\n' "${KESTREL_SCRIPT_NAME:-$(basename "$0")}" "$*" >&2; }
 
 # --- PATH: ROS tools need Debian's /usr/bin/python3, not a pyenv/venv python ---
-_quad_path_front() {   # /usr/bin first, then the rest of PATH without duplicates
+_kestrel_path_front() {   # /usr/bin first, then the rest of PATH without duplicates
     local out="/usr/bin:/bin:/usr/sbin:/sbin" d parts
     IFS=: read -ra parts <<<"$PATH"
     for d in "${parts[@]}"; do
@@ -28,7 +28,7 @@ _quad_path_front() {   # /usr/bin first, then the rest of PATH without duplicate
     done
     export PATH="$out"
 }
-_quad_path_front
+_kestrel_path_front
 unset PYTHONHOME VIRTUAL_ENV 2>/dev/null || true
 
 # --- ROS networking: everything stays on loopback -------------------------
@@ -41,58 +41,58 @@ export ROS_LOG_DIR="${ROS_LOG_DIR:-$ROOT/logs/ros}"
 # --- catkin devel space ------------------------------------------------------
 if [ -f "$ROOT/devel/setup.bash" ]; then
     # catkin's setup scripts are not 'set -u' clean
-    case $- in *u*) _quad_had_u=1; set +u ;; *) _quad_had_u=0 ;; esac
+    case $- in *u*) _kestrel_had_u=1; set +u ;; *) _kestrel_had_u=0 ;; esac
     # source from inside a function so that the caller's arguments ("$@") are
     # not handed on to catkin's setup script, which would parse them
-    _quad_source_devel() {
+    _kestrel_source_devel() {
         # shellcheck disable=SC1091
         source "$ROOT/devel/setup.bash"
     }
-    _quad_source_devel
-    unset -f _quad_source_devel
-    [ "$_quad_had_u" = 1 ] && set -u
-    unset _quad_had_u
+    _kestrel_source_devel
+    unset -f _kestrel_source_devel
+    [ "$_kestrel_had_u" = 1 ] && set -u
+    unset _kestrel_had_u
     # setup.bash may prepend things; /usr/bin must still win over pyenv shims
-    _quad_path_front
+    _kestrel_path_front
 fi
 
 # --- loopback-only network namespace ---------------------------------------
-# QUAD_NETNS is exported to the child: "loopback" inside the private namespace,
+# KESTREL_NETNS is exported to the child: "loopback" inside the private namespace,
 # "host" when running in the host namespace (non-root, unshare failed, or disabled
-# with QUAD_NO_NETNS=1).  Scripts use it to avoid re-executing themselves twice.
+# with KESTREL_NO_NETNS=1).  Scripts use it to avoid re-executing themselves twice.
 in_loopback_netns() {
     if [ "$#" -eq 0 ]; then
         echo "in_loopback_netns: no command given" >&2
         return 2
     fi
-    if [ -n "${QUAD_NETNS:-}" ]; then
+    if [ -n "${KESTREL_NETNS:-}" ]; then
         "$@"               # already decided (nested call): just run it
         return $?
     fi
-    if [ "${QUAD_NO_NETNS:-0}" = 1 ]; then
-        log "QUAD_NO_NETNS=1: running in the host network namespace"
+    if [ "${KESTREL_NO_NETNS:-0}" = 1 ]; then
+        log "KESTREL_NO_NETNS=1: running in the host network namespace"
     elif [ "$(id -u)" -ne 0 ]; then
         log "not root: cannot create a loopback-only network namespace;" \
             "running in the host namespace (LCM URLs use ttl=0, so LCM stays host-local)"
     elif unshare -n -- true 2>/dev/null; then
-        QUAD_NETNS=loopback unshare -n -- /bin/bash -c '
+        KESTREL_NETNS=loopback unshare -n -- /bin/bash -c '
             set -e
             ip link set lo up
             ip link set lo multicast on
             ip route add 224.0.0.0/4 dev lo
-            export QUAD_NETNS_PID=$$    # the command keeps this pid after exec
+            export KESTREL_NETNS_PID=$$    # the command keeps this pid after exec
             exec "$@"' in_loopback_netns "$@"
         return $?
     else
         log "unshare -n failed (no CAP_SYS_ADMIN?): running in the host network namespace"
     fi
-    QUAD_NETNS=host "$@"
+    KESTREL_NETNS=host "$@"
 }
 
 reexec_in_loopback_netns() {
     # usage: reexec_in_loopback_netns "$0" "$@"   (returns only when already inside)
     local script="$1"; shift
-    if [ -z "${QUAD_NETNS:-}" ]; then
+    if [ -z "${KESTREL_NETNS:-}" ]; then
         in_loopback_netns /bin/bash "$script" "$@"
         exit $?
     fi
@@ -103,7 +103,7 @@ reexec_in_loopback_netns() {
 # the namespace's first process (the command given to in_loopback_netns); no-op
 # elsewhere, e.g. in the host namespace or in a test script run inside.
 netns_cleanup() {
-    [ "${QUAD_NETNS:-}" = loopback ] && [ "${QUAD_NETNS_PID:-}" = "$$" ] || return 0
+    [ "${KESTREL_NETNS:-}" = loopback ] && [ "${KESTREL_NETNS_PID:-}" = "$$" ] || return 0
     local sig p n pids
     for sig in TERM TERM KILL; do
         pids=()
@@ -123,15 +123,92 @@ netns_cleanup() {
     done
 }
 
-# Flies a scenario through the five-node chain in lockstep until its mission
-# ends: lockstep_mission SCENARIO RESULT_FILE SIM_LOG LAUNCH_LOG. Returns 1,
-# saying why and showing the launch log's tail, unless the mission completed.
-lockstep_mission() {
-    timeout 300 roslaunch "$ROOT/launch/chain.launch" mode:=lockstep scenario:="$1" exit_when_mission_ends:=true \
-        result_file:="$2" sim_log:="$3" >"$4" 2>&1 || true
-    if ! grep -q '^completed' "$2" 2>/dev/null; then
-        echo "$(basename "$1"): mission did not complete (expected 'completed', got: $(cat "$2" 2>/dev/null || echo nothing))"
-        tail -20 "$4"
-        return 1
+# Runs the five-node chain in lockstep on a scenario until its mission ends:
+# lockstep_launch SCENARIO RESULT_FILE SIM_LOG LAUNCH_LOG [TIMEOUT_S]; returns
+# roslaunch's exit status (124: timed out, default 600 s).
+# Test hook, off by default: with KESTREL_TEST_KILL_NODE=NAME (simulator, esc,
+# attitude, predictor, position) the NAME_node process this launch started is
+# sent KESTREL_TEST_KILL_SIGNAL (default KILL; INT stops it as Ctrl-C does) by
+# pid, KESTREL_TEST_KILL_AFTER_S seconds (default 1) after it started: a run
+# cut short, which every equality test must reject.
+lockstep_launch() {
+    local rc pid killer=""
+    rm -f "$2"
+    timeout "${5:-600}" roslaunch "$ROOT/launch/chain.launch" mode:=lockstep scenario:="$1" exit_when_mission_ends:=true \
+        result_file:="$2" sim_log:="$3" >"$4" 2>&1 &
+    pid=$!
+    if [ -n "${KESTREL_TEST_KILL_NODE:-}" ]; then
+        _kestrel_kill_node_after "$pid" "$KESTREL_TEST_KILL_NODE" "${KESTREL_TEST_KILL_AFTER_S:-1}" &
+        killer=$!
     fi
+    rc=0
+    wait "$pid" || rc=$?
+    if [ -n "$killer" ]; then
+        kill "$killer" 2>/dev/null || true
+        wait "$killer" 2>/dev/null || true
+    fi
+    return "$rc"
+}
+
+# _kestrel_node_pids ROOT_PID NAME: the pids of the processes named NAME_node
+# among the descendants of ROOT_PID.
+_kestrel_node_pids() {
+    local root="$1" node="$2" s p q line hops cmd
+    local -A parent=()
+    for s in /proc/[0-9]*/stat; do
+        p="${s#/proc/}"
+        p="${p%/stat}"
+        { read -r line <"$s"; } 2>/dev/null || continue
+        line="${line##*) }"            # the fields after "(comm) ": state ppid ...
+        read -r _ q _ <<<"$line"
+        parent[$p]="$q"
+    done
+    for p in "${!parent[@]}"; do
+        q="$p"
+        hops=0
+        while [ -n "$q" ] && [ "$q" -gt 1 ] && [ "$hops" -lt 64 ]; do
+            q="${parent[$q]:-}"
+            hops=$((hops + 1))
+            [ "$q" = "$root" ] || continue
+            cmd="$({ tr '\0' '\n' <"/proc/$p/cmdline"; } 2>/dev/null | head -1 || true)"
+            [ "$(basename -- "$cmd")" = "${node}_node" ] && echo "$p"
+            break
+        done
+    done
+}
+
+# _kestrel_kill_node_after ROOT_PID NAME SECONDS: once NAME_node runs under
+# ROOT_PID (polled for up to 120 s), waits SECONDS and kills it (test hook).
+_kestrel_kill_node_after() {
+    local root="$1" node="$2" pids="" i
+    for ((i = 0; i < 1200; ++i)); do
+        pids="$(_kestrel_node_pids "$root" "$node" || true)"
+        [ -n "$pids" ] && break
+        sleep 0.1
+    done
+    if [ -z "$pids" ]; then
+        echo "[test hook] KESTREL_TEST_KILL_NODE=$node: no ${node}_node process started" >&2
+        return 0
+    fi
+    sleep "$3"
+    for i in $pids; do
+        echo "[test hook] KESTREL_TEST_KILL_NODE=$node: SIG${KESTREL_TEST_KILL_SIGNAL:-KILL} to ${node}_node (pid $i) $3 s after it started" >&2
+        kill -"${KESTREL_TEST_KILL_SIGNAL:-KILL}" "$i" 2>/dev/null || true
+    done
+}
+
+# Flies a scenario through the five-node chain in lockstep until its mission
+# ends (or its duration): lockstep_mission SCENARIO RESULT_FILE SIM_LOG LAUNCH_LOG.
+# Returns 1, saying why and showing the launch log's tail, unless the run had
+# its full length and ended cleanly (tests/integration/lockstep_run_check.py:
+# roslaunch exit status 0, no node died, the mission result of the in-process
+# batch run of the same scenario ('completed' for a mission-ended run), at
+# least as many ticks as that batch run / the scenario's duration). The batch
+# run's metrics are kept beside SIM_LOG (<SIM_LOG without .csv>.batch.json).
+lockstep_mission() {
+    local rc=0 brc=0 metrics="${3%.csv}.batch.json"
+    lockstep_launch "$1" "$2" "$3" "$4" 600 || rc=$?
+    "$ROOT/devel/lib/kestrel_runner/kestrel_batch" --scenario "$1" --metrics "$metrics" >"${metrics%.json}.log" 2>&1 || brc=$?
+    /usr/bin/python3 "$ROOT/tests/integration/lockstep_run_check.py" --scenario "$1" --batch-metrics "$metrics" \
+        --batch-status "$brc" --sim-log "$3" --result "$2" --launch-log "$4" --launch-status "$rc"
 }

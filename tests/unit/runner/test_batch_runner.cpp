@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "kestrel/chain/in_process_chain.hpp"
 #include "kestrel_config/config.hpp"
 #include "kestrel_runner/batch_run.hpp"
@@ -96,6 +98,14 @@ TEST(Batch, DemoScenarioCompletesAndIsDeterministic) {
   for (const char* key : {"position_rmse_m", "position_rmse_axis_m", "position_max_error_m", "attitude_rmse_deg",
                           "settling_time_s", "control_effort_n", "saturation_ticks", "realtime_factor"})
     EXPECT_NE(ss.str().find(key), std::string::npos) << "metrics JSON lacks " << key;
+  // Valid JSON, the same numbers as the result (round trip), null where
+  // there is none (the demo flies no trajectory: no recovery time).
+  const nlohmann::json j = nlohmann::json::parse(ss.str());
+  EXPECT_EQ(j.at("mission").get<std::string>(), "completed");
+  EXPECT_EQ(j.at("ticks").get<int64_t>(), a.ticks);
+  EXPECT_EQ(j.at("position_rmse_m").get<double>(), a.metrics.rmse);
+  EXPECT_EQ(j.at("position_max_error_axis_m").at(2).get<double>(), a.metrics.max_axis.z());
+  EXPECT_TRUE(j.at("trajectory").at("recovery_time_s").is_null());
   std::remove(metrics.c_str());
 }
 
@@ -120,13 +130,13 @@ TEST(Batch, MinimumSnapAndQuinticAreTrackedWithinTwoCentimetres) {
 namespace {
 
 TEST(Batch, DisturbanceObserverHoldsTheHelixInTheSeedsWind) {
-  // Seed 001's 5, 5, 5 m/s wind step on the helix (seed001_helix_wind.yaml,
+  // Seed 001's 5, 5, 5 m/s wind step on the helix (helix_wind.yaml,
   // rotor and body drag and axial inflow on): holding station needs about 50
   // degrees of tilt. Without the disturbance observer the PD law drifts
   // metres downwind (the steady drag over kp); with it the error peaks in
   // the step's first half second and then stays within a few centimetres.
   kestrel_config::Scenario s =
-      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/seed001_helix_wind.yaml");
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/helix_wind.yaml");
   ASSERT_TRUE(s.chain.position.disturbance_compensation) << "the scenario switches the observer on";
   const kestrel_runner::BatchResult with = kestrel_runner::runScenario(s, {});
   s.chain.position.disturbance_compensation = false;
@@ -216,12 +226,12 @@ namespace {
 
 TEST(Batch, ImuTelemetryCutsTheGustPeak) {
   // Seed 001's wind step with the onboard IMU fed to the predictor 10 ms
-  // late (seed001_helix_wind_imu.yaml) against the same flight without it:
+  // late (helix_wind_imu.yaml) against the same flight without it:
   // the disturbance observer learns the gust from the measured acceleration
   // instead of from motion-capture innovations, so the peak and the RMSE
   // over the helix come out lower, and the recovery criterion still holds.
   const kestrel_config::Scenario with_imu =
-      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/seed001_helix_wind_imu.yaml");
+      kestrel_config::loadScenario(std::string(KESTREL_CONFIG_DIR) + "/scenarios/helix_wind_imu.yaml");
   ASSERT_TRUE(with_imu.chain.predictor.imu_telemetry);
   kestrel_config::Scenario without = with_imu;
   without.chain.predictor.imu_telemetry = false;
