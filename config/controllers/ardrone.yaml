@@ -1,5 +1,5 @@
 # Control hierarchy of the AR.Drone: gains and limits of every loop.
-estimator:                    # onboard complementary filter on SO(3) with gyro-bias estimation (seed 004)
+estimator:                    # onboard complementary filter on SO(3) with gyro-bias estimation ([multicopter_tutorial])
   source: imu_mocap           # imu (gyro + accelerometer) | imu_mocap (+ motion-capture attitude) | truth
   k_p: 0.05                   # accelerometer correction [rad/s]: small, the accelerometer reads thrust (not gravity) whenever the vehicle accelerates
   k_i: 0.026                  # gyro-bias gain [rad/s^2]: s^2 + (k_p + k_mocap) s + k_i (k_p + k_mocap) / k_p, critically damped at 1 rad/s
@@ -8,14 +8,14 @@ estimator:                    # onboard complementary filter on SO(3) with gyro-
 attitude:                     # onboard attitude loop (1 kHz): `law` flies, every law keeps its gains
   law: quaternion_pd          # quaternion_pd | euler_pid | backstepping | sliding_mode | geometric | reduced_attitude
   quaternion_pd: {natural_frequency: [18.0, 18.0, 6.0], damping: [0.8, 0.8, 0.9], max_rate: [6.0, 6.0, 3.0]}   # rad/s, -, rad/s
-  euler_pid: {kp: [0.4, 0.4, 0.115], ki: [0.05, 0.05, 0.02], kd: [0.045, 0.045, 0.035], integral_limit: [0.1, 0.1, 0.1]}   # flight gains; seed 002 table 2's (rig) are in config/scenarios/ardrone_rig.yaml
+  euler_pid: {kp: [0.4, 0.4, 0.115], ki: [0.05, 0.05, 0.02], kd: [0.045, 0.045, 0.035], integral_limit: [0.1, 0.1, 0.1]}   # flight gains; [ardrone_backstepping] table 2's (rig) are in config/scenarios/ardrone_rig.yaml
   backstepping: {c_angle: [14, 14, 5], c_rate: [14, 14, 5]}   # k1 k3 k5 / k2 k4 k6 [1/s]: flight gains (s^2 + (c1+c2) s + c1 c2 + 1: 14 rad/s, critically damped); the seed's table 3 in ardrone_rig.yaml
   sliding_mode: {lambda: [8, 8, 4], gain: [30, 30, 10], boundary_layer: [0.5, 0.5, 0.5]}   # [1/s], [rad/s^2], [rad/s] (0 = sign)
   geometric: {natural_frequency: [16, 16, 6], damping: [0.9, 0.9, 0.9]}
   reduced_attitude: {tilt_time_constant: 0.12, yaw_time_constant: 0.4, rate_time_constant: [0.03, 0.03, 0.06], max_rate: [6.0, 6.0, 3.0]}   # [s]
 position:                     # PD + gravity compensation (offboard)
   rate_hz: 100.0
-  law: nonlinear               # nonlinear (thrust vector, seeds 003/004) | linear_hover (seed 000/001 small-angle PD)
+  law: nonlinear               # nonlinear (thrust vector, [me425_hw2]/[multicopter_tutorial]) | linear_hover ([schoellig2021]/[mishra2017] small-angle PD)
   setpoint_mode: attitude_thrust   # attitude_thrust (quaternion + collective) | thrust_vector_yaw
   natural_frequency: [2.2, 2.2, 3.0]     # x, y, z [rad/s]
   damping: [0.9, 0.9, 0.9]
@@ -23,7 +23,7 @@ position:                     # PD + gravity compensation (offboard)
   max_up_accel: 6.0
   max_down_accel: 5.0
   max_tilt_deg: 35.0
-  flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude (seed 004)
+  flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude ([multicopter_tutorial])
   # Disturbance observer: cancel the predictor's model-error estimate (its
   # alpha-beta-gamma acceleration state: wind, mass or thrust error),
   # low-passed with the time constant. On: hovering in a steady 3 m/s
@@ -59,7 +59,7 @@ esc:                          # per-rotor speed loop (1 kHz)
   time_constant_up: 0.02          # the speed loop's reference model (desired response)
   time_constant_down: 0.02
   motor_time_constant: 0.02     # identified motor lag [s]: feed-forward inverts it along the reference
-  # Thrust mode (seed 004): thrust estimated online from rotor speed and
+  # Thrust mode ([multicopter_tutorial]): thrust estimated online from rotor speed and
   # electrical power, PI on it around the speed loop above. The ESC's own
   # constants: torque_coefficient is identified with thrust_coefficient on a
   # static thrust stand (zero airspeed); the blade and momentum constants
@@ -102,7 +102,7 @@ predictor:                    # latency compensation (offboard)
   # then learnt from measured vs modelled acceleration. Off: the AR.Drone
   # setup of the seeds sends no IMU telemetry to the ground station.
   imu_telemetry: false
-  imu_bias_time_constant: 0.01  # [s]: fast; the IMU is precise (slower learning left the seed 001 gust longer uncancelled)
+  imu_bias_time_constant: 0.01  # [s]: fast; the IMU is precise (slower learning left the [mishra2017] gust longer uncancelled)
   alpha: 0.6
   beta: 0.3
   gamma: 0.05                 # model-error (acceleration bias) gain: learns what the replay model gets wrong
@@ -116,4 +116,4 @@ supervisor:
   landed_height: 0.03
   landed_time: 0.5
   fence_min: [-5.0, -5.0, 0.0]
-  fence_max: [5.0, 5.0, 8.0]   # 8 m: room for seed 001's helix (climbs 4.9 m)
+  fence_max: [5.0, 5.0, 8.0]   # 8 m: room for [mishra2017]'s helix (climbs 4.9 m)

@@ -1,7 +1,7 @@
-# Control hierarchy of the 4.5 kg quadrotor of seed 003: gains and limits of every loop.
+# Control hierarchy of the 4.5 kg quadrotor of [me425_hw2]: gains and limits of every loop.
 # Attitude and position gains are natural frequencies (inertia- and
 # mass-normalised), so they carry over; the ESC map and gains are per motor.
-estimator:                    # onboard complementary filter on SO(3) with gyro-bias estimation (seed 004)
+estimator:                    # onboard complementary filter on SO(3) with gyro-bias estimation ([multicopter_tutorial])
   source: imu_mocap           # imu (gyro + accelerometer) | imu_mocap (+ motion-capture attitude) | truth
   k_p: 0.05                   # accelerometer correction [rad/s]: small, the accelerometer reads thrust (not gravity) whenever the vehicle accelerates
   k_i: 0.026                  # gyro-bias gain [rad/s^2]: s^2 + (k_p + k_mocap) s + k_i (k_p + k_mocap) / k_p, critically damped at 1 rad/s
@@ -17,7 +17,7 @@ attitude:                     # onboard attitude loop (1 kHz): `law` flies, ever
   reduced_attitude: {tilt_time_constant: 0.27, yaw_time_constant: 0.9, rate_time_constant: [0.0675, 0.0675, 0.135], max_rate: [6.0, 6.0, 3.0]}   # [s]
 position:                     # PD + gravity compensation (offboard)
   rate_hz: 100.0
-  law: nonlinear               # nonlinear (thrust vector, seeds 003/004) | linear_hover (seed 000/001 small-angle PD)
+  law: nonlinear               # nonlinear (thrust vector, [me425_hw2]/[multicopter_tutorial]) | linear_hover ([schoellig2021]/[mishra2017] small-angle PD)
   setpoint_mode: attitude_thrust   # attitude_thrust (quaternion + collective) | thrust_vector_yaw
   natural_frequency: [1.5, 1.5, 2.0]     # x, y, z [rad/s]
   damping: [0.9, 0.9, 0.9]
@@ -25,7 +25,7 @@ position:                     # PD + gravity compensation (offboard)
   max_up_accel: 6.0
   max_down_accel: 5.0
   max_tilt_deg: 35.0
-  flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude (seed 004)
+  flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude ([multicopter_tutorial])
   integral_gain: [0.0, 0.0, 0.0]   # Ki [1/s^3]: 0 = PD
 esc:                          # per-rotor speed loop (1 kHz)
   mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed)

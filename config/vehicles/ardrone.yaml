@@ -1,5 +1,5 @@
-# Parrot AR.Drone as measured in seed 002 (table 1, eq. 3, eq. 16-19).
-# Frame: "+" configuration as in seed 002 eq. 9, converted to body FLU:
+# Parrot AR.Drone as measured in [ardrone_backstepping] (table 1, eq. 3, eq. 16-19).
+# Frame: "+" configuration as in [ardrone_backstepping] eq. 9, converted to body FLU:
 # rotor 1 front, 2 right, 3 back, 4 left; rotors 1 and 3 turn clockwise seen
 # from above, 2 and 4 counter-clockwise (tau_z = d/b (T1 + T3 - T2 - T4)).
 name: ardrone
@@ -8,10 +8,10 @@ gravity: 9.81               # [m/s^2]
 inertia:                    # principal moments [kg m^2]
   xx: 1.8e-3
   yy: 1.8e-3
-  # Seed 002 gives Izz = 4.7e-3, which breaks the triangle inequality
+  # [ardrone_backstepping] gives Izz = 4.7e-3, which breaks the triangle inequality
   # Izz <= Ixx + Iyy = 3.6e-3 that every real body obeys (equality only for a
   # perfectly flat one). We keep Ixx, Iyy and take Izz = 3.2e-3, the same
-  # ratio Izz / (Ixx + Iyy) = 0.89 as seed 003's quadrotor (0.72 / 0.81).
+  # ratio Izz / (Ixx + Iyy) = 0.89 as [me425_hw2]'s quadrotor (0.72 / 0.81).
   zz: 3.2e-3
 thrust_coefficient: 5.7231e-6   # b, T = b w^2 [N s^2]
 torque_coefficient: 1.7169e-7   # d, Q = d w^2 [N m s^2]
@@ -26,7 +26,7 @@ motor:
   # Motor model: ideal | first_order | electromechanical (motor_model.hpp).
   # Change this one key to switch; the blocks of every type stay below.
   type: first_order
-  # Command n in [5, 500] -> w = 0.724 n + 125.9 rad/s (seed 002 eq. 3);
+  # Command n in [5, 500] -> w = 0.724 n + 125.9 rad/s ([ardrone_backstepping] eq. 3);
   # n = 5 gives the seed's minimum thrust 0.096 N. Static map of `ideal` and
   # `first_order`.
   speed_per_command: 0.724
@@ -34,7 +34,7 @@ motor:
   command_min: 5.0
   command_max: 500.0
   # first_order: the seeds give no motor lag for the AR.Drone; 20 ms (44 ms
-  # 10-90 % rise) is in line with seed 004's "rise times around 50 ms".
+  # 10-90 % rise) is in line with [multicopter_tutorial]'s "rise times around 50 ms".
   time_constant_up: 0.020
   time_constant_down: 0.020
   # electromechanical: DC motor referred to the rotor shaft (gearbox folded
@@ -54,7 +54,7 @@ motor:
   #  11.5 W electrical per rotor for 9.3 W shaft power (81 %); speed/command
   #  slope about 0.86 rad/s per unit near hover (0.724 in the seed's map);
   #  mechanical time constant J_r / (k_e^2 / R + 2 k_M w_h + b) = 45 ms at
-  #  hover, close to seed 004's 50 ms rise time. n = 5 (0.111 V) turns the
+  #  hover, close to [multicopter_tutorial]'s 50 ms rise time. n = 5 (0.111 V) turns the
   #  rotor at only 6.3 rad/s: the seed's affine map (125.9 rad/s at n = 0)
   #  is not the static map of a DC motor, and the two agree exactly only at
   #  n = 500. (Fitting both n = 500 and the hover point instead gives
@@ -67,12 +67,12 @@ motor:
     friction: 1.0e-7            # b [N m s/rad]
     speed_max: 500.0            # [rad/s] hard limit, just above 487.9
 
-# Secondary aerodynamics (aerodynamics.hpp, seed 004), all off: the seeds give
+# Secondary aerodynamics (aerodynamics.hpp, [multicopter_tutorial]), all off: the seeds give
 # no numbers for them. The coefficients are estimates to start from, each
 # with its assumption; switch an effect on with `enabled: true`.
 # Propeller assumed for the AR.Drone: radius R = 0.1 m, 2 blades, tip chord
 # c = 0.01 m, lift slope C_la = 5.7 /rad. Consistency: C_T = k_F / (rho A R^2)
-# = 0.0149 (typical of small props), and seed 004's BEMT thrust
+# = 0.0149 (typical of small props), and [multicopter_tutorial]'s BEMT thrust
 # T = 1/4 N_b rho c R^3 w^2 C_la (2 theta_tip - 2 lambda) reproduces k_F with
 # a tip pitch of 9.6 deg at hover (lambda_i = v_i / (w R) = 0.086).
 aerodynamics:
@@ -96,7 +96,7 @@ aerodynamics:
     max_gain: 1.5       # cap; Cheeseman-Bennett reaches it at h = 0.043 m
   axial_inflow:
     enabled: false
-    # Blade element closed with momentum theory (rotor_inflow.hpp, seed 004):
+    # Blade element closed with momentum theory (rotor_inflow.hpp, [multicopter_tutorial]):
     # T = a w^2 - K w (v_i + v_c), T = 2 rho A v_i (v_i + v_c),
     # P = k_P w^3 + T (kappa v_i + v_c), with a and k_P set so that at zero
     # airspeed T = k_F w^2 and P = k_M w^3 exactly (this file's k_F, k_M).

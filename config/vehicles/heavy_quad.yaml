@@ -1,5 +1,5 @@
-# The 4.5 kg quadrotor of seed 003 (table I: m = 4.5 kg, Ixx = Iyy = 0.405,
-# Izz = 0.72 kg m^2), "x" frame. Seed 003 gives no rotor data: arm length,
+# The 4.5 kg quadrotor of [me425_hw2] (table I: m = 4.5 kg, Ixx = Iyy = 0.405,
+# Izz = 0.72 kg m^2), "x" frame. [me425_hw2] gives no rotor data: arm length,
 # coefficients and motor lag below are assumptions for a vehicle of this size
 # (15-inch propellers, thrust-to-weight 2, k_M / k_F = 0.016 m).
 name: heavy_quad

@@ -145,7 +145,7 @@ TEST(AttitudeLaws, NamesParseAndShippedConfigFliesQuaternionPd) {
   EXPECT_FALSE(kestrel::parseAttitudeLaw("lqr", t));
   const kestrel::ChainConfig c = ardrone();
   EXPECT_EQ(c.attitude.law, AttitudeLawType::kQuaternionPd);
-  // The rig scenario carries seed 002 table 2 (PID, experimental) and table 3
+  // The rig scenario carries [ardrone_backstepping] table 2 (PID, experimental) and table 3
   // (backstepping, experimental); the other laws keep the controllers' gains.
   const kestrel::ChainConfig rig = ardroneRig();
   EXPECT_DOUBLE_EQ(rig.attitude.euler_pid.kp.x(), 0.1);
@@ -166,14 +166,14 @@ TEST(QuaternionPdLaw, OneDegreeRollTorqueIsIxxWnSquaredTimesError) {
   EXPECT_NEAR(law.update(Quaterniond::Identity(), Vector3d::Zero(), ref, 1e-3).torque.x(), 1.8e-3 * 324.0 * kDeg, 1e-12);
 }
 
-TEST(EulerPidLaw, Seed002TorqueAndIntegralClampAndAntiWindup) {
+TEST(EulerPidLaw, ArDroneBacksteppingTorqueAndIntegralClampAndAntiWindup) {
   const kestrel::ChainConfig c = ardroneRig();
   kestrel::EulerPidLaw law(c.attitude.euler_pid, c.nominal.inertia());
   kestrel::AttitudeReference ref;
   ref.attitude = kestrel::quaternionFromEuler(Vector3d(0.0, 10.0 * kDeg, 0.0));
   // First tick: U3 = kp e (integral still zero, no rate).
   Vector3d u = law.update(Quaterniond::Identity(), Vector3d::Zero(), ref, 1e-3).torque;
-  EXPECT_NEAR(u.y(), 0.1 * 10.0 * kDeg, 1e-12) << "seed 002 eq. 26, kp = 0.1 N m/rad";
+  EXPECT_NEAR(u.y(), 0.1 * 10.0 * kDeg, 1e-12) << "[ardrone_backstepping] eq. 26, kp = 0.1 N m/rad";
   // Derivative on the measurement: a pitch rate of 1 rad/s costs kd = 0.05 N m.
   law.reset();
   u = law.update(Quaterniond::Identity(), Vector3d(0.0, 1.0, 0.0), ref, 1e-3).torque;
@@ -213,7 +213,7 @@ TEST(SlidingModeLaw, BoundaryLayerRemovesTheChattering) {
     }
     EXPECT_LT(angleBetween(s.attitude, ref.attitude), 0.5 * kDeg) << (variant ? "boundary layer" : "sign");
   }
-  EXPECT_GT(flips[0], 100) << "sign(s) chatters (seed 001 figure 3.12)";
+  EXPECT_GT(flips[0], 100) << "sign(s) chatters ([mishra2017] figure 3.12)";
   EXPECT_LT(flips[1], 5) << "the boundary layer does not";
 }
 
@@ -238,8 +238,8 @@ TEST(GeometricLaw, FeedForwardTracksARotatingReferenceExactly) {
   EXPECT_LT(worst, 1e-6) << "rad";
 }
 
-TEST(ReducedAttitudeLaw, NearHoverItIsSeed000sKinematicInversion) {
-  // Small tilt: the outer loop's roll/pitch rates are seed 000's
+TEST(ReducedAttitudeLaw, NearHoverItIsSchoellig2021sKinematicInversion) {
+  // Small tilt: the outer loop's roll/pitch rates are [schoellig2021]'s
   // (1/R33) [R21, -R11; R22, -R12] [R13_dot; R23_dot] with first-order R13, R23.
   const kestrel::ChainConfig c = ardrone();
   kestrel::ReducedAttitudeLaw law(c.attitude.reduced_attitude, c.nominal.inertia());

@@ -255,7 +255,7 @@ TEST(Mixer, XFrameComesFromGeometry) {
 
 }  // namespace
 
-// Seed 004's thrust/torque matrix Gamma, written in its body frame (z down,
+// [multicopter_tutorial]'s thrust/torque matrix Gamma, written in its body frame (z down,
 // FRD) and in rotor speeds squared:
 //   T0  = cT sum w_i^2
 //   tau_x = -cT sum d_i sin(Phi_i) w_i^2,  tau_y = cT sum d_i cos(Phi_i) w_i^2,
@@ -264,7 +264,7 @@ TEST(Mixer, XFrameComesFromGeometry) {
 // rotor's torque sign. Kestrel works in FLU (y and z flipped), so
 // Gamma = diag(1, 1, -1, -1) * A_FLU * cT, with rotor i at
 // (d cos Phi_i, -d sin Phi_i) in FLU and spin_i = sigma_i.
-TEST(Mixer, AllocationMatrixEqualsSeed004GammaForPlusAndXFrames) {
+TEST(Mixer, AllocationMatrixEqualsMulticopterTutorialGammaForPlusAndXFrames) {
   kestrel::VehicleParams v = ardrone();
   const double cT = v.thrust_coefficient, cQ = v.torque_coefficient, d = 0.18;
   for (const double offset : {0.0, M_PI / 4.0}) {  // "+" (Phi = 0, 90, 180, 270 deg) and "x" (45, 135, ...)
@@ -281,8 +281,8 @@ TEST(Mixer, AllocationMatrixEqualsSeed004GammaForPlusAndXFrames) {
     const Eigen::Matrix4d frd = Eigen::Vector4d(1.0, 1.0, -1.0, -1.0).asDiagonal();
     const Eigen::Matrix4d ours = frd * m.allocationMatrix() * cT;
     EXPECT_LT((ours - gamma).cwiseAbs().maxCoeff(), 1e-18 + 1e-12 * gamma.cwiseAbs().maxCoeff())
-        << (offset == 0.0 ? "+ frame" : "x frame") << "\nexpected (seed 004 Gamma)\n" << gamma << "\ngot\n" << ours;
-    // For "+", with rotors 1 front, 2 at Phi = 90 deg, ... this is seed 004's
+        << (offset == 0.0 ? "+ frame" : "x frame") << "\nexpected ([multicopter_tutorial] Gamma)\n" << gamma << "\ngot\n" << ours;
+    // For "+", with rotors 1 front, 2 at Phi = 90 deg, ... this is [multicopter_tutorial]'s
     // printed matrix [cT cT cT cT; 0 -d cT 0 d cT; d cT 0 -d cT 0; cQ -cQ cQ -cQ].
     if (offset == 0.0) {
       Eigen::Matrix4d printed;
@@ -292,8 +292,8 @@ TEST(Mixer, AllocationMatrixEqualsSeed004GammaForPlusAndXFrames) {
   }
 }
 
-TEST(Mixer, MinimumTotalThrustOnTheRigIsSeed002WithTheSmallestRotorAtItsMinimum) {
-  // Seed 002 eq. 21-23 for a pitch torque of 0.018 N m on the "+" AR.Drone:
+TEST(Mixer, MinimumTotalThrustOnTheRigIsArDroneBacksteppingWithTheSmallestRotorAtItsMinimum) {
+  // [ardrone_backstepping] eq. 21-23 for a pitch torque of 0.018 N m on the "+" AR.Drone:
   // tau_y = 0.18 (T3 - T1) (rotor 1 front, 3 back), so Ubar_1 = -0.05,
   // Ubar_3 = +0.05, Ubar_2 = Ubar_4 = 0. The least total thrust puts the
   // smallest rotor (front) at the motor's minimum T_min = 0.0957 N: T1 =

@@ -66,7 +66,7 @@ TEST(Scenario, TruthPerturbationScalesTruthOnly) {
   EXPECT_DOUBLE_EQ(s.chain.predictor.mass, 0.335) << "the predictor uses the nominal mass";
 }
 
-TEST(Scenario, WindStepOfSeed001) {
+TEST(Scenario, WindStepOfMishra2017) {
   Cleanup c{writeScenario("wind", "scenario:\n  duration_s: 30\n  wind: {step: [5, 5, 5], step_time_s: 25}\n")};
   const kestrel_config::Scenario s = kestrel_config::loadScenario(c.path);
   EXPECT_EQ(s.chain.wind.step, Eigen::Vector3d(5, 5, 5));

@@ -34,8 +34,8 @@ TEST(EscBank, ShippedConfigIsSpeedModeWith50msStopWatchdog) {
   EXPECT_EQ(c.esc_bank.failsafe, kestrel::EscFailsafe::kStop);
 }
 
-TEST(EscBank, OpenLoopUsesTheSeed002MapAndSettlesOnTheThrust) {
-  // Seed 002 eq. 24: n = 1.3812 sqrt(T / 5.7231e-6) - 173.895 (the inverse of
+TEST(EscBank, OpenLoopUsesTheArDroneBacksteppingMapAndSettlesOnTheThrust) {
+  // [ardrone_backstepping] eq. 24: n = 1.3812 sqrt(T / 5.7231e-6) - 173.895 (the inverse of
   // w = 0.724 n + 125.9 with T = b w^2). On a first-order motor with the same
   // map the rotor settles exactly on sqrt(T / k_F).
   kestrel::VehicleParams v;
@@ -45,7 +45,7 @@ TEST(EscBank, OpenLoopUsesTheSeed002MapAndSettlesOnTheThrust) {
   EscBank esc(c.esc, c.esc_thrust, p, 4, 1e-3);
   const double thrust = 0.82;
   const Eigen::VectorXd cmd = esc.update(setpoint(thrust), Eigen::VectorXd::Zero(4));
-  EXPECT_NEAR(cmd[0], 1.3812 * std::sqrt(thrust / 5.7231e-6) - 173.895, 0.05) << "seed 002 eq. 24";
+  EXPECT_NEAR(cmd[0], 1.3812 * std::sqrt(thrust / 5.7231e-6) - 173.895, 0.05) << "[ardrone_backstepping] eq. 24";
   const kestrel::MotorModel motor(v.motorWithLoad());
   double w = 0.0;
   for (int k = 0; k < 500; ++k) w = motor.advance(w, esc.update(setpoint(thrust), Eigen::VectorXd::Constant(4, w))[0], 1e-3).speed;

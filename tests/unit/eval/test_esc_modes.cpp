@@ -85,7 +85,7 @@ TEST(StaticThrustTest, IdentifiesTheRotorFromNoisyReadings) {
 }
 
 TEST(EscModes, EachModeTracksAThrustStep) {
-  // Open loop on the motor its map was identified for (seed 002's map is the
+  // Open loop on the motor its map was identified for ([ardrone_backstepping]'s map is the
   // first-order motor's static map): exact in steady state.
   {
     Rig r = ardroneRig();
@@ -97,7 +97,7 @@ TEST(EscModes, EachModeTracksAThrustStep) {
     EXPECT_GT(f.rise_time, 0.0);
   }
   // Speed and thrust control on the electromechanical motor, identified ESC:
-  // under 50 ms (seed 004: "a rise time of 50ms"), no real overshoot (what
+  // under 50 ms ([multicopter_tutorial]: "a rise time of 50ms"), no real overshoot (what
   // there is comes from the 2 rad/s speed noise), no steady error.
   const Rig r = identifiedRig();
   for (const EscMode mode : {EscMode::kSpeed, EscMode::kThrust}) {
@@ -110,7 +110,7 @@ TEST(EscModes, EachModeTracksAThrustStep) {
 }
 
 TEST(EscModes, ThrustControlHoldsTheThrustInAnUpdraftWhereSpeedControlCannot) {
-  // Seed 004: RPM control shows the aerodynamic model error (~20 %), thrust
+  // [multicopter_tutorial]: RPM control shows the aerodynamic model error (~20 %), thrust
   // control keeps it under 2 %.
   const Rig r = identifiedRig();
   for (const double updraft : {2.0, 4.0}) {

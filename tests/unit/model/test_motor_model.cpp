@@ -68,14 +68,14 @@ TEST(MotorModel, IdealFollowsTheMapAtOnce) {
   for (double cmd : {0.0, 4.999, 5.0, 100.0, 349.5, 500.0, 650.0, 100.0, 2.0}) {
     const MotorOutput o = motor.advance(w, cmd, kDt);
     EXPECT_EQ(o.speed, m.steadySpeed(cmd)) << "command " << cmd << ": expected " << m.steadySpeed(cmd) << ", got " << o.speed;
-    const double map = cmd >= 5.0 ? 0.724 * std::min(cmd, 500.0) + 125.9 : 0.0;  // seed 002 eq. 3
+    const double map = cmd >= 5.0 ? 0.724 * std::min(cmd, 500.0) + 125.9 : 0.0;  // [ardrone_backstepping] eq. 3
     EXPECT_EQ(o.speed, map) << "command " << cmd << ": expected " << map << ", got " << o.speed;
     EXPECT_DOUBLE_EQ(o.speed_derivative, (o.speed - w) / kDt) << "command " << cmd;
     EXPECT_EQ(o.voltage, 0.0);
     EXPECT_EQ(o.current, 0.0);
     w = o.speed;
   }
-  EXPECT_EQ(motor.advance(0.0, 100.0, kDt).speed, 0.724 * 100.0 + 125.9) << "seed 002 eq. 3";
+  EXPECT_EQ(motor.advance(0.0, 100.0, kDt).speed, 0.724 * 100.0 + 125.9) << "[ardrone_backstepping] eq. 3";
   EXPECT_EQ(motor.advance(300.0, 0.0, kDt).speed, 0.0) << "below command_min: stopped";
 }
 
@@ -136,7 +136,7 @@ TEST(MotorModel, ElectromechanicalSteadyStateIsTheAnalyticEquilibrium) {
 
 TEST(MotorModel, ElectromechanicalArDroneFullCommandGivesTheSeedSpeed) {
   const MotorParams m = ardroneMotor(MotorType::kElectromechanical);
-  EXPECT_NEAR(m.steadySpeed(500.0), 0.724 * 500.0 + 125.9, 0.1) << "seed 002: 487.9 rad/s at n = 500";
+  EXPECT_NEAR(m.steadySpeed(500.0), 0.724 * 500.0 + 125.9, 0.1) << "[ardrone_backstepping]: 487.9 rad/s at n = 500";
   EXPECT_NEAR(m.steadySpeed(500.0), 487.9, 1e-6) << "R was solved for exactly this point";
   const double w = run(MotorModel(m), 0.0, 500.0, 4000);
   EXPECT_NEAR(w, 487.9, 0.1) << "simulated: expected 487.9 rad/s, got " << w;

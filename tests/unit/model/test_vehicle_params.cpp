@@ -72,7 +72,7 @@ TEST(VehicleParams, ShippedArDroneLoadsAndValidates) {
 
 TEST(VehicleParams, SeedIzzBreaksTheInertiaTriangleInequality) {
   kestrel::VehicleParams v = ardrone();
-  v.inertia_diag = {1.8e-3, 1.8e-3, 4.7e-3};  // seed 002: Izz > Ixx + Iyy = 3.6e-3
+  v.inertia_diag = {1.8e-3, 1.8e-3, 4.7e-3};  // [ardrone_backstepping]: Izz > Ixx + Iyy = 3.6e-3
   const kestrel::ParamCheck c = v.validate();
   EXPECT_TRUE(refusedWith(c, "inertia.zz", {"triangle"}));
   EXPECT_EQ(c.errors().size(), 1u) << "only inertia.zz is wrong; errors: " << c.summary();
@@ -119,7 +119,7 @@ TEST(MotorParams, SteadySpeedMap) {
   EXPECT_EQ(m.steadySpeed(4.999), 0.0);
   EXPECT_EQ(m.steadySpeed(-10.0), 0.0);
   EXPECT_EQ(m.steadySpeed(std::numeric_limits<double>::quiet_NaN()), 0.0);
-  // In range: w = 0.724 n + 125.9 (seed 002 eq. 3).
+  // In range: w = 0.724 n + 125.9 ([ardrone_backstepping] eq. 3).
   EXPECT_NEAR(m.steadySpeed(5.0), 0.724 * 5.0 + 125.9, 1e-12);      // 129.52
   EXPECT_NEAR(m.steadySpeed(100.0), 198.3, 1e-12);                  // 72.4 + 125.9
   EXPECT_NEAR(m.steadySpeed(349.5), 0.724 * 349.5 + 125.9, 1e-12);
@@ -133,7 +133,7 @@ TEST(MotorParams, SteadySpeedMap) {
   EXPECT_NEAR(m.commandForSpeed(198.3), 100.0, 1e-9);
 }
 
-TEST(VehicleParams, MinimumRotorThrustMatchesSeed002) {
+TEST(VehicleParams, MinimumRotorThrustMatchesArDroneBackstepping) {
   const kestrel::VehicleParams v = ardrone();
   // n = 5: w = 129.52 rad/s, T = 5.7231e-6 * 129.52^2 = 0.09601 N.
   EXPECT_NEAR(v.minRotorThrust(), 0.096, 1e-3);

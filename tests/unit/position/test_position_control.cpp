@@ -294,8 +294,8 @@ TEST(EscSpeedLoop, ModelMismatchIsCorrectedWithoutOvershoot) {
 
 namespace {
 
-TEST(LinearHoverPositionLaw, Seed001SmallAngleAttitudeAndCollective) {
-  // Seed 001 eq. 3.4-3.5 at yaw 0: phi_c = -y_ddot_c / g, theta_c = x_ddot_c / g,
+TEST(LinearHoverPositionLaw, Mishra2017SmallAngleAttitudeAndCollective) {
+  // [mishra2017] eq. 3.4-3.5 at yaw 0: phi_c = -y_ddot_c / g, theta_c = x_ddot_c / g,
   // u1 = m (g + z_ddot_c). A 0.1 m error in x and -0.05 m in y, z at the
   // reference: commanded accelerations kp e = 4.84 * (0.1, -0.05).
   const kestrel::ChainConfig c = ardrone();
@@ -337,7 +337,7 @@ TEST(PdPositionController, IntegralRemovesAWeightErrorAndStopsAtTheLimits) {
 }
 
 TEST(PdPositionController, FlatnessFeedForwardIsTheRateOfThePlannedAttitude) {
-  // Along seed 001's helix, the feed-forward body rate equals the rotation
+  // Along [mishra2017]'s helix, the feed-forward body rate equals the rotation
   // between the planned attitudes at t and t + dt, over dt.
   const kestrel::ChainConfig c = ardrone();
   kestrel::HelixParams h;
@@ -434,7 +434,7 @@ TEST(DisturbanceFilter, LeadCancelsTheLagOnARamp) {
 }
 
 TEST(DisturbanceFilter, StepDoesNotKickThroughTheRate) {
-  // A 5 m/s^2 step (the seed 001 wind): the rate's own low-pass spreads it,
+  // A 5 m/s^2 step (the [mishra2017] wind): the rate's own low-pass spreads it,
   // so the lead adds at most lead * step / rate_time_constant on top.
   kestrel::DisturbanceFilterParams p;
   p.time_constant = 0.02;

@@ -130,7 +130,7 @@ TEST(Batch, MinimumSnapAndQuinticAreTrackedWithinTwoCentimetres) {
 namespace {
 
 TEST(Batch, DisturbanceObserverHoldsTheHelixInTheSeedsWind) {
-  // Seed 001's 5, 5, 5 m/s wind step on the helix (helix_wind.yaml,
+  // [mishra2017]'s 5, 5, 5 m/s wind step on the helix (helix_wind.yaml,
   // rotor and body drag and axial inflow on): holding station needs about 50
   // degrees of tilt. Without the disturbance observer the PD law drifts
   // metres downwind (the steady drag over kp); with it the error peaks in
@@ -144,7 +144,7 @@ TEST(Batch, DisturbanceObserverHoldsTheHelixInTheSeedsWind) {
   EXPECT_EQ(with.mission, "completed");
   EXPECT_LT(with.tracking.max_axis.maxCoeff(), 0.2) << "peak error per axis with the observer [m]";
   EXPECT_LT(with.tracking.rmse, 0.05) << "RMSE over the helix with the observer [m]";
-  // Seed 001's recovery criterion: back within 1 cm of the reference (every
+  // [mishra2017]'s recovery criterion: back within 1 cm of the reference (every
   // axis) within 3 s of the step, and staying there to the helix's end.
   EXPECT_GE(with.tracking.recovery_time, 0.0) << "expected the vehicle back within 1 cm after the step";
   EXPECT_LT(with.tracking.recovery_time, 3.0) << "seconds from the wind step to the last excursion beyond 1 cm";
@@ -225,7 +225,7 @@ TEST(Batch, JitteryLinkIsFlownDeterministicallyAndThePredictorKeepsTracking) {
 namespace {
 
 TEST(Batch, ImuTelemetryCutsTheGustPeak) {
-  // Seed 001's wind step with the onboard IMU fed to the predictor 10 ms
+  // [mishra2017]'s wind step with the onboard IMU fed to the predictor 10 ms
   // late (helix_wind_imu.yaml) against the same flight without it:
   // the disturbance observer learns the gust from the measured acceleration
   // instead of from motion-capture innovations, so the peak and the RMSE

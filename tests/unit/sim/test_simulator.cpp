@@ -262,7 +262,7 @@ TEST(Simulator, YawTorqueStepMatchesIzzTimesYawAcceleration) {
 }
 
 TEST(Simulator, ConstrainedRigHoldsPositionExactlyWhileAttitudeResponds) {
-  // Seed 002's stand: translation fixed, rotation free. Rotor 4 (left) faster
+  // [ardrone_backstepping]'s stand: translation fixed, rotation free. Rotor 4 (left) faster
   // than rotor 2 (right) by the same amount 1 and 3 keep: a roll torque with
   // sum(spin_i w_i) = 0 (no gyroscopic coupling).
   const kestrel::VehicleParams v = idealArdrone();

@@ -1,4 +1,4 @@
-// Wind model: constant + step (seed 001: 5, 5, 5 m/s at t = 25 s) + first-order
+// Wind model: constant + step ([mishra2017]: 5, 5, 5 m/s at t = 25 s) + first-order
 // Dryden-type turbulence discretised exactly (stationary sigma, lag-one
 // autocorrelation exp(-V dt / L), stationary start, reproducible streams).
 #include <gtest/gtest.h>
@@ -66,7 +66,7 @@ TEST(Wind, ConstantIsExact) {
   EXPECT_EQ(w.turbulence(), Vector3d::Zero()) << "turbulence " << w.turbulence().transpose();
 }
 
-TEST(Wind, Seed001StepSwitchesExactlyAt25s) {
+TEST(Wind, Mishra2017StepSwitchesExactlyAt25s) {
   WindParams p;
   p.step = {5.0, 5.0, 5.0};
   p.step_time = 25.0;

@@ -1,4 +1,4 @@
-// Trajectories: the quintic's boundary conditions (seed 003 eq. 8), the
+// Trajectories: the quintic's boundary conditions ([me425_hw2] eq. 8), the
 // minimum-snap curve through waypoints (at rest at the ends, continuous to
 // the snap and beyond at the waypoints, and of least snap), the helix, circle
 // and figure-eight with their smooth start; every derivative checked against
@@ -54,7 +54,7 @@ TEST(QuinticTrajectory, MeetsPositionVelocityAccelerationAtBothEnds) {
   EXPECT_NEAR(a.yaw, 0.2, 1e-12);
   EXPECT_NEAR(b.yaw, -0.4, 1e-12);
   expectConsistentDerivatives(q, 1e-5, "quintic");
-  // Seed 003 eq. 8 for 0 -> 1 over 1 s at rest: 10 t^3 - 15 t^4 + 6 t^5.
+  // [me425_hw2] eq. 8 for 0 -> 1 over 1 s at rest: 10 t^3 - 15 t^4 + 6 t^5.
   const Eigen::VectorXd c = kestrel::QuinticTrajectory::coefficients(0, 0, 0, 1, 0, 0, 1.0);
   const double expected[6] = {0, 0, 0, 10, -15, 6};
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(c[i], expected[i], 1e-12) << "a" << i;
@@ -155,7 +155,7 @@ TEST(MinimumSnapTrajectory, BadWaypointsAreRefusedNamingTheField) {
   EXPECT_THROW(kestrel::MinimumSnapTrajectory(w, {1.0, 1.0, 1.0, 1.0}), std::invalid_argument);
 }
 
-TEST(HelixTrajectory, Seed001HelixStartsAtRestAndRunsAtItsSpeed) {
+TEST(HelixTrajectory, Mishra2017HelixStartsAtRestAndRunsAtItsSpeed) {
   kestrel::HelixParams p;  // radius 1 m, 0.5 rad/s, climb 0.1 m/s, 50 s, 2 s ramp
   const kestrel::HelixTrajectory h(p);
   const kestrel::FlatReference s = h.at(0.0);

@@ -47,7 +47,7 @@ ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, c
   const Eigen::Vector3d e = ref.position - x.position;
   Eigen::Vector3d a = demand(x, ref);
   a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
-  // Seed 001 eq. 3.4: small-angle roll and pitch for the horizontal command.
+  // [mishra2017] eq. 3.4: small-angle roll and pitch for the horizontal command.
   const double s = std::sin(ref.yaw), c = std::cos(ref.yaw);
   const double roll = std::clamp((a.x() * s - a.y() * c) / gravity_, -p_.max_tilt, p_.max_tilt);
   const double pitch = std::clamp((a.x() * c + a.y() * s) / gravity_, -p_.max_tilt, p_.max_tilt);

@@ -1,5 +1,5 @@
 // Onboard attitude estimate: the passive complementary filter on SO(3) with
-// gyro-bias estimation (seed 004, after Mahony et al.):
+// gyro-bias estimation ([multicopter_tutorial], after Mahony et al.):
 //   q_dot = 1/2 q (x) (gyro - b + k_P w_mes),  b_dot = -k_I w_mes,
 //   w_mes = v_meas x v_est (gravity direction from the accelerometer, trusted
 //           only while its norm is close to g)

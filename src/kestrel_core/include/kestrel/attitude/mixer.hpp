@@ -1,4 +1,4 @@
-// Control allocation built from the rotor geometry (seed 004's Gamma matrix
+// Control allocation built from the rotor geometry ([multicopter_tutorial]'s Gamma matrix
 // in thrust form): [T, tau_x, tau_y, tau_z] = A * [T_1 .. T_N].
 // Saturation priority, in order: roll/pitch torque, collective thrust, yaw
 // torque. What could not be allocated is reported so that integrators can
@@ -13,7 +13,7 @@
 namespace kestrel {
 
 // kPriority: the collective thrust as demanded (flight). kMinimumThrust:
-// seed 002's allocation for the constrained rig (eq. 20-23), where the
+// [ardrone_backstepping]'s allocation for the constrained rig (eq. 20-23), where the
 // collective is free: the least total thrust that produces the torques with
 // every rotor at or above its minimum.
 enum class AllocationMode { kPriority, kMinimumThrust };
@@ -34,7 +34,7 @@ class Mixer {
 
   // wrench = (collective thrust [N], tau_x, tau_y, tau_z [N m]) in body FLU.
   AllocationResult allocate(const Eigen::Vector4d& wrench) const;
-  // Seed 002 eq. 23: T_i = U1/4 + Ubar_i with U1 chosen so that the smallest
+  // [ardrone_backstepping] eq. 23: T_i = U1/4 + Ubar_i with U1 chosen so that the smallest
   // rotor runs at the minimum rotor thrust. (The seed writes
   // U1 = 4 |min Ubar_i| + T_min, which leaves the smallest rotor at T_min / 4,
   // below the motor's minimum; the minimum here is per rotor.) wrench[0] is

@@ -5,7 +5,7 @@
 // the origin then gives
 //   k_F = sum T w^2 / sum w^4,   k_M = sum P_a w^3 / sum w^6,
 // and a straight line w = s n + w_0 through the (command, speed) points: the
-// ESC's static command map (seed 002 eq. 3 is such a fit), and the motor's
+// ESC's static command map ([ardrone_backstepping] eq. 3 is such a fit), and the motor's
 // first-order lag from the speed step into the point nearest hover (area method),
 // with the aerodynamic power P_a = P_e - (P_e / V)^2 R - b w^2 from the
 // user's own motor measurements (EscPowerModelParams). The stand knows the

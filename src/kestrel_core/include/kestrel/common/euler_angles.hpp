@@ -1,5 +1,5 @@
 // Roll, pitch, yaw (ZYX: R = Rz(yaw) Ry(pitch) Rx(roll)), the angles of the
-// seeds' Euler-angle laws (seed 001 section 3, seed 002 section 5), and their
+// seeds' Euler-angle laws ([mishra2017] section 3, [ardrone_backstepping] section 5), and their
 // kinematics: body rates w = E(eta) eta_dot with
 //   E = [1, 0, -sin(pitch); 0, cos(roll), sin(roll) cos(pitch);
 //        0, -sin(roll), cos(roll) cos(pitch)],

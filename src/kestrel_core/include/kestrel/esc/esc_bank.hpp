@@ -4,7 +4,7 @@
 //              (w = sqrt(T / k_F), then the command map), as a stock ESC;
 //   speed:     the PI speed loop of EscSpeedLoop;
 //   thrust:    the thrust PI of EscThrustLoop on the thrust estimated from
-//              rotor speed and electrical power (seed 004).
+//              rotor speed and electrical power ([multicopter_tutorial]).
 // A watchdog cuts to the configured failsafe (motors stopped, or idle) when
 // the thrust setpoint is older than its timeout, and releases as soon as a
 // fresh setpoint arrives.

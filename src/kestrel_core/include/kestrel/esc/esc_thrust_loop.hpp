@@ -1,4 +1,4 @@
-// Per-rotor thrust-controlled ESC (seed 004, "Motor-Rotor control loop
+// Per-rotor thrust-controlled ESC ([multicopter_tutorial], "Motor-Rotor control loop
 // design on ESC"): an outer PI on the thrust that RotorThrustEstimator
 // computes online from rotor speed and electrical power, around the
 // two-degree-of-freedom speed loop of EscSpeedLoop. The speed setpoint is
@@ -7,7 +7,7 @@
 // so a change of inflow (an updraft) moves the speed setpoint as soon as
 // the estimator sees it, and the integral removes what the inversion leaves.
 //
-// Seed 004's inner loops (current "tuned nearly unstable", then mechanical
+// [multicopter_tutorial]'s inner loops (current "tuned nearly unstable", then mechanical
 // power) are folded into the speed loop here: the simulated motor has no
 // winding inductance (current follows the voltage within the tick), and at a
 // known inflow the rotor's speed fixes its power. The anti-windup stops the

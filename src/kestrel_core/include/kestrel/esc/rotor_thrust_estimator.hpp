@@ -1,5 +1,5 @@
 // Online thrust estimate of one rotor from its speed and electrical power,
-// as seed 004's thrust-controlled ESC computes it ("C_P is measured
+// as [multicopter_tutorial]'s thrust-controlled ESC computes it ("C_P is measured
 // electrical power ... computes C_T in real time on the electronic speed
 // controller"). The rotor's aerodynamic power follows from the electrical
 // power through the ESC's own motor constants,

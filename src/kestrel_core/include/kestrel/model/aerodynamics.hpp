@@ -1,4 +1,4 @@
-// Secondary aerodynamics of a multirotor (seed 004, "secondary aerodynamic
+// Secondary aerodynamics of a multirotor ([multicopter_tutorial], "secondary aerodynamic
 // effects"), four effects, each switched on separately and all off by
 // default (the seeds give no numbers). Air-relative velocities:
 //   v_rel      = R^T (v - v_wind)               at the centre of mass, body axes

@@ -1,5 +1,5 @@
 // Motor + ESC power stage as the simulator sees it: a per-rotor command
-// (AR.Drone "n", seed 002 eq. 3) in, rotor speed out. Three models:
+// (AR.Drone "n", [ardrone_backstepping] eq. 3) in, rotor speed out. Three models:
 //
 //  ideal              the rotor turns at steadySpeed(command) at once.
 //  first_order        the rotor lags towards steadySpeed(command) with separate
@@ -57,7 +57,7 @@ struct ElectromechanicalParams {
 
 struct MotorParams {
   MotorType type{MotorType::kFirstOrder};
-  // Static map of ideal and first_order (seed 002 eq. 3).
+  // Static map of ideal and first_order ([ardrone_backstepping] eq. 3).
   double speed_per_command{0.724};      // [rad/s per command unit]
   double speed_at_zero_command{125.9};  // [rad/s] (intercept of the linear map)
   double command_min{5.0};              // lowest command that keeps the motor turning

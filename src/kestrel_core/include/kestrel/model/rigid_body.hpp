@@ -1,6 +1,6 @@
 // Newton-Euler rigid body in the world ENU frame with body FLU axes, unit
 // quaternion attitude (body -> world) and body angular velocity, integrated
-// with fixed-step classical RK4 (seed 001 ch. 2, seed 004 SO(3) model).
+// with fixed-step classical RK4 ([mishra2017] ch. 2, [multicopter_tutorial] SO(3) model).
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>

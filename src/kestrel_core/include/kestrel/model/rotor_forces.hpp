@@ -1,7 +1,7 @@
 // Per-rotor thrusts along body +z and drag torques k_M w^2 summed into a body
-// wrench (seed 004's thrust/torque matrix Gamma for any rotor layout),
+// wrench ([multicopter_tutorial]'s thrust/torque matrix Gamma for any rotor layout),
 // including the rotors' angular momentum J_r sum(spin_i w_i) along body z
-// (gyroscopic coupling, seed 002 eq. 5-7) and the reaction torque
+// (gyroscopic coupling, [ardrone_backstepping] eq. 5-7) and the reaction torque
 // -J_r sum(spin_i w_dot_i) of spinning rotors up or down.
 #pragma once
 #include <Eigen/Core>

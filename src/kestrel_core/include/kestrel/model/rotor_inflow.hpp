@@ -1,5 +1,5 @@
 // One rotor in axial flow: blade-element thrust closed with momentum theory
-// and the power balance of seed 004 ("Control on Electronic Speed
+// and the power balance of [multicopter_tutorial] ("Control on Electronic Speed
 // Controller", mu ~ 0). Dimensional form, per rotor:
 //
 //   blade element   T = a w^2 - K w u            u = v_i + v_c, total inflow
@@ -21,7 +21,7 @@
 // an approximation, smooth and monotonic, documented as such).
 //
 // The simulator evaluates this with the vehicle's truth; the thrust-control
-// ESC inverts it with its own, identified constants (seed 004: "computes
+// ESC inverts it with its own, identified constants ([multicopter_tutorial]: "computes
 // C_T in real time on the electronic speed controller").
 #pragma once
 #include <string>

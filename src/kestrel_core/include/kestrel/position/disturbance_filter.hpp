@@ -8,7 +8,7 @@
 // and the command that cancels it acts only after the uplink delay and the
 // attitude response. Flying a helix through a crosswind the drag changes
 // with the vehicle's velocity at the helix rate, and that lag alone left
-// about 2 cm of tracking error on the AR.Drone (seed 001 benchmark).
+// about 2 cm of tracking error on the AR.Drone ([mishra2017] benchmark).
 //
 // Here: a first-order low-pass on the estimate (time_constant), its rate of
 // change low-passed again (rate_time_constant: long enough that a step in

@@ -1,13 +1,13 @@
 // Position controller: PD (optionally PID) with gravity compensation and
-// acceleration feed-forward (seed 000 sec. 4, seed 003), turned into a thrust
+// acceleration feed-forward ([schoellig2021] sec. 4, [me425_hw2]), turned into a thrust
 // vector, then into collective thrust and an attitude with the desired yaw
-// (seed 004: u1 = m |mu + g e3|). Limits keep vertical control first:
+// ([multicopter_tutorial]: u1 = m |mu + g e3|). Limits keep vertical control first:
 // horizontal acceleration is cut to respect the maximum tilt before the
 // vertical demand is touched.
 //
 // Integral action: a += Ki int(e dt), clamped per axis, and frozen on an
 // axis while the command is held at a limit in the error's direction.
-// Flatness feed-forward (seed 004, differential flatness): the body rate
+// Flatness feed-forward ([multicopter_tutorial], differential flatness): the body rate
 // and angular acceleration of the planned attitude R^p(t) (the attitude map
 // of the reference's acceleration and yaw, expanded to second order in time
 // with its jerk, snap and yaw derivatives) go to the attitude loop.
@@ -26,9 +26,9 @@
 namespace kestrel {
 
 // Which position law flies (position.law): `nonlinear`, the thrust-vector
-// law above (seeds 003, 004); `linear_hover`, seed 000's and seed 001's
+// law above ([me425_hw2], [multicopter_tutorial]); `linear_hover`, [schoellig2021]'s and [mishra2017]'s
 // hover-linearised PD (phi_c, theta_c from the commanded accelerations at
-// small angles, u1 = m (g + z_ddot_c), seed 001 eq. 3.4-3.5).
+// small angles, u1 = m (g + z_ddot_c), [mishra2017] eq. 3.4-3.5).
 enum class PositionLawType { kNonlinear, kLinearHover };
 inline constexpr EnumNames<PositionLawType, 2> kPositionLawNames{{{{PositionLawType::kNonlinear, "nonlinear"}, {PositionLawType::kLinearHover, "linear_hover"}}}};
 inline const char* toString(PositionLawType t) { return kPositionLawNames.toString(t); }
@@ -108,7 +108,7 @@ class PdPositionController : public PdPositionCore {
   ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
 };
 
-// Seed 000 / seed 001's linearised hover law: the same PD (and integral)
+// [schoellig2021] / [mishra2017]'s linearised hover law: the same PD (and integral)
 // on the position error, then roll and pitch from the horizontal command at
 // small angles and the collective from the vertical one, tilt clamped.
 class LinearHoverPositionController : public PdPositionCore {

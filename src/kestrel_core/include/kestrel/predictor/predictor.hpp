@@ -1,4 +1,4 @@
-// Latency-compensating predictor (seed 000, after the Flying Machine Arena):
+// Latency-compensating predictor ([schoellig2021], after the Flying Machine Arena):
 // fuse each delayed pose measurement at its own time stamp with an
 // alpha-beta-gamma filter whose prediction step replays the commands that
 // were issued, then integrate forward to the moment the next command will

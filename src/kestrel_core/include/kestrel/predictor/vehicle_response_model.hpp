@@ -1,5 +1,5 @@
 // What the vehicle does with a command from the position controller, as the
-// offboard side models it (seed 000: the predictor replays the issued
+// offboard side models it ([schoellig2021]: the predictor replays the issued
 // commands through it; the latency estimator matches its output against the
 // measured motion).
 //
@@ -7,7 +7,7 @@
 // response). Attitude follows with a first-order lag (the onboard attitude
 // loop), stepped as a normalised linear blend towards the target (the same
 // first-order response as slerp to O(k^2), far cheaper). The command's body
-// rate feed-forward (flatness, seed 004) is part of the command: the
+// rate feed-forward (flatness, [multicopter_tutorial]) is part of the command: the
 // attitude loop tracks a turning reference without the lag a step would see,
 // so the target is the commanded attitude advanced by (tau - tau_ff) omega_ff:
 // a first-order lag towards it follows a constant-rate turn tau_ff behind.

@@ -1,4 +1,4 @@
-// IMU error model (seed 004: Omega_IMU = Omega + b_Omega + eta,
+// IMU error model ([multicopter_tutorial]: Omega_IMU = Omega + b_Omega + eta,
 // a_IMU = R^T (dv/dt - g e3) + b_a + eta_a): per axis, additive white noise
 // plus a bias that starts at a given value and drifts as a random walk.
 //

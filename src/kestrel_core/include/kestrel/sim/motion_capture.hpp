@@ -2,7 +2,7 @@
 // releases each sample a fixed delay later, all in simulation ticks so that
 // the same run always sees the same measurements.
 //
-// Noise (seed 004: xi_meas = xi + eta): when a sample is taken, the position
+// Noise ([multicopter_tutorial]: xi_meas = xi + eta): when a sample is taken, the position
 // gets independent N(0, position_noise_sigma^2) per world axis and the
 // attitude a small random body-frame rotation, q_meas = q_true * exp(eta) with
 // eta ~ N(0, attitude_noise_sigma^2 I3) (so attitudeError(q_true, q_meas) =

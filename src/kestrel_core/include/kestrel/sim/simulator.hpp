@@ -37,7 +37,7 @@ struct SimulatorOptions {
   double initial_yaw{0.0};       // [rad]
   double initial_roll{0.0};      // [rad] (ZYX with initial_yaw, initial_pitch)
   double initial_pitch{0.0};     // [rad]
-  // Seed 002's test stand: translation locked (position stays at
+  // [ardrone_backstepping]'s test stand: translation locked (position stays at
   // initial_position, velocity zero), rotation free about the centre of
   // mass; no ground contact. The accelerometer then reads R^T (0, 0, g).
   bool constrained_rig{false};

@@ -1,4 +1,4 @@
-// World-frame wind: a constant part, an optional step (seed 001's benchmark:
+// World-frame wind: a constant part, an optional step ([mishra2017]'s benchmark:
 // 5, 5, 5 m/s switched on at t = 25 s) and optional Dryden-type turbulence.
 //
 // Turbulence model. Each world axis i carries an independent first-order

@@ -1,4 +1,4 @@
-// Closed-form path trajectories: the helix of seed 001 (its table 4.1
+// Closed-form path trajectories: the helix of [mishra2017] (its table 4.1
 // benchmark), a circle (a helix without climb) and a figure-eight
 // (x = A sin(w s), y = A/2 sin(2 w s)). A vehicle at rest cannot take a
 // path's full speed at once, so the path is followed along a warped time

@@ -1,11 +1,11 @@
 // Polynomial trajectories.
 //
-// QuinticTrajectory (seed 003 eq. 8-9): per axis the fifth-order polynomial
+// QuinticTrajectory ([me425_hw2] eq. 8-9): per axis the fifth-order polynomial
 // that meets position, velocity and acceleration at both ends, over a given
 // duration; yaw likewise. smoothGoTo() is the rest-to-rest case whose
 // duration keeps the peak speed and acceleration under given limits.
 //
-// MinimumSnapTrajectory (seed 004): through waypoints with given segment
+// MinimumSnapTrajectory ([multicopter_tutorial]): through waypoints with given segment
 // times, starting and ending at rest (velocity, acceleration, jerk zero),
 // the piecewise seventh-order polynomial per axis that minimises the
 // integral of the squared snap. Its Euler-Lagrange condition makes every
@@ -38,7 +38,7 @@ class QuinticTrajectory : public Trajectory {
   double duration() const override { return T_; }
   const char* name() const override { return "quintic"; }
 
-  // The coefficients a0..a5 of seed 003 eq. 8 for one axis.
+  // The coefficients a0..a5 of [me425_hw2] eq. 8 for one axis.
   static Eigen::VectorXd coefficients(double q0, double v0, double a0, double qf, double vf, double af, double T);
 
  private:

@@ -1,6 +1,6 @@
 // A reference trajectory for the position loop: position and its first four
 // derivatives (what differential flatness needs for thrust, attitude, body
-// rate and angular acceleration, seed 004) and yaw with two derivatives, as
+// rate and angular acceleration, [multicopter_tutorial]) and yaw with two derivatives, as
 // functions of the time since the trajectory started. Every trajectory holds
 // its end state after duration().
 #pragma once

@@ -23,7 +23,7 @@ Eigen::Vector3d EulerPidLaw::compute(const Eigen::Quaterniond& q, const Eigen::V
   const Eigen::Vector3d eta_dot = eulerRates(eta, w);
   const EulerReference d = eulerReference(ref.attitude, ref.angular_velocity, ref.angular_acceleration);
   const Eigen::Vector3d e = eulerError(d.angle, eta);
-  // Seed 002's U in torque units, per axis; applied as the Euler
+  // [ardrone_backstepping]'s U in torque units, per axis; applied as the Euler
   // acceleration J^-1 U through the exact inverse dynamics, so at small
   // angles the torque is U itself (E = I) and at large ones the angles still
   // obey the PID's error dynamics (a torque of U about body axes would not:

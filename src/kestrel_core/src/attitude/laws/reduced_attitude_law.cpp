@@ -25,7 +25,7 @@ Eigen::Vector3d ReducedAttitudeLaw::compute(const Eigen::Quaterniond& q, const E
   Eigen::Vector2d pq;
   const double tilt_error = std::atan2(b3.cross(b3_d).norm(), b3.dot(b3_d));
   if (r(2, 2) >= 0.5 && tilt_error <= M_PI / 3.0) {
-    // Seed 000: first-order shaping of R13, R23 through the kinematics.
+    // [schoellig2021]: first-order shaping of R13, R23 through the kinematics.
     const double r13_dot = (b3_d.x() - b3.x()) / p_.tilt_time_constant;
     const double r23_dot = (b3_d.y() - b3.y()) / p_.tilt_time_constant;
     Eigen::Matrix2d m;

@@ -1,8 +1,8 @@
-// Seed 002's experiment on the constrained rig: the vehicle held at its
+// [ardrone_backstepping]'s experiment on the constrained rig: the vehicle held at its
 // centre of mass (translation locked, rotation free), released from a pitch
 // disturbance, the attitude law bringing it back to level. The chain
 // configuration says how (config/scenarios/ardrone_rig.yaml: rig, 23 deg of
-// initial pitch, minimum-total-thrust allocation of seed 002 eq. 20-23, the
+// initial pitch, minimum-total-thrust allocation of [ardrone_backstepping] eq. 20-23, the
 // stock open-loop ESC map of eq. 24, the seed's gains). The settling time is
 // the time after the release from which |pitch| stays within band_fraction
 // of the initial disturbance (2 %: 0.46 deg for 23 deg).

@@ -1,9 +1,9 @@
-// PID on Euler angles (seed 002 eq. 26, gains of its table 2), torque out:
+// PID on Euler angles ([ardrone_backstepping] eq. 26, gains of its table 2), torque out:
 //   U = Kp e + Ki int(e) + Kd (eta_dot_d - eta_dot),  e = wrap(eta_d - eta)
 // Derivative on the measurement (plus the reference's own rate as a
 // feed-forward), so a setpoint step gives no derivative kick. U is applied
 // as the Euler acceleration J^-1 U through the exact inverse dynamics: the
-// torque equals U at small angles (seed 002's law) and the PID's error
+// torque equals U at small angles ([ardrone_backstepping]'s law) and the PID's error
 // dynamics hold at large ones. The integral is
 // clamped per axis and frozen on an axis while the mixer reports that axis's
 // torque as not allocated in the direction the integral pushes.
@@ -14,7 +14,7 @@
 namespace kestrel {
 
 struct EulerPidParams {
-  Eigen::Vector3d kp{0.1, 0.1, 0.09};             // [N m/rad] roll, pitch, yaw (seed 002 experimental)
+  Eigen::Vector3d kp{0.1, 0.1, 0.09};             // [N m/rad] roll, pitch, yaw ([ardrone_backstepping] experimental)
   Eigen::Vector3d ki{0.06, 0.06, 0.05};           // [N m/(rad s)]
   Eigen::Vector3d kd{0.05, 0.05, 0.05};           // [N m s/rad]
   Eigen::Vector3d integral_limit{0.5, 0.5, 0.5};  // |int e| <= [rad s]

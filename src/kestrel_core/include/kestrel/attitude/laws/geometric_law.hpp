@@ -1,10 +1,10 @@
-// Geometric tracking on SO(3) (seed 004, "attitude control"): with the group
+// Geometric tracking on SO(3) ([multicopter_tutorial], "attitude control"): with the group
 // error R~ = R*^T R and the rate error W~ = W - R~^T W* (the reference's rate
 // carried into the current body frame),
 //   tau = J (R~^T W*_dot - W^ R~^T W*) + W x J W + u2,
 //   u2  = -kP/2 vrp(R~ - R~^T) - kD W~,
 // the feed-forward of the desired body rate and angular acceleration plus
-// seed 004's proportional-derivative action; L = kP tr(I - R~) + 1/2 W~^T J W~
+// [multicopter_tutorial]'s proportional-derivative action; L = kP tr(I - R~) + 1/2 W~^T J W~
 // decreases as -kD |W~|^2 (almost-global: only the 180-degree set is not
 // attracted). kP = J wn^2 and kD = J 2 zeta wn per axis.
 #pragma once

@@ -2,7 +2,7 @@
 // rotation error, derivative on the body-rate error, plus the gyroscopic
 // term, so the closed loop is a decoupled second-order system per axis:
 //   tau = J (Kp e_R + Kd (w_d - w) + w_dot_d) + w x J w
-// with Kp = wn^2, Kd = 2 zeta wn per axis (seed 000's second-order tuning).
+// with Kp = wn^2, Kd = 2 zeta wn per axis ([schoellig2021]'s second-order tuning).
 // Written as a rate loop, the attitude error asks for a body rate limited to
 // max_rate, so large errors (up to 180 deg) are flown at a bounded rate.
 #pragma once

@@ -1,15 +1,15 @@
-// Cascaded reduced-attitude and body-rate control (seed 000, after the
+// Cascaded reduced-attitude and body-rate control ([schoellig2021], after the
 // Flying Machine Arena): the thrust direction (third column of R, R13, R23)
 // is shaped as a first-order system towards the desired one,
 //   R13_dot = (R13_d - R13) / tau_tilt,  R23_dot likewise,
 // and turned into roll and pitch rates by the rotational kinematics
 //   [p_d; q_d] = 1 / R33 [R21, -R11; R22, -R12] [R13_dot; R23_dot]
-// (seed 000's formula). Those equations only see R13, R23, so they cannot
+// ([schoellig2021]'s formula). Those equations only see R13, R23, so they cannot
 // tell upright from upside down and are singular at R33 = 0; beyond a 60
 // degree tilt error (or with R33 < 0.5) the law shapes the same thrust
 // direction along the great circle instead (rate = angle / tau_tilt about
 // b3 x b3_d), which to first order is the seed's law. Yaw: r_d = heading
-// error / tau_yaw. Then the body-rate loop of seed 000,
+// error / tau_yaw. Then the body-rate loop of [schoellig2021],
 //   tau = J (w_d - w) / tau_rate + w x J w.
 #pragma once
 #include "kestrel/common/field_table.hpp"

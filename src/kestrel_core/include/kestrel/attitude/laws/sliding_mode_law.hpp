@@ -1,4 +1,4 @@
-// First-order sliding mode on Euler angles (seed 001 section 3.2):
+// First-order sliding mode on Euler angles ([mishra2017] section 3.2):
 //   e = eta - eta_c,  s = e_dot + lambda e,
 //   eta_ddot_cmd = eta_c_ddot - lambda e_dot - K sat(s / phi)
 // so s_dot = -K sat(s / phi): s reaches zero in finite time and e then
