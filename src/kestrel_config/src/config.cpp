@@ -51,27 +51,32 @@ void readAerodynamics(const Section& root, kestrel::AeroParams& a) {
 }
 
 // A mission step's trajectory: helix | circle | figure_eight | minimum_snap | quintic.
-std::shared_ptr<const kestrel::Trajectory> readTrajectory(const Section& s) {
-  const std::string type = s.text("type");
-  const std::vector<std::string> step_keys = {"action", "type", "hold_s", "timeout_s", "wait"};
+const std::vector<std::string> kStepKeys = {"action", "type", "hold_s", "timeout_s", "wait"};
+
+// A periodic trajectory from its parameter table (a circle: a helix that does not climb).
+template <class Params, class Kind>
+std::shared_ptr<const kestrel::Trajectory> periodic(const Section& s, const kestrel::FieldTable<Params>& table,
+                                                    Params p = {}) {
+  s.read(table, p, false, kStepKeys);
   kestrel::ParamCheck chk(s.path());
-  if (type == "helix" || type == "circle") {
-    kestrel::HelixParams h;
-    auto table = kestrel::HelixParams::fields();
-    if (type == "circle") table = table.subset({"center", "radius", "angular_rate", "duration_s", "ramp_s", "start_angle_deg", "yaw_deg"});
-    s.read(table, h, false, step_keys);
-    if (type == "circle") h.climb_rate = 0.0;
-    h.validate(chk, "");
-    s.check(chk);
-    return std::make_shared<kestrel::HelixTrajectory>(h);
+  p.validate(chk, "");
+  s.check(chk);
+  return std::make_shared<Kind>(p);
+}
+
+std::shared_ptr<const kestrel::Trajectory> readTrajectory(const Section& s) {
+  using kestrel::HelixParams;
+  const std::string type = s.text("type");
+  if (type == "helix") return periodic<HelixParams, kestrel::HelixTrajectory>(s, HelixParams::fields());
+  if (type == "circle") {
+    HelixParams flat;
+    flat.climb_rate = 0.0;
+    const std::vector<std::string> keys = {"center", "radius", "angular_rate", "duration_s", "ramp_s", "start_angle_deg", "yaw_deg"};
+    return periodic<HelixParams, kestrel::HelixTrajectory>(s, HelixParams::fields().subset(keys), flat);
   }
-  if (type == "figure_eight") {
-    kestrel::FigureEightParams e;
-    s.read(kestrel::FigureEightParams::fields(), e, false, step_keys);
-    e.validate(chk, "");
-    s.check(chk);
-    return std::make_shared<kestrel::FigureEightTrajectory>(e);
-  }
+  if (type == "figure_eight")
+    return periodic<kestrel::FigureEightParams, kestrel::FigureEightTrajectory>(s, kestrel::FigureEightParams::fields());
+  kestrel::ParamCheck chk(s.path());
   const double yaw = s.number("yaw_deg", 0.0) * kDegreesToRadians;
   if (type == "minimum_snap") {
     s.onlyKeys({"action", "type", "hold_s", "timeout_s", "wait", "yaw_deg", "waypoints", "segment_times"});

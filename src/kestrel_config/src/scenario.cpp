@@ -26,25 +26,6 @@ std::string resolve(const std::string& scenario_path, const std::string& p) {
   return dirOf(dirOf(scenario_path)) + "/" + p;
 }
 
-// The ESC as the user's static thrust test identifies it on this vehicle
-// (the truth, as built): k_F, k_M, command map, motor lag.
-void calibrateEsc(const Section& sc, const std::string& controllers, kestrel::ChainConfig& c) {
-  const std::string how = sc.text("esc_calibration", "config");
-  if (how == "config") return;
-  if (how != "static_thrust_test") sc.fail("esc_calibration", "must be config or static_thrust_test (got '" + how + "')");
-  if (c.truth.motor.type != kestrel::MotorType::kElectromechanical)
-    sc.fail("esc_calibration", "static_thrust_test needs motor_type electromechanical (the test reads the electrical power)");
-  if (!c.esc_thrust_model)
-    sc.fail("esc_calibration", "needs 'esc.thrust_model' in " + controllers + " (its motor constants convert the electrical power)");
-  const kestrel::StaticThrustResult id =
-      kestrel::runStaticThrustTest(c.truth, c.esc_thrust.estimator.motor, c.rotor_feedback, {});
-  kestrel::applyStaticThrustResult(id, c.esc, c.esc_thrust);
-  kestrel::ParamCheck esc_check("esc");
-  c.esc.validate(esc_check);
-  c.esc_thrust.validate(esc_check);
-  if (!esc_check.ok()) throw ConfigError(sc.file() + ": the static thrust test gave an impossible ESC: " + esc_check.summary());
-}
-
 // A scenario section's own values: run length, the initial state, and the
 // choices it may switch (laws, allocation, ESC mode, motor model); its
 // blocks (position, latency, wind, ...) are read through their structs' tables.
@@ -167,7 +148,14 @@ Scenario loadScenario(const std::string& path) {
   const kestrel::ParamCheck truth_check = c.truth.validate();
   if (!truth_check.ok()) throw ConfigError(path + ": perturbed truth vehicle is impossible: " + truth_check.summary());
 
-  calibrateEsc(sc, controllers, c);
+  const std::string calibration = sc.text("esc_calibration", "config");
+  if (calibration == "static_thrust_test") {
+    kestrel::ParamCheck cal(sc.path());
+    kestrel::calibrateEscOnStand(c.truth, c.rotor_feedback, c.esc_thrust_model, c.esc, c.esc_thrust, cal);
+    sc.check(cal);
+  } else if (calibration != "config") {
+    sc.fail("esc_calibration", "must be config or static_thrust_test (got '" + calibration + "')");
+  }
   if (c.esc_bank.mode == kestrel::EscMode::kThrust && c.truth.motor.type != kestrel::MotorType::kElectromechanical)
     throw ConfigError(path + ": esc mode thrust needs motor_type electromechanical (its thrust estimate reads the "
                              "electrical power, which only that motor model has)");

@@ -103,4 +103,19 @@ StaticThrustResult runStaticThrustTest(const VehicleParams& truth, const EscPowe
   return r;
 }
 
+void calibrateEscOnStand(const VehicleParams& truth, const RotorFeedbackParams& feedback, bool has_thrust_model,
+                         EscSpeedParams& speed, EscThrustParams& thrust, ParamCheck& check) {
+  if (truth.motor.type != MotorType::kElectromechanical)
+    return check.fail("esc_calibration", "static_thrust_test needs motor_type electromechanical (the test reads the "
+                                         "electrical power)");
+  if (!has_thrust_model)
+    return check.fail("esc_calibration", "static_thrust_test needs esc.thrust_model in the controllers file (its motor "
+                                         "constants convert the electrical power)");
+  applyStaticThrustResult(runStaticThrustTest(truth, thrust.estimator.motor, feedback, {}), speed, thrust);
+  ParamCheck result("esc (as the static thrust test identified it)");
+  speed.validate(result);
+  thrust.validate(result);
+  check.merge(result);
+}
+
 }  // namespace kestrel

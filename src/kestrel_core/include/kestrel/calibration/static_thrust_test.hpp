@@ -49,4 +49,12 @@ void applyStaticThrustResult(const StaticThrustResult& r, EscSpeedParams& speed,
 StaticThrustResult runStaticThrustTest(const VehicleParams& truth, const EscPowerModelParams& motor,
                                        const RotorFeedbackParams& feedback, const StaticThrustTestParams& p);
 
+// The ESC as the user's static thrust test identifies it on this vehicle (the
+// truth, as built): k_F, k_M, command map and motor lag written into `speed`
+// and `thrust`. The test reads the electrical power, so it needs the
+// electromechanical motor and the thrust model's motor constants; what
+// stops it, or an impossible result, is reported in `check`.
+void calibrateEscOnStand(const VehicleParams& truth, const RotorFeedbackParams& feedback, bool has_thrust_model,
+                         EscSpeedParams& speed, EscThrustParams& thrust, ParamCheck& check);
+
 }  // namespace kestrel
