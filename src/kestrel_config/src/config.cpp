@@ -170,55 +170,37 @@ LinksConfig loadLinks(const std::string& path) {
   return c;
 }
 
-void loadLatency(const std::string& path, kestrel::ChainConfig& c) {
-  const Section lat = Section::load(path).child("latency");
-  lat.read(Chain::latencyFields(), c);
+void readLatency(const Section& lat, kestrel::ChainConfig& c, bool override_only) {
+  lat.read(Chain::latencyFields(), c, override_only);
   c.uplink_jitter_seed = c.mocap.jitter_seed + 1;  // its own stream
-  kestrel::ParamCheck chk(lat.path());
-  c.validateLatency(chk);
-  lat.check(chk);
+  lat.checkWith([&](kestrel::ParamCheck& k) { c.validateLatency(k); });
+}
+
+void loadLatency(const std::string& path, kestrel::ChainConfig& c) {
+  readLatency(Section::load(path).child("latency"), c, false);
 }
 
 kestrel::ControllerConfig loadControllers(const std::string& path, const kestrel::VehicleParams& vehicle, double dt) {
   const Section y = Section::load(path);
   kestrel::ControllerConfig c;
   c.derive(vehicle, dt);
-  const Section est = y.child("estimator");
-  est.read(kestrel::ComplementaryFilterParams::fields(), c.estimator);
-  est.validate(c.estimator);
-
+  y.child("estimator").read(kestrel::ComplementaryFilterParams::fields(), c.estimator);
   const Section att = y.child("attitude");
   c.attitude.law = att.choice<kestrel::AttitudeLawType>("law", kestrel::kAttitudeLawNames);
   readAttitudeGains(att, true, c.attitude);
-  att.validate(c.attitude);
-
-  const Section pos = y.child("position");
-  pos.read(Controllers::positionFields(), c);
-  kestrel::ParamCheck pc(pos.path());
-  Controllers::positionFields().check(c, pc);
-  pc.inRange("rate_hz", c.position_rate_hz, 1.0, 1.0 / dt);
-  pos.check(pc);
-
+  y.child("position").read(Controllers::positionFields(), c);
   const Section esc = y.child("esc");
   esc.read(Controllers::escFields(), c, false, {"thrust_model"});
-  esc.validate(c.esc);
-  esc.validate(c.esc_bank);
   if (const auto tm = esc.optionalChild("thrust_model")) {
     c.esc_thrust.estimator.rotor.thrust_coefficient = c.esc.thrust_coefficient;  // one identified k_F for every mode
     tm->read(kestrel::EscThrustParams::fields(), c.esc_thrust);
-    esc.validate(c.esc_thrust);
     c.esc_thrust_model = true;
   } else if (c.esc_bank.mode == kestrel::EscMode::kThrust) {
     throw ConfigError(path + ": missing field 'esc.thrust_model' (needed by esc.mode thrust)");
   }
-
-  const Section pred = y.child("predictor");
-  pred.read(kestrel::PredictorParams::fields(), c.predictor);
-  pred.validate(c.predictor);
-
-  const Section sup = y.child("supervisor");
-  sup.read(kestrel::SupervisorParams::fields(), c.supervisor);
-  sup.validate(c.supervisor);
+  y.child("predictor").read(kestrel::PredictorParams::fields(), c.predictor);
+  y.child("supervisor").read(kestrel::SupervisorParams::fields(), c.supervisor);
+  y.checkWith([&](kestrel::ParamCheck& k) { c.validate(k, dt); });
   return c;
 }
 

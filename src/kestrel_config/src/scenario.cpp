@@ -81,16 +81,9 @@ Scenario loadScenario(const std::string& path) {
   if (const auto g = sc.optionalChild("attitude_gains")) readAttitudeGains(*g, false, c.attitude);
   // Overrides of what the controllers and links files gave: any field of the
   // struct's table, none required.
-  if (const auto p = sc.optionalChild("position")) p->read(kestrel::PdPositionParams::fields().optional(), c.position, true);
-  if (const auto l = sc.optionalChild("latency")) {
-    const uint64_t seed = c.mocap.jitter_seed;
-    l->read(kestrel::ChainConfig::latencyFields().optional(), c, true);
-    if (c.mocap.jitter_seed != seed) c.uplink_jitter_seed = c.mocap.jitter_seed + 1;
-    kestrel::ParamCheck lc(l->path());
-    c.validateLatency(lc);
-    l->check(lc);
-  }
-  if (const auto p = sc.optionalChild("predictor")) p->read(kestrel::PredictorParams::fields().optional(), c.predictor, true);
+  if (const auto p = sc.optionalChild("position")) p->read(kestrel::PdPositionParams::fields(), c.position, true);
+  if (const auto l = sc.optionalChild("latency")) readLatency(*l, c, true);
+  if (const auto p = sc.optionalChild("predictor")) p->read(kestrel::PredictorParams::fields(), c.predictor, true);
   if (c.esc_bank.mode == kestrel::EscMode::kThrust && !c.esc_thrust_model)
     sc.fail("esc_mode", "thrust needs 'esc.thrust_model' in " + controllers);
   if (const auto a = sc.optionalChild("aerodynamics")) {

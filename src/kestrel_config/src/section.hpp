@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "kestrel/attitude/law_registry.hpp"
+#include "kestrel/chain/chain_config.hpp"
 #include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel_config/config.hpp"
@@ -84,6 +85,13 @@ class Section {
     p.validate(c, args...);
     check(c);
   }
+  // Runs a check with this section's path in front of every field.
+  template <class F>
+  void checkWith(const F& f) const {
+    kestrel::ParamCheck c(path_);
+    f(c);
+    check(c);
+  }
   void check(const kestrel::ParamCheck& c) const {
     if (!c.ok()) throw ConfigError(file_ + ": " + c.summary());
   }
@@ -147,5 +155,7 @@ void Section::read(const kestrel::FieldTable<P>& table, P& p, bool override_only
 // (all = true, the controllers file) or only those present, each key then
 // optional (a scenario's attitude_gains override). Defined in config.cpp.
 void readAttitudeGains(const Section& att, bool all, kestrel::AttitudeLawParams& a);
+// A latency block (links file, or a scenario's override) into the chain, checked.
+void readLatency(const Section& lat, kestrel::ChainConfig& c, bool override_only);
 
 }  // namespace kestrel_config

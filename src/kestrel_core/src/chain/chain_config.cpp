@@ -44,6 +44,27 @@ void ChainConfig::validateLatency(ParamCheck& check) const {
   if (telemetry_delay_s < dt) check.inRange("telemetry_delay_s", telemetry_delay_s, dt, 1.0);
 }
 
+void ControllerConfig::validate(ParamCheck& check, double dt) const {
+  auto part = [&check](const char* name, const auto& validate) {
+    ParamCheck p(name);
+    validate(p);
+    check.merge(p);
+  };
+  part("estimator", [&](ParamCheck& p) { estimator.validate(p); });
+  part("attitude", [&](ParamCheck& p) { attitude.validate(p); });
+  part("position", [&](ParamCheck& p) {
+    positionFields().check(*this, p);
+    if (position_rate_hz > 1.0 / dt) p.inRange("rate_hz", position_rate_hz, 1.0, 1.0 / dt);  // at most every tick
+  });
+  part("esc", [&](ParamCheck& p) {
+    esc.validate(p);
+    esc_bank.validate(p);
+    if (esc_thrust_model) esc_thrust.validate(p);
+  });
+  part("predictor", [&](ParamCheck& p) { predictor.validate(p); });
+  part("supervisor", [&](ParamCheck& p) { supervisor.validate(p); });
+}
+
 void ControllerConfig::derive(const VehicleParams& nominal, double dt) {
   estimator.gravity = nominal.gravity;
   predictor.dt = dt;

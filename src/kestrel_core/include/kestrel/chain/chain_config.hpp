@@ -52,6 +52,8 @@ struct ControllerConfig {
   static FieldTable<ControllerConfig> escFields();       // speed loop + bank (mode, failsafe, watchdog)
   // What the loops take from the vehicle the controllers believe in and the tick.
   void derive(const VehicleParams& nominal, double dt);
+  // Every loop's parameters, each under its section's name (estimator.k_p, esc.thrust_model.kp, ...).
+  void validate(ParamCheck& check, double dt) const;
 };
 
 struct ChainConfig : WorldConfig, LinkDelays, ControllerConfig {

@@ -158,14 +158,6 @@ class FieldTable {
         if (f.key == k) t.fields_.push_back(f);
     return t;
   }
-  // The same fields, none required (a scenario override of a loaded struct).
-  FieldTable optional() const {
-    FieldTable t = *this;
-    for (Field& f : t.fields_)
-      if (f.need == Need::kRequired) f.need = Need::kOptional;
-    return t;
-  }
-
   const std::vector<Field>& fields() const { return fields_; }
   const Field* find(const std::string& key) const {
     for (const Field& f : fields_)
