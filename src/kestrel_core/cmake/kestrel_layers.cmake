@@ -7,7 +7,7 @@
 #
 # Read by CMakeLists.txt (targets and their links) and by check_layering.cmake
 # (which runs on every build and fails it on an include that breaks the table).
-set(KESTREL_LAYERS common model sim esc attitude trajectory supervisor position predictor calibration chain)
+set(KESTREL_LAYERS common model sim esc attitude trajectory supervisor position predictor links calibration chain)
 set(KESTREL_LAYER_common_DEPENDS "")
 set(KESTREL_LAYER_model_DEPENDS common)
 set(KESTREL_LAYER_sim_DEPENDS model)
@@ -17,8 +17,11 @@ set(KESTREL_LAYER_trajectory_DEPENDS common)
 set(KESTREL_LAYER_supervisor_DEPENDS trajectory)
 set(KESTREL_LAYER_position_DEPENDS supervisor model)
 set(KESTREL_LAYER_predictor_DEPENDS common)
+# The modelled links between the loops (uplink and telemetry delays), used by
+# the in-process chain and by the nodes alike.
+set(KESTREL_LAYER_links_DEPENDS common)
 set(KESTREL_LAYER_calibration_DEPENDS esc sim)
-set(KESTREL_LAYER_chain_DEPENDS sim esc attitude position predictor)
+set(KESTREL_LAYER_chain_DEPENDS sim esc attitude position predictor links)
 set(KESTREL_LAYER_eval_DEPENDS chain calibration)
 
 # Flight code: what runs on (or for) the vehicle. These may never reach the

@@ -20,9 +20,8 @@ InProcessChain::InProcessChain(const ChainConfig& c)
       predictor_(c.predictor),
       position_(c.nominal, c.position, c.supervisor, c.sim.dt,
                 static_cast<int>(std::lround(1.0 / (c.position_rate_hz * c.sim.dt)))),
-      uplink_(static_cast<size_t>(std::lround(c.uplink_delay_s / c.sim.dt)), AttitudeSetpoint{},
-              static_cast<size_t>(std::lround(c.uplink_jitter_s / c.sim.dt)), c.uplink_jitter_seed),
-      telemetry_(static_cast<size_t>(std::lround(c.telemetry_delay_s / c.sim.dt)), ImuSample{-1.0}),
+      uplink_(c.uplink_delay_s, c.uplink_jitter_s, c.uplink_jitter_seed, c.sim.dt),
+      telemetry_(c.telemetry_delay_s, c.sim.dt),
       imu_telemetry_(c.predictor.imu_telemetry),
       attitude_(c.nominal, c.estimator, c.attitude, c.sim.dt, c.allocation),
       esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {
@@ -32,8 +31,8 @@ InProcessChain::InProcessChain(const ChainConfig& c)
 void InProcessChain::step() {
   const SensorFrame& f = world_.sense();
   if (imu_telemetry_) {
-    const ImuSample& down = telemetry_.push(ImuSample{f.t, f.imu.gyro, f.imu.specific_force});
-    if (down.stamp >= 0.0) predictor_.addImu(down);
+    telemetry_.send(f.tick, ImuSample{f.t, f.imu.gyro, f.imu.specific_force});
+    telemetry_.deliver(f.tick, [this](const ImuSample& s) { predictor_.addImu(s); });
   }
   estimate_ = predictor_.update(f.t, f.mocap);
   setpoint_ = position_.update(f.tick, estimate_);

@@ -7,8 +7,9 @@
 #include <optional>
 
 #include "kestrel/attitude/attitude_loop.hpp"
-#include "kestrel/common/delay_line.hpp"
 #include "kestrel/esc/esc_bank.hpp"
+#include "kestrel/links/telemetry_delay.hpp"
+#include "kestrel/links/uplink_delay.hpp"
 #include "kestrel/sim/motion_capture.hpp"
 #include "kestrel/position/position_loop.hpp"
 #include "kestrel/predictor/predictor_loop.hpp"
@@ -69,8 +70,8 @@ class InProcessChain {
   SimulatedWorld world_;
   PredictorLoop predictor_;
   PositionLoop position_;
-  DelayLine<AttitudeSetpoint> uplink_;
-  DelayLine<ImuSample> telemetry_;  // the onboard IMU on its way down (used when the predictor takes it)
+  UplinkDelay uplink_;
+  TelemetryDelay<ImuSample> telemetry_;  // the onboard IMU on its way down (used when the predictor takes it)
   bool imu_telemetry_;
   AttitudeLoop attitude_;
   EscBank esc_;
