@@ -22,6 +22,22 @@ lcm::LCM& LcmBus::instance(const std::string& link) {
   return ref;
 }
 
+LcmBus::Sent& LcmBus::sent(const std::string& link) {
+  auto it = sent_.find(link);
+  if (it != sent_.end()) return it->second;
+  Sent& s = sent_[link];
+  s.lcm = &instance(link);
+  s.channel = channel(link);
+  return s;
+}
+
+void LcmBus::republish(const std::string& link) {
+  auto it = sent_.find(link);
+  if (it == sent_.end() || it->second.bytes.empty()) return;
+  Sent& s = it->second;
+  s.lcm->publish(s.channel, s.bytes.data(), static_cast<unsigned>(s.bytes.size()));
+}
+
 int LcmBus::poll(int timeout_ms) {
   std::vector<pollfd> fds;
   std::vector<lcm::LCM*> lcms;

@@ -1,7 +1,9 @@
 // The LCM side of a node: one lcm::LCM per provider URL (each hot link has
 // its own multicast port), typed subscriptions by link name, and a poll that
 // first delivers every pending message and only then returns, so that a
-// node sees all inputs that have arrived before it computes.
+// node sees all inputs that have arrived before it computes. The last
+// message published on each link is kept, encoded, so it can be sent again
+// as it was (the lockstep resend).
 #pragma once
 #include <lcm/lcm-cpp.hpp>
 
@@ -9,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,8 +33,14 @@ class LcmBus {
 
   template <typename Msg>
   void publish(const std::string& link, const Msg& msg) {
-    instance(link).publish(channel(link), &msg);
+    Sent& s = sent(link);
+    const int size = msg.getEncodedSize();
+    s.bytes.resize(static_cast<size_t>(size));
+    msg.encode(s.bytes.data(), 0, size);
+    s.lcm->publish(s.channel, s.bytes.data(), static_cast<unsigned>(size));
   }
+  // Sends the last message published on the link again (nothing before the first).
+  void republish(const std::string& link);
 
   // Waits up to timeout_ms for traffic, then delivers everything pending.
   // Returns the number of messages delivered.
@@ -49,12 +58,19 @@ class LcmBus {
     void handle(const lcm::ReceiveBuffer*, const std::string&, const Msg* m) { fn(*m); }
     std::function<void(const Msg&)> fn;
   };
+  struct Sent {
+    lcm::LCM* lcm{nullptr};
+    std::string channel;
+    std::vector<uint8_t> bytes;  // the last message, encoded
+  };
   lcm::LCM& instance(const std::string& link);
+  Sent& sent(const std::string& link);
 
   kestrel_config::LinksConfig links_;
   std::string vehicle_;
   std::map<std::string, std::unique_ptr<lcm::LCM>> by_url_;
   std::vector<std::unique_ptr<HandlerBase>> handlers_;
+  std::map<std::string, Sent> sent_;  // by link
 };
 
 }  // namespace kestrel_nodes
