@@ -15,11 +15,19 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-catkin_package()
+# kestrel_node_common is exported for the unit tests (tests/unit/nodes/),
+# with what its headers include.
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES kestrel_node_common
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs visualization_msgs kestrel_core kestrel_config kestrel_lcm
+                 kestrel_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
 
-add_library(kestrel_node_common src/lcm_bus.cpp src/node_setup.cpp)
+# What the five nodes share: the LCM bus, the tick scheduler and the
+# start-up configuration.
+add_library(kestrel_node_common src/lcm_bus.cpp src/node_setup.cpp src/tick_scheduler.cpp)
 target_link_libraries(kestrel_node_common ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen)
 add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
 

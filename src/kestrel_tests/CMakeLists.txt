@@ -2,11 +2,12 @@ cmake_minimum_required(VERSION 3.10)
 project(kestrel_tests CXX)
 
 # The unit tests live in the workspace's tests/unit/<folder>/, one folder per
-# library: a core subsystem (kestrel_<folder>), eval, config or runner. Each
-# test links the library of its folder; a test that loads the shipped YAML
-# (includes kestrel_config/) also links the loader, one that measures a
-# flight (includes kestrel/eval/) the evaluation library.
-find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config kestrel_eval kestrel_runner)
+# library: a core subsystem (kestrel_<folder>), eval, config, runner, or
+# nodes (what the nodes share, kestrel_node_common; no ROS master, no LCM
+# traffic). Each test links the library of its folder; a test that loads the
+# shipped YAML (includes kestrel_config/) also links the loader, one that
+# measures a flight (includes kestrel/eval/) the evaluation library.
+find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config kestrel_eval kestrel_runner kestrel_nodes)
 catkin_package()
 
 if(NOT CATKIN_ENABLE_TESTING)
@@ -27,8 +28,10 @@ foreach(t IN LISTS KESTREL_UNIT_TESTS)
     set(libs kestrel_${folder})
   elseif(folder STREQUAL "eval" OR folder STREQUAL "config" OR folder STREQUAL "runner")
     set(libs kestrel_${folder})
+  elseif(folder STREQUAL "nodes")
+    set(libs kestrel_node_common)
   else()
-    message(FATAL_ERROR "tests/unit/${folder}/: no library of that name (folders: ${KESTREL_LAYERS} eval config runner)")
+    message(FATAL_ERROR "tests/unit/${folder}/: no library of that name (folders: ${KESTREL_LAYERS} eval config runner nodes)")
   endif()
   file(STRINGS ${t} uses_config REGEX "#include \"kestrel_config/")
   file(STRINGS ${t} uses_eval REGEX "#include \"kestrel/eval/")

@@ -1,0 +1,218 @@
+// The tick scheduler all five nodes share (kestrel_nodes/tick_scheduler.hpp),
+// without ROS or LCM: messages are put by hand in the orders LCM may deliver
+// them; what is computed, when, and what is asked to be resent.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "kestrel_nodes/tick_scheduler.hpp"
+
+using kestrel_nodes::Join;
+using kestrel_nodes::Stream;
+using kestrel_nodes::TickMessage;
+using kestrel_nodes::TickScheduler;
+using kestrel_nodes::Trigger;
+
+namespace {
+
+double timeOf(int64_t k) { return 0.001 * static_cast<double>(k); }
+
+// An ESC-like node: a trigger and a join; records (tick, trigger value,
+// join value or -1) for every computed tick.
+struct JoinNode {
+  explicit JoinNode(bool lockstep) : ticks(lockstep), trigger(ticks), join(ticks) {
+    ticks.onResend([this] { ++resends; });
+  }
+  int run() {
+    return ticks.run([this](int64_t k, double t) {
+      const TickMessage<int>* a = trigger.forTick(k);
+      const TickMessage<int>* b = join.forTick(k);
+      computed.push_back({k, a ? a->value : -1, b ? b->value : -1});
+      times.push_back(t);
+    });
+  }
+  struct Row {
+    int64_t tick;
+    int trigger, join;
+    bool operator==(const Row& o) const { return tick == o.tick && trigger == o.trigger && join == o.join; }
+  };
+  TickScheduler ticks;
+  Trigger<int> trigger;
+  Join<int> join;
+  std::vector<Row> computed;
+  std::vector<double> times;
+  int resends{0};
+};
+
+std::ostream& operator<<(std::ostream& o, const JoinNode::Row& r) {
+  return o << "(" << r.tick << ", " << r.trigger << ", " << r.join << ")";
+}
+
+}  // namespace
+
+TEST(TickSchedulerLockstep, ComputesATickOnceAllItsInputsAreThereInTickOrder) {
+  JoinNode n(true);
+  n.trigger.put(0, timeOf(0), 100);
+  EXPECT_EQ(n.run(), 0) << "the join of tick 0 is missing";
+  n.join.put(1, timeOf(1), 201);  // LCM links are separate sockets: tick 1 of one may come first
+  n.trigger.put(1, timeOf(1), 101);
+  EXPECT_EQ(n.run(), 0) << "tick 0 still waits, and tick 1 may not pass it";
+  n.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(n.run(), 2);
+  const std::vector<JoinNode::Row> want{{0, 100, 200}, {1, 101, 201}};
+  EXPECT_EQ(n.computed, want);
+  EXPECT_EQ(n.times, (std::vector<double>{timeOf(0), timeOf(1)})) << "t is the trigger's";
+  EXPECT_EQ(n.ticks.next(), 2);
+  EXPECT_EQ(n.resends, 0);
+}
+
+TEST(TickSchedulerLockstep, TheFirstTriggerMessageFixesTheFirstTick) {
+  JoinNode n(true);  // started while the chain is at tick 41
+  n.join.put(40, timeOf(40), 240);
+  n.join.put(41, timeOf(41), 241);
+  n.trigger.put(41, timeOf(41), 141);
+  EXPECT_EQ(n.run(), 1);
+  ASSERT_EQ(n.computed.size(), 1u);
+  EXPECT_EQ(n.computed[0], (JoinNode::Row{41, 141, 241}));
+  EXPECT_EQ(n.ticks.next(), 42);
+}
+
+TEST(TickSchedulerLockstep, AMessageForAComputedTickAsksOnceForTheLastOutputAgain) {
+  JoinNode n(true);
+  n.trigger.put(0, timeOf(0), 100);
+  n.join.put(0, timeOf(0), 200);
+  n.run();
+  // The simulator repeats tick 0 (our output for it was lost): both inputs again.
+  n.trigger.put(0, timeOf(0), 100);
+  n.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(n.run(), 0);
+  EXPECT_EQ(n.resends, 1) << "one resend per run, however many repeats came";
+  EXPECT_EQ(n.run(), 0);
+  EXPECT_EQ(n.resends, 1) << "the request is answered once";
+  ASSERT_EQ(n.computed.size(), 1u) << "a repeated tick is not computed twice";
+}
+
+TEST(TickSchedulerLockstep, AStreamHandsEveryMessageUpToTheLagOnceInOrderBeforeTheTick) {
+  TickScheduler ticks(true);
+  Trigger<int> mocap(ticks);
+  std::vector<std::string> events;
+  Stream<int> commands(ticks, 1, [&](const TickMessage<int>& c) { events.push_back("command " + std::to_string(c.tick)); });
+  int resends = 0;
+  ticks.onResend([&] { ++resends; });
+  auto run = [&] { return ticks.run([&](int64_t k, double) { events.push_back("tick " + std::to_string(k)); }); };
+
+  mocap.put(0, timeOf(0), 0);
+  EXPECT_EQ(run(), 1) << "tick 0 needs no command";
+  mocap.put(1, timeOf(1), 0);
+  EXPECT_EQ(run(), 0) << "tick 1 waits for the command of tick 0";
+  commands.put(0, timeOf(0), 0);
+  commands.put(1, timeOf(1), 0);  // already here, but for tick 2
+  EXPECT_EQ(run(), 1);
+  commands.put(0, timeOf(0), 0);  // a repeat: dropped, no resend
+  mocap.put(2, timeOf(2), 0);
+  EXPECT_EQ(run(), 1);
+  const std::vector<std::string> want{"tick 0", "command 0", "tick 1", "command 1", "tick 2"};
+  EXPECT_EQ(events, want);
+  EXPECT_EQ(commands.handedUntil(), 1);
+  EXPECT_EQ(resends, 0);
+}
+
+TEST(TickSchedulerLockstep, WaitsForTheNodesOwnCondition) {
+  TickScheduler ticks(true);
+  Trigger<int> in(ticks);
+  int64_t allowed = 1;
+  ticks.waitFor([&](int64_t k) { return k <= allowed; });
+  for (int64_t k = 0; k < 4; ++k) in.put(k, timeOf(k), 0);
+  std::vector<int64_t> done;
+  auto run = [&] { return ticks.run([&](int64_t k, double) { done.push_back(k); }); };
+  EXPECT_EQ(run(), 2);
+  allowed = 3;
+  EXPECT_EQ(run(), 2);
+  EXPECT_EQ(done, (std::vector<int64_t>{0, 1, 2, 3}));
+}
+
+TEST(TickSchedulerLockstep, TheClockNodeAdvancesWhenItsInputOfTheTickIsThere) {
+  TickScheduler ticks(true);
+  Join<int> command(ticks);
+  EXPECT_FALSE(ticks.ready());
+  command.put(1, timeOf(1), 11);  // not the tick the clock is at
+  EXPECT_FALSE(ticks.ready());
+  command.put(0, timeOf(0), 10);
+  ASSERT_TRUE(ticks.ready());
+  EXPECT_EQ(command.forTick(0)->value, 10);
+  ticks.advance();
+  EXPECT_EQ(ticks.next(), 1);
+  ASSERT_TRUE(ticks.ready());
+  EXPECT_EQ(command.forTick(1)->value, 11);
+  ticks.advance();
+  command.put(0, timeOf(0), 10);  // a stale duplicate
+  EXPECT_FALSE(ticks.ready());
+}
+
+TEST(TickSchedulerRealtime, EveryTriggerMessageComputesItsTickOnceWithTheNewestJoin) {
+  JoinNode n(false);
+  n.join.put(0, timeOf(0), 200);
+  n.trigger.put(0, timeOf(0), 100);
+  n.trigger.put(1, timeOf(1), 101);
+  EXPECT_EQ(n.run(), 2);
+  // The join of tick 1 comes after tick 1 was computed (it went through
+  // more nodes): it is still the newest, and the next ticks fly it.
+  n.join.put(1, timeOf(1), 201);
+  n.trigger.put(2, timeOf(2), 102);
+  n.trigger.put(1, timeOf(1), 101);  // older than the last computed: dropped
+  EXPECT_EQ(n.run(), 1);
+  const std::vector<JoinNode::Row> want{{0, 100, 200}, {1, 101, 200}, {2, 102, 201}};
+  EXPECT_EQ(n.computed, want);
+  EXPECT_EQ(n.resends, 0) << "resend is a lockstep protocol";
+}
+
+TEST(TickSchedulerRealtime, BeforeTheFirstJoinMessageTheTickSeesNone) {
+  JoinNode n(false);
+  n.trigger.put(5, timeOf(5), 105);
+  EXPECT_EQ(n.run(), 1);
+  EXPECT_EQ(n.computed[0], (JoinNode::Row{5, 105, -1}));
+}
+
+TEST(TickSchedulerRealtime, AStreamHandsEveryMessageOverAsItComesBeforeTheTicks) {
+  TickScheduler ticks(false);
+  Trigger<int> mocap(ticks);
+  std::vector<std::string> events;
+  Stream<int> commands(ticks, 1, [&](const TickMessage<int>& c) { events.push_back("command " + std::to_string(c.tick)); });
+  auto run = [&] { return ticks.run([&](int64_t k, double) { events.push_back("tick " + std::to_string(k)); }); };
+  commands.put(3, timeOf(3), 0);
+  commands.put(4, timeOf(4), 0);
+  mocap.put(4, timeOf(4), 0);
+  EXPECT_EQ(run(), 1);
+  commands.put(4, timeOf(4), 0);  // a repeat
+  EXPECT_EQ(run(), 0);
+  EXPECT_EQ(events, (std::vector<std::string>{"command 3", "command 4", "tick 4"}));
+}
+
+TEST(TickSchedulerRealtime, TheWatchdogTicksOnTheNewestJoinOnceTheTriggerIsSilentForItsTimeout) {
+  JoinNode n(false);
+  n.ticks.watchdog(n.join, 0.050);
+  n.trigger.put(0, timeOf(0), 100);
+  n.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(n.run(), 1);
+  for (int64_t k = 1; k <= 49; ++k) n.join.put(k, timeOf(k), 200 + static_cast<int>(k));
+  EXPECT_EQ(n.run(), 0) << "49 ms is within the timeout";
+  n.join.put(51, timeOf(51), 251);
+  n.join.put(52, timeOf(52), 252);
+  EXPECT_EQ(n.run(), 1) << "once per run, on the newest";
+  ASSERT_EQ(n.computed.size(), 2u);
+  EXPECT_EQ(n.computed[1], (JoinNode::Row{52, 100, 252})) << "the trigger reads as its newest";
+  EXPECT_DOUBLE_EQ(n.times[1], timeOf(52)) << "t is the watchdog input's";
+  EXPECT_EQ(n.run(), 0) << "nothing newer: nothing to compute";
+  n.trigger.put(53, timeOf(53), 153);  // setpoints are back
+  n.join.put(53, timeOf(53), 253);
+  EXPECT_EQ(n.run(), 1);
+  EXPECT_EQ(n.computed[2], (JoinNode::Row{53, 153, 253}));
+}
+
+TEST(TickSchedulerLockstep, HasNoWatchdog) {
+  JoinNode n(true);
+  n.ticks.watchdog(n.join, 0.050);
+  for (int64_t k = 0; k <= 100; ++k) n.join.put(k, timeOf(k), 0);
+  EXPECT_EQ(n.run(), 0) << "in lockstep the chain cannot advance without the trigger";
+}
