@@ -1,0 +1,101 @@
+// Every fast-loop message, LCM type <-> what the core computes with, in one
+// place: one encode and one decode per message (kestrel_lcm.lcm), so every
+// node reads and writes the same fields. tick and t travel beside the
+// content (TickMessage); decode fills the content and says whether the
+// message is accepted, naming the field it refuses (the nodes drop a refused
+// message at the door: it never reaches a loop).
+//
+// Values cross unchanged: in particular quaternions are not re-normalised
+// (the sender computed them unit; re-normalising would change the last bits
+// and break the tick-for-tick equality of the five-node and in-process
+// chains).
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "kestrel/common/loop_messages.hpp"
+#include "kestrel/model/rigid_body.hpp"
+#include "kestrel_lcm/attitude_setpoint_t.hpp"
+#include "kestrel_lcm/imu_t.hpp"
+#include "kestrel_lcm/mocap_t.hpp"
+#include "kestrel_lcm/motor_command_t.hpp"
+#include "kestrel_lcm/rotor_feedback_t.hpp"
+#include "kestrel_lcm/rotor_thrust_setpoint_t.hpp"
+#include "kestrel_lcm/state_estimate_t.hpp"
+
+namespace kestrel_nodes {
+
+// The outcome of one decode: accepted, or the field refused and why.
+struct Decoded {
+  std::string field;    // empty when accepted
+  std::string problem;  // e.g. "4 values, the vehicle has 4 rotors"
+  bool ok() const { return field.empty(); }
+  std::string what() const { return field + ": " + problem; }
+};
+
+// The contents of the messages the core has no single struct for.
+// imu_t: the onboard IMU, and the simulator's truth for the estimator's
+// `truth` source (attitude and body rate only; comparison runs).
+struct ImuMessage {
+  kestrel::ImuReading reading;
+  kestrel::RigidBodyState truth;
+};
+// mocap_t: the motion-capture sample released at this tick, if any.
+using MocapMessage = std::optional<kestrel::PoseMeasurement>;
+// rotor_feedback_t: measured rotor speeds [rad/s] and electrical power [W].
+struct RotorFeedback {
+  Eigen::VectorXd speed;
+  Eigen::VectorXd power;
+};
+// motor_command_t: per-rotor motor commands and the speed setpoints behind them.
+struct MotorCommand {
+  Eigen::VectorXd command;
+  Eigen::VectorXd speed_setpoint;  // [rad/s], telemetry
+};
+
+class LcmCodec {
+ public:
+  // rotors: how many the vehicle has (per-rotor fields are checked against it).
+  explicit LcmCodec(size_t rotors) : rotors_(rotors) {}
+  size_t rotors() const { return rotors_; }
+
+  // simulator -> attitude controller, predictor (telemetry)
+  kestrel_lcm::imu_t encode(int64_t tick, double t, const ImuMessage& m) const;
+  Decoded decode(const kestrel_lcm::imu_t& m, ImuMessage& out) const;
+
+  // simulator -> predictor; one a tick, with or without a sample
+  kestrel_lcm::mocap_t encode(int64_t tick, double t, const MocapMessage& m) const;
+  Decoded decode(const kestrel_lcm::mocap_t& m, MocapMessage& out) const;
+
+  // simulator -> ESC. A feedback of another length than the rotor count
+  // reads as zeros (as stopped rotors).
+  kestrel_lcm::rotor_feedback_t encode(int64_t tick, double t, const RotorFeedback& m) const;
+  Decoded decode(const kestrel_lcm::rotor_feedback_t& m, RotorFeedback& out) const;
+
+  // ESC -> simulator. Refused: another rotor count, a non-finite command.
+  kestrel_lcm::motor_command_t encode(int64_t tick, double t, const MotorCommand& m) const;
+  Decoded decode(const kestrel_lcm::motor_command_t& m, MotorCommand& out) const;
+
+  // attitude controller -> ESC (a thrust vector of another length is the
+  // ESC bank's to refuse: it then runs disarmed)
+  kestrel_lcm::rotor_thrust_setpoint_t encode(int64_t tick, double t, const kestrel::RotorThrustSetpoint& m) const;
+  Decoded decode(const kestrel_lcm::rotor_thrust_setpoint_t& m, kestrel::RotorThrustSetpoint& out) const;
+
+  // position controller -> attitude controller (uplink), predictor
+  kestrel_lcm::attitude_setpoint_t encode(int64_t tick, double t, const kestrel::AttitudeSetpoint& m) const;
+  Decoded decode(const kestrel_lcm::attitude_setpoint_t& m, kestrel::AttitudeSetpoint& out) const;
+
+  // predictor -> position controller
+  kestrel_lcm::state_estimate_t encode(int64_t tick, double t, const kestrel::StateEstimate& m) const;
+  Decoded decode(const kestrel_lcm::state_estimate_t& m, kestrel::StateEstimate& out) const;
+
+ private:
+  size_t rotors_;
+};
+
+}  // namespace kestrel_nodes
