@@ -5,142 +5,124 @@
 // the chain cannot advance without them) and says so on ROS (esc/status).
 // Telemetry on ROS.
 #include <ros/ros.h>
+#include <std_msgs/String.h>
 
 #include <algorithm>
 #include <cmath>
-#include <std_msgs/String.h>
 
 #include "kestrel/esc/esc_bank.hpp"
 #include "kestrel_msgs/EscTelemetry.h"
-#include "kestrel_lcm/motor_command_t.hpp"
-#include "kestrel_lcm/rotor_feedback_t.hpp"
-#include "kestrel_lcm/rotor_thrust_setpoint_t.hpp"
-#include "kestrel_nodes/convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/lcm_codec.hpp"
+#include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
-#include "kestrel_nodes/tick_queue.hpp"
+#include "kestrel_nodes/receive.hpp"
+#include "kestrel_nodes/ros_convert.hpp"
+#include "kestrel_nodes/tick_scheduler.hpp"
 
 using namespace kestrel_nodes;
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "esc");
-  ros::NodeHandle nh;
-  const NodeSetup setup = loadNodeSetup("esc");
-  const size_t n = setup.chain.nominal.rotorCount();
-  kestrel::EscBank bank(setup.chain.esc, setup.chain.esc_thrust, setup.chain.esc_bank, n, setup.dt);
-  LcmBus bus(setup.links, setup.vehicle);
-  ros::Publisher telemetry = nh.advertise<kestrel_msgs::EscTelemetry>("esc/telemetry", 10);
-  ros::Publisher status = nh.advertise<std_msgs::String>("esc/status", 1, true);
-  auto say = [&](const std::string& text, bool warn) {
+namespace {
+
+class EscNode {
+ public:
+  EscNode(ros::NodeHandle& nh, ros::NodeHandle&, const NodeSetup& s)
+      : setup_(s),
+        rotors_(s.chain.nominal.rotorCount()),
+        bank_(s.chain.esc, s.chain.esc_thrust, s.chain.esc_bank, rotors_, s.dt),
+        bus_(s.links, s.vehicle),
+        codec_(rotors_),
+        ticks_(s.lockstep()),
+        setpoints_(ticks_),
+        feedback_(ticks_),
+        telemetry_every_(static_cast<int>(0.02 / s.dt)) {  // 50 Hz
+    telemetry_pub_ = nh.advertise<kestrel_msgs::EscTelemetry>("esc/telemetry", 10);
+    status_pub_ = nh.advertise<std_msgs::String>("esc/status", 1, true);
+    say(std::string("ok, mode ") + kestrel::toString(s.chain.esc_bank.mode), false);
+    // Tick k: the thrust setpoint and the rotor feedback of tick k.
+    receive<kestrel_lcm::rotor_thrust_setpoint_t>(bus_, "rotor_thrust_setpoint", codec_, setpoints_);
+    receive<kestrel_lcm::rotor_feedback_t>(bus_, "rotor_feedback", codec_, feedback_);
+    ticks_.onResend([this] { bus_.republish("motor_command"); });
+    // Realtime: feedback keeps coming at 1 kHz; once the newest setpoint is
+    // older than the timeout, the loops run on the feedback so the failsafe acts.
+    ticks_.watchdog(feedback_, s.chain.esc_bank.watchdog_timeout_s);
+  }
+
+  void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
+
+ private:
+  // tick/t of the output: the setpoint's, or the feedback's when the
+  // watchdog runs the loops without a fresh setpoint.
+  void tick(int64_t k, double t) {
+    const TickMessage<RotorFeedback>* fb = feedback_.forTick(k);
+    if (!fb) return;  // realtime, before the first feedback
+    const TickMessage<kestrel::RotorThrustSetpoint>* sp = setpoints_.forTick(k);
+    const TickMessage<kestrel::RotorThrustSetpoint>& setpoint = sp ? *sp : none_;
+    const double age = std::max(0.0, fb->t - setpoint.t);
+    command_.command = bank_.update(setpoint.value, fb->value.speed, age, &fb->value.power);
+    command_.speed_setpoint.resize(static_cast<Eigen::Index>(rotors_));
+    for (size_t i = 0; i < rotors_; ++i) command_.speed_setpoint[static_cast<Eigen::Index>(i)] = bank_.outputs()[i].speed_setpoint;
+    bus_.publish("motor_command", codec_.encode(k, t, command_));
+    reportWatchdog(age);
+    if (telemetry_pub_.getNumSubscribers() > 0 && k % telemetry_every_ == 0) publishTelemetry(setpoint.value, *fb);
+  }
+
+  void reportWatchdog(double age) {
+    if (bank_.watchdogTripped() == tripped_) return;
+    tripped_ = bank_.watchdogTripped();
+    const kestrel::EscBankParams& p = setup_.chain.esc_bank;
+    if (tripped_)
+      say("watchdog: no thrust setpoint for " + std::to_string(static_cast<int>(std::lround(age * 1000.0))) +
+              " ms (timeout " + std::to_string(static_cast<int>(p.watchdog_timeout_s * 1000.0)) + " ms), failsafe " +
+              kestrel::toString(p.failsafe),
+          true);
+    else
+      say("setpoints back, watchdog released", false);
+  }
+
+  void publishTelemetry(const kestrel::RotorThrustSetpoint& sp, const TickMessage<RotorFeedback>& fb) {
+    kestrel_msgs::EscTelemetry m;
+    m.header.stamp = ros::Time(fb.t);
+    m.mode = kestrel::toString(setup_.chain.esc_bank.mode);
+    m.armed = sp.armed;
+    m.watchdog_tripped = bank_.watchdogTripped();
+    m.thrust_setpoint = toStd(sp.thrust);
+    m.speed_setpoint = toStd(command_.speed_setpoint);
+    m.thrust_estimate.resize(rotors_);
+    m.axial_velocity_estimate.resize(rotors_);
+    for (size_t i = 0; i < rotors_; ++i) {
+      m.thrust_estimate[i] = bank_.outputs()[i].thrust_estimate;
+      m.axial_velocity_estimate[i] = bank_.outputs()[i].axial_velocity_estimate;
+    }
+    m.speed = toStd(fb.value.speed);
+    m.power = toStd(fb.value.power);
+    m.command = toStd(command_.command);
+    telemetry_pub_.publish(m);
+  }
+
+  void say(const std::string& text, bool warn) {
     std_msgs::String m;
     m.data = text;
-    status.publish(m);
+    status_pub_.publish(m);
     if (warn) ROS_WARN("esc: %s", text.c_str());
     else ROS_INFO("esc: %s", text.c_str());
-  };
-  say(std::string("ok, mode ") + kestrel::toString(setup.chain.esc_bank.mode), false);
-  bool tripped = false;
-  int telemetry_every = static_cast<int>(0.02 / setup.dt);  // 50 Hz
-
-  TickQueue<kestrel_lcm::rotor_thrust_setpoint_t> setpoints;
-  TickQueue<kestrel_lcm::rotor_feedback_t> feedback;
-  int64_t next = 0;
-  kestrel_lcm::motor_command_t out{};
-  bool have_out = false;
-
-  bus.subscribe<kestrel_lcm::rotor_thrust_setpoint_t>("rotor_thrust_setpoint",
-                                                      [&](const auto& m) { setpoints.put(m, next); });
-  bus.subscribe<kestrel_lcm::rotor_feedback_t>("rotor_feedback", [&](const auto& m) { feedback.put(m, next); });
-
-  // tick/t of the output: the setpoint's, or the feedback's when the watchdog
-  // runs the loops without a fresh setpoint.
-  // Reused every tick (no allocation in the 1 kHz loop).
-  kestrel::RotorThrustSetpoint s;
-  Eigen::VectorXd speeds, power;
-  auto compute = [&](const kestrel_lcm::rotor_thrust_setpoint_t& sp, const kestrel_lcm::rotor_feedback_t& fb,
-                     int64_t tick, double t) {
-    const double age = std::max(0.0, fb.t - sp.t);
-    s.armed = sp.armed;
-    assign(sp.thrust, s.thrust);
-    assignOrZero(fb.speed, static_cast<Eigen::Index>(n), speeds);
-    assignOrZero(fb.power, static_cast<Eigen::Index>(n), power);
-    const Eigen::VectorXd& cmd = bank.update(s, speeds, age, &power);
-    if (bank.watchdogTripped() != tripped) {
-      tripped = bank.watchdogTripped();
-      if (tripped)
-        say("watchdog: no thrust setpoint for " + std::to_string(static_cast<int>(std::lround(age * 1000.0))) + " ms (timeout " +
-                std::to_string(static_cast<int>(setup.chain.esc_bank.watchdog_timeout_s * 1000.0)) + " ms), failsafe " +
-                kestrel::toString(setup.chain.esc_bank.failsafe),
-            true);
-      else
-        say("setpoints back, watchdog released", false);
-    }
-    out.tick = tick;
-    out.t = t;
-    out.n = static_cast<int32_t>(n);
-    out.command.assign(cmd.data(), cmd.data() + cmd.size());  // keeps its capacity
-    out.speed_setpoint.resize(n);
-    for (size_t i = 0; i < n; ++i) out.speed_setpoint[i] = bank.outputs()[i].speed_setpoint;
-    bus.publish("motor_command", out);
-    have_out = true;
-    if (telemetry.getNumSubscribers() > 0 && tick % telemetry_every == 0) {
-      kestrel_msgs::EscTelemetry t;
-      t.header.stamp = ros::Time(fb.t);
-      t.mode = kestrel::toString(setup.chain.esc_bank.mode);
-      t.armed = sp.armed;
-      t.watchdog_tripped = bank.watchdogTripped();
-      t.thrust_setpoint = sp.thrust;
-      t.speed_setpoint = out.speed_setpoint;
-      t.thrust_estimate.resize(n);
-      t.axial_velocity_estimate.resize(n);
-      for (size_t i = 0; i < n; ++i) {
-        t.thrust_estimate[i] = bank.outputs()[i].thrust_estimate;
-        t.axial_velocity_estimate[i] = bank.outputs()[i].axial_velocity_estimate;
-      }
-      t.speed = fb.speed;
-      t.power = fb.power;
-      t.command = out.command;
-      telemetry.publish(t);
-    }
-  };
-
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  while (ros::ok()) {
-    bus.poll(20);
-    if (setup.lockstep()) {
-      // Tick k needs the thrust setpoint and the rotor feedback of tick k.
-      if (next == 0 && !setpoints.empty()) next = setpoints.firstTick();
-      while (const auto* sp = setpoints.at(next)) {
-        const auto* fb = feedback.at(next);
-        if (!fb) break;
-        compute(*sp, *fb, sp->tick, sp->t);
-        ++next;
-        setpoints.dropBefore(next);
-        feedback.dropBefore(next);
-      }
-      if ((setpoints.takeResendRequest() | feedback.takeResendRequest()) && have_out) bus.publish("motor_command", out);
-    } else {
-      // Realtime: every setpoint runs the loops once, with the newest feedback.
-      while (!setpoints.empty()) {
-        const int64_t k = setpoints.firstTick();
-        const auto* fb = feedback.at(k) ? feedback.at(k) : feedback.latest();
-        if (fb) compute(*setpoints.at(k), *fb, k, setpoints.at(k)->t);
-        next = k + 1;
-        setpoints.dropBefore(next);
-      }
-      // Watchdog: feedback keeps coming at 1 kHz; if the newest setpoint is
-      // older than the timeout, run the loops on it so the failsafe acts.
-      const auto* fb = feedback.latest();
-      const auto* sp = setpoints.latest();
-      if (fb && (!sp || fb->t - sp->t > setup.chain.esc_bank.watchdog_timeout_s) && fb->tick >= next) {
-        kestrel_lcm::rotor_thrust_setpoint_t none{};
-        const kestrel_lcm::rotor_thrust_setpoint_t& last = sp ? *sp : none;
-        compute(last, *fb, fb->tick, fb->t);
-        next = fb->tick + 1;
-      }
-      feedback.dropBefore(next);
-    }
   }
-  return 0;
-}
+
+  const NodeSetup& setup_;
+  const size_t rotors_;
+  kestrel::EscBank bank_;
+  LcmBus bus_;
+  LcmCodec codec_;
+  TickScheduler ticks_;
+  Trigger<kestrel::RotorThrustSetpoint> setpoints_;
+  Join<RotorFeedback> feedback_;
+  const TickMessage<kestrel::RotorThrustSetpoint> none_{};  // no setpoint yet: disarmed
+  MotorCommand command_;
+  ros::Publisher telemetry_pub_, status_pub_;
+  int telemetry_every_;
+  bool tripped_{false};
+};
+
+}  // namespace
+
+int main(int argc, char** argv) { return nodeMain<EscNode>(argc, argv, "esc"); }
