@@ -1,208 +1,138 @@
 // Latency-compensating predictor: delayed motion-capture poses and the
-// history of issued commands in, the state predicted to the moment the next
-// command acts on the vehicle out. Draws the estimate, the delayed
-// measurement and the prediction horizon (an arrow from the newest delayed
-// measurement to the state predicted for now + uplink, with its length in
-// time and the latency estimate) on ROS.
-#include <cmath>
-
+// history of issued commands in (and, with predictor.imu_telemetry, the
+// onboard IMU through kestrel::TelemetryDelay), the state predicted to the
+// moment the next command acts on the vehicle out (kestrel::PredictorLoop).
+// Draws the estimate, the delayed measurement and the prediction horizon
+// on ROS, publishes the latency estimate; compensation can be switched off
+// in flight (predictor/set_compensation).
 #include <geometry_msgs/PoseStamped.h>
-#include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
 #include <std_msgs/Float64.h>
 #include <std_srvs/SetBool.h>
-#include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <algorithm>
 #include <atomic>
-#include <cstdio>
+#include <cmath>
+#include <optional>
 
+#include "kestrel/links/telemetry_delay.hpp"
 #include "kestrel/predictor/predictor_loop.hpp"
-#include "kestrel_lcm/attitude_setpoint_t.hpp"
-#include "kestrel_lcm/imu_t.hpp"
-#include "kestrel_lcm/mocap_t.hpp"
-#include "kestrel_lcm/state_estimate_t.hpp"
-#include "kestrel_nodes/convert.hpp"
-#include "kestrel_nodes/lcm_convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/lcm_codec.hpp"
+#include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
-#include "kestrel_nodes/tick_queue.hpp"
+#include "kestrel_nodes/receive.hpp"
+#include "kestrel_nodes/ros_convert.hpp"
+#include "kestrel_nodes/tick_scheduler.hpp"
+#include "kestrel_nodes/visualisation.hpp"
 
 using namespace kestrel_nodes;
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "predictor");
-  ros::NodeHandle nh;
-  const NodeSetup setup = loadNodeSetup("predictor");
-  kestrel::PredictorLoop loop(setup.chain.predictor);
-  LcmBus bus(setup.links, setup.vehicle);
-  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("estimate/odometry", 10);
-  ros::Publisher meas_pub = nh.advertise<geometry_msgs::PoseStamped>("mocap/pose", 10);
-  // Online total-latency estimate [s] (command issue -> its measured
-  // effect), NaN while there is none; compare with the links' configuration.
-  ros::Publisher latency_pub = nh.advertise<std_msgs::Float64>("estimate/latency", 1);
-  ros::Publisher horizon_pub = nh.advertise<visualization_msgs::MarkerArray>("estimate/horizon_markers", 2);
+namespace {
+
+class PredictorNode {
+ public:
+  PredictorNode(ros::NodeHandle& nh, ros::NodeHandle&, const NodeSetup& s)
+      : setup_(s),
+        loop_(s.chain.predictor),
+        telemetry_(s.chain.telemetry_delay_s, s.dt),
+        bus_(s.links, s.vehicle),
+        codec_(s.chain.nominal.rotorCount()),
+        ticks_(s.lockstep()),
+        mocaps_(ticks_),
+        // Tick k fuses mocap(k) after every command up to tick k-1 is known.
+        commands_(ticks_, 1, [this](const TickMessage<kestrel::AttitudeSetpoint>& c) { loop_.addCommand(c.value); }),
+        viz_every_(static_cast<int>(0.02 / s.dt)) {  // 50 Hz
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("estimate/odometry", 10);
+    meas_pub_ = nh.advertise<geometry_msgs::PoseStamped>("mocap/pose", 10);
+    // Online total-latency estimate [s] (command issue -> its measured
+    // effect), NaN while there is none; compare with the links' configuration.
+    latency_pub_ = nh.advertise<std_msgs::Float64>("estimate/latency", 1);
+    horizon_pub_ = nh.advertise<visualization_msgs::MarkerArray>("estimate/horizon_markers", 2);
+    compensation_srv_ = nh.advertiseService("predictor/set_compensation", &PredictorNode::onSetCompensation, this);
+    receive<kestrel_lcm::mocap_t>(bus_, "mocap", codec_, mocaps_);
+    receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, commands_);
+    // The onboard IMU as telemetry: the sample of tick j is fed at tick
+    // j + telemetry delay, in sim time, as the in-process chain does.
+    if (s.chain.predictor.imu_telemetry) {
+      receiveInto<kestrel_lcm::imu_t, ImuMessage>(bus_, "imu", codec_, [this](int64_t tick, double t, const ImuMessage& m) {
+        telemetry_.send(tick, kestrel::ImuSample{t, m.reading.gyro, m.reading.specific_force});
+      });
+      ticks_.waitFor([this](int64_t k) { return telemetry_.ready(k); });
+    }
+    ticks_.onResend([this] { bus_.republish("state_estimate"); });
+  }
+
+  void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
+
+ private:
+  void tick(int64_t k, double t) {
+    const int request = compensate_request_.exchange(-1);
+    if (request >= 0) loop_.setCompensate(request == 1);
+    telemetry_.deliver(k, [this](const kestrel::ImuSample& s) { loop_.addImu(s); });
+    const MocapMessage& meas = mocaps_.forTick(k)->value;
+    const kestrel::StateEstimate e = loop_.update(t, meas);
+    if (meas && (!newest_ || meas->stamp > newest_->stamp)) newest_ = meas;
+    if (loop_.lastStatus() != last_status_) {
+      if (loop_.lastStatus() == kestrel::PredictorStatus::kHorizonExceeded)
+        ROS_ERROR("predictor: %s (%.3f s > predictor.max_horizon_s)", kestrel::toString(loop_.lastStatus()), e.horizon);
+      last_status_ = loop_.lastStatus();
+    }
+    bus_.publish("state_estimate", codec_.encode(k, t, e));
+    publishRos(k, t, e, meas);
+  }
+
+  void publishRos(int64_t k, double t, const kestrel::StateEstimate& e, const MocapMessage& meas) {
+    if (k % viz_every_ == 0 && e.valid) {
+      const std::string frame = setup_.vehicle + "/base_link_est";
+      odom_pub_.publish(toOdometry(t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
+      tf_.sendTransform(toTransform(t, frame, e.position, e.attitude));
+      if (newest_ && horizon_pub_.getNumSubscribers() > 0) horizon_pub_.publish(horizonMarkers(t, *newest_, e, latency()));
+    }
+    if (k % 100 == 0) {
+      std_msgs::Float64 l;
+      l.data = latency().value_or(std::nan(""));
+      latency_pub_.publish(l);
+    }
+    if (meas && meas_pub_.getNumSubscribers() > 0)
+      meas_pub_.publish(toPoseStamped(meas->stamp, meas->position, meas->attitude));
+  }
+
+  std::optional<double> latency() const {
+    double l = 0.0;
+    if (!loop_.latencyEstimate(l)) return std::nullopt;
+    return l;
+  }
+
   // Compensation on/off in flight (supervisory, ROS): the service thread
   // records the request, the loop applies it at the start of its next tick.
-  std::atomic<int> compensate_request(-1);
-  ros::ServiceServer compensation_srv = nh.advertiseService<std_srvs::SetBool::Request, std_srvs::SetBool::Response>(
-      "predictor/set_compensation", [&](std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
-        compensate_request = req.data ? 1 : 0;
-        res.success = true;
-        res.message = req.data ? "latency compensation on from the next tick" : "latency compensation off from the next tick";
-        ROS_INFO("predictor: %s", res.message.c_str());
-        return true;
-      });
-  tf2_ros::TransformBroadcaster tf;
-  std::optional<kestrel::PoseMeasurement> newest;  // the newest delayed measurement (by time stamp)
-  const int viz_every = static_cast<int>(0.02 / setup.dt);  // 50 Hz
-
-  TickQueue<kestrel_lcm::mocap_t> mocaps;
-  TickQueue<kestrel_lcm::attitude_setpoint_t> commands;
-  int64_t next = 0;
-  int64_t commands_added_until = -1;
-  kestrel_lcm::state_estimate_t out{};
-  bool have_out = false;
-  kestrel::PredictorStatus last_status = kestrel::PredictorStatus::kNoMeasurement;
-
-  bus.subscribe<kestrel_lcm::mocap_t>("mocap", [&](const auto& m) { mocaps.put(m, next); });
-  // The onboard IMU as telemetry (predictor.imu_telemetry): the sample of
-  // tick j is fed at tick j + telemetry delay, in sim time, as the batch
-  // runner does.
-  const bool imu_telemetry = setup.chain.predictor.imu_telemetry;
-  const int64_t telemetry_ticks = std::llround(setup.chain.telemetry_delay_s / setup.dt);
-  TickQueue<kestrel_lcm::imu_t> imus;
-  int64_t imu_fed_until = -1;
-  if (imu_telemetry) bus.subscribe<kestrel_lcm::imu_t>("imu", [&](const auto& m) { imus.put(m, imu_fed_until + 1); });
-  // Feeds every telemetered sample up to tick `due`; false (lockstep) when
-  // the sample of `due` has not come yet.
-  auto feedImu = [&](int64_t due, bool must_have) {
-    if (!imu_telemetry || due < 0 || due <= imu_fed_until) return true;
-    if (must_have && !imus.at(due) && (imus.empty() || imus.firstTick() <= due)) return false;
-    while (!imus.empty() && imus.firstTick() <= due) {
-      const kestrel_lcm::imu_t& u = *imus.at(imus.firstTick());
-      loop.addImu(kestrel::ImuSample{u.t, vec3(u.gyro), vec3(u.specific_force)});
-      imu_fed_until = u.tick;
-      imus.dropBefore(u.tick + 1);
-    }
-    imu_fed_until = std::max(imu_fed_until, due);
-    imus.takeResendRequest();
+  bool onSetCompensation(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    compensate_request_ = req.data ? 1 : 0;
+    res.success = true;
+    res.message = req.data ? "latency compensation on from the next tick" : "latency compensation off from the next tick";
+    ROS_INFO("predictor: %s", res.message.c_str());
     return true;
-  };
-  bus.subscribe<kestrel_lcm::attitude_setpoint_t>("attitude_setpoint", [&](const auto& m) {
-    commands.put(m, commands_added_until + 1);
-  });
-
-  auto addCommand = [&](const kestrel_lcm::attitude_setpoint_t& c) {
-    loop.addCommand(fromLcm(c));
-    commands_added_until = c.tick;
-  };
-
-  auto compute = [&](const kestrel_lcm::mocap_t& m) {
-    const int request = compensate_request.exchange(-1);
-    if (request >= 0) loop.setCompensate(request == 1);
-    std::optional<kestrel::PoseMeasurement> meas;
-    if (m.has_measurement) meas = kestrel::PoseMeasurement{m.stamp, vec3(m.position), quat(m.attitude)};
-    const kestrel::StateEstimate e = loop.update(m.t, meas);
-    if (meas && (!newest || meas->stamp > newest->stamp)) newest = meas;
-    if (loop.lastStatus() != last_status) {
-      if (loop.lastStatus() == kestrel::PredictorStatus::kHorizonExceeded)
-        ROS_ERROR("predictor: %s (%.3f s > predictor.max_horizon_s)", kestrel::toString(loop.lastStatus()), e.horizon);
-      last_status = loop.lastStatus();
-    }
-    out = toLcm(m.tick, m.t, e);
-    bus.publish("state_estimate", out);
-    have_out = true;
-    if (m.tick % viz_every == 0 && e.valid) {
-      const std::string frame = setup.vehicle + "/base_link_est";
-      odom_pub.publish(toOdometry(m.t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
-      tf.sendTransform(toTransform(m.t, frame, e.position, e.attitude));
-      if (newest && horizon_pub.getNumSubscribers() > 0) {
-        visualization_msgs::MarkerArray a;
-        visualization_msgs::Marker arrow;
-        arrow.header.stamp = ros::Time(m.t);
-        arrow.header.frame_id = "world";
-        arrow.ns = "prediction_horizon";
-        arrow.id = 0;
-        arrow.type = visualization_msgs::Marker::ARROW;
-        arrow.action = visualization_msgs::Marker::ADD;
-        arrow.pose.orientation.w = 1.0;
-        arrow.points.resize(2);
-        arrow.points[0] = toPose(newest->position, newest->attitude).position;
-        arrow.points[1] = toPose(e.position, e.attitude).position;
-        arrow.scale.x = 0.01;  // shaft diameter
-        arrow.scale.y = 0.02;
-        arrow.scale.z = 0.02;
-        arrow.color.r = 1.0f;
-        arrow.color.g = 0.6f;
-        arrow.color.a = 1.0f;
-        visualization_msgs::Marker label = arrow;
-        label.id = 1;
-        label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-        label.points.clear();
-        label.pose.position = arrow.points[1];
-        label.pose.position.z += 0.15;
-        label.scale.z = 0.06;
-        double latency = 0.0;
-        char text[96];
-        if (loop.latencyEstimate(latency))
-          std::snprintf(text, sizeof(text), "horizon %.0f ms, latency est. %.1f ms", 1e3 * e.horizon, 1e3 * latency);
-        else
-          std::snprintf(text, sizeof(text), "horizon %.0f ms", 1e3 * e.horizon);
-        label.text = text;
-        a.markers = {arrow, label};
-        horizon_pub.publish(a);
-      }
-    }
-    if (m.tick % 100 == 0) {
-      std_msgs::Float64 l;
-      if (!loop.latencyEstimate(l.data)) l.data = std::nan("");
-      latency_pub.publish(l);
-    }
-    if (meas && meas_pub.getNumSubscribers() > 0) {
-      geometry_msgs::PoseStamped p;
-      p.header.stamp = ros::Time(meas->stamp);
-      p.header.frame_id = "world";
-      p.pose = toPose(meas->position, meas->attitude);
-      meas_pub.publish(p);
-    }
-  };
-
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  while (ros::ok()) {
-    bus.poll(20);
-    if (setup.lockstep()) {
-      // Tick k fuses mocap(k) after every command up to tick k-1 is known.
-      if (next == 0 && !mocaps.empty()) next = mocaps.firstTick();
-      while (const auto* m = mocaps.at(next)) {
-        while (!commands.empty() && commands.firstTick() <= next - 1) {
-          addCommand(*commands.at(commands.firstTick()));
-          commands.dropBefore(commands_added_until + 1);
-        }
-        if (next > 0 && commands_added_until < next - 1) break;
-        if (!feedImu(next - telemetry_ticks, true)) break;
-        compute(*m);
-        ++next;
-        mocaps.dropBefore(next);
-      }
-      commands.takeResendRequest();
-      if (mocaps.takeResendRequest() && have_out) bus.publish("state_estimate", out);
-    } else {
-      while (!commands.empty()) {
-        addCommand(*commands.at(commands.firstTick()));
-        commands.dropBefore(commands_added_until + 1);
-      }
-      while (!mocaps.empty()) {
-        const int64_t k = mocaps.firstTick();
-        feedImu(k - telemetry_ticks, false);
-        compute(*mocaps.at(k));
-        next = k + 1;
-        mocaps.dropBefore(next);
-      }
-    }
   }
-  return 0;
-}
+
+  const NodeSetup& setup_;
+  kestrel::PredictorLoop loop_;
+  kestrel::TelemetryDelay<kestrel::ImuSample> telemetry_;
+  LcmBus bus_;
+  LcmCodec codec_;
+  TickScheduler ticks_;
+  Trigger<MocapMessage> mocaps_;
+  Stream<kestrel::AttitudeSetpoint> commands_;
+  std::atomic<int> compensate_request_{-1};
+  MocapMessage newest_;  // the newest delayed measurement (by time stamp)
+  kestrel::PredictorStatus last_status_{kestrel::PredictorStatus::kNoMeasurement};
+  int viz_every_;
+  ros::Publisher odom_pub_, meas_pub_, latency_pub_, horizon_pub_;
+  ros::ServiceServer compensation_srv_;
+  tf2_ros::TransformBroadcaster tf_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) { return nodeMain<PredictorNode>(argc, argv, "predictor"); }
