@@ -13,18 +13,19 @@
 #include <fstream>
 #include <mutex>
 
-#include "kestrel/position/position_loop.hpp"
 #include "kestrel/common/so3.hpp"
-#include "kestrel_lcm/attitude_setpoint_t.hpp"
-#include "kestrel_lcm/state_estimate_t.hpp"
+#include "kestrel/position/position_loop.hpp"
 #include "kestrel_msgs/FlightStatus.h"
 #include "kestrel_msgs/GoTo.h"
-#include "kestrel_nodes/convert.hpp"
-#include "kestrel_nodes/lcm_convert.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/lcm_codec.hpp"
+#include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
+#include "kestrel_nodes/receive.hpp"
+#include "kestrel_nodes/ros_convert.hpp"
+#include "kestrel_nodes/tick_scheduler.hpp"
 #include "kestrel_nodes/trajectory_request.hpp"
-#include "kestrel_nodes/tick_queue.hpp"
+#include "kestrel_nodes/visualisation.hpp"
 
 using namespace kestrel_nodes;
 
@@ -36,7 +37,10 @@ class PositionNode {
       : setup_(s),
         loop_(s.chain.nominal, s.chain.position, s.chain.supervisor, s.dt,
               static_cast<int>(std::lround(1.0 / (s.chain.position_rate_hz * s.dt)))),
-        bus_(s.links, s.vehicle) {
+        bus_(s.links, s.vehicle),
+        codec_(s.chain.nominal.rotorCount()),
+        ticks_(s.lockstep()),
+        estimates_(ticks_) {
     loop_.setSetpointMode(s.chain.setpoint_mode);
     if (s.scenario.mission) {
       loop_.setMission(*s.scenario.mission);
@@ -55,51 +59,34 @@ class PositionNode {
     services_.push_back(nh.advertiseService("disarm", &PositionNode::onDisarm, this));
     services_.push_back(nh.advertiseService("start_trajectory", &PositionNode::onStartTrajectory, this));
     goal_sub_ = nh.subscribe("goal", 10, &PositionNode::onGoal, this);
-    bus_.subscribe<kestrel_lcm::state_estimate_t>("state_estimate",
-                                                  [this](const auto& m) { estimates_.put(m, next_); });
+    // Tick k: the state estimate of tick k.
+    receive<kestrel_lcm::state_estimate_t>(bus_, "state_estimate", codec_, estimates_);
+    ticks_.onResend([this] { bus_.republish("attitude_setpoint"); });
     status_every_ = static_cast<int>(0.1 / s.dt);  // 10 Hz
   }
 
-  bool finished() const { return finished_; }
-
-  void spinOnce() {
-    bus_.poll(20);
-    if (setup_.lockstep()) {
-      if (next_ == 0 && !estimates_.empty()) next_ = estimates_.firstTick();
-      while (const auto* e = estimates_.at(next_)) {
-        compute(*e);
-        ++next_;
-        estimates_.dropBefore(next_);
-      }
-      if (estimates_.takeResendRequest() && have_out_) bus_.publish("attitude_setpoint", out_);
-    } else {
-      while (!estimates_.empty()) {
-        const int64_t k = estimates_.firstTick();
-        compute(*estimates_.at(k));
-        next_ = k + 1;
-        estimates_.dropBefore(next_);
-      }
-    }
+  // Until the mission has ended (with ~exit_when_mission_ends) or ROS shuts down.
+  void run() {
+    runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }, [this] { return finished_; });
+    ros::WallDuration(0.3).sleep();  // let the latched status reach subscribers
   }
 
  private:
-  void compute(const kestrel_lcm::state_estimate_t& m) {
-    const kestrel::StateEstimate e = fromLcm(m);
+  void tick(int64_t k, double t) {
+    const kestrel::StateEstimate& e = estimates_.forTick(k)->value;
     kestrel::AttitudeSetpoint sp;
     kestrel::FlightState before, after;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       before = loop_.supervisor().state();
-      sp = loop_.update(m.tick, e);
+      sp = loop_.update(k, e);
       after = loop_.supervisor().state();
     }
-    out_ = toLcm(m.tick, m.t, sp);
-    bus_.publish("attitude_setpoint", out_);
-    have_out_ = true;
+    bus_.publish("attitude_setpoint", codec_.encode(k, t, sp));
     last_position_ = e.position;
-    last_t_ = m.t;
+    last_t_ = t;
     if (before != after) ROS_INFO("flight state: %s -> %s", kestrel::toString(before), kestrel::toString(after));
-    if (before != after || m.tick % status_every_ == 0) publishStatus();
+    if (before != after || k % status_every_ == 0) publishStatus();
     checkMission();
   }
 
@@ -137,31 +124,7 @@ class PositionNode {
     s.header.frame_id = "world";
     s.position = toPoint(last_position_);
     status_pub_.publish(s);
-    publishMarkers(s);
-  }
-
-  void publishMarkers(const kestrel_msgs::FlightStatus& s) {
-    visualization_msgs::MarkerArray a;
-    visualization_msgs::Marker goal;
-    goal.header = s.header;
-    goal.ns = "goal";
-    goal.id = 0;
-    goal.type = visualization_msgs::Marker::SPHERE;
-    goal.action = visualization_msgs::Marker::ADD;
-    goal.pose.position = s.goal;
-    goal.pose.orientation.w = 1.0;
-    goal.scale.x = goal.scale.y = goal.scale.z = 0.1;
-    goal.color.r = 0.2f; goal.color.g = 1.0f; goal.color.b = 0.3f; goal.color.a = 0.8f;
-    a.markers.push_back(goal);
-    visualization_msgs::Marker label = goal;
-    label.ns = "state";
-    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-    label.pose.position.z += 0.25;
-    label.scale.z = 0.12;
-    label.color.r = label.color.g = label.color.b = 1.0f;
-    label.text = s.state + (s.mission != "none" ? " | mission " + s.mission : "");
-    a.markers.push_back(label);
-    markers_pub_.publish(a);
+    markers_pub_.publish(referenceMarkers(s));
   }
 
   template <typename Flag>
@@ -230,11 +193,10 @@ class PositionNode {
   const NodeSetup& setup_;
   kestrel::PositionLoop loop_;
   LcmBus bus_;
+  LcmCodec codec_;
+  TickScheduler ticks_;
+  Trigger<kestrel::StateEstimate> estimates_;
   std::mutex mutex_;
-  TickQueue<kestrel_lcm::state_estimate_t> estimates_;
-  int64_t next_{0};
-  kestrel_lcm::attitude_setpoint_t out_{};
-  bool have_out_{false};
   ros::Publisher status_pub_, markers_pub_;
   std::vector<ros::ServiceServer> services_;
   ros::Subscriber goal_sub_;
@@ -249,15 +211,4 @@ class PositionNode {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "position_controller");
-  ros::NodeHandle nh;
-  ros::NodeHandle pnh("~");
-  const NodeSetup setup = loadNodeSetup("position_controller");
-  PositionNode node(nh, pnh, setup);
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  while (ros::ok() && !node.finished()) node.spinOnce();
-  ros::WallDuration(0.3).sleep();  // let the latched status reach subscribers
-  return 0;
-}
+int main(int argc, char** argv) { return nodeMain<PositionNode>(argc, argv, "position_controller"); }
