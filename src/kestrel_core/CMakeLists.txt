@@ -5,13 +5,7 @@ project(kestrel_core CXX)
 # workspace; the code itself depends on Eigen alone.
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+include(cmake/kestrel_cxx.cmake)
 
 # One library per subsystem folder, linked along the table in
 # cmake/kestrel_layers.cmake (which the build also enforces on every include).

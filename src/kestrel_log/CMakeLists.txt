@@ -4,13 +4,6 @@ project(kestrel_log CXX)
 find_package(catkin REQUIRED COMPONENTS kestrel_core)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES kestrel_log

@@ -5,13 +5,6 @@ find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config kestrel_eval
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)  # Debian: nlohmann-json3-dev (header-only)
 
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES kestrel_runner

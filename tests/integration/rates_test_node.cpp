@@ -36,7 +36,7 @@ TEST(Rates, FastChannelsAt1kHzWhileFlying) {
   ASSERT_TRUE(c.waitFor([&] { return c.state() == "flying"; }, 30.0)) << "demo never reached flying";
   const kestrel_nodes::NodeSetup setup = kestrel_nodes::loadNodeSetup("rates_test");
   ASSERT_FALSE(setup.lockstep()) << "rates are measured in realtime mode";
-  kestrel_nodes::LcmBus bus(setup.links, setup.vehicle);
+  kestrel_nodes::LcmBus bus(setup.links(), setup.vehicle());
   bus.subscribe<kestrel_lcm::imu_t>("imu", [](const auto& m) { stats["imu"].add(m.tick); });
   bus.subscribe<kestrel_lcm::rotor_thrust_setpoint_t>("rotor_thrust_setpoint",
                                                       [](const auto& m) { stats["rotor_thrust_setpoint"].add(m.tick); });

@@ -25,7 +25,8 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
     ROS_FATAL("%s: /kestrel/mode must be 'lockstep' or 'realtime' (got '%s')", node_name.c_str(), mode.c_str());
     std::exit(2);
   }
-  ros::param::get("/kestrel/dt", s.dt);
+  double dt = 0.001;  // the tick, when no scenario file gives it
+  ros::param::get("/kestrel/dt", dt);
   std::string scenario_file;
   ros::param::get("/kestrel/scenario_file", scenario_file);
   try {
@@ -34,17 +35,13 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
     } else {
       s.scenario = kestrel_config::defaultScenario(requiredParam("/kestrel/vehicle_file"),
                                                    requiredParam("/kestrel/controllers_file"),
-                                                   requiredParam("/kestrel/links_file"), s.dt);
+                                                   requiredParam("/kestrel/links_file"), dt);
     }
   } catch (const std::exception& e) {
     ROS_FATAL("%s: refusing to start: %s", node_name.c_str(), e.what());
     std::exit(2);
   }
-  s.chain = s.scenario.chain;
-  s.links = s.scenario.links;
-  s.dt = s.chain.sim.dt;
-  s.vehicle = s.chain.truth.name;
-  ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle.c_str(), mode.c_str(), s.dt);
+  ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle().c_str(), mode.c_str(), s.dt());
   return s;
 }
 

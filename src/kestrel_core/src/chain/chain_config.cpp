@@ -2,19 +2,6 @@
 
 namespace kestrel {
 
-FieldTable<LinkDelays> LinkDelays::fields() {
-  using P = LinkDelays;
-  return FieldTable<P>()
-      .number("uplink_delay_s", &P::uplink_delay_s, between(0.0, 1.0))
-      .number("uplink_delay_jitter_s", &P::uplink_jitter_s, between(0.0, 1.0), Need::kOptional)
-      .number("telemetry_delay_s", &P::telemetry_delay_s, between(0.0, 1.0), Need::kOptional);
-}
-
-void LinkDelays::validate(ParamCheck& check, double dt) const {
-  fields().check(*this, check);
-  check.inRange("telemetry_delay_s", telemetry_delay_s, dt, 1.0);
-}
-
 FieldTable<ControllerConfig> ControllerConfig::positionFields() {
   using C = ControllerConfig;
   return FieldTable<C>()

@@ -9,7 +9,6 @@
 
 #include <string>
 
-#include "kestrel/chain/in_process_chain.hpp"
 #include "kestrel_config/config.hpp"
 #include "kestrel_config/scenario.hpp"
 
@@ -20,11 +19,13 @@ enum class TimeMode { kRealtime, kLockstep };
 struct NodeSetup {
   TimeMode mode{TimeMode::kLockstep};
   kestrel_config::Scenario scenario;
-  kestrel::ChainConfig chain;  // = scenario.chain
-  kestrel_config::LinksConfig links;
-  std::string vehicle;  // name, prefix of every LCM channel and tf frame
-  double dt{0.001};
   bool lockstep() const { return mode == TimeMode::kLockstep; }
+  // The parts of the scenario every node reads.
+  const kestrel::ChainConfig& chain() const { return scenario.chain; }
+  const kestrel_config::LinksConfig& links() const { return scenario.links; }
+  double dt() const { return scenario.chain.sim.dt; }
+  // The vehicle's name, prefix of every LCM channel and tf frame.
+  const std::string& vehicle() const { return scenario.chain.truth.name; }
 };
 
 // Exits the process with status 2 and a clear message on any error.

@@ -16,23 +16,13 @@
 #include "kestrel/esc/esc_bank.hpp"
 #include "kestrel/esc/esc_speed_loop.hpp"
 #include "kestrel/esc/esc_thrust_loop.hpp"
+#include "kestrel/links/link_delays.hpp"
 #include "kestrel/position/position_control.hpp"
 #include "kestrel/predictor/predictor.hpp"
 #include "kestrel/sim/simulated_world.hpp"
 #include "kestrel/supervisor/flight_supervisor.hpp"
 
 namespace kestrel {
-
-// The ground <-> vehicle links besides motion capture (whose delay is the
-// sensor's, in WorldConfig::mocap).
-struct LinkDelays {
-  double uplink_delay_s{0.005};     // position controller -> attitude controller [s]
-  double uplink_jitter_s{0.0};      // extra uplink delay, uniform in [0, jitter] ticks (delay_line.hpp) [s]
-  uint64_t uplink_jitter_seed{31};
-  double telemetry_delay_s{0.010};  // onboard IMU -> predictor (predictor.imu_telemetry) [s]
-  static FieldTable<LinkDelays> fields();
-  void validate(ParamCheck& check, double dt) const;
-};
 
 struct ControllerConfig {
   ComplementaryFilterParams estimator;

@@ -8,8 +8,9 @@
 
 #include "kestrel/attitude/attitude_loop.hpp"
 #include "kestrel/chain/chain_config.hpp"
-#include "kestrel/common/delay_line.hpp"
 #include "kestrel/esc/esc_bank.hpp"
+#include "kestrel/links/telemetry_delay.hpp"
+#include "kestrel/links/uplink_delay.hpp"
 #include "kestrel/sim/motion_capture.hpp"
 #include "kestrel/position/position_loop.hpp"
 #include "kestrel/predictor/predictor_loop.hpp"
@@ -17,9 +18,6 @@
 #include "kestrel/sim/simulator.hpp"
 
 namespace kestrel {
-
-// The world part of a chain configuration (what the simulator node runs).
-inline const WorldConfig& worldConfig(const ChainConfig& c) { return c; }
 
 class InProcessChain {
  public:
@@ -41,8 +39,8 @@ class InProcessChain {
   SimulatedWorld world_;
   PredictorLoop predictor_;
   PositionLoop position_;
-  DelayLine<AttitudeSetpoint> uplink_;
-  DelayLine<ImuSample> telemetry_;  // the onboard IMU on its way down (used when the predictor takes it)
+  UplinkDelay uplink_;
+  TelemetryDelay<ImuSample> telemetry_;  // the onboard IMU on its way down (used when the predictor takes it)
   bool imu_telemetry_;
   AttitudeLoop attitude_;
   EscBank esc_;

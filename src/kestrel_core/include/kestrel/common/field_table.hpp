@@ -45,21 +45,21 @@ class FieldTable {
  public:
   enum class Kind { kNumber, kVector, kFlag, kSeed, kChoice, kCount };
   struct Field {
-    std::string key;
+    std::string key{};
     Kind kind{Kind::kNumber};
     Need need{Need::kRequired};
-    Limit limit;
+    Limit limit{};
     double scale{1.0};  // stored = file value * scale (degrees -> radians)
     Axes axes{Axes::kXyz};
-    std::function<double&(P&)> number;
-    std::function<Eigen::Vector3d&(P&)> vector;
-    std::function<bool&(P&)> flag;
-    std::function<uint64_t&(P&)> seed;
-    std::function<int&(P&)> count;
+    std::function<double&(P&)> number{};
+    std::function<Eigen::Vector3d&(P&)> vector{};
+    std::function<bool&(P&)> flag{};
+    std::function<uint64_t&(P&)> seed{};
+    std::function<int&(P&)> count{};
     // Choices (enums): parse a name into the struct, print the stored one, list them all.
-    std::function<bool(P&, const std::string&)> parse;
-    std::function<std::string(const P&)> print;
-    std::string choices;
+    std::function<bool(P&, const std::string&)> parse{};
+    std::function<std::string(const P&)> print{};
+    std::string choices{};
   };
 
   template <class M>
