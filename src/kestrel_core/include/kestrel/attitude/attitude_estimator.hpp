@@ -27,7 +27,6 @@ namespace kestrel {
 enum class AttitudeSource { kImu, kImuMocap, kTruth };
 inline constexpr EnumNames<AttitudeSource, 3> kAttitudeSourceNames{{{{AttitudeSource::kImu, "imu"}, {AttitudeSource::kImuMocap, "imu_mocap"}, {AttitudeSource::kTruth, "truth"}}}};
 inline const char* toString(AttitudeSource s) { return kAttitudeSourceNames.toString(s); }
-inline bool parseAttitudeSource(const std::string& s, AttitudeSource& out) { return kAttitudeSourceNames.parse(s, out); }
 
 struct ComplementaryFilterParams {
   AttitudeSource source{AttitudeSource::kImuMocap};

@@ -19,7 +19,6 @@ namespace kestrel {
 enum class AllocationMode { kPriority, kMinimumThrust };
 inline constexpr EnumNames<AllocationMode, 2> kAllocationModeNames{{{{AllocationMode::kPriority, "priority"}, {AllocationMode::kMinimumThrust, "minimum_thrust"}}}};
 inline const char* toString(AllocationMode m) { return kAllocationModeNames.toString(m); }
-inline bool parseAllocationMode(const std::string& s, AllocationMode& m) { return kAllocationModeNames.parse(s, m); }
 
 struct AllocationResult {
   Eigen::VectorXd rotor_thrusts;                              // [N], within limits

@@ -17,7 +17,6 @@ namespace kestrel {
 enum class AttitudeSetpointMode { kAttitudeThrust, kThrustVectorYaw };
 inline constexpr EnumNames<AttitudeSetpointMode, 2> kAttitudeSetpointModeNames{{{{AttitudeSetpointMode::kAttitudeThrust, "attitude_thrust"}, {AttitudeSetpointMode::kThrustVectorYaw, "thrust_vector_yaw"}}}};
 inline const char* toString(AttitudeSetpointMode m) { return kAttitudeSetpointModeNames.toString(m); }
-inline bool parseAttitudeSetpointMode(const std::string& s, AttitudeSetpointMode& m) { return kAttitudeSetpointModeNames.parse(s, m); }
 
 // Position controller -> attitude controller (over the uplink).
 struct AttitudeSetpoint {

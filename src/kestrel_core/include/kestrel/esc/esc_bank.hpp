@@ -27,7 +27,6 @@ inline constexpr EnumNames<EscFailsafe, 2> kEscFailsafeNames{{{{EscFailsafe::kSt
 inline const char* toString(EscMode m) { return kEscModeNames.toString(m); }
 inline const char* toString(EscFailsafe f) { return kEscFailsafeNames.toString(f); }
 inline bool parseEscMode(const std::string& s, EscMode& m) { return kEscModeNames.parse(s, m); }
-inline bool parseEscFailsafe(const std::string& s, EscFailsafe& f) { return kEscFailsafeNames.parse(s, f); }
 
 struct EscBankParams {
   EscMode mode{EscMode::kSpeed};

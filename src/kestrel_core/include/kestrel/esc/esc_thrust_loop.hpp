@@ -35,7 +35,6 @@ class EscThrustLoop {
   // measured_power: electrical power of the step that just ended [W].
   EscOutput update(double thrust_setpoint, double measured_speed, double measured_power, bool armed, double dt);
   void reset();
-  double axialVelocityEstimate() const { return last_.axial_velocity; }
 
  private:
   EscThrustParams p_;

@@ -32,7 +32,6 @@ namespace kestrel {
 enum class PositionLawType { kNonlinear, kLinearHover };
 inline constexpr EnumNames<PositionLawType, 2> kPositionLawNames{{{{PositionLawType::kNonlinear, "nonlinear"}, {PositionLawType::kLinearHover, "linear_hover"}}}};
 inline const char* toString(PositionLawType t) { return kPositionLawNames.toString(t); }
-inline bool parsePositionLaw(const std::string& s, PositionLawType& t) { return kPositionLawNames.parse(s, t); }
 
 struct PdPositionParams {
   PositionLawType law{PositionLawType::kNonlinear};

@@ -29,7 +29,6 @@ class PositionLoop {
   FlightSupervisor& supervisor() { return supervisor_; }
   const FlightSupervisor& supervisor() const { return supervisor_; }
   const MissionSequencer* mission() const { return mission_ ? &*mission_ : nullptr; }
-  const ThrustCommand& lastCommand() const { return last_cmd_; }
   // The time the supervisor's current reference is for (see update()).
   double referenceTime() const { return reference_time_; }
 

@@ -57,7 +57,6 @@ class LatencyEstimator {
   // Total latency [s]; false while there is no estimate (too little
   // excitation or too few measurements).
   bool estimate(double& delay_s) const;
-  int measurementsUsed() const { return used_; }
 
  private:
   Eigen::Vector2d modelledVelocityAt(double t) const;

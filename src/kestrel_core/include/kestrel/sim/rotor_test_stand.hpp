@@ -27,7 +27,6 @@ class RotorTestStand {
   double speed() const { return speed_; }             // [rad/s]
   double electricalPower() const { return power_; }   // [W] (lossless shaft power for non-electrical motors)
   double thrust() const { return flow(speed_).thrust; }  // load cell [N]
-  double shaftPower() const { return flow(speed_).power; }  // aerodynamic [W]
   const MotorModel& motor() const { return motor_; }
 
  private:

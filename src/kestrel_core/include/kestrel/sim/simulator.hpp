@@ -75,7 +75,6 @@ class Simulator {
   const AeroOutput& aerodynamics() const { return aero_; }
   const BodyWrench& wrench() const { return wrench_; }
   const Eigen::Vector3d& wind() const { return wind_; }
-  const MotorModel& motorModel() const { return motor_; }
 
  private:
   // Total wrench at state s with the current rotor speeds and wind; fills `aero`.

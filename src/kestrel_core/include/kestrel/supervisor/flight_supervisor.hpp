@@ -63,7 +63,6 @@ class FlightSupervisor {
   // position and heading; a trajectory in progress ends.
   CommandResult hold();
   bool followingTrajectory() const { return trajectory_ != nullptr; }
-  const char* trajectoryName() const { return trajectory_ ? trajectory_->name() : ""; }
   // The trajectory in progress sampled at any time t (the supervisor's
   // clock): false when none is being followed. Tracking metrics compare the
   // vehicle with it at the vehicle's own time, whatever time the position

@@ -65,7 +65,6 @@ class MinimumSnapTrajectory : public Trajectory {
   FlatReference at(double t) const override;
   double duration() const override { return knots_.back(); }
   const char* name() const override { return "minimum_snap"; }
-  size_t segments() const { return segment_times_.size(); }
   // Integral of |snap|^2 over the whole trajectory (exact, from the coefficients).
   double snapCost() const;
 

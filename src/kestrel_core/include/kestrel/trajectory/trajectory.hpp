@@ -27,16 +27,4 @@ class Trajectory {
   virtual const char* name() const = 0;
 };
 
-// A fixed point (and heading).
-class HoldTrajectory : public Trajectory {
- public:
-  HoldTrajectory(const Eigen::Vector3d& p, double yaw) { r_.position = p; r_.yaw = yaw; }
-  FlatReference at(double) const override { return r_; }
-  double duration() const override { return 0.0; }
-  const char* name() const override { return "hold"; }
-
- private:
-  FlatReference r_;
-};
-
 }  // namespace kestrel
