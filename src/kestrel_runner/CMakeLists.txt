@@ -19,18 +19,9 @@ set_target_properties(kestrel_runner PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(kestrel_batch src/batch_main.cpp)
 target_link_libraries(kestrel_batch kestrel_runner nlohmann_json::nlohmann_json)
 
-add_executable(kestrel_rig_bench src/rig_bench_main.cpp)
-target_link_libraries(kestrel_rig_bench kestrel_runner nlohmann_json::nlohmann_json)
-target_compile_definitions(kestrel_rig_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
-
-add_executable(kestrel_helix_bench src/helix_bench_main.cpp)
-target_link_libraries(kestrel_helix_bench kestrel_runner nlohmann_json::nlohmann_json)
-target_compile_definitions(kestrel_helix_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
-
-add_executable(kestrel_predictor_bench src/predictor_bench_main.cpp)
-target_link_libraries(kestrel_predictor_bench kestrel_runner nlohmann_json::nlohmann_json)
-target_compile_definitions(kestrel_predictor_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
-
-add_executable(kestrel_esc_bench src/esc_bench_main.cpp)
-target_link_libraries(kestrel_esc_bench kestrel_runner nlohmann_json::nlohmann_json)
-target_compile_definitions(kestrel_esc_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+# The bench programs scripts/bench runs; they read the shipped config/.
+foreach(bench rig helix predictor esc)
+  add_executable(kestrel_${bench}_bench src/${bench}_bench_main.cpp)
+  target_link_libraries(kestrel_${bench}_bench kestrel_runner nlohmann_json::nlohmann_json)
+  target_compile_definitions(kestrel_${bench}_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+endforeach()
