@@ -10,7 +10,7 @@ namespace kestrel_config {
 namespace {
 
 using kestrel::between;
-using kestrel::kDegreesToRadians;
+using kestrel::kDegrees;
 using Chain = kestrel::ChainConfig;
 using Controllers = kestrel::ControllerConfig;
 
@@ -77,7 +77,7 @@ std::shared_ptr<const kestrel::Trajectory> readTrajectory(const Section& s) {
   if (type == "figure_eight")
     return periodic<kestrel::FigureEightParams, kestrel::FigureEightTrajectory>(s, kestrel::FigureEightParams::fields());
   kestrel::ParamCheck chk(s.path());
-  const double yaw = s.number("yaw_deg", 0.0) * kDegreesToRadians;
+  const double yaw = kDegrees.toStored(s.number("yaw_deg", 0.0));
   if (type == "minimum_snap") {
     s.onlyKeys({"action", "type", "hold_s", "timeout_s", "wait", "yaw_deg", "waypoints", "segment_times"});
     std::vector<kestrel::Waypoint> points;
@@ -216,7 +216,7 @@ kestrel::MissionParams loadMission(const std::string& path) {
     if (s.action == Action::kTakeoff) s.height = step.number("height", 0.0);
     if (s.action == Action::kGoTo) {
       s.position = step.vec3("position");
-      s.yaw = step.number("yaw_deg", 0.0) * kDegreesToRadians;
+      s.yaw = kDegrees.toStored(step.number("yaw_deg", 0.0));
     }
     if (s.action == Action::kTrajectory) s.trajectory = readTrajectory(step);
     s.hold_s = step.number("hold_s", s.action == Action::kLand ? 0.0 : 1.0);

@@ -6,7 +6,6 @@
 namespace kestrel_config {
 namespace {
 
-using kestrel::kDegreesToRadians;
 
 std::string dirOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');

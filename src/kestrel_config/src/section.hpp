@@ -132,8 +132,12 @@ void Section::read(const kestrel::FieldTable<P>& table, P& p, bool override_only
       continue;
     }
     switch (f.kind) {
-      case Kind::kNumber: f.number(p) = number(f.key) * f.scale; break;
-      case Kind::kVector: f.vector(p) = vec3(f.key) * f.scale; break;
+      case Kind::kNumber: f.number(p) = f.unit.toStored(number(f.key)); break;
+      case Kind::kVector: {
+        const Eigen::Vector3d v = vec3(f.key);
+        f.vector(p) = {f.unit.toStored(v.x()), f.unit.toStored(v.y()), f.unit.toStored(v.z())};
+        break;
+      }
       case Kind::kFlag: f.flag(p) = flag(f.key); break;
       case Kind::kSeed: f.seed(p) = seed(f.key, f.seed(p)); break;
       case Kind::kCount: {

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
         const double mocap = 1e-3 * (total / 2), uplink = 1e-3 * (total - total / 2);
         s.chain.mocap.delay_s = mocap;
         s.chain.uplink_delay_s = uplink;
-        s.chain.predictor.uplink_delay_s = uplink;
+        s.chain.derive();  // the predictor acts for the new mean uplink delay
         s.chain.predictor.compensate = compensate;
         const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
         const bool diverged = r.mission != "completed" || !(r.tracking.duration > 0.0) || r.tracking.max_axis.maxCoeff() > 1.0;

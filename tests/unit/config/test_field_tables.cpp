@@ -98,7 +98,7 @@ TEST(FieldTable, ChecksLimitsInTheFilesUnitPerAxis) {
   };
   const kestrel::FieldTable<P> t = kestrel::FieldTable<P>()
                                        .number("tilt_deg", &P::tilt, kestrel::between(0.0, 45.0), kestrel::Need::kRequired,
-                                               kestrel::kDegreesToRadians)
+                                               kestrel::kDegrees)
                                        .vector("gains", &P::gains, kestrel::positive());
   P p;
   kestrel::ParamCheck ok("block");

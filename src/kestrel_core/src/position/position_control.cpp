@@ -71,7 +71,7 @@ FieldTable<PdPositionParams> PdPositionParams::fields() {
       .number("max_horizontal_accel", &P::max_horizontal_accel, positive())
       .number("max_up_accel", &P::max_up_accel, positive())
       .number("max_down_accel", &P::max_down_accel, positive())
-      .number("max_tilt_deg", &P::max_tilt, between(3.0, 80.0), Need::kRequired, kDegreesToRadians)
+      .number("max_tilt_deg", &P::max_tilt, between(3.0, 80.0), Need::kRequired, kDegrees)
       .vector("integral_gain", &P::integral_gain, between(0.0, 100.0), Need::kOptional)
       .vector("integral_limit", &P::integral_limit, between(0.0, 100.0), Need::kOptional)
       .flag("flatness_feed_forward", &P::flatness_feed_forward)

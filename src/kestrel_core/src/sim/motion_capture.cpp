@@ -15,7 +15,7 @@ FieldTable<MotionCaptureParams> MotionCaptureParams::fields() {
       .number("delay_s", &P::delay_s, between(0.0, 1.0))
       .number("delay_jitter_s", &P::delay_jitter_s, between(0.0, 1.0), Need::kOptional)
       .number("position_noise_sigma", &P::position_noise_sigma, between(0.0, 0.1), Need::kOptional)
-      .number("attitude_noise_sigma_deg", &P::attitude_noise_sigma, between(0.0, 11.4), Need::kOptional, kDegreesToRadians)
+      .number("attitude_noise_sigma_deg", &P::attitude_noise_sigma, between(0.0, 11.4), Need::kOptional, kDegrees)
       .seed("seed", &P::seed)
       .seed("jitter_seed", &P::jitter_seed);
 }

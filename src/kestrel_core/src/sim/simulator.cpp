@@ -12,9 +12,9 @@ FieldTable<SimulatorOptions> SimulatorOptions::fields() {
   using P = SimulatorOptions;
   return FieldTable<P>()
       .vector("initial_position", &P::initial_position, finiteOnly(), Need::kOptional)
-      .number("initial_yaw_deg", &P::initial_yaw, finiteOnly(), Need::kOptional, kDegreesToRadians)
-      .number("initial_roll_deg", &P::initial_roll, between(-180.0, 180.0), Need::kOptional, kDegreesToRadians)
-      .number("initial_pitch_deg", &P::initial_pitch, between(-90.0, 90.0), Need::kOptional, kDegreesToRadians)
+      .number("initial_yaw_deg", &P::initial_yaw, finiteOnly(), Need::kOptional, kDegrees)
+      .number("initial_roll_deg", &P::initial_roll, between(-180.0, 180.0), Need::kOptional, kDegrees)
+      .number("initial_pitch_deg", &P::initial_pitch, between(-90.0, 90.0), Need::kOptional, kDegrees)
       .flag("constrained_rig", &P::constrained_rig)
       .number("dt", &P::dt, between(1e-5, 0.02), Need::kDerived)
       .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);

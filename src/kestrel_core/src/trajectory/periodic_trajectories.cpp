@@ -56,8 +56,8 @@ FieldTable<HelixParams> HelixParams::fields() {
       .number("climb_rate", &P::climb_rate, between(-5.0, 5.0), Need::kOptional)
       .number("duration_s", &P::duration, between(0.1, 3600.0), Need::kOptional)
       .number("ramp_s", &P::ramp_time, nonNegative(), Need::kOptional)
-      .number("start_angle_deg", &P::start_angle, finiteOnly(), Need::kOptional, kDegreesToRadians)
-      .number("yaw_deg", &P::yaw, finiteOnly(), Need::kOptional, kDegreesToRadians);
+      .number("start_angle_deg", &P::start_angle, finiteOnly(), Need::kOptional, kDegrees)
+      .number("yaw_deg", &P::yaw, finiteOnly(), Need::kOptional, kDegrees);
 }
 
 void HelixParams::validate(ParamCheck& check, const std::string& f) const {
@@ -83,7 +83,7 @@ FieldTable<FigureEightParams> FigureEightParams::fields() {
       .number("angular_rate", &P::angular_rate, between(-10.0, 10.0), Need::kOptional)
       .number("duration_s", &P::duration, between(0.1, 3600.0), Need::kOptional)
       .number("ramp_s", &P::ramp_time, nonNegative(), Need::kOptional)
-      .number("yaw_deg", &P::yaw, finiteOnly(), Need::kOptional, kDegreesToRadians);
+      .number("yaw_deg", &P::yaw, finiteOnly(), Need::kOptional, kDegrees);
 }
 
 void FigureEightParams::validate(ParamCheck& check, const std::string& f) const {

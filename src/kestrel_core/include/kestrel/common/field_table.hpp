@@ -35,7 +35,17 @@ inline Limit between(double lo, double hi) { return {Limit::Kind::kRange, lo, hi
 // only checked.
 enum class Need { kRequired, kOptional, kDerived };
 
-constexpr double kDegreesToRadians = 3.14159265358979323846 / 180.0;
+// The unit a file writes a value in: stored = value * mul / div, in that
+// order (degrees: v * pi / 180, the rounding the loaders have always had, so
+// a loaded value is the same double as before the tables).
+struct Unit {
+  double mul{1.0};
+  double div{1.0};
+  double toStored(double v) const { return v * mul / div; }
+  double toFile(double s) const { return s * div / mul; }
+};
+inline constexpr Unit kSi{};
+inline constexpr Unit kDegrees{3.14159265358979323846, 180.0};
 
 // How a vector field's components are named in errors: key.x / key.roll ...
 enum class Axes { kXyz, kRollPitchYaw };
@@ -49,7 +59,7 @@ class FieldTable {
     Kind kind{Kind::kNumber};
     Need need{Need::kRequired};
     Limit limit{};
-    double scale{1.0};  // stored = file value * scale (degrees -> radians)
+    Unit unit{};  // the file's unit (degrees -> radians)
     Axes axes{Axes::kXyz};
     std::function<double&(P&)> number{};
     std::function<Eigen::Vector3d&(P&)> vector{};
@@ -67,12 +77,12 @@ class FieldTable {
     return [m](P& p) -> M& { return p.*m; };
   }
 
-  FieldTable& number(const std::string& key, double P::*m, Limit limit, Need need = Need::kRequired, double scale = 1.0) {
-    return number(key, member(m), limit, need, scale);
+  FieldTable& number(const std::string& key, double P::*m, Limit limit, Need need = Need::kRequired, Unit unit = kSi) {
+    return number(key, member(m), limit, need, unit);
   }
   FieldTable& number(const std::string& key, std::function<double&(P&)> get, Limit limit, Need need = Need::kRequired,
-                     double scale = 1.0) {
-    Field f{key, Kind::kNumber, need, limit, scale};
+                     Unit unit = kSi) {
+    Field f{key, Kind::kNumber, need, limit, unit};
     f.number = std::move(get);
     fields_.push_back(std::move(f));
     return *this;
@@ -136,7 +146,7 @@ class FieldTable {
   template <class S>
   FieldTable& nest(const std::string& prefix, std::function<S&(P&)> part, const FieldTable<S>& sub) {
     for (const auto& s : sub.fields()) {
-      Field f{prefix + s.key, static_cast<Kind>(static_cast<int>(s.kind)), s.need, s.limit, s.scale, s.axes};
+      Field f{prefix + s.key, static_cast<Kind>(static_cast<int>(s.kind)), s.need, s.limit, s.unit, s.axes};
       if (s.number) f.number = [part, g = s.number](P& p) -> double& { return g(part(p)); };
       if (s.vector) f.vector = [part, g = s.vector](P& p) -> Eigen::Vector3d& { return g(part(p)); };
       if (s.flag) f.flag = [part, g = s.flag](P& p) -> bool& { return g(part(p)); };
@@ -177,11 +187,11 @@ class FieldTable {
     static const char* kXyz[3] = {"x", "y", "z"};
     static const char* kRpy[3] = {"roll", "pitch", "yaw"};
     for (const Field& f : fields_) {
-      if (f.kind == Kind::kNumber) f.limit.check(c, f.key, f.number(q) / f.scale);
+      if (f.kind == Kind::kNumber) f.limit.check(c, f.key, f.unit.toFile(f.number(q)));
       if (f.kind == Kind::kCount) f.limit.check(c, f.key, static_cast<double>(f.count(q)));
       if (f.kind == Kind::kVector)
         for (int i = 0; i < 3; ++i)
-          f.limit.check(c, f.key + "." + (f.axes == Axes::kXyz ? kXyz : kRpy)[i], f.vector(q)[i] / f.scale);
+          f.limit.check(c, f.key + "." + (f.axes == Axes::kXyz ? kXyz : kRpy)[i], f.unit.toFile(f.vector(q)[i]));
     }
   }
 
