@@ -1,5 +1,0 @@
-#include "kestrel/common/loop_messages.hpp"
-
-namespace kestrel {
-
-}  // namespace kestrel
