@@ -1,7 +1,5 @@
 #include "kestrel_nodes/lcm_bus.hpp"
 
-#include <poll.h>
-
 namespace kestrel_nodes {
 
 LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle)
@@ -38,25 +36,26 @@ void LcmBus::republish(const std::string& link) {
   s.lcm->publish(s.channel, s.bytes.data(), static_cast<unsigned>(s.bytes.size()));
 }
 
+void LcmBus::pollOn(lcm::LCM& l) {
+  for (const lcm::LCM* p : polled_)
+    if (p == &l) return;
+  polled_.push_back(&l);
+  fds_.push_back({l.getFileno(), POLLIN, 0});
+}
+
 int LcmBus::poll(int timeout_ms) {
-  std::vector<pollfd> fds;
-  std::vector<lcm::LCM*> lcms;
-  for (auto& kv : by_url_) {
-    fds.push_back({kv.second->getFileno(), POLLIN, 0});
-    lcms.push_back(kv.second.get());
-  }
-  if (fds.empty()) return 0;
+  if (fds_.empty()) return 0;
   int delivered = 0;
-  int ready = ::poll(fds.data(), fds.size(), timeout_ms);
+  int ready = ::poll(fds_.data(), fds_.size(), timeout_ms);
   // Drain every instance until none has anything left.
   while (ready > 0) {
-    for (size_t i = 0; i < fds.size(); ++i) {
-      if (fds[i].revents & POLLIN) {
-        lcms[i]->handle();
+    for (size_t i = 0; i < fds_.size(); ++i) {
+      if (fds_[i].revents & POLLIN) {
+        polled_[i]->handle();
         ++delivered;
       }
     }
-    ready = ::poll(fds.data(), fds.size(), 0);
+    ready = ::poll(fds_.data(), fds_.size(), 0);
   }
   return delivered;
 }

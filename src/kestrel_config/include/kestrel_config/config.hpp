@@ -18,10 +18,13 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// One LCM link: the channel (without the vehicle prefix) and its provider URL.
+// One LCM link: the channel (without the vehicle prefix), its provider URL,
+// and how many messages a subscriber's queue holds (LCM's default is 30: a
+// 30 ms stall at 1 kHz; 1000 matches the 2 MB socket buffers' second of slack).
 struct Link {
   std::string channel;
   std::string url;
+  int queue_capacity{1000};
 };
 
 // The LCM transport of config/links.yaml (its `links:` block). The link

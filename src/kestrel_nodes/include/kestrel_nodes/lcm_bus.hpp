@@ -4,8 +4,16 @@
 // node sees all inputs that have arrived before it computes. The last
 // message published on each link is kept, encoded, so it can be sent again
 // as it was (the lockstep resend).
+//
+// Only the instances a node subscribes on are polled: LCM 1.3.1 starts an
+// instance's receive thread at its first getFileno(), so polling a link the
+// node only publishes on would wake a thread for every message on it (about
+// 19k extra context switches a second over the chain). Each subscription's
+// queue holds the link's queue_capacity messages (links file), not LCM's
+// default 30, so a stall of the node's thread up to that long loses nothing.
 #pragma once
 #include <lcm/lcm-cpp.hpp>
+#include <poll.h>
 
 #include <functional>
 #include <map>
@@ -27,8 +35,11 @@ class LcmBus {
   void subscribe(const std::string& link, std::function<void(const Msg&)> handler) {
     auto h = std::make_unique<Handler<Msg>>(std::move(handler));
     lcm::LCM& l = instance(link);
-    l.subscribe(channel(link), &Handler<Msg>::handle, h.get());
+    lcm::Subscription* s = l.subscribe(channel(link), &Handler<Msg>::handle, h.get());
+    if (!s || s->setQueueCapacity(links_.at(link).queue_capacity) != 0)
+      throw std::runtime_error("LCM: cannot subscribe to link '" + link + "'");
     handlers_.push_back(std::move(h));
+    pollOn(l);
   }
 
   template <typename Msg>
@@ -65,12 +76,16 @@ class LcmBus {
   };
   lcm::LCM& instance(const std::string& link);
   Sent& sent(const std::string& link);
+  void pollOn(lcm::LCM& l);  // adds a subscribed instance to the poll set, once
 
   kestrel_config::LinksConfig links_;
   std::string vehicle_;
   std::map<std::string, std::unique_ptr<lcm::LCM>> by_url_;
   std::vector<std::unique_ptr<HandlerBase>> handlers_;
   std::map<std::string, Sent> sent_;  // by link
+  // The poll set, built at subscription (nothing allocates per poll).
+  std::vector<pollfd> fds_;
+  std::vector<lcm::LCM*> polled_;
 };
 
 }  // namespace kestrel_nodes
