@@ -17,6 +17,8 @@
   <arg name="sim_log" default=""/>
   <arg name="duration" default="0"/>
   <arg name="rviz" default="false"/>
+  <!-- A folder: every node writes its loop timing there at exit, <node>.json (docs/realtime.md). -->
+  <arg name="timing_dir" default=""/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/kestrel/mode" value="$(arg mode)"/>
@@ -24,6 +26,7 @@
   <param name="/kestrel/controllers_file" value="$(arg controllers_file)"/>
   <param name="/kestrel/links_file" value="$(arg links_file)"/>
   <param name="/kestrel/scenario_file" value="$(arg scenario)"/>
+  <param name="/kestrel/timing_dir" value="$(arg timing_dir)"/>
 
   <group ns="$(arg vehicle)">
     <node pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">

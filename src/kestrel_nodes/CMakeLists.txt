@@ -2,11 +2,12 @@ cmake_minimum_required(VERSION 3.10)
 project(kestrel_nodes CXX)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2_ros
+  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2_ros diagnostic_msgs
   kestrel_core kestrel_config kestrel_log kestrel_lcm kestrel_msgs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED lcm)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.2 REQUIRED)
 
 # kestrel_node_common is exported for the unit tests (tests/unit/nodes/),
 # with what its headers include.
@@ -20,9 +21,9 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
 
 # What the five nodes share: the LCM bus, the message codec, the tick
 # scheduler, the rviz markers and the start-up configuration.
-add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/node_setup.cpp src/tick_scheduler.cpp
-            src/visualisation.cpp)
-target_link_libraries(kestrel_node_common ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen)
+add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/loop_timing.cpp src/node_setup.cpp src/tick_scheduler.cpp
+            src/timing_output.cpp src/visualisation.cpp)
+target_link_libraries(kestrel_node_common ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
 
 foreach(node simulator esc attitude predictor position)
@@ -50,7 +51,6 @@ endforeach()
 # workspace's top-level tests/integration/.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  find_package(nlohmann_json 3.2 REQUIRED)
   set(KESTREL_IT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../tests/integration)
   file(GLOB KESTREL_IT_NODES CONFIGURE_DEPENDS ${KESTREL_IT_DIR}/*_test_node.cpp)
   foreach(src ${KESTREL_IT_NODES})

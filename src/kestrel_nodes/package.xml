@@ -14,6 +14,7 @@
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>kestrel_core</depend>
   <depend>kestrel_config</depend>
   <depend>kestrel_log</depend>

@@ -2,12 +2,22 @@
 // radio uplink (its latency modelled in ticks by kestrel::UplinkDelay),
 // per-rotor thrust setpoints out (kestrel::AttitudeLoop). The attitude law
 // is switchable in flight (attitude/set_law) and announced on attitude/law.
+//
+// Tick k pushes the setpoint issued at tick k - d (d: the uplink delay in
+// ticks) into the modelled uplink, which holds the remaining jitter: the
+// same arrivals as the in-process chain's, without waiting for the position
+// controller's output of tick k. In realtime a setpoint that is not here
+// when IMU k is computed is late: the newest earlier one stands in, and it
+// is counted (late_attitude_setpoint); the age of the setpoint each tick
+// flies is measured (setpoint_age_ticks).
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
 #include <atomic>
+#include <cmath>
 
 #include "kestrel/attitude/attitude_loop.hpp"
+#include "kestrel/links/link_ticks.hpp"
 #include "kestrel/links/uplink_delay.hpp"
 #include "kestrel_msgs/SetAttitudeLaw.h"
 #include "kestrel_nodes/lcm_bus.hpp"
@@ -25,34 +35,46 @@ class AttitudeNode {
  public:
   AttitudeNode(ros::NodeHandle& nh, ros::NodeHandle&, const NodeSetup& s)
       : loop_(s.chain().nominal, s.chain().estimator, s.chain().attitude, s.dt(), s.chain().allocation),
-        uplink_(s.chain().uplink_delay_s, s.chain().uplink_jitter_s, s.chain().uplink_jitter_seed, s.dt()),
+        uplink_(s.chain().uplink_delay_s, s.chain().uplink_jitter_s, s.chain().uplink_jitter_seed, s.dt(),
+                static_cast<size_t>(kestrel::linkTicks(s.chain().uplink_delay_s, s.dt()))),
         bus_(s.links(), s.vehicle()),
+        out_(bus_.outlet("rotor_thrust_setpoint")),
         codec_(s.chain().nominal.rotorCount()),
-        ticks_(s.lockstep()),
+        ticks_(s.lockstep(), s.dt()),
         imus_(ticks_),
-        setpoints_(ticks_),
+        setpoints_(ticks_, static_cast<int64_t>(uplink_.lagTicks())),
+        setpoint_age_(ticks_.timing().histogram("setpoint_age_ticks", 1.0, 4000)),
+        dt_(s.dt()),
         requested_(static_cast<int>(loop_.law())),
         active_(static_cast<int>(loop_.law())) {
     law_pub_ = nh.advertise<std_msgs::String>("attitude/law", 1, true);
     announceLaw();
     set_law_ = nh.advertiseService("attitude/set_law", &AttitudeNode::onSetLaw, this);
-    // Tick k: the IMU sample and the attitude setpoint of tick k (realtime:
-    // each IMU sample, with the newest setpoint).
+    // Tick k: the IMU sample of tick k and the attitude setpoint of tick k - d.
     receive<kestrel_lcm::imu_t>(bus_, "imu", codec_, imus_);
     receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, setpoints_);
-    ticks_.onResend([this] { bus_.republish("rotor_thrust_setpoint"); });
+    ticks_.onResend([this] { out_.republish(); });
+    // The first message encoded at start-up, so the loop's encodes reuse its storage.
+    codec_.encode(TickStamp{}, kestrel::RotorThrustSetpoint{}, msg_);
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
+  void report(TimingReport& r) const { ticks_.report(r); }
 
  private:
   void tick(int64_t k, double t) {
     applyRequestedLaw(k);
     const ImuMessage& imu = imus_.forTick(k)->value;
+    if (first_tick_ < 0) first_tick_ = k;
+    // Before the first d ticks have passed no setpoint can have been issued d ticks ago.
+    const bool issued_yet = k - first_tick_ >= static_cast<int64_t>(uplink_.lagTicks());
     const TickMessage<kestrel::AttitudeSetpoint>* issued = setpoints_.forTick(k);
-    const kestrel::AttitudeSetpoint& arrived = uplink_.push(issued ? issued->value : kestrel::AttitudeSetpoint{});
-    const kestrel::RotorThrustSetpoint out = loop_.update(imu.reading, arrived, t, &imu.truth);
-    bus_.publish("rotor_thrust_setpoint", codec_.encode(k, t, out));
+    const kestrel::AttitudeSetpoint& arrived =
+        issued_yet ? uplink_.push(issued ? issued->value : none_) : uplink_.hold();
+    if (issued && arrived.stamp > 0.0) setpoint_age_.add(std::round((t - arrived.stamp) / dt_));
+    const kestrel::RotorThrustSetpoint& out = loop_.update(imu.reading, arrived, t, &imu.truth);
+    codec_.encode(ticks_.current(), out, msg_);
+    out_.publish(msg_);
   }
 
   // Law switching (ROS, supervisory): the service thread only records the
@@ -88,10 +110,16 @@ class AttitudeNode {
   kestrel::AttitudeLoop loop_;
   kestrel::UplinkDelay uplink_;
   LcmBus bus_;
+  LcmBus::Outlet& out_;
   LcmCodec codec_;
   TickScheduler ticks_;
   Trigger<ImuMessage> imus_;
   Join<kestrel::AttitudeSetpoint> setpoints_;
+  Histogram& setpoint_age_;  // ticks from issue to the tick that flies it
+  double dt_;
+  int64_t first_tick_{-1};
+  const kestrel::AttitudeSetpoint none_{};
+  kestrel_lcm::rotor_thrust_setpoint_t msg_{};
   std::atomic<int> requested_, active_;
   ros::Publisher law_pub_;
   ros::ServiceServer set_law_;

@@ -8,6 +8,7 @@
 #include <std_msgs/String.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "kestrel/esc/esc_bank.hpp"
@@ -31,8 +32,10 @@ class EscNode {
         rotors_(s.chain().nominal.rotorCount()),
         bank_(s.chain().esc, s.chain().esc_thrust, s.chain().esc_bank, rotors_, s.dt()),
         bus_(s.links(), s.vehicle()),
+        out_(bus_.outlet("motor_command")),
         codec_(rotors_),
-        ticks_(s.lockstep()),
+        ticks_(s.lockstep(), s.dt()),
+        watchdog_trips_(ticks_.timing().counter("watchdog_trips")),
         setpoints_(ticks_),
         feedback_(ticks_),
         telemetry_every_(static_cast<int>(0.02 / s.dt())) {  // 50 Hz
@@ -42,13 +45,17 @@ class EscNode {
     // Tick k: the thrust setpoint and the rotor feedback of tick k.
     receive<kestrel_lcm::rotor_thrust_setpoint_t>(bus_, "rotor_thrust_setpoint", codec_, setpoints_);
     receive<kestrel_lcm::rotor_feedback_t>(bus_, "rotor_feedback", codec_, feedback_);
-    ticks_.onResend([this] { bus_.republish("motor_command"); });
+    ticks_.onResend([this] { out_.republish(); });
+    command_.command = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors_));
+    command_.speed_setpoint = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors_));
+    codec_.encode(TickStamp{}, command_, msg_);  // sized once: the loop's encodes reuse the storage
     // Realtime: feedback keeps coming at 1 kHz; once the newest setpoint is
     // older than the timeout, the loops run on the feedback so the failsafe acts.
     ticks_.watchdog(feedback_, s.chain().esc_bank.watchdog_timeout_s);
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
+  void report(TimingReport& r) const { ticks_.report(r); }
 
  private:
   // tick/t of the output: the setpoint's, or the feedback's when the
@@ -60,9 +67,9 @@ class EscNode {
     const TickMessage<kestrel::RotorThrustSetpoint>& setpoint = sp ? *sp : none_;
     const double age = std::max(0.0, fb->t - setpoint.t);
     command_.command = bank_.update(setpoint.value, fb->value.speed, age, &fb->value.power);
-    command_.speed_setpoint.resize(static_cast<Eigen::Index>(rotors_));
     for (size_t i = 0; i < rotors_; ++i) command_.speed_setpoint[static_cast<Eigen::Index>(i)] = bank_.outputs()[i].speed_setpoint;
-    bus_.publish("motor_command", codec_.encode(k, t, command_));
+    codec_.encode(ticks_.current(), command_, msg_);
+    out_.publish(msg_);
     reportWatchdog(age);
     if (telemetry_pub_.getNumSubscribers() > 0 && k % telemetry_every_ == 0) publishTelemetry(setpoint.value, *fb);
   }
@@ -71,6 +78,7 @@ class EscNode {
     if (bank_.watchdogTripped() == tripped_) return;
     tripped_ = bank_.watchdogTripped();
     const kestrel::EscBankParams& p = setup_.chain().esc_bank;
+    if (tripped_) LoopTiming::increment(watchdog_trips_);
     if (tripped_)
       say("watchdog: no thrust setpoint for " + std::to_string(static_cast<int>(std::lround(age * 1000.0))) +
               " ms (timeout " + std::to_string(static_cast<int>(p.watchdog_timeout_s * 1000.0)) + " ms), failsafe " +
@@ -112,12 +120,15 @@ class EscNode {
   const size_t rotors_;
   kestrel::EscBank bank_;
   LcmBus bus_;
+  LcmBus::Outlet& out_;
   LcmCodec codec_;
   TickScheduler ticks_;
+  std::atomic<int64_t>& watchdog_trips_;
   Trigger<kestrel::RotorThrustSetpoint> setpoints_;
   Join<RotorFeedback> feedback_;
   const TickMessage<kestrel::RotorThrustSetpoint> none_{};  // no setpoint yet: disarmed
   MotorCommand command_;
+  kestrel_lcm::motor_command_t msg_{};
   ros::Publisher telemetry_pub_, status_pub_;
   int telemetry_every_;
   bool tripped_{false};

@@ -1,9 +1,15 @@
 #include "kestrel_nodes/lcm_bus.hpp"
 
+#include <time.h>
+
 namespace kestrel_nodes {
 
 LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle)
     : links_(links), vehicle_(vehicle) {}
+
+LcmBus::~LcmBus() {
+  for (auto& h : handlers_) lcm_unsubscribe(h->lcm, h->subscription);
+}
 
 std::string LcmBus::channel(const std::string& link) const {
   return kestrel_config::channelName(vehicle_, links_.at(link));
@@ -20,20 +26,15 @@ lcm::LCM& LcmBus::instance(const std::string& link) {
   return ref;
 }
 
-LcmBus::Sent& LcmBus::sent(const std::string& link) {
-  auto it = sent_.find(link);
-  if (it != sent_.end()) return it->second;
-  Sent& s = sent_[link];
-  s.lcm = &instance(link);
-  s.channel = channel(link);
-  return s;
-}
-
-void LcmBus::republish(const std::string& link) {
-  auto it = sent_.find(link);
-  if (it == sent_.end() || it->second.bytes.empty()) return;
-  Sent& s = it->second;
-  s.lcm->publish(s.channel, s.bytes.data(), static_cast<unsigned>(s.bytes.size()));
+LcmBus::Outlet& LcmBus::outlet(const std::string& link) {
+  auto it = outlets_.find(link);
+  if (it != outlets_.end()) return *it->second;
+  auto o = std::make_unique<Outlet>();
+  o->lcm_ = &instance(link);
+  o->channel_ = channel(link);
+  Outlet& ref = *o;
+  outlets_[link] = std::move(o);
+  return ref;
 }
 
 void LcmBus::pollOn(lcm::LCM& l) {
@@ -43,11 +44,15 @@ void LcmBus::pollOn(lcm::LCM& l) {
   fds_.push_back({l.getFileno(), POLLIN, 0});
 }
 
-int LcmBus::poll(int timeout_ms) {
-  if (fds_.empty()) return 0;
+int64_t LcmBus::undecodable() const {
+  int64_t n = 0;
+  for (const auto& h : handlers_) n += h->undecodable;
+  return n;
+}
+
+// Drains every instance until none has anything left.
+int LcmBus::deliver(int ready) {
   int delivered = 0;
-  int ready = ::poll(fds_.data(), fds_.size(), timeout_ms);
-  // Drain every instance until none has anything left.
   while (ready > 0) {
     for (size_t i = 0; i < fds_.size(); ++i) {
       if (fds_[i].revents & POLLIN) {
@@ -58,6 +63,25 @@ int LcmBus::poll(int timeout_ms) {
     ready = ::poll(fds_.data(), fds_.size(), 0);
   }
   return delivered;
+}
+
+int LcmBus::poll(int timeout_ms) {
+  if (fds_.empty()) return 0;
+  return deliver(::poll(fds_.data(), fds_.size(), timeout_ms));
+}
+
+int LcmBus::pollUntil(int64_t deadline_ns) {
+  timespec now;
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  int64_t left = deadline_ns - (static_cast<int64_t>(now.tv_sec) * 1000000000LL + now.tv_nsec);
+  if (left < 0) left = 0;
+  if (fds_.empty()) {
+    const timespec wait{static_cast<time_t>(left / 1000000000LL), static_cast<long>(left % 1000000000LL)};
+    nanosleep(&wait, nullptr);
+    return 0;
+  }
+  const timespec wait{static_cast<time_t>(left / 1000000000LL), static_cast<long>(left % 1000000000LL)};
+  return deliver(::ppoll(fds_.data(), fds_.size(), &wait, nullptr));
 }
 
 }  // namespace kestrel_nodes

@@ -16,7 +16,17 @@ void put(const Eigen::Quaterniond& q, double out[4]) {
   out[2] = q.y();
   out[3] = q.z();
 }
-std::vector<double> values(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+// Into a message's vector: its storage is kept when the length stays.
+void values(const Eigen::VectorXd& v, std::vector<double>& out) {
+  if (out.size() != static_cast<size_t>(v.size())) out.resize(static_cast<size_t>(v.size()));
+  for (Eigen::Index i = 0; i < v.size(); ++i) out[static_cast<size_t>(i)] = v[i];
+}
+template <typename Lcm>
+void stamp(const TickStamp& s, Lcm& out) {
+  out.tick = s.tick;
+  out.t = s.t;
+  out.origin_ns = s.origin_ns;
+}
 
 Eigen::Vector3d vec3(const double in[3]) { return Eigen::Vector3d(in[0], in[1], in[2]); }
 Eigen::Quaterniond quat(const double in[4]) { return Eigen::Quaterniond(in[0], in[1], in[2], in[3]); }
@@ -38,15 +48,12 @@ Decoded refused(const char* field, std::string problem) { return Decoded{field, 
 
 // --- imu_t ------------------------------------------------------------------
 
-kestrel_lcm::imu_t LcmCodec::encode(int64_t tick, double t, const ImuMessage& m) const {
-  kestrel_lcm::imu_t o{};
-  o.tick = tick;
-  o.t = t;
+void LcmCodec::encode(const TickStamp& st, const ImuMessage& m, kestrel_lcm::imu_t& o) const {
+  stamp(st, o);
   put(m.reading.gyro, o.gyro);
   put(m.reading.specific_force, o.specific_force);
   put(m.truth.attitude, o.truth_attitude);
   put(m.truth.angular_velocity, o.truth_angular_velocity);
-  return o;
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::imu_t& m, ImuMessage& out) const {
@@ -59,18 +66,12 @@ Decoded LcmCodec::decode(const kestrel_lcm::imu_t& m, ImuMessage& out) const {
 
 // --- mocap_t ----------------------------------------------------------------
 
-kestrel_lcm::mocap_t LcmCodec::encode(int64_t tick, double t, const MocapMessage& m) const {
-  kestrel_lcm::mocap_t o{};
-  o.tick = tick;
-  o.t = t;
+void LcmCodec::encode(const TickStamp& st, const MocapMessage& m, kestrel_lcm::mocap_t& o) const {
+  stamp(st, o);
   o.has_measurement = m.has_value();
-  o.attitude[0] = 1.0;
-  if (m) {
-    o.stamp = m->stamp;
-    put(m->position, o.position);
-    put(m->attitude, o.attitude);
-  }
-  return o;
+  o.stamp = m ? m->stamp : 0.0;
+  put(m ? m->position : Eigen::Vector3d::Zero().eval(), o.position);
+  put(m ? m->attitude : Eigen::Quaterniond::Identity(), o.attitude);
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::mocap_t& m, MocapMessage& out) const {
@@ -81,14 +82,11 @@ Decoded LcmCodec::decode(const kestrel_lcm::mocap_t& m, MocapMessage& out) const
 
 // --- rotor_feedback_t ---------------------------------------------------------
 
-kestrel_lcm::rotor_feedback_t LcmCodec::encode(int64_t tick, double t, const RotorFeedback& m) const {
-  kestrel_lcm::rotor_feedback_t o{};
-  o.tick = tick;
-  o.t = t;
+void LcmCodec::encode(const TickStamp& st, const RotorFeedback& m, kestrel_lcm::rotor_feedback_t& o) const {
+  stamp(st, o);
   o.n = static_cast<int32_t>(m.speed.size());
-  o.speed = values(m.speed);
-  o.power = values(m.power);
-  return o;
+  values(m.speed, o.speed);
+  values(m.power, o.power);
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::rotor_feedback_t& m, RotorFeedback& out) const {
@@ -99,14 +97,11 @@ Decoded LcmCodec::decode(const kestrel_lcm::rotor_feedback_t& m, RotorFeedback& 
 
 // --- motor_command_t ----------------------------------------------------------
 
-kestrel_lcm::motor_command_t LcmCodec::encode(int64_t tick, double t, const MotorCommand& m) const {
-  kestrel_lcm::motor_command_t o{};
-  o.tick = tick;
-  o.t = t;
+void LcmCodec::encode(const TickStamp& st, const MotorCommand& m, kestrel_lcm::motor_command_t& o) const {
+  stamp(st, o);
   o.n = static_cast<int32_t>(m.command.size());
-  o.command = values(m.command);
-  o.speed_setpoint = values(m.speed_setpoint);
-  return o;
+  values(m.command, o.command);
+  values(m.speed_setpoint, o.speed_setpoint);
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::motor_command_t& m, MotorCommand& out) const {
@@ -120,16 +115,12 @@ Decoded LcmCodec::decode(const kestrel_lcm::motor_command_t& m, MotorCommand& ou
 
 // --- rotor_thrust_setpoint_t ----------------------------------------------------
 
-kestrel_lcm::rotor_thrust_setpoint_t LcmCodec::encode(int64_t tick, double t,
-                                                      const kestrel::RotorThrustSetpoint& m) const {
-  kestrel_lcm::rotor_thrust_setpoint_t o{};
-  o.tick = tick;
-  o.t = t;
+void LcmCodec::encode(const TickStamp& st, const kestrel::RotorThrustSetpoint& m, kestrel_lcm::rotor_thrust_setpoint_t& o) const {
+  stamp(st, o);
   o.armed = m.armed;
   o.n = static_cast<int32_t>(m.thrust.size());
-  o.thrust = values(m.thrust);
+  values(m.thrust, o.thrust);
   for (int i = 0; i < 4; ++i) o.unallocated[i] = m.unallocated[i];
-  return o;
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::rotor_thrust_setpoint_t& m, kestrel::RotorThrustSetpoint& out) const {
@@ -141,10 +132,8 @@ Decoded LcmCodec::decode(const kestrel_lcm::rotor_thrust_setpoint_t& m, kestrel:
 
 // --- attitude_setpoint_t --------------------------------------------------------
 
-kestrel_lcm::attitude_setpoint_t LcmCodec::encode(int64_t tick, double t, const kestrel::AttitudeSetpoint& s) const {
-  kestrel_lcm::attitude_setpoint_t m{};
-  m.tick = tick;
-  m.t = t;
+void LcmCodec::encode(const TickStamp& st, const kestrel::AttitudeSetpoint& s, kestrel_lcm::attitude_setpoint_t& m) const {
+  stamp(st, m);
   m.stamp = s.stamp;
   m.armed = s.armed;
   m.thrust = s.thrust;
@@ -157,7 +146,6 @@ kestrel_lcm::attitude_setpoint_t LcmCodec::encode(int64_t tick, double t, const 
   m.mocap_valid = s.mocap_valid;
   m.mocap_stamp = s.mocap_stamp;
   put(s.mocap_attitude, m.mocap_attitude);
-  return m;
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::attitude_setpoint_t& m, kestrel::AttitudeSetpoint& s) const {
@@ -178,10 +166,8 @@ Decoded LcmCodec::decode(const kestrel_lcm::attitude_setpoint_t& m, kestrel::Att
 
 // --- state_estimate_t -----------------------------------------------------------
 
-kestrel_lcm::state_estimate_t LcmCodec::encode(int64_t tick, double t, const kestrel::StateEstimate& e) const {
-  kestrel_lcm::state_estimate_t m{};
-  m.tick = tick;
-  m.t = t;
+void LcmCodec::encode(const TickStamp& st, const kestrel::StateEstimate& e, kestrel_lcm::state_estimate_t& m) const {
+  stamp(st, m);
   m.valid = e.valid;
   m.stamp = e.stamp;
   m.horizon = e.horizon;
@@ -192,7 +178,6 @@ kestrel_lcm::state_estimate_t LcmCodec::encode(int64_t tick, double t, const kes
   m.measured_valid = e.measured_valid;
   m.measured_stamp = e.measured_stamp;
   put(e.measured_attitude, m.measured_attitude);
-  return m;
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::state_estimate_t& m, kestrel::StateEstimate& e) const {

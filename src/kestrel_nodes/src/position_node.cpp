@@ -38,8 +38,9 @@ class PositionNode {
         loop_(s.chain().nominal, s.chain().position, s.chain().supervisor, s.dt(),
               static_cast<int>(std::lround(1.0 / (s.chain().position_rate_hz * s.dt())))),
         bus_(s.links(), s.vehicle()),
+        out_(bus_.outlet("attitude_setpoint")),
         codec_(s.chain().nominal.rotorCount()),
-        ticks_(s.lockstep()),
+        ticks_(s.lockstep(), s.dt()),
         estimates_(ticks_) {
     loop_.setSetpointMode(s.chain().setpoint_mode);
     if (s.scenario.mission) {
@@ -61,7 +62,7 @@ class PositionNode {
     goal_sub_ = nh.subscribe("goal", 10, &PositionNode::onGoal, this);
     // Tick k: the state estimate of tick k.
     receive<kestrel_lcm::state_estimate_t>(bus_, "state_estimate", codec_, estimates_);
-    ticks_.onResend([this] { bus_.republish("attitude_setpoint"); });
+    ticks_.onResend([this] { out_.republish(); });
     status_every_ = static_cast<int>(0.1 / s.dt());  // 10 Hz
   }
 
@@ -70,6 +71,7 @@ class PositionNode {
     runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }, [this] { return finished_; });
     ros::WallDuration(0.3).sleep();  // let the latched status reach subscribers
   }
+  void report(TimingReport& r) const { ticks_.report(r); }
 
  private:
   void tick(int64_t k, double t) {
@@ -82,7 +84,8 @@ class PositionNode {
       sp = loop_.update(k, e);
       after = loop_.supervisor().state();
     }
-    bus_.publish("attitude_setpoint", codec_.encode(k, t, sp));
+    codec_.encode(ticks_.current(), sp, msg_);
+    out_.publish(msg_);
     last_position_ = e.position;
     last_t_ = t;
     if (before != after) ROS_INFO("flight state: %s -> %s", kestrel::toString(before), kestrel::toString(after));
@@ -193,7 +196,9 @@ class PositionNode {
   const NodeSetup& setup_;
   kestrel::PositionLoop loop_;
   LcmBus bus_;
+  LcmBus::Outlet& out_;
   LcmCodec codec_;
+  kestrel_lcm::attitude_setpoint_t msg_{};
   TickScheduler ticks_;
   Trigger<kestrel::StateEstimate> estimates_;
   std::mutex mutex_;

@@ -39,8 +39,9 @@ class PredictorNode {
         loop_(s.chain().predictor),
         telemetry_(s.chain().telemetry_delay_s, s.dt()),
         bus_(s.links(), s.vehicle()),
+        out_(bus_.outlet("state_estimate")),
         codec_(s.chain().nominal.rotorCount()),
-        ticks_(s.lockstep()),
+        ticks_(s.lockstep(), s.dt()),
         mocaps_(ticks_),
         // Tick k fuses mocap(k) after every command up to tick k-1 is known.
         commands_(ticks_, 1, [this](const TickMessage<kestrel::AttitudeSetpoint>& c) { loop_.addCommand(c.value); }),
@@ -57,15 +58,17 @@ class PredictorNode {
     // The onboard IMU as telemetry: the sample of tick j is fed at tick
     // j + telemetry delay, in sim time, as the in-process chain does.
     if (s.chain().predictor.imu_telemetry) {
-      receiveInto<kestrel_lcm::imu_t, ImuMessage>(bus_, "imu", codec_, [this](int64_t tick, double t, const ImuMessage& m) {
-        telemetry_.send(tick, kestrel::ImuSample{t, m.reading.gyro, m.reading.specific_force});
-      });
+      receiveInto<kestrel_lcm::imu_t, ImuMessage>(bus_, "imu", codec_,
+                                                  [this](int64_t tick, double t, const ImuMessage& m, int64_t) {
+                                                    telemetry_.send(tick, kestrel::ImuSample{t, m.reading.gyro, m.reading.specific_force});
+                                                  });
       ticks_.waitFor([this](int64_t k) { return telemetry_.ready(k); });
     }
-    ticks_.onResend([this] { bus_.republish("state_estimate"); });
+    ticks_.onResend([this] { out_.republish(); });
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
+  void report(TimingReport& r) const { ticks_.report(r); }
 
  private:
   void tick(int64_t k, double t) {
@@ -80,7 +83,8 @@ class PredictorNode {
         ROS_ERROR("predictor: %s (%.3f s > predictor.max_horizon_s)", kestrel::toString(loop_.lastStatus()), e.horizon);
       last_status_ = loop_.lastStatus();
     }
-    bus_.publish("state_estimate", codec_.encode(k, t, e));
+    codec_.encode(ticks_.current(), e, msg_);
+    out_.publish(msg_);
     publishRos(k, t, e, meas);
   }
 
@@ -120,7 +124,9 @@ class PredictorNode {
   kestrel::PredictorLoop loop_;
   kestrel::TelemetryDelay<kestrel::ImuSample> telemetry_;
   LcmBus bus_;
+  LcmBus::Outlet& out_;
   LcmCodec codec_;
+  kestrel_lcm::state_estimate_t msg_{};
   TickScheduler ticks_;
   Trigger<MocapMessage> mocaps_;
   Stream<kestrel::AttitudeSetpoint> commands_;

@@ -1,8 +1,21 @@
 // The simulator: integrates the vehicle (kestrel::SimulatedWorld: vehicle,
 // wind, sensors) one tick at a time and publishes the sensors on LCM (IMU
-// and rotor feedback every tick, delayed motion capture at its own rate). It is the clock of the whole system: /clock on ROS, and
-// in lockstep mode it integrates k -> k+1 only once the motor command for
-// tick k has arrived. Ground truth, tf, trail and vehicle markers on ROS.
+// and rotor feedback every tick, delayed motion capture at its own rate). It
+// is the clock of the whole system: /clock on ROS, and in lockstep mode it
+// integrates k -> k+1 only once the motor command for tick k has arrived.
+// Ground truth, tf, trail and vehicle markers on ROS, built on the ROS
+// thread from snapshots the loop hands over (loop_handoff.hpp).
+//
+// Realtime (docs/realtime.md): tick k starts on the wall clock, its sensors
+// go out stamped with that time (origin_ns), and k -> k+1 is integrated as
+// soon as the motor command of tick k is back, or at the end of the tick
+// under the newest earlier command (zero-order hold, counted as zoh_ticks)
+// if it is not. A tick that starts late by more than a quarter tick (the
+// host stalled us) moves the schedule instead of being caught up: the world
+// pauses with the host (slipped_ticks, slip_us), no tick is ever run
+// back-to-back open loop. The command's latency from the sensor sample is
+// measured on arrival (imu_to_motor_us), the tick's start lateness is
+// period_jitter_us.
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -11,6 +24,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <atomic>
 #include <cmath>
 #include <memory>
 
@@ -19,9 +33,9 @@
 #include "kestrel_log/tick_log.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
+#include "kestrel_nodes/loop_handoff.hpp"
 #include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
-#include "kestrel_nodes/realtime_clock.hpp"
 #include "kestrel_nodes/receive.hpp"
 #include "kestrel_nodes/ros_convert.hpp"
 #include "kestrel_nodes/tick_scheduler.hpp"
@@ -31,6 +45,13 @@ using namespace kestrel_nodes;
 
 namespace {
 
+// What the ROS thread draws, handed over by the loop at the viz rate.
+struct VizSnapshot {
+  double t{0.0};
+  kestrel::RigidBodyState state;
+  Eigen::VectorXd rotor_speeds;
+};
+
 class SimulatorNode {
  public:
   SimulatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSetup& s)
@@ -38,14 +59,25 @@ class SimulatorNode {
         world_(s.chain()),  // its world part (WorldConfig)
         sim_(world_.sim()),
         bus_(s.links(), s.vehicle()),
+        imu_out_(bus_.outlet("imu")),
+        feedback_out_(bus_.outlet("rotor_feedback")),
+        mocap_out_(bus_.outlet("mocap")),
         codec_(s.chain().truth.rotorCount()),
-        ticks_(s.lockstep()),
-        command_(ticks_) {
+        ticks_(s.lockstep(), s.dt()),
+        command_(ticks_),
+        period_ns_(static_cast<int64_t>(std::llround(s.dt() * 1e9))),
+        viz_(64, VizSnapshot{0.0, sim_.state(), sim_.rotorSpeeds()}),
+        tick_lateness_(ticks_.timing().histogram("period_jitter_us", 1.0, 20000)),
+        imu_to_motor_(ticks_.timing().histogram("imu_to_motor_us", 1.0, 20000)),
+        zoh_ticks_(ticks_.timing().counter("zoh_ticks")),
+        slipped_ticks_(ticks_.timing().counter("slipped_ticks")),
+        slip_us_(ticks_.timing().counter("slip_us")),
+        sim_ticks_(ticks_.timing().counter("ticks")) {
     // ~duration > 0 overrides the scenario's duration_s (0: run until stopped).
     pnh.param("duration", duration_, 0.0);
     if (!(duration_ > 0.0)) duration_ = s.scenario.duration_s;
     pnh.param("resend_timeout_ms", resend_timeout_ms_, 200);
-    double viz_rate = 50.0, clock_rate = 250.0;
+    double viz_rate = 50.0, clock_rate = 200.0;
     pnh.param("viz_rate_hz", viz_rate, viz_rate);
     pnh.param("clock_rate_hz", clock_rate, clock_rate);
     if (!(viz_rate > 0.0) || !(clock_rate > 0.0) || !(duration_ >= 0.0) || resend_timeout_ms_ < 1) {
@@ -53,7 +85,6 @@ class SimulatorNode {
       std::exit(2);
     }
     viz_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (viz_rate * s.dt()))));
-    clock_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (clock_rate * s.dt()))));
     std::string log_file;
     if (pnh.getParam("log_file", log_file) && !log_file.empty()) {
       log_ = std::make_unique<kestrel_log::TickLog>(log_file, s.chain().truth.rotorCount(), false);
@@ -63,13 +94,28 @@ class SimulatorNode {
       }
     }
     stopped_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.chain().truth.rotorCount()));
+    feedback_.speed = stopped_;
+    feedback_.power = stopped_;
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odometry", 10);
     path_pub_ = nh.advertise<nav_msgs::Path>("path", 2);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 2, true);
     rotor_pub_ = nh.advertise<std_msgs::Float64MultiArray>("rotor_speeds", 10);
-    // Tick k -> k+1 under the motor command of tick k (lockstep), the newest (realtime).
-    receive<kestrel_lcm::motor_command_t>(bus_, "motor_command", codec_, command_);
+    // /clock at a wall-clock rate and the viz at its sim-time rate, both
+    // from the ROS thread: the loop only stores the time and hands snapshots over.
+    clock_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / clock_rate), [this](const ros::WallTimerEvent&) { publishClock(); });
+    viz_timer_ = nh.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) { publishViz(); });
+    // Tick k -> k+1 under the motor command of tick k; its latency from the
+    // sensor sample measured as it arrives.
+    command_.setName("motor_command");
+    receiveInto<kestrel_lcm::motor_command_t, MotorCommand>(
+        bus_, "motor_command", codec_, [this](int64_t tick, double t, const MotorCommand& c, int64_t origin_ns) {
+          if (tick == sim_.tick() && !command_.at(tick) && origin_ns > 0)
+            imu_to_motor_.add(static_cast<double>(monotonicNs() - origin_ns) * 1e-3);
+          command_.put(tick, t, c, origin_ns);
+        });
+    // Sized once: the loop's encodes reuse the storage.
+    codec_.encode(TickStamp{}, feedback_, feedback_msg_);
   }
 
   void run() {
@@ -77,14 +123,20 @@ class SimulatorNode {
     if (setup_.lockstep()) runLockstep();
     else runRealtime();
     if (log_) log_->flush();
+    if (viz_.dropped() > 0) ROS_WARN("simulator: %ld viz snapshots dropped (ROS thread behind)", static_cast<long>(viz_.dropped()));
+  }
+  void report(TimingReport& r) const {
+    ticks_.report(r);
+    r.counters.emplace_back("viz_dropped", viz_.dropped());
   }
 
  private:
   bool done() const { return !ros::ok() || (duration_ > 0.0 && sim_.time() >= duration_ - 1e-9); }
+  bool commandHere() const { return command_.at(sim_.tick()) != nullptr; }
 
   void runLockstep() {
     while (!done()) {
-      publishTick();
+      publishTick(monotonicNs());
       while (ros::ok() && !ticks_.ready()) {
         if (bus_.poll(resend_timeout_ms_) == 0 && !ticks_.ready()) repeatSensors();  // nothing came: repeat the tick
       }
@@ -93,77 +145,120 @@ class SimulatorNode {
   }
 
   void runRealtime() {
-    RealtimeClock clock(setup_.dt());
-    int64_t late_ticks = 0;
+    int64_t start = monotonicNs();  // when the current tick is due to start
     while (!done()) {
-      publishTick();
-      clock.sleepToNextTick();  // a late tick is caught up, the average rate stays exact
-      bus_.poll(0);
-      const TickMessage<MotorCommand>* c = command_.forTick(sim_.tick());
-      if (!c || c->tick < sim_.tick() - 5) ++late_ticks;
-      advance();
+      const int64_t now = monotonicNs();
+      const int64_t late = now - start;
+      tick_lateness_.add(static_cast<double>(late > 0 ? late : 0) * 1e-3);
+      if (late > period_ns_ / 4) {  // the host stalled us: the world waits too
+        LoopTiming::increment(slipped_ticks_);
+        LoopTiming::increment(slip_us_, late / 1000);
+        start = now;
+      }
+      publishTick(now);
+      const int64_t deadline = start + period_ns_;
+      while (!commandHere() && monotonicNs() < deadline && ros::ok()) bus_.pollUntil(deadline);
+      if (!commandHere()) LoopTiming::increment(zoh_ticks_);
+      advance();  // under command k, or the newest earlier one
+      bus_.pollUntil(deadline);
+      start = deadline;
     }
-    if (late_ticks > 0) ROS_WARN("simulator: %ld ticks ran on a motor command older than 5 ms", static_cast<long>(late_ticks));
   }
 
-  // Integrates the current tick under its motor command (motors stopped
-  // until the first comes).
+  // Integrates the current tick under its motor command (lockstep), the
+  // newest up to it (realtime), motors stopped until the first comes.
   void advance() {
+    ticks_.prepare();
     const TickMessage<MotorCommand>* c = command_.forTick(sim_.tick());
     const Eigen::VectorXd& commands = c ? c->value.command : stopped_;
     if (log_) log_->write(kestrel_log::simulatorRecord(sim_, commands, world_.wind()));
     world_.step(commands);
     ticks_.advance();
+    LoopTiming::increment(sim_ticks_);
   }
 
-  void publishTick() {
-    publishSensors();
-    const int64_t k = sim_.tick();
-    if (k % clock_every_ == 0) {
-      rosgraph_msgs::Clock c;
-      c.clock = ros::Time(sim_.time());
-      clock_pub_.publish(c);
+  void publishTick(int64_t origin_ns) {
+    publishSensors(origin_ns);
+    sim_time_.store(sim_.time(), std::memory_order_relaxed);
+    if (sim_.tick() % viz_every_ == 0) {
+      viz_snapshot_.t = sim_.time();
+      viz_snapshot_.state = sim_.state();
+      viz_snapshot_.rotor_speeds = sim_.rotorSpeeds();
+      viz_.push(viz_snapshot_);
     }
-    if (k % viz_every_ == 0) publishViz();
   }
 
   // Sampled once per tick: a repeated tick republishes the same readings.
-  void publishSensors() {
+  void publishSensors(int64_t origin_ns) {
     const kestrel::SensorFrame& f = world_.sense();
-    bus_.publish("imu", codec_.encode(f.tick, f.t, ImuMessage{f.imu, sim_.state()}));
-    bus_.publish("rotor_feedback", codec_.encode(f.tick, f.t, RotorFeedback{f.rotor_speed, f.rotor_power}));
-    bus_.publish("mocap", codec_.encode(f.tick, f.t, f.mocap));
+    const TickStamp stamp{f.tick, f.t, origin_ns, 0};
+    imu_.reading = f.imu;
+    imu_.truth = sim_.state();
+    codec_.encode(stamp, imu_, imu_msg_);
+    imu_out_.publish(imu_msg_);
+    feedback_.speed = f.rotor_speed;
+    feedback_.power = f.rotor_power;
+    codec_.encode(stamp, feedback_, feedback_msg_);
+    feedback_out_.publish(feedback_msg_);
+    codec_.encode(stamp, f.mocap, mocap_msg_);
+    mocap_out_.publish(mocap_msg_);
   }
   void repeatSensors() {
-    for (const char* link : {"imu", "rotor_feedback", "mocap"}) bus_.republish(link);
+    imu_out_.republish();
+    feedback_out_.republish();
+    mocap_out_.republish();
   }
 
+  // ROS thread.
+  void publishClock() {
+    rosgraph_msgs::Clock c;
+    c.clock = ros::Time(sim_time_.load(std::memory_order_relaxed));
+    clock_pub_.publish(c);
+  }
   void publishViz() {
-    const kestrel::RigidBodyState& x = sim_.state();
-    const double t = sim_.time();
-    const std::string frame = setup_.vehicle() + "/base_link";
-    odom_pub_.publish(toOdometry(t, frame, x.position, x.velocity, x.attitude, x.angular_velocity));
-    tf_.sendTransform(toTransform(t, frame, x.position, x.attitude));
-    std_msgs::Float64MultiArray r;
-    r.data = toStd(sim_.rotorSpeeds());
-    rotor_pub_.publish(r);
-    path_pub_.publish(trail_.add(t, x.position, x.attitude));
+    while (viz_.pop(viz_drawn_)) {
+      const kestrel::RigidBodyState& x = viz_drawn_.state;
+      const double t = viz_drawn_.t;
+      const std::string frame = setup_.vehicle() + "/base_link";
+      odom_pub_.publish(toOdometry(t, frame, x.position, x.velocity, x.attitude, x.angular_velocity));
+      tf_.sendTransform(toTransform(t, frame, x.position, x.attitude));
+      std_msgs::Float64MultiArray r;
+      r.data = toStd(viz_drawn_.rotor_speeds);
+      rotor_pub_.publish(r);
+      path_pub_.publish(trail_.add(t, x.position, x.attitude));
+    }
   }
 
   const NodeSetup& setup_;
   kestrel::SimulatedWorld world_;
   const kestrel::Simulator& sim_;
   LcmBus bus_;
+  LcmBus::Outlet &imu_out_, &feedback_out_, &mocap_out_;
   LcmCodec codec_;
   TickScheduler ticks_;
   Join<MotorCommand> command_;
+  int64_t period_ns_;
+  LoopHandoff<VizSnapshot> viz_;
+  VizSnapshot viz_snapshot_, viz_drawn_;
+  Histogram& tick_lateness_;  // realtime: how late each tick started [us]
+  Histogram& imu_to_motor_;   // sensors of tick k sent -> motor command k received [us]
+  std::atomic<int64_t>& zoh_ticks_;
+  std::atomic<int64_t>& slipped_ticks_;
+  std::atomic<int64_t>& slip_us_;
+  std::atomic<int64_t>& sim_ticks_;
+  std::atomic<double> sim_time_{0.0};
+  ImuMessage imu_;
+  RotorFeedback feedback_;
+  kestrel_lcm::imu_t imu_msg_{};
+  kestrel_lcm::rotor_feedback_t feedback_msg_{};
+  kestrel_lcm::mocap_t mocap_msg_{};
   Eigen::VectorXd stopped_;
   double duration_{0.0};
   int resend_timeout_ms_{200};
   int viz_every_{20};
-  int clock_every_{4};
   std::unique_ptr<kestrel_log::TickLog> log_;
   ros::Publisher clock_pub_, odom_pub_, path_pub_, markers_pub_, rotor_pub_;
+  ros::WallTimer clock_timer_, viz_timer_;
   tf2_ros::TransformBroadcaster tf_;
   Trail trail_;
 };

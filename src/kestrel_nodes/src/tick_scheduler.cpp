@@ -1,6 +1,6 @@
 #include "kestrel_nodes/tick_scheduler.hpp"
 
-#include <limits>
+#include <cmath>
 
 namespace kestrel_nodes {
 
@@ -14,27 +14,30 @@ bool TickScheduler::ready() const {
   return true;
 }
 
-void TickScheduler::finish(int64_t k) {
-  for (detail::InputBase* in : inputs_) in->computed(k);
-  next_ = k + 1;
+void TickScheduler::computeTick(const Compute& compute, const TickStamp& stamp) {
+  // Period jitter: how far the trigger's arrival interval is from one tick.
+  if (stamp.received_ns > 0 && current_.received_ns > 0 && stamp.tick == current_.tick + 1)
+    period_jitter_->add(std::fabs(static_cast<double>(stamp.received_ns - current_.received_ns) * 1e-3 - dt_ * 1e6));
+  current_ = stamp;
+  compute(stamp.tick, stamp.t);
+  if (stamp.received_ns > 0) input_to_output_->add(static_cast<double>(monotonicNs() - stamp.received_ns) * 1e-3);
+  LoopTiming::increment(*computed_);
 }
-
-void TickScheduler::advance() { finish(next_); }
 
 int TickScheduler::run(const Compute& compute) {
   int computed = 0;
   if (lockstep_) {
     for (;;) {
       if (trigger_ && !started_) {
-        const std::optional<int64_t> first = trigger_->oldestTick();
-        if (!first) break;
-        next_ = *first;
+        const int64_t first = trigger_->oldestFrom(0);
+        if (first < 0) break;
+        next_ = first;
         started_ = true;
       }
-      for (detail::InputBase* in : inputs_) in->handOver(next_);
+      handOver(next_);
       if (!ready()) break;
-      compute(next_, trigger_ ? trigger_->timeAt(next_) : 0.0);
-      finish(next_);
+      computeTick(compute, trigger_ ? trigger_->stampAt(next_) : TickStamp{next_, 0.0, 0, 0});
+      ++next_;
       ++computed;
     }
     if (resend_requested_) {
@@ -43,24 +46,37 @@ int TickScheduler::run(const Compute& compute) {
     }
     return computed;
   }
-  for (detail::InputBase* in : inputs_) in->handOver(std::numeric_limits<int64_t>::max());
   while (trigger_) {
-    const std::optional<int64_t> k = trigger_->oldestTick();
-    if (!k) break;
-    compute(*k, trigger_->timeAt(*k));
-    finish(*k);
+    const int64_t k = trigger_->oldestFrom(started_ ? next_ : 0);
+    if (k < 0) break;
+    if (started_ && k > next_) LoopTiming::increment(*missed_, k - next_);
+    started_ = true;
+    handOver(k);
+    computeTick(compute, trigger_->stampAt(k));
+    next_ = k + 1;
     ++computed;
   }
   if (watchdog_) {
-    const auto w = watchdog_->newestStamp();
-    const auto last_trigger = trigger_ ? trigger_->newestStamp() : std::nullopt;
-    if (w && (!last_trigger || w->second - last_trigger->second > watchdog_timeout_s_) && w->first >= next_) {
-      compute(w->first, w->second);
-      finish(w->first);
+    const TickStamp w = watchdog_->newestStamp();
+    const TickStamp last_trigger = trigger_ ? trigger_->newestStamp() : TickStamp{};
+    if (w.tick >= 0 && (last_trigger.tick < 0 || w.t - last_trigger.t > watchdog_timeout_s_) && w.tick >= next_) {
+      handOver(w.tick);
+      computeTick(compute, w);
+      LoopTiming::increment(*watchdog_ticks_);
+      next_ = w.tick + 1;
+      started_ = true;
       ++computed;
     }
   }
   return computed;
+}
+
+void TickScheduler::report(TimingReport& out) const {
+  timing_.report(out);
+  for (const detail::InputBase* in : inputs_) {
+    out.counters.emplace_back("lost_" + in->name(), in->lost());
+    if (!lockstep_) out.counters.emplace_back("late_" + in->name(), in->late());
+  }
 }
 
 }  // namespace kestrel_nodes

@@ -11,19 +11,29 @@
 
 using kestrel_nodes::Decoded;
 using kestrel_nodes::LcmCodec;
+using kestrel_nodes::TickStamp;
 
 namespace {
+
+// A message encoded fresh (the nodes encode into one they keep).
+template <typename Lcm, typename T>
+Lcm encoded(const LcmCodec& c, const T& in, const TickStamp& s = TickStamp{0, 0.0, 0, 0}) {
+  Lcm m{};
+  c.encode(s, in, m);
+  return m;
+}
 
 // Encoded, put through LCM's own byte encoding, decoded.
 template <typename Lcm, typename T>
 Decoded roundTrip(const LcmCodec& c, const T& in, T& out, int64_t tick = 17, double t = 0.017) {
-  Lcm m = c.encode(tick, t, in);
+  Lcm m = encoded<Lcm>(c, in, TickStamp{tick, t, 123456789, 0});
   std::vector<uint8_t> bytes(static_cast<size_t>(m.getEncodedSize()));
   m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   Lcm back;
   back.decode(bytes.data(), 0, static_cast<int>(bytes.size()));
   EXPECT_EQ(back.tick, tick);
   EXPECT_EQ(back.t, t);
+  EXPECT_EQ(back.origin_ns, 123456789) << "the sample's origin stamp travels with every message";
   return c.decode(back, out);
 }
 
@@ -137,21 +147,21 @@ TEST(LcmCodec, RefusesAMotorCommandForAnotherRotorCountOrNotFiniteNamingTheField
   const LcmCodec c(4);
   kestrel_nodes::MotorCommand out;
   kestrel_nodes::MotorCommand three{Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(1, 2, 3)};
-  Decoded d = c.decode(c.encode(0, 0.0, three), out);
+  Decoded d = c.decode(encoded<kestrel_lcm::motor_command_t>(c, three), out);
   EXPECT_FALSE(d.ok());
   EXPECT_EQ(d.field, "n");
   EXPECT_NE(d.what().find("the vehicle has 4"), std::string::npos) << d.what();
   kestrel_nodes::MotorCommand nan{Eigen::Vector4d(1, std::nan(""), 3, 4), Eigen::Vector4d::Zero()};
-  d = c.decode(c.encode(0, 0.0, nan), out);
+  d = c.decode(encoded<kestrel_lcm::motor_command_t>(c, nan), out);
   EXPECT_EQ(d.field, "command");
   kestrel_nodes::MotorCommand inf{Eigen::Vector4d(1, 2, std::numeric_limits<double>::infinity(), 4), Eigen::Vector4d::Zero()};
-  EXPECT_EQ(c.decode(c.encode(0, 0.0, inf), out).field, "command");
+  EXPECT_EQ(c.decode(encoded<kestrel_lcm::motor_command_t>(c, inf), out).field, "command");
 }
 
 TEST(LcmCodec, AFeedbackOfAnotherLengthReadsAsStoppedRotors) {
   const LcmCodec c(4);
   kestrel_nodes::RotorFeedback three{Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(1, 2, 3)}, out;
-  ASSERT_TRUE(c.decode(c.encode(0, 0.0, three), out).ok());
+  ASSERT_TRUE(c.decode(encoded<kestrel_lcm::rotor_feedback_t>(c, three), out).ok());
   EXPECT_EQ(out.speed, Eigen::Vector4d::Zero().eval());
   EXPECT_EQ(out.power, Eigen::Vector4d::Zero().eval());
 }

@@ -174,19 +174,25 @@ TEST(TickSchedulerRealtime, BeforeTheFirstJoinMessageTheTickSeesNone) {
   EXPECT_EQ(n.computed[0], (JoinNode::Row{5, 105, -1}));
 }
 
-TEST(TickSchedulerRealtime, AStreamHandsEveryMessageOverAsItComesBeforeTheTicks) {
+TEST(TickSchedulerRealtime, AStreamHandsOverUpToTheLagInOrderAndCountsOneThatIsLate) {
   TickScheduler ticks(false);
   Trigger<int> mocap(ticks);
   std::vector<std::string> events;
   Stream<int> commands(ticks, 1, [&](const TickMessage<int>& c) { events.push_back("command " + std::to_string(c.tick)); });
   auto run = [&] { return ticks.run([&](int64_t k, double) { events.push_back("tick " + std::to_string(k)); }); };
   commands.put(3, timeOf(3), 0);
-  commands.put(4, timeOf(4), 0);
+  commands.put(4, timeOf(4), 0);  // for tick 5 (lag 1), as in lockstep
   mocap.put(4, timeOf(4), 0);
   EXPECT_EQ(run(), 1);
   commands.put(4, timeOf(4), 0);  // a repeat
-  EXPECT_EQ(run(), 0);
-  EXPECT_EQ(events, (std::vector<std::string>{"command 3", "command 4", "tick 4"}));
+  mocap.put(5, timeOf(5), 0);
+  mocap.put(6, timeOf(6), 0);  // command 5 has not come: tick 6 goes on, late
+  EXPECT_EQ(run(), 2);
+  EXPECT_EQ(commands.late(), 1);
+  commands.put(5, timeOf(5), 0);  // arrives after its tick: handed over before the next
+  mocap.put(7, timeOf(7), 0);
+  EXPECT_EQ(run(), 1);
+  EXPECT_EQ(events, (std::vector<std::string>{"command 3", "tick 4", "command 4", "tick 5", "tick 6", "command 5", "tick 7"}));
 }
 
 TEST(TickSchedulerRealtime, TheWatchdogTicksOnTheNewestJoinOnceTheTriggerIsSilentForItsTimeout) {
@@ -215,4 +221,61 @@ TEST(TickSchedulerLockstep, HasNoWatchdog) {
   n.ticks.watchdog(n.join, 0.050);
   for (int64_t k = 0; k <= 100; ++k) n.join.put(k, timeOf(k), 0);
   EXPECT_EQ(n.run(), 0) << "in lockstep the chain cannot advance without the trigger";
+}
+
+// The attitude controller's uplink input: a Join with lag d reads the
+// setpoint of tick k - d at tick k.
+struct UplinkNode {
+  UplinkNode(bool lockstep, int64_t lag) : ticks(lockstep), imu(ticks), setpoint(ticks, lag) {}
+  int run() {
+    return ticks.run([this](int64_t k, double) {
+      const TickMessage<int>* s = setpoint.forTick(k);
+      flown.push_back({k, s ? static_cast<int>(s->tick) : -1});
+    });
+  }
+  TickScheduler ticks;
+  Trigger<int> imu;
+  Join<int> setpoint;
+  std::vector<std::pair<int64_t, int>> flown;  // (tick, setpoint tick read)
+};
+
+TEST(TickSchedulerLockstep, ALaggedJoinReadsTheMessageLagTicksOldWithoutWaitingForTheTicksOwn) {
+  UplinkNode n(true, 3);
+  n.imu.put(0, timeOf(0), 0);
+  EXPECT_EQ(n.run(), 0) << "no setpoint has come yet: the offboard side is not up";
+  n.setpoint.put(0, timeOf(0), 0);
+  EXPECT_EQ(n.run(), 1) << "tick 0 reads tick -3: before the first, none";
+  for (int64_t k = 1; k <= 4; ++k) n.imu.put(k, timeOf(k), 0);
+  EXPECT_EQ(n.run(), 3) << "ticks 1 and 2 read none, tick 3 reads setpoint 0; tick 4 waits for setpoint 1";
+  n.setpoint.put(1, timeOf(1), 0);
+  EXPECT_EQ(n.run(), 1);
+  const std::vector<std::pair<int64_t, int>> want{{0, -1}, {1, -1}, {2, -1}, {3, 0}, {4, 1}};
+  EXPECT_EQ(n.flown, want);
+}
+
+TEST(TickSchedulerRealtime, ALateSetpointIsReplacedByTheNewestEarlierOneAndCounted) {
+  // Realtime, lag 5: the setpoint of tick j has until IMU j + 5 to arrive.
+  UplinkNode n(false, 5);
+  for (int64_t k = 0; k < 12; ++k) {
+    if (k != 4) n.setpoint.put(k, timeOf(k), 0);  // setpoint 4 is held up ...
+    n.imu.put(k + 5, timeOf(k + 5), 0);
+    if (k == 5) n.setpoint.put(4, timeOf(4), 0);  // ... and arrives after IMU 9 was computed
+    n.run();
+  }
+  std::vector<std::pair<int64_t, int>> want;
+  for (int64_t k = 5; k < 17; ++k) want.push_back({k, k == 9 ? 3 : static_cast<int>(k - 5)});
+  EXPECT_EQ(n.flown, want) << "tick 9 flies setpoint 3 (the newest before 4), every other tick k flies k - 5";
+  EXPECT_EQ(n.setpoint.late(), 1) << "one late setpoint, counted";
+  EXPECT_EQ(n.setpoint.lost(), 0) << "it did come, late";
+}
+
+TEST(TickSchedulerRealtime, ALaggedJoinNeverReadsASetpointNewerThanItsTick) {
+  UplinkNode n(false, 2);
+  n.setpoint.put(0, timeOf(0), 0);
+  n.setpoint.put(1, timeOf(1), 0);
+  n.setpoint.put(2, timeOf(2), 0);  // already here, but due at tick 4
+  n.imu.put(3, timeOf(3), 0);
+  n.run();
+  ASSERT_EQ(n.flown.size(), 1u);
+  EXPECT_EQ(n.flown[0].second, 1) << "tick 3 flies setpoint 1 even though 2 is here: the uplink delay is modelled, not raced";
 }

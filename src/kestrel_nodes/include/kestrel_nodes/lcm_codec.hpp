@@ -1,7 +1,8 @@
 // Every fast-loop message, LCM type <-> what the core computes with, in one
 // place: one encode and one decode per message (kestrel_lcm.lcm), so every
-// node reads and writes the same fields. tick and t travel beside the
-// content (TickMessage); decode fills the content and says whether the
+// node reads and writes the same fields. tick, t and origin_ns travel
+// beside the content (TickStamp, TickMessage); encode fills a message the
+// node keeps (its vectors keep their storage: nothing allocates per tick); decode fills the content and says whether the
 // message is accepted, naming the field it refuses (the nodes drop a refused
 // message at the door: it never reaches a loop).
 //
@@ -27,6 +28,7 @@
 #include "kestrel_lcm/rotor_feedback_t.hpp"
 #include "kestrel_lcm/rotor_thrust_setpoint_t.hpp"
 #include "kestrel_lcm/state_estimate_t.hpp"
+#include "kestrel_nodes/tick_scheduler.hpp"
 
 namespace kestrel_nodes {
 
@@ -65,33 +67,33 @@ class LcmCodec {
   size_t rotors() const { return rotors_; }
 
   // simulator -> attitude controller, predictor (telemetry)
-  kestrel_lcm::imu_t encode(int64_t tick, double t, const ImuMessage& m) const;
+  void encode(const TickStamp& s, const ImuMessage& m, kestrel_lcm::imu_t& out) const;
   Decoded decode(const kestrel_lcm::imu_t& m, ImuMessage& out) const;
 
   // simulator -> predictor; one a tick, with or without a sample
-  kestrel_lcm::mocap_t encode(int64_t tick, double t, const MocapMessage& m) const;
+  void encode(const TickStamp& s, const MocapMessage& m, kestrel_lcm::mocap_t& out) const;
   Decoded decode(const kestrel_lcm::mocap_t& m, MocapMessage& out) const;
 
   // simulator -> ESC. A feedback of another length than the rotor count
   // reads as zeros (as stopped rotors).
-  kestrel_lcm::rotor_feedback_t encode(int64_t tick, double t, const RotorFeedback& m) const;
+  void encode(const TickStamp& s, const RotorFeedback& m, kestrel_lcm::rotor_feedback_t& out) const;
   Decoded decode(const kestrel_lcm::rotor_feedback_t& m, RotorFeedback& out) const;
 
   // ESC -> simulator. Refused: another rotor count, a non-finite command.
-  kestrel_lcm::motor_command_t encode(int64_t tick, double t, const MotorCommand& m) const;
+  void encode(const TickStamp& s, const MotorCommand& m, kestrel_lcm::motor_command_t& out) const;
   Decoded decode(const kestrel_lcm::motor_command_t& m, MotorCommand& out) const;
 
   // attitude controller -> ESC (a thrust vector of another length is the
   // ESC bank's to refuse: it then runs disarmed)
-  kestrel_lcm::rotor_thrust_setpoint_t encode(int64_t tick, double t, const kestrel::RotorThrustSetpoint& m) const;
+  void encode(const TickStamp& s, const kestrel::RotorThrustSetpoint& m, kestrel_lcm::rotor_thrust_setpoint_t& out) const;
   Decoded decode(const kestrel_lcm::rotor_thrust_setpoint_t& m, kestrel::RotorThrustSetpoint& out) const;
 
   // position controller -> attitude controller (uplink), predictor
-  kestrel_lcm::attitude_setpoint_t encode(int64_t tick, double t, const kestrel::AttitudeSetpoint& m) const;
+  void encode(const TickStamp& s, const kestrel::AttitudeSetpoint& m, kestrel_lcm::attitude_setpoint_t& out) const;
   Decoded decode(const kestrel_lcm::attitude_setpoint_t& m, kestrel::AttitudeSetpoint& out) const;
 
   // predictor -> position controller
-  kestrel_lcm::state_estimate_t encode(int64_t tick, double t, const kestrel::StateEstimate& m) const;
+  void encode(const TickStamp& s, const kestrel::StateEstimate& m, kestrel_lcm::state_estimate_t& out) const;
   Decoded decode(const kestrel_lcm::state_estimate_t& m, kestrel::StateEstimate& out) const;
 
  private:

@@ -1,7 +1,7 @@
 // How a fast-loop message enters a node: LCM link -> decode (lcm_codec.hpp)
 // -> the node's input (a tick_scheduler.hpp input, or any sink taking
-// tick, t and the content). A refused message is logged (throttled) with
-// the link, its tick and the field, and goes no further.
+// tick, t, the content and the origin stamp). A refused message is logged
+// (throttled) with the link, its tick and the field, and goes no further.
 #pragma once
 #include <ros/console.h>
 #include <ros/this_node.h>
@@ -15,7 +15,7 @@
 namespace kestrel_nodes {
 
 // Lcm: the LCM type of the link; Content: what decode fills; sink(tick, t,
-// content) or sink.put(tick, t, content).
+// content, origin_ns).
 template <typename Lcm, typename Content, typename Sink>
 void receiveInto(LcmBus& bus, const std::string& link, const LcmCodec& codec, Sink sink) {
   bus.subscribe<Lcm>(link, [&codec, link, sink = std::move(sink), content = Content{}](const Lcm& m) mutable {
@@ -25,15 +25,18 @@ void receiveInto(LcmBus& bus, const std::string& link, const LcmCodec& codec, Si
                          static_cast<long long>(m.tick), d.what().c_str());
       return;
     }
-    sink(m.tick, m.t, content);
+    sink(m.tick, m.t, content, m.origin_ns);
   });
 }
 
-// Into a scheduler input (Trigger, Join or Stream) of the content type.
+// Into a scheduler input (Trigger, Join or Stream) of the content type,
+// which is then named after the link in the timing report.
 template <typename Lcm, template <typename> class Input, typename Content>
 void receive(LcmBus& bus, const std::string& link, const LcmCodec& codec, Input<Content>& input) {
-  receiveInto<Lcm, Content>(bus, link, codec,
-                            [&input](int64_t tick, double t, const Content& c) { input.put(tick, t, c); });
+  input.setName(link);
+  receiveInto<Lcm, Content>(bus, link, codec, [&input](int64_t tick, double t, const Content& c, int64_t origin_ns) {
+    input.put(tick, t, c, origin_ns);
+  });
 }
 
 }  // namespace kestrel_nodes

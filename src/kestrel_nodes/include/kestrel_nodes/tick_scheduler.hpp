@@ -1,59 +1,81 @@
-// When a node computes a tick, in both time modes (README "Two time modes,
-// one code path"). No ROS, no LCM: the node hands each decoded message to
-// one of its inputs and calls run() after every poll of the bus.
+// When a node computes a tick, in both time modes (docs/realtime.md). No
+// ROS, no LCM: the node hands each decoded message to one of its inputs and
+// calls run() after every poll of the bus.
 //
 // Lockstep: tick k is computed once every input has what tick k needs, in
 // tick order, each tick once:
 //   Trigger<T>  the message of tick k (the first to arrive fixes the first
 //               tick, so a node started late joins at the tick in flight);
-//   Join<T>     the message of tick k;
+//   Join<T>     the message of tick k - lag (lag 0: of tick k). With a lag,
+//               tick k may also go on when k - lag is before the first
+//               message or a later message is here (k - lag was lost): it
+//               then reads the newest message before k - lag, or none;
 //   Stream<T>   every message up to tick k - lag, each handed to the node
 //               once and in tick order before tick k (the predictor's
 //               command history: lag 1);
 //   waitFor()   a condition of the node's own (the predictor's telemetry
 //               link holding the IMU sample due at k).
-// Resend: a Trigger or Join message for a tick already computed means its
-// sender did not get this node's output for that tick (the simulator repeats
-// a tick whose motor command did not come back); run() then calls the resend
-// action once, which repeats the node's last output. Stream messages for a
-// tick already handed over are dropped silently.
+// Resend: a Trigger or lag-0 Join message for a tick already computed means
+// its sender did not get this node's output for that tick (the simulator
+// repeats a tick whose motor command did not come back); run() then calls
+// the resend action once, which repeats the node's last output.
 //
-// Realtime (event-driven, the newest input wins): every Trigger message
-// computes its tick once, in tick order (one older than the last computed is
-// dropped); a Join reads its newest message, whatever its tick; a Stream
-// hands over every message as it comes, in order. A watchdog input
-// (watchdog()) computes a tick of its own when the trigger has been silent
-// for longer than its timeout (the ESC's failsafe).
+// Realtime (event-driven): every Trigger message computes its tick once, in
+// tick order (one older than the last computed is dropped; a gap in the
+// ticks is counted as missed). Joins and Streams read by tick exactly as in
+// lockstep when their message is on time: a Join reads the message of
+// k - lag, a Stream hands over every message up to k - lag. A message that
+// is not there yet when tick k is computed is late: the Join reads the
+// newest message before it (never a newer one: that one is still "in
+// flight" in the modelled delay), the Stream hands it over with a later
+// tick, and both count it. So a flight whose messages are all on time is
+// the lockstep flight, tick for tick; a late one is handled the same way
+// every time and shows in the counters. A watchdog input (watchdog())
+// computes a tick of its own when the trigger has been silent for longer
+// than its timeout (the ESC's failsafe).
 //
 // A node that is the clock (the simulator) does not run(): it asks ready()
 // for its inputs of next() and calls advance() once it has integrated.
+//
+// Storage: each input keeps its messages in a ring of fixed capacity,
+// slot = tick mod capacity, allocated at construction; nothing allocates per
+// message (a value type that allocates, such as Eigen::VectorXd, reuses its
+// slot's storage when the size stays the same).
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <functional>
-#include <limits>
-#include <map>
-#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "kestrel_nodes/loop_timing.hpp"
 
 namespace kestrel_nodes {
 
 // One message of the fast loop as the inputs keep it: the tick it belongs
-// to, its sim time and its decoded content.
+// to, its sim time, the wall-clock stamp of the sensor sample it derives
+// from (origin_ns, CLOCK_MONOTONIC, carried by every fast message), when
+// this node received it, and its decoded content.
 template <typename T>
 struct TickMessage {
   int64_t tick{-1};
   double t{0.0};
+  int64_t origin_ns{0};
+  int64_t received_ns{0};
   T value{};
 };
 
+// The stamp of the tick being computed: its trigger message's (or the
+// watchdog input's) tick, time and origin; the node stamps its output with it.
+struct TickStamp {
+  int64_t tick{-1};
+  double t{0.0};
+  int64_t origin_ns{0};
+  int64_t received_ns{0};
+};
+
 class TickScheduler;
-template <typename T>
-class Trigger;
-template <typename T>
-class Join;
-template <typename T>
-class Stream;
 
 namespace detail {
 
@@ -65,46 +87,63 @@ class InputBase {
   virtual ~InputBase() = default;
   // Lockstep: has what tick k needs.
   virtual bool ready(int64_t k) const = 0;
-  // Lockstep: about to compute tick k (streams hand over what is due);
-  // realtime: k is the largest tick (everything is due).
+  // About to compute tick k: streams hand over what is due, inputs count
+  // what is late (realtime).
   virtual void handOver(int64_t k) { (void)k; }
-  // Tick k is computed: forget what only it needed.
-  virtual void computed(int64_t k) = 0;
-  // The oldest tick held (not yet computed), if any, and its sim time.
-  virtual std::optional<int64_t> oldestTick() const = 0;
-  virtual double timeAt(int64_t tick) const = 0;
-  // The newest message's tick and sim time, if any came.
-  virtual std::optional<std::pair<int64_t, double>> newestStamp() const = 0;
+  // The oldest held tick at or after `from`, -1 if none.
+  virtual int64_t oldestFrom(int64_t from) const = 0;
+  virtual TickStamp stampAt(int64_t tick) const = 0;
+  // The newest message's stamp (tick -1 before the first).
+  virtual TickStamp newestStamp() const = 0;
+  // Named by the link it comes from (receive.hpp), for the timing report.
+  void setName(const std::string& name) { name_ = name; }
+  const std::string& name() const { return name_; }
+  // Messages that never came (gaps in the ticks received), and messages that
+  // were not there when their tick was computed (realtime).
+  int64_t lost() const { return lost_.load(std::memory_order_relaxed); }
+  int64_t late() const { return late_.load(std::memory_order_relaxed); }
 
  protected:
   InputBase() = default;
+  std::string name_{"input"};
+  std::atomic<int64_t> lost_{0}, late_{0};
 };
 
 }  // namespace detail
 
 class TickScheduler {
  public:
-  // compute(tick, t): t is the sim time of the message that triggered the
-  // tick (the trigger's, or the watchdog input's).
   using Compute = std::function<void(int64_t tick, double t)>;
+  // Messages each input holds (a message more than this many ticks ahead of
+  // the oldest one it still needs overwrites it and is counted as lost).
+  static constexpr int64_t kCapacity = 256;
 
-  explicit TickScheduler(bool lockstep) : lockstep_(lockstep) {}
+  explicit TickScheduler(bool lockstep, double dt = 0.001)
+      : lockstep_(lockstep),
+        dt_(dt),
+        period_jitter_(&timing_.histogram("period_jitter_us", 1.0, 20000)),
+        input_to_output_(&timing_.histogram("compute_us", 1.0, 20000)),
+        computed_(&timing_.counter("ticks")),
+        missed_(&timing_.counter("missed_ticks")),
+        watchdog_ticks_(&timing_.counter("watchdog_ticks")) {}
   TickScheduler(const TickScheduler&) = delete;
   TickScheduler& operator=(const TickScheduler&) = delete;
 
   bool lockstep() const { return lockstep_; }
   // The next tick to compute (lockstep), one past the last computed (realtime).
   int64_t next() const { return next_; }
+  // The tick being computed (inside compute): its trigger's stamp.
+  const TickStamp& current() const { return current_; }
+  // Timing and counters of this node's loop (loop_timing.hpp).
+  LoopTiming& timing() { return timing_; }
+  const LoopTiming& timing() const { return timing_; }
 
-  // What repeats the node's last output when a sender asks for it (lockstep).
   void onResend(std::function<void()> resend) { resend_ = std::move(resend); }
-  // Lockstep: tick k also waits until ready(k) holds.
   void waitFor(std::function<bool(int64_t)> ready) { gates_.push_back(std::move(ready)); }
   // Realtime: when the newest message of `input` is more than timeout_s (sim
   // time) newer than the newest trigger message (or none came yet), its tick
   // is computed, once, with the newest messages.
-  template <typename T>
-  void watchdog(const Join<T>& input, double timeout_s) {
+  void watchdog(const detail::InputBase& input, double timeout_s) {
     watchdog_ = &input;
     watchdog_timeout_s_ = timeout_s;
   }
@@ -113,11 +152,16 @@ class TickScheduler {
   // lockstep, answers a resend request. Returns the number of ticks computed.
   int run(const Compute& compute);
 
+  // The loop's timing and every input's lost / late counts.
+  void report(TimingReport& out) const;
+
   // For the clock node: every input has what tick next() needs (lockstep;
   // always true in realtime).
   bool ready() const;
+  // For the clock node: about to integrate tick next() (counts late inputs).
+  void prepare() { handOver(next_); }
   // For the clock node: tick next() is done.
-  void advance();
+  void advance() { next_ += 1; }
 
  private:
   template <typename T>
@@ -127,10 +171,14 @@ class TickScheduler {
 
   void add(detail::InputBase* in) { inputs_.push_back(in); }
   void requestResend() { resend_requested_ = true; }
-  void finish(int64_t k);
+  void handOver(int64_t k) {
+    for (detail::InputBase* in : inputs_) in->handOver(k);
+  }
+  void computeTick(const Compute& compute, const TickStamp& stamp);
 
   bool lockstep_;
-  bool started_{false};  // lockstep: the first tick is known
+  double dt_;
+  bool started_{false};  // the first tick is known
   int64_t next_{0};
   std::vector<detail::InputBase*> inputs_;
   const detail::InputBase* trigger_{nullptr};
@@ -139,51 +187,76 @@ class TickScheduler {
   std::vector<std::function<bool(int64_t)>> gates_;
   std::function<void()> resend_;
   bool resend_requested_{false};
+  TickStamp current_;
+  LoopTiming timing_;  // before the pointers into it
+  Histogram* period_jitter_;    // |trigger arrival interval - dt| [us]
+  Histogram* input_to_output_;  // trigger received -> tick computed (output sent) [us]
+  std::atomic<int64_t>* computed_;
+  std::atomic<int64_t>* missed_;  // realtime: trigger ticks never computed
+  std::atomic<int64_t>* watchdog_ticks_;
 };
 
-// Messages kept by tick, and the newest: what the three roles share.
+// Messages kept by tick in a fixed ring, and the newest: what the three
+// roles share.
 template <typename T>
 class Input : public detail::InputBase {
  public:
   const TickMessage<T>* at(int64_t tick) const {
-    auto it = by_tick_.find(tick);
-    return it == by_tick_.end() ? nullptr : &it->second;
+    if (tick < 0) return nullptr;
+    const TickMessage<T>& m = slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)];
+    return m.tick == tick ? &m : nullptr;
   }
-  // The last message kept (the senders send in tick order), kept after its
-  // tick is computed; null before the first.
-  const TickMessage<T>* newest() const { return newest_ ? &*newest_ : nullptr; }
+  // The last message kept (the senders send in tick order); null before the first.
+  const TickMessage<T>* newest() const { return at(newest_tick_); }
+  // The newest message of a tick at or before `tick`, null if none is held.
+  const TickMessage<T>* newestUpTo(int64_t tick) const {
+    if (newest_tick_ < 0) return nullptr;
+    if (newest_tick_ <= tick) return newest();
+    for (int64_t j = tick; j >= 0 && j > tick - TickScheduler::kCapacity; --j)
+      if (const TickMessage<T>* m = at(j)) return m;
+    return nullptr;
+  }
+  // The first tick received (-1 before the first message).
+  int64_t firstTick() const { return first_tick_; }
 
  protected:
-  explicit Input(TickScheduler& s) : scheduler_(s) { s.add(this); }
-  void keep(int64_t tick, double t, const T& v) {
-    TickMessage<T>& m = by_tick_[tick];
+  explicit Input(TickScheduler& s) : scheduler_(s), slots_(static_cast<size_t>(TickScheduler::kCapacity)) {
+    s.add(this);
+  }
+  void keep(int64_t tick, double t, const T& v, int64_t origin_ns) {
+    if (tick < 0) return;
+    // One that fills a gap was counted lost when the gap opened: it came, late.
+    if (tick < newest_tick_ && !at(tick) && lost() > 0) LoopTiming::increment(this->lost_, -1);
+    TickMessage<T>& m = slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)];
     m.tick = tick;
     m.t = t;
+    m.origin_ns = origin_ns;
+    m.received_ns = monotonicNs();
     m.value = v;
-    keepNewest(tick, t, v);
+    if (first_tick_ < 0) first_tick_ = tick;
+    if (newest_tick_ >= 0 && tick > newest_tick_ + 1) LoopTiming::increment(this->lost_, tick - newest_tick_ - 1);
+    if (tick > newest_tick_) newest_tick_ = tick;
   }
-  void keepNewest(int64_t tick, double t, const T& v) {
-    if (!newest_) newest_.emplace();
-    newest_->tick = tick;
-    newest_->t = t;
-    newest_->value = v;
-  }
-  void dropBefore(int64_t tick) { by_tick_.erase(by_tick_.begin(), by_tick_.lower_bound(tick)); }
   void requestResend() { scheduler_.requestResend(); }
+  void countLate() { LoopTiming::increment(this->late_); }
 
-  std::optional<int64_t> oldestTick() const override {
-    if (by_tick_.empty()) return std::nullopt;
-    return by_tick_.begin()->first;
+  int64_t oldestFrom(int64_t from) const override {
+    if (newest_tick_ < from) return -1;
+    const int64_t start = from > newest_tick_ - TickScheduler::kCapacity + 1 ? from : newest_tick_ - TickScheduler::kCapacity + 1;
+    for (int64_t j = start; j <= newest_tick_; ++j)
+      if (at(j)) return j;
+    return -1;
   }
-  double timeAt(int64_t tick) const override { return at(tick)->t; }
-  std::optional<std::pair<int64_t, double>> newestStamp() const override {
-    if (!newest_) return std::nullopt;
-    return std::make_pair(newest_->tick, newest_->t);
+  TickStamp stampAt(int64_t tick) const override {
+    const TickMessage<T>* m = at(tick);
+    return m ? TickStamp{m->tick, m->t, m->origin_ns, m->received_ns} : TickStamp{};
   }
+  TickStamp newestStamp() const override { return stampAt(newest_tick_); }
 
   TickScheduler& scheduler_;
-  std::map<int64_t, TickMessage<T>> by_tick_;
-  std::optional<TickMessage<T>> newest_;
+  std::vector<TickMessage<T>> slots_;
+  int64_t newest_tick_{-1};
+  int64_t first_tick_{-1};
 };
 
 // The input whose messages set the node's ticks (one per node).
@@ -191,66 +264,68 @@ template <typename T>
 class Trigger : public Input<T> {
  public:
   explicit Trigger(TickScheduler& s) : Input<T>(s) { s.trigger_ = this; }
-  void put(int64_t tick, double t, const T& v) {
-    if (tick < this->scheduler_.next()) {
+  void put(int64_t tick, double t, const T& v, int64_t origin_ns = 0) {
+    if (this->scheduler_.started_ && tick < this->scheduler_.next()) {
       if (this->scheduler_.lockstep()) this->requestResend();
       return;
     }
-    this->keep(tick, t, v);
+    this->keep(tick, t, v, origin_ns);
   }
   // The message tick k computes on: the one of tick k; in realtime, when
   // the watchdog computes a tick of its own, the newest (null before the
   // first).
   const TickMessage<T>* forTick(int64_t k) const {
     const TickMessage<T>* m = this->at(k);
-    return m || this->scheduler_.lockstep() ? m : this->newest();
+    return m || this->scheduler_.lockstep() ? m : this->newestUpTo(k);
   }
 
  private:
   bool ready(int64_t k) const override { return this->at(k) != nullptr; }
-  void computed(int64_t k) override { this->dropBefore(k + 1); }
 };
 
-// An input a tick is computed with: in lockstep the message of the tick, in
-// realtime the newest.
+// An input a tick is computed with: the message of tick k - lag (see the
+// top of the file for what stands in when it is missing).
 template <typename T>
 class Join : public Input<T> {
  public:
-  explicit Join(TickScheduler& s) : Input<T>(s) {}
-  void put(int64_t tick, double t, const T& v) {
-    if (!this->scheduler_.lockstep()) {
-      this->keepNewest(tick, t, v);
+  explicit Join(TickScheduler& s, int64_t lag = 0) : Input<T>(s), lag_(lag) {}
+  void put(int64_t tick, double t, const T& v, int64_t origin_ns = 0) {
+    if (this->scheduler_.lockstep() && tick < this->scheduler_.next() - lag_) {
+      if (lag_ == 0) this->requestResend();  // a lagged input repeats only because its sender was asked to
       return;
     }
-    if (tick < this->scheduler_.next()) {
-      this->requestResend();
-      return;
-    }
-    this->keep(tick, t, v);
+    this->keep(tick, t, v, origin_ns);
   }
-  // Lockstep: the message of tick k (there once ready); realtime: the
-  // newest (null before the first).
-  const TickMessage<T>* forTick(int64_t k) const {
-    return this->scheduler_.lockstep() ? this->at(k) : this->newest();
-  }
+  int64_t lag() const { return lag_; }
+  // The message tick k reads: that of tick k - lag when it is here, else the
+  // newest before it (null when there is none).
+  const TickMessage<T>* forTick(int64_t k) const { return this->newestUpTo(k - lag_); }
 
  private:
-  bool ready(int64_t k) const override { return this->at(k) != nullptr; }
-  void computed(int64_t k) override {
-    if (this->scheduler_.lockstep()) this->dropBefore(k + 1);
+  bool ready(int64_t k) const override {
+    const int64_t due = k - lag_;
+    if (this->at(due)) return true;
+    if (lag_ == 0 || this->firstTick() < 0) return false;
+    return due < this->firstTick() || this->newest_tick_ > due;
   }
+  void handOver(int64_t k) override {
+    const int64_t due = k - lag_;
+    if (!this->scheduler_.lockstep() && this->firstTick() >= 0 && due >= this->firstTick() && !this->at(due))
+      this->countLate();
+  }
+  int64_t lag_;
 };
 
-// Every message, once and in tick order, handed to `take` `lag` ticks after
-// its own (lockstep) or as it comes (realtime).
+// Every message, once and in tick order, handed to `take` before the tick
+// `lag` ticks after its own.
 template <typename T>
 class Stream : public Input<T> {
  public:
   using Take = std::function<void(const TickMessage<T>&)>;
   Stream(TickScheduler& s, int64_t lag, Take take) : Input<T>(s), lag_(lag), take_(std::move(take)) {}
-  void put(int64_t tick, double t, const T& v) {
-    if (tick <= handed_until_) return;  // a repeat of one already handed over
-    this->keep(tick, t, v);
+  void put(int64_t tick, double t, const T& v, int64_t origin_ns = 0) {
+    if (tick <= handed_until_) return;  // a repeat of one already handed over, or too late
+    this->keep(tick, t, v, origin_ns);
   }
   // The tick of the last message handed over (-1 before the first).
   int64_t handedUntil() const { return handed_until_; }
@@ -261,18 +336,18 @@ class Stream : public Input<T> {
   bool ready(int64_t k) const override {
     const int64_t due = k - lag_;
     if (due < 0 || handed_until_ >= due) return true;
-    return !this->by_tick_.empty() && this->by_tick_.begin()->first > due;
+    return this->oldestFrom(handed_until_ + 1) > due || this->at(due) != nullptr ||
+           (this->firstTick() >= 0 && due < this->firstTick());
   }
   void handOver(int64_t k) override {
-    const int64_t due = this->scheduler_.lockstep() ? k - lag_ : std::numeric_limits<int64_t>::max();
-    while (!this->by_tick_.empty() && this->by_tick_.begin()->first <= due) {
-      auto first = this->by_tick_.begin();
-      handed_until_ = first->first;
-      take_(first->second);
-      this->by_tick_.erase(first);
+    const int64_t due = k - lag_;
+    for (int64_t j = this->oldestFrom(handed_until_ + 1); j >= 0 && j <= due; j = this->oldestFrom(j + 1)) {
+      handed_until_ = j;
+      take_(*this->at(j));
     }
+    if (!this->scheduler_.lockstep() && this->firstTick() >= 0 && due >= this->firstTick() && handed_until_ < due)
+      this->countLate();
   }
-  void computed(int64_t) override {}
 
   int64_t lag_;
   Take take_;

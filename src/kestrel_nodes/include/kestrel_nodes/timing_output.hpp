@@ -1,0 +1,47 @@
+// Where a node's loop timing goes (loop_timing.hpp): diagnostic_msgs on
+// /diagnostics once a second (wall clock, from the ROS spinner thread, so
+// the loop never builds a ROS message), and at exit a one-line summary in
+// the log and, when /kestrel/timing_dir is set, <timing_dir>/<node>.json
+// (schema in docs/realtime.md; read by scripts/bench).
+#pragma once
+#include <ros/ros.h>
+
+#include <functional>
+#include <string>
+
+#include "kestrel_nodes/loop_timing.hpp"
+#include "kestrel_nodes/node_setup.hpp"
+
+namespace kestrel_nodes {
+
+// What the loop thread has been granted, read back from the kernel.
+struct SchedulingObserved {
+  std::string policy;  // SCHED_OTHER, SCHED_FIFO, ...
+  int priority{0};
+  bool memory_locked{false};
+  std::vector<int> cpus;  // allowed CPUs
+  long timer_slack_ns{0};
+};
+SchedulingObserved observeScheduling();
+
+class TimingOutput {
+ public:
+  using Fill = std::function<void(TimingReport&)>;
+  TimingOutput(ros::NodeHandle& nh, const std::string& node, const NodeSetup& setup, Fill fill);
+  // Around the node's loop, on its thread.
+  void loopStarted();
+  void loopEnded();
+
+ private:
+  void publishDiagnostics();
+  std::string node_;
+  bool lockstep_;
+  Fill fill_;
+  std::string timing_dir_;
+  ros::Publisher diagnostics_pub_;
+  ros::WallTimer timer_;
+  SchedulingObserved scheduling_;
+  double wall_start_{0.0}, cpu_start_{0.0};
+};
+
+}  // namespace kestrel_nodes

@@ -1,0 +1,134 @@
+#include "kestrel_nodes/timing_output.hpp"
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <sched.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace kestrel_nodes {
+
+namespace {
+
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double wallSeconds() { return 1e-9 * static_cast<double>(monotonicNs()); }
+
+bool memoryLocked() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmLck:", 0) == 0) return std::stol(line.substr(6)) > 0;
+  return false;
+}
+
+nlohmann::json toJson(const Histogram::Summary& h) {
+  return {{"count", h.count}, {"p50", h.p50}, {"p99", h.p99}, {"p999", h.p999}, {"max", h.max}};
+}
+
+}  // namespace
+
+SchedulingObserved observeScheduling() {
+  SchedulingObserved s;
+  const int policy = sched_getscheduler(0);
+  s.policy = policy == SCHED_FIFO ? "SCHED_FIFO" : policy == SCHED_RR ? "SCHED_RR" : policy == SCHED_OTHER ? "SCHED_OTHER" : "other";
+  sched_param p{};
+  if (sched_getparam(0, &p) == 0) s.priority = p.sched_priority;
+  s.memory_locked = memoryLocked();
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0)
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &set)) s.cpus.push_back(c);
+  s.timer_slack_ns = prctl(PR_GET_TIMERSLACK, 0, 0, 0, 0);
+  return s;
+}
+
+TimingOutput::TimingOutput(ros::NodeHandle& nh, const std::string& node, const NodeSetup& setup, Fill fill)
+    : node_(node), lockstep_(setup.lockstep()), fill_(std::move(fill)) {
+  ros::param::get("/kestrel/timing_dir", timing_dir_);
+  diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
+  timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
+}
+
+void TimingOutput::loopStarted() {
+  scheduling_ = observeScheduling();
+  wall_start_ = wallSeconds();
+  cpu_start_ = cpuSeconds();
+}
+
+void TimingOutput::publishDiagnostics() {
+  TimingReport r;
+  fill_(r);
+  diagnostic_msgs::DiagnosticArray a;
+  a.header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = ros::this_node::getNamespace() + "/" + node_ + ": loop timing";
+  st.hardware_id = node_;
+  int64_t trouble = 0;
+  for (const auto& c : r.counters) {
+    if (c.first.rfind("late_", 0) == 0 || c.first.rfind("lost_", 0) == 0 || c.first == "missed_ticks") trouble += c.second;
+    diagnostic_msgs::KeyValue kv;
+    kv.key = c.first;
+    kv.value = std::to_string(c.second);
+    st.values.push_back(kv);
+  }
+  for (const auto& h : r.histograms) {
+    char text[160];
+    std::snprintf(text, sizeof text, "p50 %.0f p99 %.0f p99.9 %.0f max %.0f (n %lld)", h.second.p50, h.second.p99,
+                  h.second.p999, h.second.max, static_cast<long long>(h.second.count));
+    diagnostic_msgs::KeyValue kv;
+    kv.key = h.first;
+    kv.value = text;
+    st.values.push_back(kv);
+  }
+  st.level = trouble > 0 ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
+  st.message = trouble > 0 ? std::to_string(trouble) + " late, lost or missed messages/ticks so far" : "on time";
+  a.status.push_back(st);
+  diagnostics_pub_.publish(a);
+}
+
+void TimingOutput::loopEnded() {
+  const double wall = wallSeconds() - wall_start_;
+  const double cpu = cpuSeconds() - cpu_start_;
+  TimingReport r;
+  fill_(r);
+  std::ostringstream line;
+  line << node_ << " timing: " << wall << " s wall, " << cpu << " s CPU (" << scheduling_.policy << " "
+       << scheduling_.priority << ")";
+  for (const auto& h : r.histograms)
+    line << "; " << h.first << " p50 " << h.second.p50 << " p99 " << h.second.p99 << " max " << h.second.max;
+  for (const auto& c : r.counters)
+    if (c.second != 0) line << "; " << c.first << " " << c.second;
+  ROS_INFO("%s", line.str().c_str());
+  if (timing_dir_.empty()) return;
+  nlohmann::json j;
+  j["node"] = node_;
+  j["mode"] = lockstep_ ? "lockstep" : "realtime";
+  j["wall_s"] = wall;
+  j["cpu_s"] = cpu;
+  j["scheduling"] = {{"policy", scheduling_.policy},
+                     {"priority", scheduling_.priority},
+                     {"memory_locked", scheduling_.memory_locked},
+                     {"cpus", scheduling_.cpus},
+                     {"timer_slack_ns", scheduling_.timer_slack_ns}};
+  nlohmann::json counters = nlohmann::json::object();
+  for (const auto& c : r.counters) counters[c.first] = c.second;
+  j["counters"] = counters;
+  j["ticks"] = counters.value("ticks", int64_t{0});
+  for (const auto& h : r.histograms) j[h.first] = toJson(h.second);
+  const std::string path = timing_dir_ + "/" + node_ + ".json";
+  std::ofstream f(path);
+  f << j.dump(2) << "\n";
+  if (!f) ROS_ERROR("%s: cannot write the timing file %s", node_.c_str(), path.c_str());
+}
+
+}  // namespace kestrel_nodes
