@@ -8,12 +8,14 @@
 //
 // Realtime (docs/realtime.md): tick k starts on the wall clock, its sensors
 // go out stamped with that time (origin_ns), and k -> k+1 is integrated as
-// soon as the motor command of tick k is back, or at the end of the tick
-// under the newest earlier command (zero-order hold, counted as zoh_ticks)
-// if it is not. A tick that starts late by more than a quarter tick (the
-// host stalled us) moves the schedule instead of being caught up: the world
-// pauses with the host (slipped_ticks, slip_us), no tick is ever run
-// back-to-back open loop. The command's latency from the sensor sample is
+// soon as the motor command of tick k is back, or under the newest earlier
+// command (zero-order hold, counted as zoh_ticks) when it is not back by the
+// end of the tick and at least one tick after the sensors went out. Behind
+// schedule by up to ~max_catch_up_ms (default 10 ms) the ticks follow each
+// other at once until the schedule is met again, each still waiting for its
+// own command (closed loop: never an open-loop burst); further behind (the
+// host stalled us for long) the schedule moves instead: the world pauses
+// with the host (slipped_ticks, slip_us). The command's latency from the sensor sample is
 // measured on arrival (imu_to_motor_us), the tick's start lateness is
 // period_jitter_us.
 #include <nav_msgs/Odometry.h>
@@ -24,6 +26,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -77,6 +80,13 @@ class SimulatorNode {
     pnh.param("duration", duration_, 0.0);
     if (!(duration_ > 0.0)) duration_ = s.scenario.duration_s;
     pnh.param("resend_timeout_ms", resend_timeout_ms_, 200);
+    double max_catch_up_ms = 10.0;
+    pnh.param("max_catch_up_ms", max_catch_up_ms, max_catch_up_ms);
+    if (!(max_catch_up_ms >= 0.0 && max_catch_up_ms <= 1000.0)) {
+      ROS_FATAL("simulator: ~max_catch_up_ms must be in [0, 1000] (got %g)", max_catch_up_ms);
+      std::exit(2);
+    }
+    max_behind_ns_ = static_cast<int64_t>(max_catch_up_ms * 1e6);
     double viz_rate = 50.0, clock_rate = 200.0;
     pnh.param("viz_rate_hz", viz_rate, viz_rate);
     pnh.param("clock_rate_hz", clock_rate, clock_rate);
@@ -150,17 +160,19 @@ class SimulatorNode {
       const int64_t now = monotonicNs();
       const int64_t late = now - start;
       tick_lateness_.add(static_cast<double>(late > 0 ? late : 0) * 1e-3);
-      if (late > period_ns_ / 4) {  // the host stalled us: the world waits too
+      if (late > max_behind_ns_) {  // the host stalled us for long: the world waits too
         LoopTiming::increment(slipped_ticks_);
         LoopTiming::increment(slip_us_, late / 1000);
         start = now;
       }
       publishTick(now);
+      // The chain always has a whole tick to answer, even while catching up.
       const int64_t deadline = start + period_ns_;
-      while (!commandHere() && monotonicNs() < deadline && ros::ok()) bus_.pollUntil(deadline);
+      const int64_t answer_by = std::max(deadline, now + period_ns_);
+      while (!commandHere() && monotonicNs() < answer_by && ros::ok()) bus_.pollUntil(answer_by);
       if (!commandHere()) LoopTiming::increment(zoh_ticks_);
       advance();  // under command k, or the newest earlier one
-      bus_.pollUntil(deadline);
+      bus_.pollUntil(deadline);  // at once when behind: the next tick follows
       start = deadline;
     }
   }
@@ -238,6 +250,7 @@ class SimulatorNode {
   TickScheduler ticks_;
   Join<MotorCommand> command_;
   int64_t period_ns_;
+  int64_t max_behind_ns_{10000000};
   LoopHandoff<VizSnapshot> viz_;
   VizSnapshot viz_snapshot_, viz_drawn_;
   Histogram& tick_lateness_;  // realtime: how late each tick started [us]
