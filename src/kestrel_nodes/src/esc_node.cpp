@@ -15,6 +15,7 @@
 #include "kestrel_msgs/EscTelemetry.h"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
+#include "kestrel_nodes/loop_handoff.hpp"
 #include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/receive.hpp"
@@ -24,6 +25,18 @@
 using namespace kestrel_nodes;
 
 namespace {
+
+// esc/telemetry of one tick, as the loop hands it to the ROS thread.
+struct TelemetrySnapshot {
+  double t{0.0};
+  bool armed{false}, tripped{false};
+  Eigen::VectorXd thrust_setpoint, speed_setpoint, thrust_estimate, axial_velocity_estimate, speed, power, command;
+};
+
+TelemetrySnapshot sizedFor(size_t rotors) {
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors));
+  return TelemetrySnapshot{0.0, false, false, z, z, z, z, z, z, z};
+}
 
 class EscNode {
  public:
@@ -38,9 +51,13 @@ class EscNode {
         watchdog_trips_(ticks_.timing().counter("watchdog_trips")),
         setpoints_(ticks_),
         feedback_(ticks_),
-        telemetry_every_(static_cast<int>(0.02 / s.dt())) {  // 50 Hz
+        telemetry_every_(static_cast<int>(0.02 / s.dt())),  // 50 Hz
+        telemetry_(64, sizedFor(rotors_)),
+        telemetry_snapshot_(sizedFor(rotors_)),
+        telemetry_drawn_(sizedFor(rotors_)) {
     telemetry_pub_ = nh.advertise<kestrel_msgs::EscTelemetry>("esc/telemetry", 10);
     status_pub_ = nh.advertise<std_msgs::String>("esc/status", 1, true);
+    telemetry_timer_ = nh.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) { publishTelemetry(); });
     say(std::string("ok, mode ") + kestrel::toString(s.chain().esc_bank.mode), false);
     // Tick k: the thrust setpoint and the rotor feedback of tick k.
     receive<kestrel_lcm::rotor_thrust_setpoint_t>(bus_, "rotor_thrust_setpoint", codec_, setpoints_);
@@ -55,7 +72,10 @@ class EscNode {
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
-  void report(TimingReport& r) const { ticks_.report(r); }
+  void report(TimingReport& r) const {
+    ticks_.report(r);
+    r.counters.emplace_back("telemetry_dropped", telemetry_.dropped());
+  }
 
  private:
   // tick/t of the output: the setpoint's, or the feedback's when the
@@ -71,7 +91,7 @@ class EscNode {
     codec_.encode(ticks_.current(), command_, msg_);
     out_.publish(msg_);
     reportWatchdog(age);
-    if (telemetry_pub_.getNumSubscribers() > 0 && k % telemetry_every_ == 0) publishTelemetry(setpoint.value, *fb);
+    if (k % telemetry_every_ == 0) handTelemetry(setpoint.value, *fb);
   }
 
   void reportWatchdog(double age) {
@@ -88,24 +108,43 @@ class EscNode {
       say("setpoints back, watchdog released", false);
   }
 
-  void publishTelemetry(const kestrel::RotorThrustSetpoint& sp, const TickMessage<RotorFeedback>& fb) {
-    kestrel_msgs::EscTelemetry m;
-    m.header.stamp = ros::Time(fb.t);
-    m.mode = kestrel::toString(setup_.chain().esc_bank.mode);
+  // Loop thread: the telemetry of this tick, handed to the ROS thread.
+  void handTelemetry(const kestrel::RotorThrustSetpoint& sp, const TickMessage<RotorFeedback>& fb) {
+    TelemetrySnapshot& m = telemetry_snapshot_;
+    m.t = fb.t;
     m.armed = sp.armed;
-    m.watchdog_tripped = bank_.watchdogTripped();
-    m.thrust_setpoint = toStd(sp.thrust);
-    m.speed_setpoint = toStd(command_.speed_setpoint);
-    m.thrust_estimate.resize(rotors_);
-    m.axial_velocity_estimate.resize(rotors_);
+    m.tripped = bank_.watchdogTripped();
+    m.thrust_setpoint = sp.thrust;
+    m.speed_setpoint = command_.speed_setpoint;
     for (size_t i = 0; i < rotors_; ++i) {
-      m.thrust_estimate[i] = bank_.outputs()[i].thrust_estimate;
-      m.axial_velocity_estimate[i] = bank_.outputs()[i].axial_velocity_estimate;
+      m.thrust_estimate[static_cast<Eigen::Index>(i)] = bank_.outputs()[i].thrust_estimate;
+      m.axial_velocity_estimate[static_cast<Eigen::Index>(i)] = bank_.outputs()[i].axial_velocity_estimate;
     }
-    m.speed = toStd(fb.value.speed);
-    m.power = toStd(fb.value.power);
-    m.command = toStd(command_.command);
-    telemetry_pub_.publish(m);
+    m.speed = fb.value.speed;
+    m.power = fb.value.power;
+    m.command = command_.command;
+    telemetry_.push(m);
+  }
+
+  // ROS thread.
+  void publishTelemetry() {
+    while (telemetry_.pop(telemetry_drawn_)) {
+      if (telemetry_pub_.getNumSubscribers() == 0) continue;
+      const TelemetrySnapshot& d = telemetry_drawn_;
+      kestrel_msgs::EscTelemetry m;
+      m.header.stamp = ros::Time(d.t);
+      m.mode = kestrel::toString(setup_.chain().esc_bank.mode);
+      m.armed = d.armed;
+      m.watchdog_tripped = d.tripped;
+      m.thrust_setpoint = toStd(d.thrust_setpoint);
+      m.speed_setpoint = toStd(d.speed_setpoint);
+      m.thrust_estimate = toStd(d.thrust_estimate);
+      m.axial_velocity_estimate = toStd(d.axial_velocity_estimate);
+      m.speed = toStd(d.speed);
+      m.power = toStd(d.power);
+      m.command = toStd(d.command);
+      telemetry_pub_.publish(m);
+    }
   }
 
   void say(const std::string& text, bool warn) {
@@ -131,6 +170,9 @@ class EscNode {
   kestrel_lcm::motor_command_t msg_{};
   ros::Publisher telemetry_pub_, status_pub_;
   int telemetry_every_;
+  LoopHandoff<TelemetrySnapshot> telemetry_;
+  TelemetrySnapshot telemetry_snapshot_, telemetry_drawn_;
+  ros::WallTimer telemetry_timer_;
   bool tripped_{false};
 };
 
