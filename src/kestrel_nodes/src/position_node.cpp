@@ -9,6 +9,7 @@
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <mutex>
@@ -64,6 +65,9 @@ class PositionNode {
     receive<kestrel_lcm::state_estimate_t>(bus_, "state_estimate", codec_, estimates_);
     ticks_.onResend([this] { out_.republish(); });
     status_every_ = static_cast<int>(0.1 / s.dt());  // 10 Hz
+    status_timer_ = nh.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) {
+      if (status_due_.exchange(false)) publishStatus();
+    });
   }
 
   // Until the mission has ended (with ~exit_when_mission_ends) or ROS shuts down.
@@ -86,10 +90,13 @@ class PositionNode {
     }
     codec_.encode(ticks_.current(), sp, msg_);
     out_.publish(msg_);
-    last_position_ = e.position;
-    last_t_ = t;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_position_ = e.position;
+      last_t_ = t;
+    }
     if (before != after) ROS_INFO("flight state: %s -> %s", kestrel::toString(before), kestrel::toString(after));
-    if (before != after || k % status_every_ == 0) publishStatus();
+    if (before != after || k % status_every_ == 0) status_due_ = true;  // built and sent on the ROS thread
     checkMission();
   }
 
@@ -122,10 +129,10 @@ class PositionNode {
       s.message = last_message_;
       s.reference = toPoint(sup.reference().position);
       s.reference_time = loop_.referenceTime();
+      s.header.stamp = ros::Time(last_t_);
+      s.position = toPoint(last_position_);
     }
-    s.header.stamp = ros::Time(last_t_);
     s.header.frame_id = "world";
-    s.position = toPoint(last_position_);
     status_pub_.publish(s);
     markers_pub_.publish(referenceMarkers(s));
   }
@@ -206,6 +213,8 @@ class PositionNode {
   std::vector<ros::ServiceServer> services_;
   ros::Subscriber goal_sub_;
   int status_every_{100};
+  std::atomic<bool> status_due_{false};
+  ros::WallTimer status_timer_;
   Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};
   double last_t_{0.0};
   std::string last_message_;

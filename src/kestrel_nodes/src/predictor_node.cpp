@@ -21,6 +21,7 @@
 #include "kestrel/predictor/predictor_loop.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
+#include "kestrel_nodes/loop_handoff.hpp"
 #include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/receive.hpp"
@@ -31,6 +32,15 @@
 using namespace kestrel_nodes;
 
 namespace {
+
+// What the ROS thread draws of one tick, handed over by the loop.
+struct RosSnapshot {
+  double t{0.0};
+  bool draw_estimate{false}, send_latency{false};
+  kestrel::StateEstimate estimate;
+  MocapMessage measurement, newest;
+  double latency{0.0};  // NaN while there is no estimate
+};
 
 class PredictorNode {
  public:
@@ -52,6 +62,7 @@ class PredictorNode {
     // effect), NaN while there is none; compare with the links' configuration.
     latency_pub_ = nh.advertise<std_msgs::Float64>("estimate/latency", 1);
     horizon_pub_ = nh.advertise<visualization_msgs::MarkerArray>("estimate/horizon_markers", 2);
+    ros_timer_ = nh.createWallTimer(ros::WallDuration(0.005), [this](const ros::WallTimerEvent&) { publishRos(); });
     compensation_srv_ = nh.advertiseService("predictor/set_compensation", &PredictorNode::onSetCompensation, this);
     receive<kestrel_lcm::mocap_t>(bus_, "mocap", codec_, mocaps_);
     receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, commands_);
@@ -68,7 +79,10 @@ class PredictorNode {
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
-  void report(TimingReport& r) const { ticks_.report(r); }
+  void report(TimingReport& r) const {
+    ticks_.report(r);
+    r.counters.emplace_back("ros_dropped", to_ros_.dropped());
+  }
 
  private:
   void tick(int64_t k, double t) {
@@ -85,23 +99,43 @@ class PredictorNode {
     }
     codec_.encode(ticks_.current(), e, msg_);
     out_.publish(msg_);
-    publishRos(k, t, e, meas);
+    handToRos(k, t, e, meas);
   }
 
-  void publishRos(int64_t k, double t, const kestrel::StateEstimate& e, const MocapMessage& meas) {
-    if (k % viz_every_ == 0 && e.valid) {
-      const std::string frame = setup_.vehicle() + "/base_link_est";
-      odom_pub_.publish(toOdometry(t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
-      tf_.sendTransform(toTransform(t, frame, e.position, e.attitude));
-      if (newest_ && horizon_pub_.getNumSubscribers() > 0) horizon_pub_.publish(horizonMarkers(t, *newest_, e, latency()));
+  // Loop thread: what the ROS side draws of this tick, when it draws anything.
+  void handToRos(int64_t k, double t, const kestrel::StateEstimate& e, const MocapMessage& meas) {
+    RosSnapshot& r = snapshot_;
+    r.draw_estimate = k % viz_every_ == 0 && e.valid;
+    r.send_latency = k % 100 == 0;
+    r.measurement = meas;
+    if (!r.draw_estimate && !r.send_latency && !meas) return;
+    r.t = t;
+    r.estimate = e;
+    r.newest = newest_;
+    r.latency = latency().value_or(std::nan(""));
+    to_ros_.push(r);
+  }
+
+  // ROS thread.
+  void publishRos() {
+    while (to_ros_.pop(drawn_)) {
+      const RosSnapshot& r = drawn_;
+      const kestrel::StateEstimate& e = r.estimate;
+      if (r.draw_estimate) {
+        const std::string frame = setup_.vehicle() + "/base_link_est";
+        odom_pub_.publish(toOdometry(r.t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
+        tf_.sendTransform(toTransform(r.t, frame, e.position, e.attitude));
+        if (r.newest && horizon_pub_.getNumSubscribers() > 0)
+          horizon_pub_.publish(horizonMarkers(r.t, *r.newest, e, std::isnan(r.latency) ? std::nullopt : std::optional<double>(r.latency)));
+      }
+      if (r.send_latency) {
+        std_msgs::Float64 l;
+        l.data = r.latency;
+        latency_pub_.publish(l);
+      }
+      if (r.measurement && meas_pub_.getNumSubscribers() > 0)
+        meas_pub_.publish(toPoseStamped(r.measurement->stamp, r.measurement->position, r.measurement->attitude));
     }
-    if (k % 100 == 0) {
-      std_msgs::Float64 l;
-      l.data = latency().value_or(std::nan(""));
-      latency_pub_.publish(l);
-    }
-    if (meas && meas_pub_.getNumSubscribers() > 0)
-      meas_pub_.publish(toPoseStamped(meas->stamp, meas->position, meas->attitude));
   }
 
   std::optional<double> latency() const {
@@ -134,6 +168,9 @@ class PredictorNode {
   MocapMessage newest_;  // the newest delayed measurement (by time stamp)
   kestrel::PredictorStatus last_status_{kestrel::PredictorStatus::kNoMeasurement};
   int viz_every_;
+  LoopHandoff<RosSnapshot> to_ros_{64, RosSnapshot{}};
+  RosSnapshot snapshot_, drawn_;
+  ros::WallTimer ros_timer_;
   ros::Publisher odom_pub_, meas_pub_, latency_pub_, horizon_pub_;
   ros::ServiceServer compensation_srv_;
   tf2_ros::TransformBroadcaster tf_;
