@@ -31,6 +31,12 @@ foreach(node simulator esc attitude predictor position)
   add_dependencies(${node}_node kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
 endforeach()
 
+# The bare five-process LCM ring scripts/bench measures the lockstep chain
+# against (its `realtime` key, relay_rtf): LCM alone, no ROS, no project code.
+add_executable(kestrel_lcm_relay bench/lcm_relay.cpp)
+target_include_directories(kestrel_lcm_relay PRIVATE ${LCM_INCLUDE_DIRS})
+target_link_libraries(kestrel_lcm_relay ${LCM_LIBRARIES})
+
 # Nodes fly: they never reach the evaluation library or the batch runner
 # (nor do the libraries they pick up through catkin).
 foreach(lib IN LISTS catkin_LIBRARIES)
