@@ -44,6 +44,7 @@ class AttitudeNode {
         imus_(ticks_),
         setpoints_(ticks_, static_cast<int64_t>(uplink_.lagTicks())),
         setpoint_age_(ticks_.timing().histogram("setpoint_age_ticks", 1.0, 4000)),
+        uplink_silent_ticks_(ticks_.timing().counter("uplink_silent_ticks")),
         dt_(s.dt()),
         requested_(static_cast<int>(loop_.law())),
         active_(static_cast<int>(loop_.law())) {
@@ -71,7 +72,11 @@ class AttitudeNode {
     const TickMessage<kestrel::AttitudeSetpoint>* issued = setpoints_.forTick(k);
     const kestrel::AttitudeSetpoint& arrived =
         issued_yet ? uplink_.push(issued ? issued->value : none_) : uplink_.hold();
-    if (issued && arrived.stamp > 0.0) setpoint_age_.add(std::round((t - arrived.stamp) / dt_));
+    // The age measures the uplink while it runs; a silent one (the position
+    // controller gone, e.g. after the mission) is counted apart.
+    const TickMessage<kestrel::AttitudeSetpoint>* newest = setpoints_.newest();
+    if (newest && k - newest->tick > kSilentTicks) LoopTiming::increment(uplink_silent_ticks_);
+    else if (issued && arrived.stamp > 0.0) setpoint_age_.add(std::round((t - arrived.stamp) / dt_));
     const kestrel::RotorThrustSetpoint& out = loop_.update(imu.reading, arrived, t, &imu.truth);
     codec_.encode(ticks_.current(), out, msg_);
     out_.publish(msg_);
@@ -116,6 +121,9 @@ class AttitudeNode {
   Trigger<ImuMessage> imus_;
   Join<kestrel::AttitudeSetpoint> setpoints_;
   Histogram& setpoint_age_;  // ticks from issue to the tick that flies it
+  std::atomic<int64_t>& uplink_silent_ticks_;
+  // The newest setpoint received is this many ticks old (100 ms at 1 kHz): the uplink is silent.
+  static constexpr int64_t kSilentTicks = 100;
   double dt_;
   int64_t first_tick_{-1};
   const kestrel::AttitudeSetpoint none_{};

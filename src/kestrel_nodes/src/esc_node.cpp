@@ -85,7 +85,9 @@ class EscNode {
     if (!fb) return;  // realtime, before the first feedback
     const TickMessage<kestrel::RotorThrustSetpoint>* sp = setpoints_.forTick(k);
     const TickMessage<kestrel::RotorThrustSetpoint>& setpoint = sp ? *sp : none_;
-    const double age = std::max(0.0, fb->t - setpoint.t);
+    // No setpoint yet (the attitude controller is not up): disarmed, which
+    // stops the motors; the watchdog guards a stream that has started.
+    const double age = sp ? std::max(0.0, fb->t - setpoint.t) : 0.0;
     command_.command = bank_.update(setpoint.value, fb->value.speed, age, &fb->value.power);
     for (size_t i = 0; i < rotors_; ++i) command_.speed_setpoint[static_cast<Eigen::Index>(i)] = bank_.outputs()[i].speed_setpoint;
     codec_.encode(ticks_.current(), command_, msg_);
