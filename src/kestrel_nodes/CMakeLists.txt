@@ -20,7 +20,8 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
 
 # What the five nodes share: the LCM bus, the message codec, the tick
 # scheduler, the rviz markers and the start-up configuration.
-add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/node_setup.cpp src/tick_scheduler.cpp
+add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/node_setup.cpp src/realtime_setup.cpp
+            src/tick_scheduler.cpp
             src/visualisation.cpp)
 target_link_libraries(kestrel_node_common ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen)
 add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
