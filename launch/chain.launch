@@ -17,6 +17,10 @@
   <arg name="sim_log" default=""/>
   <arg name="duration" default="0"/>
   <arg name="rviz" default="false"/>
+  <!-- A config/realtime*.yaml: each node's scheduling (SCHED_FIFO and its
+       priority, memory lock, CPUs, timer slack; docs/realtime.md). Empty:
+       plain scheduling, nothing applied. -->
+  <arg name="realtime_file" default=""/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/kestrel/mode" value="$(arg mode)"/>
@@ -24,6 +28,7 @@
   <param name="/kestrel/controllers_file" value="$(arg controllers_file)"/>
   <param name="/kestrel/links_file" value="$(arg links_file)"/>
   <param name="/kestrel/scenario_file" value="$(arg scenario)"/>
+  <param name="/kestrel/realtime_file" value="$(arg realtime_file)"/>
 
   <group ns="$(arg vehicle)">
     <node pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">

@@ -7,6 +7,7 @@
   <arg name="scenario" default="$(dirname)/../config/scenarios/demo.yaml"/>
   <arg name="result_file" default="/tmp/kestrel_demo_result.txt"/>
   <arg name="sim_log" default=""/>
+  <arg name="realtime_file" default=""/>
   <include file="$(dirname)/chain.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rviz" value="$(arg rviz)"/>
@@ -14,5 +15,6 @@
     <arg name="result_file" value="$(arg result_file)"/>
     <arg name="exit_when_mission_ends" value="true"/>
     <arg name="sim_log" value="$(arg sim_log)"/>
+    <arg name="realtime_file" value="$(arg realtime_file)"/>
   </include>
 </launch>

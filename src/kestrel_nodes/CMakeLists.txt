@@ -19,10 +19,10 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
 
 # What the five nodes share: the LCM bus, the message codec, the tick
-# scheduler, the rviz markers and the start-up configuration.
+# scheduler, the rviz markers, the start-up configuration, the realtime
+# scheduling and the ROS callback thread.
 add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/node_setup.cpp src/realtime_setup.cpp
-            src/tick_scheduler.cpp
-            src/visualisation.cpp)
+            src/ros_callback_thread.cpp src/tick_scheduler.cpp src/visualisation.cpp)
 target_link_libraries(kestrel_node_common ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen)
 add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
 

@@ -1,7 +1,7 @@
 // How every node process starts and runs: ROS up, the configuration read and
 // validated (node_setup.hpp), the node built from it, ROS callbacks
-// (services, supervisory topics) on a spinner thread while the node's own
-// loop runs on the main thread; and the loop an event-driven node runs.
+// (services, supervisory topics) on a thread of their own while the node's
+// own loop runs on the main thread; and the loop an event-driven node runs.
 #pragma once
 #include <ros/ros.h>
 
@@ -9,20 +9,30 @@
 
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/node_setup.hpp"
+#include "kestrel_nodes/realtime_setup.hpp"
+#include "kestrel_nodes/ros_callback_thread.hpp"
 #include "kestrel_nodes/tick_scheduler.hpp"
 
 namespace kestrel_nodes {
 
 // Node(nh, private nh, setup) with run(); name: the ROS node name.
+//
+// Which thread runs how (docs/realtime.md "Scheduling"): the first
+// NodeHandle starts roscpp's threads while the process is still as it was
+// started; the node's realtime settings (/kestrel/realtime_file) then go on
+// the main thread, before the node is built, so the LCM receive threads its
+// subscriptions start inherit them; the ROS callback thread, started last,
+// puts itself back to what roscpp's threads have.
 template <typename Node>
 int nodeMain(int argc, char** argv, const char* name) {
   ros::init(argc, argv, name);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  const NodeSetup setup = loadNodeSetup(name);
+  NodeSetup setup = loadNodeSetup(name);
+  const ThreadScheduling plain = ThreadScheduling::ofCallingThread();
+  setup.granted = setUpNodeScheduling(name);
   Node node(nh, pnh, setup);
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
+  const RosCallbackThread callbacks(plain);
   node.run();
   return 0;
 }

@@ -11,6 +11,7 @@
 
 #include "kestrel_config/config.hpp"
 #include "kestrel_config/scenario.hpp"
+#include "kestrel_nodes/realtime_setup.hpp"
 
 namespace kestrel_nodes {
 
@@ -19,6 +20,10 @@ enum class TimeMode { kRealtime, kLockstep };
 struct NodeSetup {
   TimeMode mode{TimeMode::kLockstep};
   kestrel_config::Scenario scenario;
+  // The loop thread's scheduling as the kernel granted it
+  // (/kestrel/realtime_file, realtime_setup.hpp); set by nodeMain before
+  // the node is built.
+  SchedulingGranted granted;
   bool lockstep() const { return mode == TimeMode::kLockstep; }
   // The parts of the scenario every node reads.
   const kestrel::ChainConfig& chain() const { return scenario.chain; }
