@@ -19,6 +19,10 @@
   <arg name="rviz" default="false"/>
   <!-- A folder: every node writes its loop timing there at exit, <node>.json (docs/realtime.md). -->
   <arg name="timing_dir" default=""/>
+  <!-- A config/realtime*.yaml: each node's scheduling (SCHED_FIFO and its
+       priority, memory lock, CPUs, timer slack; docs/realtime.md). Empty:
+       plain scheduling, nothing applied. -->
+  <arg name="realtime_file" default=""/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/kestrel/mode" value="$(arg mode)"/>
@@ -27,6 +31,7 @@
   <param name="/kestrel/links_file" value="$(arg links_file)"/>
   <param name="/kestrel/scenario_file" value="$(arg scenario)"/>
   <param name="/kestrel/timing_dir" value="$(arg timing_dir)"/>
+  <param name="/kestrel/realtime_file" value="$(arg realtime_file)"/>
 
   <group ns="$(arg vehicle)">
     <node pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">

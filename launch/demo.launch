@@ -8,6 +8,7 @@
   <arg name="result_file" default="/tmp/kestrel_demo_result.txt"/>
   <arg name="sim_log" default=""/>
   <arg name="timing_dir" default=""/>
+  <arg name="realtime_file" default=""/>
   <include file="$(dirname)/chain.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rviz" value="$(arg rviz)"/>
@@ -16,5 +17,6 @@
     <arg name="exit_when_mission_ends" value="true"/>
     <arg name="sim_log" value="$(arg sim_log)"/>
     <arg name="timing_dir" value="$(arg timing_dir)"/>
+    <arg name="realtime_file" value="$(arg realtime_file)"/>
   </include>
 </launch>

@@ -1,8 +1,6 @@
 #include "kestrel_nodes/timing_output.hpp"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
-#include <sched.h>
-#include <sys/prctl.h>
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -22,45 +20,24 @@ double cpuSeconds() {
 
 double wallSeconds() { return 1e-9 * static_cast<double>(monotonicNs()); }
 
-bool memoryLocked() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmLck:", 0) == 0) return std::stol(line.substr(6)) > 0;
-  return false;
-}
-
 nlohmann::json toJson(const Histogram::Summary& h) {
   return {{"count", h.count}, {"p50", h.p50}, {"p99", h.p99}, {"p999", h.p999}, {"max", h.max}};
 }
 
 }  // namespace
 
-SchedulingObserved observeScheduling() {
-  SchedulingObserved s;
-  const int policy = sched_getscheduler(0);
-  s.policy = policy == SCHED_FIFO ? "SCHED_FIFO" : policy == SCHED_RR ? "SCHED_RR" : policy == SCHED_OTHER ? "SCHED_OTHER" : "other";
-  sched_param p{};
-  if (sched_getparam(0, &p) == 0) s.priority = p.sched_priority;
-  s.memory_locked = memoryLocked();
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof(set), &set) == 0)
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-      if (CPU_ISSET(c, &set)) s.cpus.push_back(c);
-  s.timer_slack_ns = prctl(PR_GET_TIMERSLACK, 0, 0, 0, 0);
-  return s;
-}
-
 TimingOutput::TimingOutput(ros::NodeHandle& nh, const std::string& node, const NodeSetup& setup, Fill fill)
-    : node_(node), lockstep_(setup.lockstep()), fill_(std::move(fill)) {
+    : node_(node), lockstep_(setup.lockstep()), fill_(std::move(fill)), scheduling_(setup.granted) {
   ros::param::get("/kestrel/timing_dir", timing_dir_);
   diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
   timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
 }
 
 void TimingOutput::loopStarted() {
-  scheduling_ = observeScheduling();
+  // Read back again on the loop thread, the refusals as set-up found them.
+  const std::vector<std::string> refused = scheduling_.refused;
+  scheduling_ = readGranted(scheduling_.memory_locked);
+  scheduling_.refused = refused;
   wall_start_ = wallSeconds();
   cpu_start_ = cpuSeconds();
 }
@@ -102,8 +79,7 @@ void TimingOutput::loopEnded() {
   TimingReport r;
   fill_(r);
   std::ostringstream line;
-  line << node_ << " timing: " << wall << " s wall, " << cpu << " s CPU (" << scheduling_.policy << " "
-       << scheduling_.priority << ")";
+  line << node_ << " timing: " << wall << " s wall, " << cpu << " s CPU (" << scheduling_.describe() << ")";
   for (const auto& h : r.histograms)
     line << "; " << h.first << " p50 " << h.second.p50 << " p99 " << h.second.p99 << " max " << h.second.max;
   for (const auto& c : r.counters)
@@ -119,7 +95,8 @@ void TimingOutput::loopEnded() {
                      {"priority", scheduling_.priority},
                      {"memory_locked", scheduling_.memory_locked},
                      {"cpus", scheduling_.cpus},
-                     {"timer_slack_ns", scheduling_.timer_slack_ns}};
+                     {"timer_slack_ns", scheduling_.timer_slack_ns},
+                     {"refused", scheduling_.refused}};
   nlohmann::json counters = nlohmann::json::object();
   for (const auto& c : r.counters) counters[c.first] = c.second;
   j["counters"] = counters;

@@ -11,18 +11,9 @@
 
 #include "kestrel_nodes/loop_timing.hpp"
 #include "kestrel_nodes/node_setup.hpp"
+#include "kestrel_nodes/realtime_setup.hpp"
 
 namespace kestrel_nodes {
-
-// What the loop thread has been granted, read back from the kernel.
-struct SchedulingObserved {
-  std::string policy;  // SCHED_OTHER, SCHED_FIFO, ...
-  int priority{0};
-  bool memory_locked{false};
-  std::vector<int> cpus;  // allowed CPUs
-  long timer_slack_ns{0};
-};
-SchedulingObserved observeScheduling();
 
 class TimingOutput {
  public:
@@ -40,7 +31,7 @@ class TimingOutput {
   std::string timing_dir_;
   ros::Publisher diagnostics_pub_;
   ros::WallTimer timer_;
-  SchedulingObserved scheduling_;
+  SchedulingGranted scheduling_;  // the loop thread's, from the kernel, at loop start
   double wall_start_{0.0}, cpu_start_{0.0};
 };
 
