@@ -9,10 +9,11 @@ pkg_check_modules(LCM REQUIRED lcm)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 # kestrel_node_common is exported for the unit tests (tests/unit/nodes/),
-# with what its headers include.
+# with what its headers include; kestrel_alloc_counter for the tests that
+# count allocations.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES kestrel_node_common
+  LIBRARIES kestrel_node_common kestrel_alloc_counter
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs visualization_msgs kestrel_core kestrel_config kestrel_lcm
                  kestrel_msgs)
 
@@ -25,9 +26,19 @@ add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/node_setup
 target_link_libraries(kestrel_node_common ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen)
 add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
 
+# The allocation counter (alloc_counter.hpp): it replaces malloc & co. for
+# the process, so it is static and linked into executables only (a shared
+# library's definitions would not interpose for the executable's own calls).
+# The linker keeps an archive member only when something references it: the
+# --undefined on its anchor makes every executable that links the target pull
+# the object, whether or not it calls the counter.
+add_library(kestrel_alloc_counter STATIC src/alloc_counter.cpp)
+set_target_properties(kestrel_alloc_counter PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_options(kestrel_alloc_counter INTERFACE "LINKER:--undefined=kestrel_alloc_counter_anchor")
+
 foreach(node simulator esc attitude predictor position)
   add_executable(${node}_node src/${node}_node.cpp)
-  target_link_libraries(${node}_node kestrel_node_common)
+  target_link_libraries(${node}_node kestrel_node_common kestrel_alloc_counter)
   add_dependencies(${node}_node kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
 endforeach()
 

@@ -6,7 +6,9 @@ project(kestrel_tests CXX)
 # nodes (what the nodes share, kestrel_node_common; no ROS master, no LCM
 # traffic). Each test links the library of its folder; a test that loads the
 # shipped YAML (includes kestrel_config/) also links the loader, one that
-# measures a flight (includes kestrel/eval/) the evaluation library.
+# measures a flight (includes kestrel/eval/) the evaluation library, one that
+# counts allocations (includes kestrel_nodes/alloc_counter.hpp) the counter,
+# whose malloc replaces the process's.
 find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config kestrel_eval kestrel_runner kestrel_nodes)
 catkin_package()
 
@@ -33,11 +35,15 @@ foreach(t IN LISTS KESTREL_UNIT_TESTS)
   endif()
   file(STRINGS ${t} uses_config REGEX "#include \"kestrel_config/")
   file(STRINGS ${t} uses_eval REGEX "#include \"kestrel/eval/")
+  file(STRINGS ${t} uses_alloc_counter REGEX "#include \"kestrel_nodes/alloc_counter.hpp\"")
   if(uses_config)
     list(APPEND libs kestrel_config)
   endif()
   if(uses_eval)
     list(APPEND libs kestrel_eval)
+  endif()
+  if(uses_alloc_counter)
+    list(APPEND libs kestrel_alloc_counter)
   endif()
   catkin_add_gtest(${name} ${t})
   if(TARGET ${name})
