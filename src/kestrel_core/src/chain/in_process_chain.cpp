@@ -17,18 +17,65 @@ InProcessChain::InProcessChain(const ChainConfig& c)
   position_.setSetpointMode(c.setpoint_mode);
 }
 
-void InProcessChain::step() {
-  const SensorFrame& f = world_.sense();
-  if (imu_telemetry_) {
-    telemetry_.send(f.tick, ImuSample{f.t, f.imu.gyro, f.imu.specific_force});
-    telemetry_.deliver(f.tick, [this](const ImuSample& s) { predictor_.addImu(s); });
+namespace {
+
+// Tells the observer (if any) that a stage begins, and that it ended when
+// this goes out of scope.
+class StageScope {
+ public:
+  StageScope(ChainStageObserver* o, ChainStage s) : observer_(o), stage_(s) {
+    if (observer_) observer_->begin(stage_);
   }
-  estimate_ = predictor_.update(f.t, f.mocap);
-  setpoint_ = position_.update(f.tick, estimate_);
-  predictor_.addCommand(setpoint_);
-  const AttitudeSetpoint& arrived = uplink_.push(setpoint_);
-  thrusts_ = attitude_.update(f.imu, arrived, f.t, &world_.sim().state());
-  commands_ = esc_.update(thrusts_, f.rotor_speed, 0.0, &f.rotor_power);
+  ~StageScope() {
+    if (observer_) observer_->end(stage_);
+  }
+  StageScope(const StageScope&) = delete;
+  StageScope& operator=(const StageScope&) = delete;
+
+ private:
+  ChainStageObserver* observer_;
+  ChainStage stage_;
+};
+
+}  // namespace
+
+void InProcessChain::step(ChainStageObserver* observer) {
+  const SensorFrame* f = nullptr;
+  {
+    StageScope s(observer, ChainStage::kSensors);
+    f = &world_.sense();
+  }
+  if (imu_telemetry_) {
+    StageScope s(observer, ChainStage::kImuTelemetry);
+    telemetry_.send(f->tick, ImuSample{f->t, f->imu.gyro, f->imu.specific_force});
+    telemetry_.deliver(f->tick, [this](const ImuSample& sample) { predictor_.addImu(sample); });
+  }
+  {
+    StageScope s(observer, ChainStage::kPredictor);
+    estimate_ = predictor_.update(f->t, f->mocap);
+  }
+  {
+    StageScope s(observer, ChainStage::kPosition);
+    setpoint_ = position_.update(f->tick, estimate_);
+  }
+  {
+    StageScope s(observer, ChainStage::kPredictor);
+    predictor_.addCommand(setpoint_);
+  }
+  const AttitudeSetpoint* arrived = nullptr;
+  {
+    StageScope s(observer, ChainStage::kUplink);
+    arrived = &uplink_.push(setpoint_);
+  }
+  {
+    StageScope s(observer, ChainStage::kAttitude);
+    thrusts_ = attitude_.update(f->imu, *arrived, f->t, &world_.sim().state());
+  }
+  {
+    StageScope s(observer, ChainStage::kEsc);
+    commands_ = esc_.update(thrusts_, f->rotor_speed, 0.0, &f->rotor_power);
+  }
+  StageScope s(observer, ChainStage::kWorldStep);
   world_.step(commands_);
 }
 

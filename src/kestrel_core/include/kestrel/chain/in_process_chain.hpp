@@ -8,6 +8,7 @@
 
 #include "kestrel/attitude/attitude_loop.hpp"
 #include "kestrel/chain/chain_config.hpp"
+#include "kestrel/chain/chain_stage.hpp"
 #include "kestrel/esc/esc_bank.hpp"
 #include "kestrel/links/telemetry_delay.hpp"
 #include "kestrel/links/uplink_delay.hpp"
@@ -23,7 +24,9 @@ class InProcessChain {
  public:
   explicit InProcessChain(const ChainConfig& c);
 
-  void step();  // one tick of the whole chain
+  void step() { step(nullptr); }  // one tick of the whole chain
+  // The same, telling `observer` (if any) as each stage begins and ends.
+  void step(ChainStageObserver* observer);
   const Simulator& sim() const { return world_.sim(); }
   const SimulatedWorld& world() const { return world_; }
   PositionLoop& position() { return position_; }
