@@ -67,7 +67,8 @@ void Predictor::pruneCommands() {
 
 const Predictor::StampedCommand* Predictor::commandActingAt(double t) const {
   const StampedCommand* acting = nullptr;
-  for (const StampedCommand& c : commands_) {
+  for (size_t i = 0; i < commands_.size(); ++i) {
+    const StampedCommand& c = commands_[i];
     if (c.stamp + p_.uplink_delay_s <= t + 1e-9) acting = &c;
     else break;
   }

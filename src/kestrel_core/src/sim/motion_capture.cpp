@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 
 #include "kestrel/common/so3.hpp"
 
@@ -33,7 +32,8 @@ MotionCaptureSensor::MotionCaptureSensor(const MotionCaptureParams& p, double dt
       attitude_sigma_(p.attitude_noise_sigma),
       rng_(p.seed),
       jitter_ticks_(std::llround(p.delay_jitter_s / dt)),
-      jitter_rng_(p.jitter_seed) {}
+      jitter_rng_(p.jitter_seed),
+      pending_(static_cast<size_t>((delay_ticks_ + jitter_ticks_) / period_ticks_ + 2)) {}
 
 std::optional<PoseMeasurement> MotionCaptureSensor::update(int64_t tick, const RigidBodyState& truth) {
   if (tick % period_ticks_ == 0) {
@@ -47,9 +47,9 @@ std::optional<PoseMeasurement> MotionCaptureSensor::update(int64_t tick, const R
     int64_t release = tick + delay_ticks_;
     if (jitter_ticks_ > 0)
       release += std::min(jitter_ticks_, static_cast<int64_t>(jitter_rng_.uniform() * static_cast<double>(jitter_ticks_ + 1)));
-    auto it = pending_.end();
-    while (it != pending_.begin() && std::prev(it)->first > release) --it;
-    pending_.insert(it, {release, m});
+    size_t at = pending_.size();
+    while (at > 0 && pending_[at - 1].first > release) --at;
+    pending_.insert(at, {release, m});
   }
   if (!pending_.empty() && pending_.front().first <= tick) {
     PoseMeasurement m = pending_.front().second;

@@ -7,13 +7,15 @@
 // vehicle discards a command older than the one it flies.
 // Without jitter it is a fixed delay line: push() returns the value pushed
 // delay ticks ago (the initial value until that many ticks have passed).
+// At most delay + jitter + 1 values are in flight (each push adds one due
+// within delay + jitter ticks, and every one due has arrived when push
+// returns): the queue is sized for that once, so pushing never allocates.
 #pragma once
 #include <cstddef>
 #include <cstdint>
-#include <deque>
-#include <iterator>
 
 #include "kestrel/common/random.hpp"
+#include "kestrel/common/ring_deque.hpp"
 
 namespace kestrel {
 
@@ -21,7 +23,7 @@ template <typename T>
 class DelayLine {
  public:
   DelayLine(size_t delay_ticks, const T& initial, size_t jitter_ticks = 0, uint64_t seed = 0)
-      : delay_(delay_ticks), jitter_(jitter_ticks), held_(initial), rng_(seed) {}
+      : delay_(delay_ticks), jitter_(jitter_ticks), held_(initial), rng_(seed), in_flight_(delay_ticks + jitter_ticks + 1) {}
 
   // Pushes this tick's input and returns what the receiver holds after this
   // tick's arrivals.
@@ -29,9 +31,9 @@ class DelayLine {
     const size_t extra = jitter_ > 0 ? static_cast<size_t>(rng_.uniform() * static_cast<double>(jitter_ + 1)) : 0;
     const int64_t arrival = tick_ + static_cast<int64_t>(delay_ + (extra > jitter_ ? jitter_ : extra));
     // In flight, ordered by arrival (ties keep push order).
-    auto it = in_flight_.end();
-    while (it != in_flight_.begin() && std::prev(it)->arrival > arrival) --it;
-    in_flight_.insert(it, Packet{arrival, sequence_++, value});
+    size_t at = in_flight_.size();
+    while (at > 0 && in_flight_[at - 1].arrival > arrival) --at;
+    in_flight_.insert(at, Packet{arrival, sequence_++, value});
     while (!in_flight_.empty() && in_flight_.front().arrival <= tick_) {
       if (in_flight_.front().sequence > held_sequence_) {
         held_ = in_flight_.front().value;
@@ -59,7 +61,7 @@ class DelayLine {
   size_t jitter_;
   T held_;
   GaussianSource rng_;
-  std::deque<Packet> in_flight_;
+  RingDeque<Packet> in_flight_;
   int64_t tick_{0};
   int64_t sequence_{0};
   int64_t held_sequence_{-1};

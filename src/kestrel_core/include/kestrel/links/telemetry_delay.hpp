@@ -8,10 +8,9 @@
 // same ticks.
 #pragma once
 #include <cstdint>
-#include <deque>
-#include <iterator>
 #include <utility>
 
+#include "kestrel/common/ring_deque.hpp"
 #include "kestrel/links/link_ticks.hpp"
 
 namespace kestrel {
@@ -20,16 +19,17 @@ template <typename Sample>
 class TelemetryDelay {
  public:
   // delay_s: ChainConfig::telemetry_delay_s [s]; dt the tick [s].
-  TelemetryDelay(double delay_s, double dt) : delay_(linkTicks(delay_s, dt)) {}
+  TelemetryDelay(double delay_s, double dt)
+      : delay_(linkTicks(delay_s, dt)), held_(static_cast<size_t>(delay_ > 0 ? delay_ : 0) + 2) {}
 
   int64_t delayTicks() const { return delay_; }
 
   void send(int64_t tick, const Sample& s) {
     if (tick <= delivered_until_) return;
-    auto it = held_.end();
-    while (it != held_.begin() && std::prev(it)->first > tick) --it;
-    if (it != held_.begin() && std::prev(it)->first == tick) return;
-    held_.insert(it, {tick, s});
+    size_t at = held_.size();
+    while (at > 0 && held_[at - 1].first > tick) --at;
+    if (at > 0 && held_[at - 1].first == tick) return;
+    held_.insert(at, {tick, s});
   }
 
   // Whether tick `now` can be delivered without a gap: nothing is due, the
@@ -39,9 +39,9 @@ class TelemetryDelay {
     const int64_t due = now - delay_;
     if (due < 0 || due <= delivered_until_) return true;
     if (!held_.empty() && held_.front().first > due) return true;
-    for (const auto& h : held_) {
-      if (h.first == due) return true;
-      if (h.first > due) break;
+    for (size_t i = 0; i < held_.size(); ++i) {
+      if (held_[i].first == due) return true;
+      if (held_[i].first > due) break;
     }
     return false;
   }
@@ -60,7 +60,9 @@ class TelemetryDelay {
 
  private:
   int64_t delay_;
-  std::deque<std::pair<int64_t, Sample>> held_;  // by tick
+  // By tick. Sized for a sender one tick ahead of delivery (delay + 1 held,
+  // as the in-process chain sends); one further ahead makes it grow.
+  RingDeque<std::pair<int64_t, Sample>> held_;
   int64_t delivered_until_{-1};
 };
 

@@ -29,7 +29,6 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +37,7 @@
 #include "kestrel/common/loop_messages.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/ring_buffer.hpp"
+#include "kestrel/common/ring_deque.hpp"
 #include "kestrel/predictor/vehicle_response_model.hpp"
 
 namespace kestrel {
@@ -149,9 +149,11 @@ class Predictor {
 
   PredictorParams p_;
   VehicleResponseModel response_;
-  std::deque<StampedCommand> commands_;
+  // The queues span the history (reorder_depth fusions) and grow to it in
+  // the first ticks of a flight.
+  RingDeque<StampedCommand> commands_;
   RingBuffer<Fusion> history_;  // the last reorder_depth fusions, oldest first
-  std::deque<ImuSample> imu_;   // telemetered IMU samples from the oldest state a rewind may need
+  RingDeque<ImuSample> imu_;    // telemetered IMU samples from the oldest state a rewind may need
   std::vector<PoseMeasurement> refuse_;  // measurements being fused again after a late one
   ModelState fused_;
   // The last prediction, continued from on the next tick instead of from the

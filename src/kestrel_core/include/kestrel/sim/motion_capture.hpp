@@ -20,12 +20,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
-#include <deque>
 #include <optional>
+#include <utility>
 
 #include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/random.hpp"
+#include "kestrel/common/ring_deque.hpp"
 #include "kestrel/model/rigid_body.hpp"
 #include "kestrel/common/loop_messages.hpp"
 
@@ -63,7 +64,10 @@ class MotionCaptureSensor {
   GaussianSource rng_;
   int64_t jitter_ticks_;
   GaussianSource jitter_rng_;
-  std::deque<std::pair<int64_t, PoseMeasurement>> pending_;  // release tick, sample; by release
+  // Release tick, sample; by release. Sized for the samples taken within
+  // one delay + jitter, which it holds at most unless releases (one a tick)
+  // fall behind: then it grows.
+  RingDeque<std::pair<int64_t, PoseMeasurement>> pending_;
 };
 
 }  // namespace kestrel
