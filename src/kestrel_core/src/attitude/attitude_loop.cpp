@@ -15,7 +15,10 @@ AttitudeLoop::AttitudeLoop(const VehicleParams& nominal, const ComplementaryFilt
       mixer_(nominal, nominal.minRotorThrust(), nominal.maxRotorThrust()),
       allocation_(allocation),
       dt_(dt),
-      rotors_(nominal.rotorCount()) {}
+      rotors_(nominal.rotorCount()) {
+  allocation_result_.rotor_thrusts.setZero(static_cast<Eigen::Index>(rotors_));
+  out_.thrust.setZero(static_cast<Eigen::Index>(rotors_));
+}
 
 void AttitudeLoop::setLaw(AttitudeLawType type) {
   if (type == law_->type()) return;
@@ -23,17 +26,18 @@ void AttitudeLoop::setLaw(AttitudeLawType type) {
   unallocated_.setZero();
 }
 
-RotorThrustSetpoint AttitudeLoop::update(const ImuReading& imu, const AttitudeSetpoint& sp, double t,
-                                         const RigidBodyState* truth) {
+const RotorThrustSetpoint& AttitudeLoop::update(const ImuReading& imu, const AttitudeSetpoint& sp, double t,
+                                                const RigidBodyState* truth) {
   if (sp.mocap_valid) estimator_.addAttitudeMeasurement(sp.mocap_attitude, sp.mocap_stamp);
   estimator_.update(imu.gyro, imu.specific_force, dt_, t);
   const bool use_truth = estimator_.params().source == AttitudeSource::kTruth && truth;
   attitude_ = use_truth ? truth->attitude : estimator_.attitude();
   const Eigen::Vector3d w = use_truth ? truth->angular_velocity : estimator_.angularVelocity(imu.gyro);
-  RotorThrustSetpoint out;
+  RotorThrustSetpoint& out = out_;
   out.armed = sp.armed;
   if (!sp.armed) {
-    out.thrust = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors_));
+    out.thrust.setZero();
+    out.unallocated.setZero();
     law_->reset();
     unallocated_.setZero();
     return out;
@@ -55,8 +59,9 @@ RotorThrustSetpoint AttitudeLoop::update(const ImuReading& imu, const AttitudeSe
   if (u.ok) torque_ = u.torque;
   else ++refused_;  // keep the last good torque: a refused input never reaches the rotors
   const Eigen::Vector4d wrench(collective, torque_.x(), torque_.y(), torque_.z());
-  const AllocationResult a =
-      allocation_ == AllocationMode::kMinimumThrust ? mixer_.allocateMinimumThrust(wrench) : mixer_.allocate(wrench);
+  AllocationResult& a = allocation_result_;
+  if (allocation_ == AllocationMode::kMinimumThrust) mixer_.allocateMinimumThrust(wrench, a);
+  else mixer_.allocate(wrench, a);
   out.thrust = a.rotor_thrusts;
   out.unallocated = a.unallocated;
   unallocated_ = a.unallocated.tail<3>();

@@ -6,14 +6,20 @@
 
 namespace kestrel {
 
-AllocationResult Mixer::allocateMinimumThrust(const Eigen::Vector4d& u) const {
-  const Eigen::VectorXd torque_part = A_pinv_.rightCols<3>() * u.tail<3>();
-  const Eigen::VectorXd c = A_pinv_.col(0);
+void Mixer::allocateMinimumThrust(const Eigen::Vector4d& u, AllocationResult& r) const {
+  torque_part_.noalias() = A_pinv_.rightCols<3>() * u.tail<3>();
+  const Eigen::VectorXd& c = c_;
   double f = -std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < c.size(); ++i) f = std::max(f, (lo_ - torque_part[i]) / c[i]);
+  for (Eigen::Index i = 0; i < c.size(); ++i) f = std::max(f, (lo_ - torque_part_[i]) / c[i]);
   Eigen::Vector4d w = u;
   w[0] = f;
-  return allocate(w);
+  allocate(w, r);
+}
+
+AllocationResult Mixer::allocateMinimumThrust(const Eigen::Vector4d& u) const {
+  AllocationResult r;
+  allocateMinimumThrust(u, r);
+  return r;
 }
 
 Mixer::Mixer(const VehicleParams& p, double min_rotor_thrust, double max_rotor_thrust)
@@ -29,21 +35,33 @@ Mixer::Mixer(const VehicleParams& p, double min_rotor_thrust, double max_rotor_t
     A_(3, i) = -r.spin * yaw_per_thrust;
   }
   A_pinv_ = A_.completeOrthogonalDecomposition().pseudoInverse();
+  c_ = A_pinv_.col(0);
+  yaw_ = A_pinv_.col(3);
+  rp_.setZero(n);
+  torque_part_.setZero(n);
 }
 
 AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
-  const Eigen::Index n = A_.cols();
   AllocationResult r;
+  allocate(u, r);
+  return r;
+}
+
+void Mixer::allocate(const Eigen::Vector4d& u, AllocationResult& r) const {
+  const Eigen::Index n = A_.cols();
   // Fast path, the common case: the exact allocation fits the limits.
-  r.rotor_thrusts = A_pinv_ * u;
+  r.rotor_thrusts.resize(n);
+  r.rotor_thrusts.noalias() = A_pinv_ * u;
+  r.saturated = false;
   if (r.rotor_thrusts.minCoeff() >= lo_ && r.rotor_thrusts.maxCoeff() <= hi_) {
-    r.achieved = A_ * r.rotor_thrusts;
+    r.achieved.noalias() = A_ * r.rotor_thrusts;
     r.unallocated = u - r.achieved;
-    return r;
+    return;
   }
-  const Eigen::VectorXd c = A_pinv_.col(0);    // unit collective, torque-free
-  const Eigen::VectorXd yaw = A_pinv_.col(3);  // unit yaw torque
-  const Eigen::VectorXd rp = A_pinv_.col(1) * u[1] + A_pinv_.col(2) * u[2];
+  const Eigen::VectorXd& c = c_;
+  const Eigen::VectorXd& yaw = yaw_;
+  Eigen::VectorXd& rp = rp_;
+  rp = A_pinv_.col(1) * u[1] + A_pinv_.col(2) * u[2];
 
   // 1. Roll/pitch: largest k in [0, 1] for which some collective fits k*rp
   //    between the limits (pairwise condition on the collective interval).
@@ -54,7 +72,8 @@ AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
       const double b = hi_ / c[j] - lo_ / c[i];
       if (a > 0.0) k = std::min(k, std::max(0.0, b / a));
     }
-  const Eigen::VectorXd base = k * rp;
+  Eigen::VectorXd& base = rp;  // k rp, in place
+  base *= k;
 
   // 2. Collective: roll/pitch stay fixed; T = base + f c + s yaw must lie in
   //    the box, a convex polygon in (f, s). Its f-range comes from its
@@ -108,13 +127,11 @@ AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
     }
   }
   const double s = s_lo <= s_hi ? std::clamp(u[3], s_lo, s_hi) : 0.0;
-  const Eigen::VectorXd t = base + f * c + s * yaw;
 
-  r.rotor_thrusts = t.cwiseMax(lo_).cwiseMin(hi_);
-  r.achieved = A_ * r.rotor_thrusts;
+  r.rotor_thrusts = (base + f * c + s * yaw).cwiseMax(lo_).cwiseMin(hi_);
+  r.achieved.noalias() = A_ * r.rotor_thrusts;
   r.unallocated = u - r.achieved;
   r.saturated = r.unallocated.cwiseAbs().maxCoeff() > 1e-9;
-  return r;
 }
 
 }  // namespace kestrel

@@ -18,9 +18,10 @@ class AttitudeLoop {
                double dt, AllocationMode allocation = AllocationMode::kPriority);
 
   // t: time of the IMU sample [s]; truth: the simulator's state, read only
-  // by the estimator source `truth` (may be null otherwise).
-  RotorThrustSetpoint update(const ImuReading& imu, const AttitudeSetpoint& sp, double t,
-                             const RigidBodyState* truth = nullptr);
+  // by the estimator source `truth` (may be null otherwise). The setpoint
+  // is the loop's own (valid until the next update): no allocation per tick.
+  const RotorThrustSetpoint& update(const ImuReading& imu, const AttitudeSetpoint& sp, double t,
+                                    const RigidBodyState* truth = nullptr);
   // Attitude and body rate the law saw last tick (the estimate, or the truth).
   const Eigen::Quaterniond& attitude() const { return attitude_; }
   void setLaw(AttitudeLawType type);
@@ -44,6 +45,8 @@ class AttitudeLoop {
   Eigen::Vector3d unallocated_{Eigen::Vector3d::Zero()};
   long refused_{0};
   Eigen::Quaterniond attitude_{Eigen::Quaterniond::Identity()};
+  AllocationResult allocation_result_;  // the mixer's, per-rotor vectors sized once
+  RotorThrustSetpoint out_;
 };
 
 }  // namespace kestrel

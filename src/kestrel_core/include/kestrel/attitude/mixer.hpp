@@ -3,6 +3,8 @@
 // Saturation priority, in order: roll/pitch torque, collective thrust, yaw
 // torque. What could not be allocated is reported so that integrators can
 // stop winding up against it.
+// The 1 kHz loop allocates into a result it keeps (allocate(wrench, out)):
+// with the per-rotor vectors sized once, allocating never touches the heap.
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -32,12 +34,16 @@ class Mixer {
   Mixer(const VehicleParams& nominal, double min_rotor_thrust, double max_rotor_thrust);
 
   // wrench = (collective thrust [N], tau_x, tau_y, tau_z [N m]) in body FLU.
+  // Into out (every field set; no allocation once out.rotor_thrusts has
+  // one entry per rotor).
+  void allocate(const Eigen::Vector4d& wrench, AllocationResult& out) const;
   AllocationResult allocate(const Eigen::Vector4d& wrench) const;
   // [ardrone_backstepping] eq. 23: T_i = U1/4 + Ubar_i with U1 chosen so that the smallest
   // rotor runs at the minimum rotor thrust. (The seed writes
   // U1 = 4 |min Ubar_i| + T_min, which leaves the smallest rotor at T_min / 4,
   // below the motor's minimum; the minimum here is per rotor.) wrench[0] is
   // ignored; torques beyond the rotors' range are cut as in allocate().
+  void allocateMinimumThrust(const Eigen::Vector4d& wrench, AllocationResult& out) const;
   AllocationResult allocateMinimumThrust(const Eigen::Vector4d& wrench) const;
 
   const Eigen::MatrixXd& allocationMatrix() const { return A_; }
@@ -46,6 +52,12 @@ class Mixer {
  private:
   Eigen::MatrixXd A_;       // 4 x N
   Eigen::MatrixXd A_pinv_;  // N x 4
+  Eigen::VectorXd c_;       // A_pinv_ column 0: unit collective, torque-free
+  Eigen::VectorXd yaw_;     // A_pinv_ column 3: unit yaw torque
+  // Scratch of the saturated path and the minimum-thrust collective, sized
+  // at construction (a const allocation may still write them).
+  mutable Eigen::VectorXd rp_;
+  mutable Eigen::VectorXd torque_part_;
   double lo_;
   double hi_;
 };
