@@ -1,5 +1,7 @@
 // A polynomial in t with its derivatives, the building block of the quintic
-// and minimum-snap trajectories.
+// and minimum-snap trajectories. Evaluating one allocates nothing (the
+// trajectory is sampled every position-loop tick): its basis row lives on the
+// stack, which bounds the coefficients to kMaxCoefficients.
 #pragma once
 #include <Eigen/Core>
 
@@ -7,8 +9,11 @@ namespace kestrel {
 
 class Polynomial {
  public:
+  static constexpr int kMaxCoefficients = 16;  // degree 15
+
   Polynomial() = default;
-  explicit Polynomial(const Eigen::VectorXd& coefficients) : c_(coefficients) {}  // c0 + c1 t + ...
+  // c0 + c1 t + ...; std::invalid_argument beyond kMaxCoefficients.
+  explicit Polynomial(const Eigen::VectorXd& coefficients);
 
   // d-th derivative at t.
   double derivative(double t, int d) const;
