@@ -390,8 +390,7 @@ TEST(MissionSequencer, StepThatNeverCompletesTimesOut) {
     }
   }
   EXPECT_EQ(failed_at, 2.5 + kDt);
-  EXPECT_TRUE(contains(m.message(), "step 0")) << m.message();
-  EXPECT_TRUE(contains(m.message(), "timed out")) << m.message();
+  EXPECT_EQ(m.message(), "step 0: timed out after 2 s");
   EXPECT_EQ(rig.sup.state(), FlightState::kTakingOff);
 }
 
@@ -492,6 +491,18 @@ std::shared_ptr<const kestrel::Trajectory> helixAt(const Vector3d& start, double
   h.duration = duration;
   h.ramp_time = 1.0;
   return std::make_shared<kestrel::HelixTrajectory>(h);
+}
+
+// The texts the position node logs and answers with (ostream and
+// std::to_string formatting of the numbers).
+TEST(FlightSupervisor, AcceptedCommandsSayWhatTheyDo) {
+  Rig landed;
+  EXPECT_EQ(landed.sup.takeoff(1.25).message, "taking off to 1.25 m");
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  EXPECT_EQ(rig.sup.followTrajectory(helixAt(rig.sup.goal(), 12.5)).message, "following helix for 12.500000 s");
+  EXPECT_EQ(rig.sup.goTo(rig.sup.goal(), 0.0).message, "goal accepted");
+  EXPECT_EQ(rig.sup.land().message, "landing");
 }
 
 TEST(FlightSupervisor, TrajectoryOnlyWhileFlyingInTheFenceFromTheGoal) {

@@ -64,9 +64,7 @@ CommandResult FlightSupervisor::takeoff(double height) {
   pending_takeoff_ = true;
   goal_ = target;
   goal_yaw_ = yawOf(last_.attitude);
-  std::ostringstream os;
-  os << "taking off to " << h << " m";
-  return {true, os.str()};
+  return {true, CommandMessage::format("taking off to %g m", h)};
 }
 
 CommandResult FlightSupervisor::land() {
@@ -117,7 +115,7 @@ CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajector
                   std::to_string(p_.max_trajectory_start_offset) + " m)");
   trajectory_ = std::move(tr);
   pending_trajectory_ = true;
-  return {true, std::string("following ") + trajectory_->name() + " for " + std::to_string(T) + " s"};
+  return {true, CommandMessage::format("following %s for %f s", trajectory_->name(), T)};
 }
 
 CommandResult FlightSupervisor::arm() {

@@ -1,6 +1,6 @@
 #include "kestrel/supervisor/mission.hpp"
 
-#include <sstream>
+#include <cstdio>
 
 namespace kestrel {
 
@@ -26,6 +26,15 @@ void MissionParams::validate(ParamCheck& check) const {
   }
 }
 
+MissionSequencer::MissionSequencer(const MissionParams& p) : p_(p) { message_.reserve(kMessageCapacity); }
+
+template <typename... Args>
+void MissionSequencer::setMessage(const char* fmt, Args... args) {
+  char text[kMessageCapacity];
+  std::snprintf(text, sizeof text, fmt, args...);
+  message_.assign(text);  // within the capacity reserved: no allocation
+}
+
 MissionStatus MissionSequencer::update(double t, FlightSupervisor& sup) {
   if (status_ == MissionStatus::kCompleted || status_ == MissionStatus::kFailed) return status_;
   if (status_ == MissionStatus::kIdle) {
@@ -34,7 +43,7 @@ MissionStatus MissionSequencer::update(double t, FlightSupervisor& sup) {
   }
   if (index_ >= p_.steps.size()) {
     status_ = MissionStatus::kCompleted;
-    message_ = "completed";
+    setMessage("completed");
     return status_;
   }
   const MissionStep& s = p_.steps[index_];
@@ -49,7 +58,7 @@ MissionStatus MissionSequencer::update(double t, FlightSupervisor& sup) {
     }
     if (!r.accepted) {
       status_ = MissionStatus::kFailed;
-      message_ = "step " + std::to_string(index_) + ": " + r.message;
+      setMessage("step %zu: %s", index_, r.message.c_str());
       return status_;
     }
     issued_ = true;
@@ -82,7 +91,7 @@ MissionStatus MissionSequencer::update(double t, FlightSupervisor& sup) {
   }
   if (sup.state() == FlightState::kEmergency) {
     status_ = MissionStatus::kFailed;
-    message_ = "step " + std::to_string(index_) + ": emergency stop";
+    setMessage("step %zu: emergency stop", index_);
     return status_;
   }
   if (condition) {
@@ -95,9 +104,7 @@ MissionStatus MissionSequencer::update(double t, FlightSupervisor& sup) {
     condition_since_ = -1.0;
     if (t - step_start_ > s.timeout_s) {
       status_ = MissionStatus::kFailed;
-      std::ostringstream os;
-      os << "step " << index_ << ": timed out after " << s.timeout_s << " s";
-      message_ = os.str();
+      setMessage("step %zu: timed out after %g s", index_, s.timeout_s);
     }
   }
   return status_;

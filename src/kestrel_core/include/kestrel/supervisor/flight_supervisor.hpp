@@ -15,6 +15,7 @@
 #include <string>
 
 #include "kestrel/common/field_table.hpp"
+#include "kestrel/common/fixed_text.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/loop_messages.hpp"
 #include "kestrel/trajectory/trajectory.hpp"
@@ -40,9 +41,13 @@ struct SupervisorParams {
   static FieldTable<SupervisorParams> fields();  // names, limits, units (field_table.hpp)
 };
 
+// A command's answer. The message is held in place (common/fixed_text.hpp):
+// a mission step issues its command inside the position loop's tick, and an
+// accepted command allocates nothing (a refusal builds its text on the heap).
+using CommandMessage = FixedText<256>;
 struct CommandResult {
   bool accepted{false};
-  std::string message;
+  CommandMessage message;
 };
 
 class FlightSupervisor {

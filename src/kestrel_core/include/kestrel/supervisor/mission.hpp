@@ -40,7 +40,7 @@ const char* toString(MissionStatus s);
 
 class MissionSequencer {
  public:
-  explicit MissionSequencer(const MissionParams& p) : p_(p) {}
+  explicit MissionSequencer(const MissionParams& p);
 
   // Call once per position-loop cycle, before supervisor.update().
   MissionStatus update(double t, FlightSupervisor& supervisor);
@@ -50,6 +50,12 @@ class MissionSequencer {
   size_t currentStep() const { return index_; }
 
  private:
+  // The message is formatted in place, into room reserved at construction,
+  // so that ending the mission allocates nothing either.
+  static constexpr size_t kMessageCapacity = 320;  // "step N: " and a command's message
+  template <typename... Args>
+  void setMessage(const char* fmt, Args... args);
+
   MissionParams p_;
   MissionStatus status_{MissionStatus::kIdle};
   std::string message_;
