@@ -15,6 +15,9 @@ InProcessChain::InProcessChain(const ChainConfig& c)
       attitude_(c.nominal, c.estimator, c.attitude, c.sim.dt, c.allocation),
       esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {
   position_.setSetpointMode(c.setpoint_mode);
+  // Sized once: the ticks copy into them without allocating.
+  thrusts_.thrust.setZero(static_cast<Eigen::Index>(c.nominal.rotorCount()));
+  commands_.setZero(static_cast<Eigen::Index>(c.nominal.rotorCount()));
 }
 
 namespace {

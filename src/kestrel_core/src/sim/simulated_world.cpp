@@ -18,7 +18,11 @@ SimulatedWorld::SimulatedWorld(const WorldConfig& c)
       wind_model_(c.wind, c.sim.dt),
       imu_(c.imu, c.sim.dt),
       mocap_(c.mocap, c.sim.dt),
-      rotor_feedback_(c.rotor_feedback) {}
+      rotor_feedback_(c.rotor_feedback) {
+  // Sized once: measuring into them never allocates.
+  frame_.rotor_speed.setZero(sim_.rotorSpeeds().size());
+  frame_.rotor_power.setZero(sim_.rotorSpeeds().size());
+}
 
 const SensorFrame& SimulatedWorld::sense() {
   if (frame_.tick == sim_.tick()) return frame_;

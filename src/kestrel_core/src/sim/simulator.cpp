@@ -40,6 +40,10 @@ Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options
   rotor_current_.setZero(n);
   rotor_voltage_.setZero(n);
   stage_thrust_.setZero(n);
+  // Sized now, not on the first tick airborne (the first use).
+  stage_aero_.rotor_thrust.setZero(n);
+  stage_aero_.ground_effect_gain.setOnes(n);
+  stage_aero_.rotor_inflow_torque.setZero(n);
   state_.position = options.initial_position;
   state_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(options.initial_yaw, Eigen::Vector3d::UnitZ()) *
                                        Eigen::AngleAxisd(options.initial_pitch, Eigen::Vector3d::UnitY()) *
