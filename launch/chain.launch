@@ -19,6 +19,9 @@
   <arg name="rviz" default="false"/>
   <!-- A folder: every node writes its loop timing there at exit, <node>.json (docs/realtime.md). -->
   <arg name="timing_dir" default=""/>
+  <!-- Sim time [s] from which each node's loop counts its heap allocations
+       (reported as `allocations` in the timing file); negative: never. -->
+  <arg name="count_allocations_from_s" default="-1"/>
   <!-- A config/realtime*.yaml: each node's scheduling (SCHED_FIFO and its
        priority, memory lock, CPUs, timer slack; docs/realtime.md). Empty:
        plain scheduling, nothing applied. -->
@@ -31,6 +34,7 @@
   <param name="/kestrel/links_file" value="$(arg links_file)"/>
   <param name="/kestrel/scenario_file" value="$(arg scenario)"/>
   <param name="/kestrel/timing_dir" value="$(arg timing_dir)"/>
+  <param name="/kestrel/count_allocations_from_s" value="$(arg count_allocations_from_s)" type="double"/>
   <param name="/kestrel/realtime_file" value="$(arg realtime_file)"/>
 
   <group ns="$(arg vehicle)">

@@ -55,6 +55,7 @@ class AttitudeNode {
     receive<kestrel_lcm::imu_t>(bus_, "imu", codec_, imus_);
     receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, setpoints_);
     ticks_.onResend([this] { out_.republish(); });
+    countAllocations(ticks_, s);
     // The first message encoded at start-up, so the loop's encodes reuse its storage.
     codec_.encode(TickStamp{}, kestrel::RotorThrustSetpoint{}, msg_);
   }

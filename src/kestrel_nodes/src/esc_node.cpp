@@ -63,6 +63,7 @@ class EscNode {
     receive<kestrel_lcm::rotor_thrust_setpoint_t>(bus_, "rotor_thrust_setpoint", codec_, setpoints_);
     receive<kestrel_lcm::rotor_feedback_t>(bus_, "rotor_feedback", codec_, feedback_);
     ticks_.onResend([this] { out_.republish(); });
+    countAllocations(ticks_, s);
     command_.command = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors_));
     command_.speed_setpoint = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors_));
     codec_.encode(TickStamp{}, command_, msg_);  // sized once: the loop's encodes reuse the storage

@@ -1,5 +1,6 @@
 #include "kestrel_nodes/node_setup.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace kestrel_nodes {
@@ -24,6 +25,14 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
   else {
     ROS_FATAL("%s: /kestrel/mode must be 'lockstep' or 'realtime' (got '%s')", node_name.c_str(), mode.c_str());
     std::exit(2);
+  }
+  double from = 0.0;
+  if (ros::param::get("/kestrel/count_allocations_from_s", from)) {
+    if (std::isnan(from)) {
+      ROS_FATAL("%s: /kestrel/count_allocations_from_s must be a number (negative: never)", node_name.c_str());
+      std::exit(2);
+    }
+    if (from >= 0.0) s.count_allocations_from_s = from;
   }
   double dt = 0.001;  // the tick, when no scenario file gives it
   ros::param::get("/kestrel/dt", dt);

@@ -64,6 +64,7 @@ class PositionNode {
     // Tick k: the state estimate of tick k.
     receive<kestrel_lcm::state_estimate_t>(bus_, "state_estimate", codec_, estimates_);
     ticks_.onResend([this] { out_.republish(); });
+    countAllocations(ticks_, s);
     status_every_ = static_cast<int>(0.1 / s.dt());  // 10 Hz
     status_timer_ = nh.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) {
       if (status_due_.exchange(false)) publishStatus();

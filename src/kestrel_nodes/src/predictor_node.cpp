@@ -76,6 +76,7 @@ class PredictorNode {
       ticks_.waitFor([this](int64_t k) { return telemetry_.ready(k); });
     }
     ticks_.onResend([this] { out_.republish(); });
+    countAllocations(ticks_, s);
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }

@@ -126,12 +126,14 @@ class SimulatorNode {
         });
     // Sized once: the loop's encodes reuse the storage.
     codec_.encode(TickStamp{}, feedback_, feedback_msg_);
+    countAllocations(ticks_, s);
   }
 
   void run() {
     markers_pub_.publish(vehicleMarkers(sim_.vehicle(), setup_.vehicle() + "/base_link"));
     if (setup_.lockstep()) runLockstep();
     else runRealtime();
+    alloc::disarm();  // what follows the loop is shutdown
     if (log_) log_->flush();
     if (viz_.dropped() > 0) ROS_WARN("simulator: %ld viz snapshots dropped (ROS thread behind)", static_cast<long>(viz_.dropped()));
   }
@@ -180,6 +182,7 @@ class SimulatorNode {
   // Integrates the current tick under its motor command (lockstep), the
   // newest up to it (realtime), motors stopped until the first comes.
   void advance() {
+    ticks_.armAllocationCount(sim_.time());
     ticks_.prepare();
     const TickMessage<MotorCommand>* c = command_.forTick(sim_.tick());
     const Eigen::VectorXd& commands = c ? c->value.command : stopped_;

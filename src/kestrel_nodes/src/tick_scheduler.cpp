@@ -14,7 +14,14 @@ bool TickScheduler::ready() const {
   return true;
 }
 
+void TickScheduler::armAllocationCount(double t) {
+  if (counting_allocations_ || !alloc_arm_ || !(t >= count_allocations_from_s_)) return;
+  counting_allocations_ = true;
+  alloc_arm_();  // this thread, for the rest of the loop
+}
+
 void TickScheduler::computeTick(const Compute& compute, const TickStamp& stamp) {
+  armAllocationCount(stamp.t);
   // Period jitter: how far the trigger's arrival interval is from one tick.
   if (stamp.received_ns > 0 && current_.received_ns > 0 && stamp.tick == current_.tick + 1)
     period_jitter_->add(std::fabs(static_cast<double>(stamp.received_ns - current_.received_ns) * 1e-3 - dt_ * 1e6));
@@ -73,6 +80,7 @@ int TickScheduler::run(const Compute& compute) {
 
 void TickScheduler::report(TimingReport& out) const {
   timing_.report(out);
+  if (counting_allocations_) out.counters.emplace_back("allocations", static_cast<int64_t>(alloc_count_()));
   for (const detail::InputBase* in : inputs_) {
     out.counters.emplace_back("lost_" + in->name(), in->lost());
     if (!lockstep_) out.counters.emplace_back("late_" + in->name(), in->late());

@@ -8,6 +8,7 @@
 
 #include <functional>
 
+#include "kestrel_nodes/alloc_counter.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/realtime_setup.hpp"
@@ -39,8 +40,15 @@ int nodeMain(int argc, char** argv, const char* name) {
   const RosCallbackThread callbacks(plain);
   timing.loopStarted();
   node.run();
+  alloc::disarm();  // the report and shutdown allocate; the loop is over
   timing.loopEnded();
   return 0;
+}
+
+// The node's loop counts its allocations from /kestrel/count_allocations_from_s
+// of sim time on (tick_scheduler.hpp), with the counter linked into this executable.
+inline void countAllocations(TickScheduler& ticks, const NodeSetup& setup) {
+  ticks.countAllocationsFrom(setup.count_allocations_from_s, &alloc::arm, &alloc::count);
 }
 
 // Waits up to 20 ms for LCM traffic, then computes every tick that is due,
@@ -51,6 +59,7 @@ inline void runTicks(LcmBus& bus, TickScheduler& ticks, const TickScheduler::Com
     bus.poll(20);
     ticks.run(compute);
   }
+  alloc::disarm();  // what follows the loop is shutdown
 }
 
 }  // namespace kestrel_nodes

@@ -24,6 +24,9 @@ struct NodeSetup {
   // (/kestrel/realtime_file, realtime_setup.hpp); set by nodeMain before
   // the node is built.
   SchedulingGranted granted;
+  // Sim time from which the loop counts its heap allocations
+  // (/kestrel/count_allocations_from_s; unset: never).
+  double count_allocations_from_s{1e300};
   bool lockstep() const { return mode == TimeMode::kLockstep; }
   // The parts of the scenario every node reads.
   const kestrel::ChainConfig& chain() const { return scenario.chain; }

@@ -138,6 +138,20 @@ class TickScheduler {
   LoopTiming& timing() { return timing_; }
   const LoopTiming& timing() const { return timing_; }
 
+  // From the first tick at sim time >= t_s on, the loop thread counts its
+  // heap allocations (alloc_counter.hpp; reported as `allocations`): the
+  // proof that the 1 kHz path allocates nothing after start-up. Set from
+  // /kestrel/count_allocations_from_s by node_main.hpp's countAllocations()
+  // (never by default), which hands in the counter's arm and count: the
+  // counter lives in the executable (it replaces malloc there).
+  void countAllocationsFrom(double t_s, void (*arm)(), uint64_t (*count)()) {
+    count_allocations_from_s_ = t_s;
+    alloc_arm_ = arm;
+    alloc_count_ = count;
+  }
+  // Called with each tick's sim time (computeTick does; the clock node too).
+  void armAllocationCount(double t);
+
   void onResend(std::function<void()> resend) { resend_ = std::move(resend); }
   void waitFor(std::function<bool(int64_t)> ready) { gates_.push_back(std::move(ready)); }
   // Realtime: when the newest message of `input` is more than timeout_s (sim
@@ -188,6 +202,10 @@ class TickScheduler {
   std::function<void()> resend_;
   bool resend_requested_{false};
   TickStamp current_;
+  double count_allocations_from_s_{1e300};
+  bool counting_allocations_{false};
+  void (*alloc_arm_)() = nullptr;
+  uint64_t (*alloc_count_)() = nullptr;
   LoopTiming timing_;  // before the pointers into it
   Histogram* period_jitter_;    // |trigger arrival interval - dt| [us]
   Histogram* input_to_output_;  // trigger received -> tick computed (output sent) [us]
