@@ -114,7 +114,7 @@ class SimulatorNode {
     // /clock at a wall-clock rate and the viz at its sim-time rate, both
     // from the ROS thread: the loop only stores the time and hands snapshots over.
     clock_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / clock_rate), [this](const ros::WallTimerEvent&) { publishClock(); });
-    viz_timer_ = nh.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) { publishViz(); });
+    viz_timer_ = nh.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) { publishViz(); });
     // Tick k -> k+1 under the motor command of tick k; its latency from the
     // sensor sample measured as it arrives.
     command_.setName("motor_command");
