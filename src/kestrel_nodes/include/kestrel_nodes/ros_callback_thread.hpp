@@ -2,8 +2,9 @@
 // topics: the global callback queue) beside the node's own loop on the main
 // thread. It does what roscpp's AsyncSpinner(1) does, with two differences:
 //  - it runs with the scheduling roscpp's own threads have (`as`, read
-//    before the node's realtime settings were applied), never the loop's
-//    SCHED_FIFO: callbacks allocate and do I/O;
+//    before the node's realtime settings were applied: SCHED_OTHER unless
+//    the process was started under chrt), not the loop's SCHED_FIFO:
+//    callbacks allocate and do I/O;
 //  - once ros::shutdown() has disabled the queue it sleeps instead of
 //    spinning. AsyncSpinner loops on callAvailable(), which returns at once
 //    on a disabled queue, until shutdown() has finished; at SCHED_FIFO that
