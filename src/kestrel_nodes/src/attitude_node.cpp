@@ -13,6 +13,7 @@
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 
@@ -73,14 +74,31 @@ class AttitudeNode {
     const TickMessage<kestrel::AttitudeSetpoint>* issued = setpoints_.forTick(k);
     const kestrel::AttitudeSetpoint& arrived =
         issued_yet ? uplink_.push(issued ? issued->value : none_) : uplink_.hold();
-    // The age measures the uplink while it runs; a silent one (the position
-    // controller gone, e.g. after the mission) is counted apart.
-    const TickMessage<kestrel::AttitudeSetpoint>* newest = setpoints_.newest();
-    if (newest && k - newest->tick > kSilentTicks) LoopTiming::increment(uplink_silent_ticks_);
-    else if (issued && arrived.stamp > 0.0) setpoint_age_.add(std::round((t - arrived.stamp) / dt_));
+    if (issued && arrived.stamp > 0.0) recordAge(setpoints_.at(k - setpoints_.lag()) != nullptr, std::round((t - arrived.stamp) / dt_));
     const kestrel::RotorThrustSetpoint& out = loop_.update(imu.reading, arrived, t, &imu.truth);
     codec_.encode(ticks_.current(), out, msg_);
     out_.publish(msg_);
+  }
+
+  // The age measures the uplink while it runs. Ticks flown while the due
+  // setpoint is missing wait here until the uplink delivers again (then they
+  // count, late); a gap longer than kSilentTicks is a silent uplink (the
+  // position controller gone, e.g. after the mission), counted apart.
+  void recordAge(bool due_here, double age) {
+    if (due_here) {
+      for (int i = 0; i < pending_; ++i) setpoint_age_.add(pending_ages_[static_cast<size_t>(i)]);
+      pending_ = 0;
+      silent_ = false;
+      setpoint_age_.add(age);
+    } else if (silent_) {
+      LoopTiming::increment(uplink_silent_ticks_);
+    } else if (pending_ < static_cast<int>(pending_ages_.size())) {
+      pending_ages_[static_cast<size_t>(pending_++)] = age;
+    } else {
+      LoopTiming::increment(uplink_silent_ticks_, pending_ + 1);
+      pending_ = 0;
+      silent_ = true;
+    }
   }
 
   // Law switching (ROS, supervisory): the service thread only records the
@@ -123,8 +141,9 @@ class AttitudeNode {
   Join<kestrel::AttitudeSetpoint> setpoints_;
   Histogram& setpoint_age_;  // ticks from issue to the tick that flies it
   std::atomic<int64_t>& uplink_silent_ticks_;
-  // The newest setpoint received is this many ticks old (100 ms at 1 kHz): the uplink is silent.
-  static constexpr int64_t kSilentTicks = 100;
+  std::array<double, TickScheduler::kSilentTicks> pending_ages_{};
+  int pending_{0};
+  bool silent_{false};
   double dt_;
   int64_t first_tick_{-1};
   const kestrel::AttitudeSetpoint none_{};

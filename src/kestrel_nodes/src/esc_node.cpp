@@ -49,6 +49,7 @@ class EscNode {
         codec_(rotors_),
         ticks_(s.lockstep(), s.dt()),
         watchdog_trips_(ticks_.timing().counter("watchdog_trips")),
+        first_trip_ms_(ticks_.timing().counter("watchdog_first_trip_ms")),
         setpoints_(ticks_),
         feedback_(ticks_),
         telemetry_every_(static_cast<int>(0.02 / s.dt())),  // 50 Hz
@@ -64,6 +65,7 @@ class EscNode {
     receive<kestrel_lcm::rotor_feedback_t>(bus_, "rotor_feedback", codec_, feedback_);
     ticks_.onResend([this] { out_.republish(); });
     countAllocations(ticks_, s);
+    first_trip_ms_.store(-1);
     command_.command = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors_));
     command_.speed_setpoint = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rotors_));
     codec_.encode(TickStamp{}, command_, msg_);  // sized once: the loop's encodes reuse the storage
@@ -101,6 +103,7 @@ class EscNode {
     if (bank_.watchdogTripped() == tripped_) return;
     tripped_ = bank_.watchdogTripped();
     const kestrel::EscBankParams& p = setup_.chain().esc_bank;
+    if (tripped_ && watchdog_trips_.load() == 0) first_trip_ms_.store(std::lround(setup_.dt() * 1000.0 * static_cast<double>(ticks_.current().tick)));
     if (tripped_) LoopTiming::increment(watchdog_trips_);
     if (tripped_)
       say("watchdog: no thrust setpoint for " + std::to_string(static_cast<int>(std::lround(age * 1000.0))) +
@@ -166,6 +169,7 @@ class EscNode {
   LcmCodec codec_;
   TickScheduler ticks_;
   std::atomic<int64_t>& watchdog_trips_;
+  std::atomic<int64_t>& first_trip_ms_;  // sim time of the first trip [ms] (-1: none)
   Trigger<kestrel::RotorThrustSetpoint> setpoints_;
   Join<RotorFeedback> feedback_;
   const TickMessage<kestrel::RotorThrustSetpoint> none_{};  // no setpoint yet: disarmed

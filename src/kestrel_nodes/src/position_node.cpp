@@ -66,7 +66,7 @@ class PositionNode {
     ticks_.onResend([this] { out_.republish(); });
     countAllocations(ticks_, s);
     status_every_ = static_cast<int>(0.1 / s.dt());  // 10 Hz
-    status_timer_ = nh.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) {
+    status_timer_ = nh.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) {
       if (status_due_.exchange(false)) publishStatus();
     });
   }

@@ -75,7 +75,9 @@ class SimulatorNode {
         zoh_ticks_(ticks_.timing().counter("zoh_ticks")),
         slipped_ticks_(ticks_.timing().counter("slipped_ticks")),
         slip_us_(ticks_.timing().counter("slip_us")),
-        sim_ticks_(ticks_.timing().counter("ticks")) {
+        sim_ticks_(ticks_.timing().counter("ticks")),
+        steady_ticks_(ticks_.timing().counter("steady_ticks")),
+        steady_wall_us_(ticks_.timing().counter("steady_wall_us")) {
     // ~duration > 0 overrides the scenario's duration_s (0: run until stopped).
     pnh.param("duration", duration_, 0.0);
     if (!(duration_ > 0.0)) duration_ = s.scenario.duration_s;
@@ -114,7 +116,7 @@ class SimulatorNode {
     // /clock at a wall-clock rate and the viz at its sim-time rate, both
     // from the ROS thread: the loop only stores the time and hands snapshots over.
     clock_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / clock_rate), [this](const ros::WallTimerEvent&) { publishClock(); });
-    viz_timer_ = nh.createWallTimer(ros::WallDuration(0.002), [this](const ros::WallTimerEvent&) { publishViz(); });
+    viz_timer_ = nh.createWallTimer(ros::WallDuration(0.005), [this](const ros::WallTimerEvent&) { publishViz(); });
     // Tick k -> k+1 under the motor command of tick k; its latency from the
     // sensor sample measured as it arrives.
     command_.setName("motor_command");
@@ -190,6 +192,14 @@ class SimulatorNode {
     world_.step(commands);
     ticks_.advance();
     LoopTiming::increment(sim_ticks_);
+    // The steady rate: ticks and wall time from the end of tick kSteadyFrom
+    // on, after every node is up (the first ticks wait for them).
+    const int64_t now = monotonicNs();
+    if (sim_.tick() == kSteadyFrom) steady_start_ns_ = now;
+    if (steady_start_ns_ > 0) {
+      steady_ticks_.store(sim_.tick() - kSteadyFrom, std::memory_order_relaxed);
+      steady_wall_us_.store((now - steady_start_ns_) / 1000, std::memory_order_relaxed);
+    }
   }
 
   void publishTick(int64_t origin_ns) {
@@ -262,6 +272,10 @@ class SimulatorNode {
   std::atomic<int64_t>& slipped_ticks_;
   std::atomic<int64_t>& slip_us_;
   std::atomic<int64_t>& sim_ticks_;
+  std::atomic<int64_t>& steady_ticks_;
+  std::atomic<int64_t>& steady_wall_us_;
+  static constexpr int64_t kSteadyFrom = 1000;
+  int64_t steady_start_ns_{0};
   std::atomic<double> sim_time_{0.0};
   ImuMessage imu_;
   RotorFeedback feedback_;

@@ -53,9 +53,19 @@ int TickScheduler::run(const Compute& compute) {
     }
     return computed;
   }
+  wait_until_ns_ = 0;
   while (trigger_) {
     const int64_t k = trigger_->oldestFrom(started_ ? next_ : 0);
     if (k < 0) break;
+    if (realtime_wait_ns_ > 0) {
+      const int64_t until = trigger_->stampAt(k).received_ns + realtime_wait_ns_;
+      bool waiting = false;
+      for (const detail::InputBase* in : inputs_) waiting = waiting || in->waitingFor(k);
+      if (waiting && monotonicNs() < until) {
+        wait_until_ns_ = until;
+        break;
+      }
+    }
     if (started_ && k > next_) LoopTiming::increment(*missed_, k - next_);
     started_ = true;
     handOver(k);

@@ -152,6 +152,7 @@ TEST(TickSchedulerLockstep, TheClockNodeAdvancesWhenItsInputOfTheTickIsThere) {
 
 TEST(TickSchedulerRealtime, EveryTriggerMessageComputesItsTickOnceWithTheNewestJoin) {
   JoinNode n(false);
+  n.ticks.realtimeWait(0);  // a missing join is not waited for
   n.join.put(0, timeOf(0), 200);
   n.trigger.put(0, timeOf(0), 100);
   n.trigger.put(1, timeOf(1), 101);
@@ -176,6 +177,7 @@ TEST(TickSchedulerRealtime, BeforeTheFirstJoinMessageTheTickSeesNone) {
 
 TEST(TickSchedulerRealtime, AStreamHandsOverUpToTheLagInOrderAndCountsOneThatIsLate) {
   TickScheduler ticks(false);
+  ticks.realtimeWait(0);  // a missing command is not waited for
   Trigger<int> mocap(ticks);
   std::vector<std::string> events;
   Stream<int> commands(ticks, 1, [&](const TickMessage<int>& c) { events.push_back("command " + std::to_string(c.tick)); });
@@ -278,4 +280,37 @@ TEST(TickSchedulerRealtime, ALaggedJoinNeverReadsASetpointNewerThanItsTick) {
   n.run();
   ASSERT_EQ(n.flown.size(), 1u);
   EXPECT_EQ(n.flown[0].second, 1) << "tick 3 flies setpoint 1 even though 2 is here: the uplink delay is modelled, not raced";
+}
+
+TEST(TickSchedulerRealtime, ATickWaitsBrieflyForAnInputOfItsOwnTickThenGoesOnWithoutIt) {
+  JoinNode n(false);  // the ESC: thrust setpoint (trigger) and rotor feedback of the same tick
+  n.ticks.realtimeWait(50000000);  // 50 ms, so the test's own timing cannot reach it
+  n.trigger.put(0, timeOf(0), 100);
+  n.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(n.run(), 1);
+  n.trigger.put(1, timeOf(1), 101);  // the setpoint of tick 1 overtook its feedback
+  EXPECT_EQ(n.run(), 0) << "tick 1 waits for feedback 1";
+  EXPECT_GT(n.ticks.waitUntilNs(), 0) << "and says until when the node should poll";
+  n.join.put(1, timeOf(1), 201);
+  EXPECT_EQ(n.run(), 1);
+  EXPECT_EQ(n.ticks.waitUntilNs(), 0);
+  EXPECT_EQ(n.computed.back(), (JoinNode::Row{1, 101, 201})) << "it flies the feedback of its own tick, as in lockstep";
+  EXPECT_EQ(n.join.late(), 0);
+
+  n.ticks.realtimeWait(1);  // 1 ns: the wait is over at once
+  n.trigger.put(2, timeOf(2), 102);
+  EXPECT_EQ(n.run(), 1) << "past the wait, tick 2 goes on without feedback 2";
+  EXPECT_EQ(n.computed.back(), (JoinNode::Row{2, 102, 201})) << "with the newest earlier feedback";
+  EXPECT_EQ(n.join.late(), 1) << "counted late";
+}
+
+TEST(TickSchedulerRealtime, ASilentInputIsNeitherWaitedForNorCountedLate) {
+  JoinNode n(false);
+  n.ticks.realtimeWait(50000000);
+  n.join.put(0, timeOf(0), 200);
+  n.trigger.put(0, timeOf(0), 100);
+  EXPECT_EQ(n.run(), 1);
+  n.trigger.put(500, timeOf(500), 600);  // the join's sender stopped 500 ticks ago
+  EXPECT_EQ(n.run(), 1) << "no wait for an input silent for longer than kSilentTicks";
+  EXPECT_EQ(n.join.late(), 0);
 }

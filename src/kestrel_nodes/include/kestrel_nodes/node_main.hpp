@@ -51,12 +51,15 @@ inline void countAllocations(TickScheduler& ticks, const NodeSetup& setup) {
   ticks.countAllocationsFrom(setup.count_allocations_from_s, &alloc::arm, &alloc::count);
 }
 
-// Waits up to 20 ms for LCM traffic, then computes every tick that is due,
-// until ROS shuts down or stop() says so.
+// Waits up to 20 ms for LCM traffic (or until a waiting tick gives up on
+// its input), then computes every tick that is due, until ROS shuts down or
+// stop() says so.
 inline void runTicks(LcmBus& bus, TickScheduler& ticks, const TickScheduler::Compute& compute,
                      const std::function<bool()>& stop = {}) {
   while (ros::ok() && !(stop && stop())) {
-    bus.poll(20);
+    const int64_t until = ticks.waitUntilNs();
+    if (until > 0) bus.pollUntil(until);
+    else bus.poll(20);
     ticks.run(compute);
   }
   alloc::disarm();  // what follows the loop is shutdown

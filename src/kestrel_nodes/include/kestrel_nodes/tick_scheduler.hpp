@@ -28,7 +28,12 @@
 // is not there yet when tick k is computed is late: the Join reads the
 // newest message before it (never a newer one: that one is still "in
 // flight" in the modelled delay), the Stream hands it over with a later
-// tick, and both count it. So a flight whose messages are all on time is
+// tick, and both count it (a silent input, whose sender has stopped, is
+// not counted late: see kSilentTicks). Before that, a tick waits a little (realtimeWait,
+// 0.5 ms from its trigger's arrival) for an input of its own tick (lag-0
+// Join: the ESC's rotor feedback) or a due stream message (the predictor's
+// command of k - 1), which are normally microseconds away; a lagged Join
+// (the uplink) has its lag as slack and is not waited for. So a flight whose messages are all on time is
 // the lockstep flight, tick for tick; a late one is handled the same way
 // every time and shows in the counters. A watchdog input (watchdog())
 // computes a tick of its own when the trigger has been silent for longer
@@ -95,6 +100,12 @@ class InputBase {
   virtual TickStamp stampAt(int64_t tick) const = 0;
   // The newest message's stamp (tick -1 before the first).
   virtual TickStamp newestStamp() const = 0;
+  // Realtime: what tick k reads is due and not here, and worth waiting for
+  // (an input of the tick itself or a stream, still sending).
+  virtual bool waitingFor(int64_t k) const {
+    (void)k;
+    return false;
+  }
   // Named by the link it comes from (receive.hpp), for the timing report.
   void setName(const std::string& name) { name_ = name; }
   const std::string& name() const { return name_; }
@@ -117,6 +128,9 @@ class TickScheduler {
   // Messages each input holds (a message more than this many ticks ahead of
   // the oldest one it still needs overwrites it and is counted as lost).
   static constexpr int64_t kCapacity = 256;
+  // An input whose newest message is this many ticks older than the tick
+  // being computed is silent (its sender stopped): never waited for.
+  static constexpr int64_t kSilentTicks = 100;
 
   explicit TickScheduler(bool lockstep, double dt = 0.001)
       : lockstep_(lockstep),
@@ -165,6 +179,13 @@ class TickScheduler {
   // Computes every tick that is due (see the top of the file); then, in
   // lockstep, answers a resend request. Returns the number of ticks computed.
   int run(const Compute& compute);
+  // Realtime: a tick whose own-tick input (a lag-0 Join) or due stream
+  // message is not here yet waits for it up to wait_ns after its trigger
+  // arrived, then goes on without it (late). 0: never waits.
+  void realtimeWait(int64_t wait_ns) { realtime_wait_ns_ = wait_ns; }
+  // After run(): when the node should poll until (CLOCK_MONOTONIC ns) for a
+  // tick that waits; 0 when none waits.
+  int64_t waitUntilNs() const { return wait_until_ns_; }
 
   // The loop's timing and every input's lost / late counts.
   void report(TimingReport& out) const;
@@ -203,6 +224,8 @@ class TickScheduler {
   bool resend_requested_{false};
   TickStamp current_;
   double count_allocations_from_s_{1e300};
+  int64_t realtime_wait_ns_{500000};
+  int64_t wait_until_ns_{0};
   bool counting_allocations_{false};
   void (*alloc_arm_)() = nullptr;
   uint64_t (*alloc_count_)() = nullptr;
@@ -257,6 +280,11 @@ class Input : public detail::InputBase {
   }
   void requestResend() { scheduler_.requestResend(); }
   void countLate() { LoopTiming::increment(this->late_); }
+  // The sender is up and has sent within the last 100 ticks before `tick`
+  // (a silent sender, e.g. one that has ended, is not waited for).
+  bool sending(int64_t tick) const {
+    return first_tick_ >= 0 && tick >= first_tick_ && newest_tick_ > tick - TickScheduler::kSilentTicks;
+  }
 
   int64_t oldestFrom(int64_t from) const override {
     if (newest_tick_ < from) return -1;
@@ -328,9 +356,10 @@ class Join : public Input<T> {
   }
   void handOver(int64_t k) override {
     const int64_t due = k - lag_;
-    if (!this->scheduler_.lockstep() && this->firstTick() >= 0 && due >= this->firstTick() && !this->at(due))
-      this->countLate();
+    if (!this->scheduler_.lockstep() && this->sending(due) && !this->at(due)) this->countLate();
   }
+  // A lagged input has its lag as slack: never waited for.
+  bool waitingFor(int64_t k) const override { return lag_ == 0 && this->sending(k) && !this->at(k); }
   int64_t lag_;
 };
 
@@ -357,14 +386,17 @@ class Stream : public Input<T> {
     return this->oldestFrom(handed_until_ + 1) > due || this->at(due) != nullptr ||
            (this->firstTick() >= 0 && due < this->firstTick());
   }
+  bool waitingFor(int64_t k) const override {
+    const int64_t due = k - lag_;
+    return this->sending(due) && handed_until_ < due && !this->at(due);
+  }
   void handOver(int64_t k) override {
     const int64_t due = k - lag_;
     for (int64_t j = this->oldestFrom(handed_until_ + 1); j >= 0 && j <= due; j = this->oldestFrom(j + 1)) {
       handed_until_ = j;
       take_(*this->at(j));
     }
-    if (!this->scheduler_.lockstep() && this->firstTick() >= 0 && due >= this->firstTick() && handed_until_ < due)
-      this->countLate();
+    if (!this->scheduler_.lockstep() && this->sending(due) && handed_until_ < due) this->countLate();
   }
 
   int64_t lag_;
