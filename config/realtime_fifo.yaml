@@ -6,16 +6,20 @@
 # per-CPU threads at 99. The LCM receive threads inherit their node's
 # priority; roscpp's threads and the ROS callback thread stay SCHED_OTHER.
 # Memory locked; the minimum timer slack (it only matters if the kernel
-# refuses FIFO). No pinning: five processes share two cores, and no
-# pinning was measured better.
+# refuses FIFO). Pinned: the onboard loop's three processes share CPU 0
+# (they run one after the other each tick, so no wake-up crosses cores),
+# the outer loop has CPU 1. Measured on this 2-core machine, 20 s realtime
+# hover: chain CPU 0.43 of a core against 0.60 unpinned, IMU->motor p99
+# 212 us against 298 us; lockstep demo 5.65-5.8x against 4.2-4.3x
+# unpinned (docs/realtime.md "Scheduling").
 defaults:
   scheduler: fifo
   priority: 50
   lock_memory: true
-  cpus: []
+  cpus: [1]
   timer_slack_ns: 0
-simulator: {priority: 60}
-esc: {priority: 60}
-attitude_controller: {priority: 60}
+simulator: {priority: 60, cpus: [0]}
+esc: {priority: 60, cpus: [0]}
+attitude_controller: {priority: 60, cpus: [0]}
 predictor: {priority: 50}
 position_controller: {priority: 50}

@@ -48,6 +48,11 @@ TEST(RealtimeConfig, ShippedFifoPutsTheFastLoopAboveTheOuterLoop) {
   for (const char* fast : {"simulator", "esc", "attitude_controller"})
     for (const char* outer : {"predictor", "position_controller"})
       EXPECT_GT(r.forNode(fast).priority, r.forNode(outer).priority) << fast << " vs " << outer;
+  // The onboard loop shares CPU 0 (one process after the other each tick), the outer loop has CPU 1.
+  for (const char* fast : {"simulator", "esc", "attitude_controller"})
+    EXPECT_EQ(r.forNode(fast).cpus, std::vector<int>{0}) << fast;
+  for (const char* outer : {"predictor", "position_controller"})
+    EXPECT_EQ(r.forNode(outer).cpus, std::vector<int>{1}) << outer;
 }
 
 TEST(RealtimeConfig, NodeBlockOverridesDefaultsKeyByKey) {
