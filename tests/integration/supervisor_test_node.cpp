@@ -122,12 +122,20 @@ TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
   EXPECT_GT((client->position() - g0).norm(), 0.2) << "it moved along the circle";
 
   // Hold: stops where it is.
+  const double called = ros::Time::now().toSec();
   const auto h = client->trigger("hold");
+  const double answered = ros::Time::now().toSec();
   ASSERT_TRUE(h.success) << h.message;
   const Eigen::Vector3d held = client->position();
   ASSERT_TRUE(client->waitSim(2.0));
   EXPECT_LT((client->position() - held).norm(), 0.1) << "holds near where hold was called";
-  EXPECT_LT((goal() - held).norm(), 0.05);
+  // The hold goal is where the vehicle was at the tick the hold took: the
+  // ground truth around the call (ROS time and the truth reach this test
+  // with their own delays, so the last sample seen is not that tick's).
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& s : client->samplesSince(called - 0.1))
+    if (s.t <= answered + 0.1) nearest = std::min(nearest, (s.position - goal()).norm());
+  EXPECT_LT(nearest, 0.05) << "distance from the hold goal to the nearest ground-truth sample around the call [m]";
 
   // Quintic back to the takeoff point.
   kestrel_msgs::StartTrajectory::Request q;
