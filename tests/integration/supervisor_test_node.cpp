@@ -126,9 +126,8 @@ TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
   const auto h = client->trigger("hold");
   const double answered = ros::Time::now().toSec();
   ASSERT_TRUE(h.success) << h.message;
-  const Eigen::Vector3d held = client->position();
   ASSERT_TRUE(client->waitSim(2.0));
-  EXPECT_LT((client->position() - held).norm(), 0.1) << "holds near where hold was called";
+  EXPECT_LT((client->position() - goal()).norm(), 0.1) << "2 s after hold, distance from the hold goal [m]";
   // The hold goal is where the vehicle was at the tick the hold took: the
   // ground truth around the call (ROS time and the truth reach this test
   // with their own delays, so the last sample seen is not that tick's).
