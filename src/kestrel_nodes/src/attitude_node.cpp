@@ -62,7 +62,10 @@ class AttitudeNode {
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
-  void report(TimingReport& r) const { ticks_.report(r); }
+  void report(TimingReport& r) const {
+    ticks_.report(r);
+    r.counters.emplace_back("undecodable", bus_.undecodable());
+  }
 
  private:
   void tick(int64_t k, double t) {

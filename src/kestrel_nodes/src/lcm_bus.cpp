@@ -46,7 +46,7 @@ void LcmBus::pollOn(lcm::LCM& l) {
 
 int64_t LcmBus::undecodable() const {
   int64_t n = 0;
-  for (const auto& h : handlers_) n += h->undecodable;
+  for (const auto& h : handlers_) n += h->undecodable.load(std::memory_order_relaxed);
   return n;
 }
 

@@ -76,7 +76,10 @@ class PositionNode {
     runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }, [this] { return finished_; });
     ros::WallDuration(0.3).sleep();  // let the latched status reach subscribers
   }
-  void report(TimingReport& r) const { ticks_.report(r); }
+  void report(TimingReport& r) const {
+    ticks_.report(r);
+    r.counters.emplace_back("undecodable", bus_.undecodable());
+  }
 
  private:
   void tick(int64_t k, double t) {

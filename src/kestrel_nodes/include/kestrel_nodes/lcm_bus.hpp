@@ -21,6 +21,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <poll.h>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -101,7 +102,7 @@ class LcmBus {
     virtual ~HandlerBase() = default;
     lcm_t* lcm{nullptr};
     lcm_subscription_t* subscription{nullptr};
-    int64_t undecodable{0};
+    std::atomic<int64_t> undecodable{0};  // read by the ROS thread (timing report)
   };
   template <typename Msg>
   struct Handler : HandlerBase {
@@ -109,7 +110,7 @@ class LcmBus {
     static void handle(const lcm_recv_buf_t* rbuf, const char*, void* self) {
       auto* h = static_cast<Handler*>(self);
       if (h->msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
-        ++h->undecodable;
+        h->undecodable.store(h->undecodable.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
         return;
       }
       h->fn(h->msg);
