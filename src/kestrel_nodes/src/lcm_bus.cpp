@@ -2,6 +2,10 @@
 
 #include <time.h>
 
+#include <algorithm>
+
+#include "kestrel_nodes/loop_timing.hpp"
+
 namespace kestrel_nodes {
 
 LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle)
@@ -71,16 +75,12 @@ int LcmBus::poll(int timeout_ms) {
 }
 
 int LcmBus::pollUntil(int64_t deadline_ns) {
-  timespec now;
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  int64_t left = deadline_ns - (static_cast<int64_t>(now.tv_sec) * 1000000000LL + now.tv_nsec);
-  if (left < 0) left = 0;
+  const int64_t left = std::max<int64_t>(0, deadline_ns - monotonicNs());
+  const timespec wait{static_cast<time_t>(left / 1000000000LL), static_cast<long>(left % 1000000000LL)};
   if (fds_.empty()) {
-    const timespec wait{static_cast<time_t>(left / 1000000000LL), static_cast<long>(left % 1000000000LL)};
     nanosleep(&wait, nullptr);
     return 0;
   }
-  const timespec wait{static_cast<time_t>(left / 1000000000LL), static_cast<long>(left % 1000000000LL)};
   return deliver(::ppoll(fds_.data(), fds_.size(), &wait, nullptr));
 }
 

@@ -91,14 +91,11 @@ class PositionNode {
       before = loop_.supervisor().state();
       sp = loop_.update(k, e);
       after = loop_.supervisor().state();
-    }
-    codec_.encode(ticks_.current(), sp, msg_);
-    out_.publish(msg_);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
       last_position_ = e.position;
       last_t_ = t;
     }
+    codec_.encode(ticks_.current(), sp, msg_);
+    out_.publish(msg_);
     if (before != after) ROS_INFO("flight state: %s -> %s", kestrel::toString(before), kestrel::toString(after));
     if (before != after || k % status_every_ == 0) status_due_ = true;  // built and sent on the ROS thread
     checkMission();

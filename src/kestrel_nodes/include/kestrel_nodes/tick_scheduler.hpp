@@ -383,8 +383,7 @@ class Stream : public Input<T> {
   bool ready(int64_t k) const override {
     const int64_t due = k - lag_;
     if (due < 0 || handed_until_ >= due) return true;
-    return this->oldestFrom(handed_until_ + 1) > due || this->at(due) != nullptr ||
-           (this->firstTick() >= 0 && due < this->firstTick());
+    return this->oldestFrom(handed_until_ + 1) > due || this->at(due) != nullptr;
   }
   bool waitingFor(int64_t k) const override {
     const int64_t due = k - lag_;
