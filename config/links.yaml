@@ -1,9 +1,9 @@
 # The LCM fast path. Each hot link has its own multicast port; ttl=0 keeps
-# traffic on this host; recv_buf_size (2 MB) gives each socket about a second
-# of 1 kHz messages of slack when a process is descheduled on a busy machine.
-# Every channel name is prefixed by the vehicle name. queue_capacity (per
-# link, default 1000 messages) is how much a subscriber queues while its
-# thread is busy: the same second of slack (LCM's own default is 30).
+# traffic on this host. A subscriber's queue is its socket's receive buffer,
+# read by the node's loop thread (kestrel_nodes/udpm_socket.hpp):
+# recv_buf_size (2 MB) holds about a second of 1 kHz messages while a process
+# is descheduled on a busy machine (what overflows is counted, socket_drops).
+# Every channel name is prefixed by the vehicle name.
 # Latency is modelled here in simulation time, never left to scheduling.
 links:
   imu:             {channel: imu,             url: "udpm://239.255.76.67:7611?ttl=0&recv_buf_size=2097152"}

@@ -10,8 +10,8 @@
 #   priority        1..99, the SCHED_FIFO priority (unused with other)
 #   lock_memory     mlockall(MCL_CURRENT | MCL_FUTURE): no page faults in
 #                   the loop (needs CAP_IPC_LOCK or a large RLIMIT_MEMLOCK)
-#   cpus            CPU indices the loop thread (and the LCM receive threads)
-#                   may run on; [] = no pinning
+#   cpus            CPU indices the loop thread (which reads the node's LCM
+#                   sockets) may run on; [] = no pinning
 #   timer_slack_ns  0..1e9, prctl(PR_SET_TIMERSLACK) of the loop thread;
 #                   0 means the minimum, 1 ns (prctl's own 0 would reset it
 #                   to the default, 50000). The kernel gives SCHED_FIFO

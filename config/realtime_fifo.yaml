@@ -3,15 +3,14 @@
 # Keys as in realtime.yaml. The 1 kHz loop (simulator -> attitude
 # controller -> ESC -> simulator) at 60 runs ahead of the outer loop
 # (predictor, position controller) at 50; both stay below the kernel's
-# per-CPU threads at 99. The LCM receive threads inherit their node's
-# priority; roscpp's threads and the ROS callback thread stay SCHED_OTHER.
+# per-CPU threads at 99. The loop thread reads its LCM sockets itself (no
+# receive threads); roscpp's threads and the ROS callback thread stay
+# SCHED_OTHER.
 # Memory locked; the minimum timer slack (it only matters if the kernel
 # refuses FIFO). Pinned: the onboard loop's three processes share CPU 0
 # (they run one after the other each tick, so no wake-up crosses cores),
-# the outer loop has CPU 1. Measured on this 2-core machine, 20 s realtime
-# hover: chain CPU 0.43 of a core against 0.60 unpinned, IMU->motor p99
-# 212 us against 298 us; lockstep demo 5.65-5.8x against 4.2-4.3x
-# unpinned (docs/realtime.md "Scheduling").
+# the outer loop has CPU 1. What it gives against plain scheduling, from
+# the same bench run: docs/benchmarks.md "realtime".
 defaults:
   scheduler: fifo
   priority: 50

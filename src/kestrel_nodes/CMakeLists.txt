@@ -20,13 +20,18 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
 
+# The receive side of an LCM udpm link, read by the caller's thread
+# (udpm_socket.hpp): the nodes and the bench's relay use the same one.
+add_library(kestrel_udpm_socket STATIC src/udpm_socket.cpp)
+set_target_properties(kestrel_udpm_socket PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # What the five nodes share: the LCM bus, the message codec, the tick
 # scheduler, the loop timing, the rviz markers, the start-up configuration,
 # the realtime scheduling and the ROS callback thread.
 add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/loop_timing.cpp src/node_setup.cpp
             src/realtime_setup.cpp src/ros_callback_thread.cpp src/tick_scheduler.cpp src/timing_output.cpp
             src/visualisation.cpp)
-target_link_libraries(kestrel_node_common ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(kestrel_node_common kestrel_udpm_socket ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
 
 # The allocation counter (alloc_counter.hpp): it replaces malloc & co. for
@@ -49,7 +54,7 @@ endforeach()
 # against (its `realtime` key, relay_rtf): LCM alone, no ROS, no project code.
 add_executable(kestrel_lcm_relay bench/lcm_relay.cpp)
 target_include_directories(kestrel_lcm_relay PRIVATE ${LCM_INCLUDE_DIRS})
-target_link_libraries(kestrel_lcm_relay ${LCM_LIBRARIES})
+target_link_libraries(kestrel_lcm_relay kestrel_udpm_socket ${LCM_LIBRARIES})
 
 # Nodes fly: they never reach the evaluation library or the batch runner
 # (nor do the libraries they pick up through catkin).

@@ -162,14 +162,10 @@ LinksConfig loadLinks(const std::string& path) {
   const Section links = y.child("links");
   for (const std::string& name : links.keys()) {
     const Section l = links.child(name);
-    l.onlyKeys({"channel", "url", "queue_capacity"});
-    Link link{l.text("channel"), l.text("url")};
-    if (link.url.rfind("udpm://", 0) != 0 && link.url.rfind("memq://", 0) != 0)
-      l.fail("url", "must be an LCM udpm:// or memq:// URL");
-    const double q = l.number("queue_capacity", link.queue_capacity);
-    if (q != std::floor(q) || q < 1 || q > 1e6)
-      l.fail("queue_capacity", "must be a whole number in [1, 1e6] (got " + std::to_string(q) + ")");
-    link.queue_capacity = static_cast<int>(q);
+    l.onlyKeys({"channel", "url"});
+    Link link{l.text("channel"), l.text("url"), {}};
+    const std::string wrong = parseUdpmUrl(link.url, link.udpm);
+    if (!wrong.empty()) l.fail("url", "is not an LCM udpm URL: " + wrong);
     c.links[name] = link;
   }
   return c;

@@ -8,11 +8,13 @@
 // clock: it publishes tick k on relay channel 0 and waits for tick k to come
 // back on channel S-1 before it publishes k + 1, as the lockstep simulator
 // waits for the motor command of its tick. Stage i > 0 forwards channel i-1
-// to channel i. LCM is used as the nodes use it (src/lcm_bus.cpp): lcm-cpp,
-// one udpm provider per channel with ttl=0 and recv_buf_size=2097152 like
-// config/links.yaml, on ports of its own (default 7631..) so that it never
-// meets a flight, and poll() on the subscribed instance's getFileno() only
-// (a publish-only instance starts no receive thread).
+// to channel i. LCM is used as the nodes use it (src/lcm_bus.cpp): lcm-cpp
+// publishes, one udpm provider per channel with ttl=0 and
+// recv_buf_size=2097152 like config/links.yaml, on ports of its own (default
+// 7631..) so that it never meets a flight; the stage's thread reads its
+// input on a UdpmSocket (udpm_socket.hpp) as the nodes do (--receive socket,
+// the default), or through LCM's own receive thread (--receive lcm: lcm-cpp
+// subscribe, poll() on getFileno(), handle()), which the nodes used before.
 //
 // Stage 0 prints one JSON line when done: {"ticks": N, "warmup_ticks": W,
 // "wall_s": ..., "rtf": N * 0.001 / wall_s, "resends": R}, timing only the N
@@ -32,6 +34,8 @@
 #include <string>
 #include <vector>
 
+#include "kestrel_nodes/udpm_socket.hpp"
+
 namespace {
 
 constexpr double kTickS = 0.001;  // the flight stack's tick
@@ -50,6 +54,7 @@ struct Options {
   long port_base{7631};
   long payload{200};
   long resend_ms{200};
+  bool lcm_receive{false};  // --receive lcm
   double idle_timeout_s{30.0};
   double linger_s{1.0};
 };
@@ -58,6 +63,7 @@ void usage() {
   std::fputs(
       R"(Usage: kestrel_lcm_relay --stage I --ticks N [--stages S] [--warmup W] [--port-base P]
                          [--payload BYTES] [--resend-ms MS] [--idle-timeout-s S] [--linger-s S]
+                         [--receive socket|lcm]
 
 Start it S times (I = S-1 .. 0): stage 0 publishes ticks 0 .. W+N-1 on
 channel 0 (udpm port P) and waits for each on channel S-1 before the next;
@@ -66,7 +72,9 @@ Stage 0 prints {"ticks", "warmup_ticks", "wall_s", "rtf", "resends"} over the
 N ticks after the W warm-up ticks (rtf: simulated s at 1 ms a tick per wall s).
 Defaults: S 5, W 1000, P 7631, payload 200 bytes, resend after 200 ms, a
 stage gives up after 30 s without traffic, forwarders stay 1 s after the
-last tick to pass on resends.
+last tick to pass on resends. --receive: read the input on the stage's own
+thread (socket, as the nodes do; the default) or through LCM's receive
+thread (lcm).
 )",
       stdout);
 }
@@ -115,6 +123,11 @@ Options parse(int argc, char** argv) {
     else if (a == "--resend-ms") o.resend_ms = integer("--resend-ms", v, 1, 60000);
     else if (a == "--idle-timeout-s") o.idle_timeout_s = seconds("--idle-timeout-s", v, 0.1, 3600.0);
     else if (a == "--linger-s") o.linger_s = seconds("--linger-s", v, 0.0, 60.0);
+    else if (a == "--receive") {
+      if (std::strcmp(v, "socket") != 0 && std::strcmp(v, "lcm") != 0)
+        fail(std::string("--receive must be socket or lcm (got '") + v + "')");
+      o.lcm_receive = std::strcmp(v, "lcm") == 0;
+    }
     else fail("unknown argument '" + a + "' (see --help)");
   }
   if (o.stage < 0) fail("--stage is required (see --help)");
@@ -138,10 +151,11 @@ std::unique_ptr<lcm::LCM> open(const Options& o, long channel) {
   return l;
 }
 
-int64_t tickOf(const lcm::ReceiveBuffer* rbuf) {
-  int64_t k;
-  std::memcpy(&k, rbuf->data, sizeof k);
-  return k;
+kestrel_config::UdpmUrl udpm(const Options& o, long channel) {
+  kestrel_config::UdpmUrl u;  // the group of url()
+  u.port = static_cast<int>(o.port_base + channel);
+  u.recv_buf_size = 2097152;
+  return u;
 }
 
 // One stage of the ring: receives on `in` (channel stage-1, or S-1 for the
@@ -158,9 +172,18 @@ class Stage {
     // Bytes after the tick: a fixed pattern, so a message is the same size
     // and content as the clock sent it.
     for (size_t i = sizeof(int64_t); i < bytes_.size(); ++i) bytes_[i] = static_cast<uint8_t>(i);
-    lcm::Subscription* s = in_->subscribe(channelName(in_ch_), &Stage::onMessage, this);
-    if (!s || s->setQueueCapacity(1000) != 0) fail("cannot subscribe to " + channelName(in_ch_));
-    fd_ = {in_->getFileno(), POLLIN, 0};
+    if (o.lcm_receive) {
+      lcm::Subscription* s = in_->subscribe(channelName(in_ch_), &Stage::onLcmMessage, this);
+      if (!s || s->setQueueCapacity(1000) != 0) fail("cannot subscribe to " + channelName(in_ch_));
+      fd_ = {in_->getFileno(), POLLIN, 0};
+    } else {
+      try {
+        socket_ = std::make_unique<kestrel_nodes::UdpmSocket>(udpm(o, in_ch_));
+      } catch (const std::exception& e) {
+        fail(e.what());
+      }
+      fd_ = {socket_->fd(), POLLIN, 0};
+    }
   }
 
   int runClock() {
@@ -211,21 +234,26 @@ class Stage {
     out_->publish(out_name_, bytes_.data(), static_cast<unsigned>(bytes_.size()));
   }
 
-  void onMessage(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    if (rbuf->data_size != bytes_.size()) {
+  void onLcmMessage(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    onMessage(static_cast<const uint8_t*>(rbuf->data), rbuf->data_size);
+  }
+
+  void onMessage(const uint8_t* data, size_t size) {
+    if (size != bytes_.size()) {
       if (!bad_size_)
-        std::fprintf(stderr, "kestrel_lcm_relay: stage %ld: a message of %u bytes on %s, expected %zu\n", o_.stage,
-                     rbuf->data_size, channelName(in_ch_).c_str(), bytes_.size());
+        std::fprintf(stderr, "kestrel_lcm_relay: stage %ld: a message of %zu bytes on %s, expected %zu\n", o_.stage,
+                     size, channelName(in_ch_).c_str(), bytes_.size());
       bad_size_ = true;
       return;
     }
-    const int64_t k = tickOf(rbuf);
+    int64_t k;
+    std::memcpy(&k, data, sizeof k);
     if (o_.stage == 0) {
       if (k > back_) back_ = k;  // a late copy of an earlier tick (a resend) changes nothing
       return;
     }
     // Forwarded as it came (a resent tick too: the clock is waiting for it).
-    std::memcpy(bytes_.data(), rbuf->data, bytes_.size());
+    std::memcpy(bytes_.data(), data, bytes_.size());
     out_->publish(out_name_, bytes_.data(), static_cast<unsigned>(bytes_.size()));
     if (k > forwarded_) forwarded_ = k;
   }
@@ -236,8 +264,16 @@ class Stage {
     int handled = 0;
     int ready = ::poll(&fd_, 1, timeout_ms);
     while (ready > 0) {
-      if (in_->handle() != 0) fail("lcm handle() failed on " + channelName(in_ch_));
-      ++handled;
+      if (socket_) {
+        socket_->drain([&](const char* channel, const uint8_t* data, int size) {
+          if (in_name_ != channel) return;
+          onMessage(data, static_cast<size_t>(size));
+          ++handled;
+        });
+      } else {
+        if (in_->handle() != 0) fail("lcm handle() failed on " + channelName(in_ch_));
+        ++handled;
+      }
       ready = ::poll(&fd_, 1, 0);
     }
     return handled;
@@ -246,7 +282,8 @@ class Stage {
   Options o_;
   long in_ch_;
   std::unique_ptr<lcm::LCM> in_, out_;
-  std::string out_name_;
+  std::string out_name_, in_name_{channelName(in_ch_)};
+  std::unique_ptr<kestrel_nodes::UdpmSocket> socket_;  // --receive socket
   std::vector<uint8_t> bytes_;
   pollfd fd_{};
   int64_t back_{-1};       // clock: the last tick that came back

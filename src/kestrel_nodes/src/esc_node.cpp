@@ -77,7 +77,7 @@ class EscNode {
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
   void report(TimingReport& r) const {
     ticks_.report(r);
-    r.counters.emplace_back("undecodable", bus_.undecodable());
+    bus_.report(r);
     r.counters.emplace_back("telemetry_dropped", telemetry_.dropped());
   }
 

@@ -1,19 +1,15 @@
 #include "kestrel_nodes/lcm_bus.hpp"
 
+#include <ros/console.h>
 #include <time.h>
 
 #include <algorithm>
-
-#include "kestrel_nodes/loop_timing.hpp"
+#include <stdexcept>
 
 namespace kestrel_nodes {
 
 LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle)
     : links_(links), vehicle_(vehicle) {}
-
-LcmBus::~LcmBus() {
-  for (auto& h : handlers_) lcm_unsubscribe(h->lcm, h->subscription);
-}
 
 std::string LcmBus::channel(const std::string& link) const {
   return kestrel_config::channelName(vehicle_, links_.at(link));
@@ -41,29 +37,58 @@ LcmBus::Outlet& LcmBus::outlet(const std::string& link) {
   return ref;
 }
 
-void LcmBus::pollOn(lcm::LCM& l) {
-  for (const lcm::LCM* p : polled_)
-    if (p == &l) return;
-  polled_.push_back(&l);
-  fds_.push_back({l.getFileno(), POLLIN, 0});
+UdpmSocket& LcmBus::socket(const std::string& link) {
+  const kestrel_config::Link& l = links_.at(link);
+  for (size_t i = 0; i < receiver_urls_.size(); ++i)
+    if (receiver_urls_[i] == l.url) return *receivers_[i]->socket;
+  auto r = std::make_unique<Receiver>();
+  r->socket = std::make_unique<UdpmSocket>(l.udpm);
+  // The kernel reports twice what it holds; the URL asks in payload bytes.
+  const UdpmSocket& s = *r->socket;
+  if (s.requestedBufferBytes() > 0 && s.grantedBufferBytes() / 2 < s.requestedBufferBytes())
+    ROS_WARN_STREAM("link '" << link << "' (" << l.url << "): receive buffer " << s.grantedBufferBytes() / 2
+                             << " bytes, asked for " << s.requestedBufferBytes()
+                             << ": less slack for a stalled thread (raise net.core.rmem_max, or run as root)");
+  fds_.push_back({r->socket->fd(), POLLIN, 0});
+  receiver_urls_.push_back(l.url);
+  receivers_.push_back(std::move(r));
+  return *receivers_.back()->socket;
 }
 
-int64_t LcmBus::undecodable() const {
-  int64_t n = 0;
-  for (const auto& h : handlers_) n += h->undecodable.load(std::memory_order_relaxed);
-  return n;
+void LcmBus::report(TimingReport& out) const {
+  int64_t undecodable = 0, dropped = 0;
+  for (const auto& h : handlers_) undecodable += h->undecodable.load(std::memory_order_relaxed);
+  for (const auto& r : receivers_) {
+    undecodable += r->malformed.load(std::memory_order_relaxed);
+    dropped += std::max<int64_t>(0, r->socket->dropped());
+  }
+  out.counters.emplace_back("undecodable", undecodable);
+  out.counters.emplace_back("socket_drops", dropped);
 }
 
-// Drains every instance until none has anything left.
-int LcmBus::deliver(int ready) {
+// Reads one socket dry, handing each message to the handlers of its channel.
+int LcmBus::drain(size_t receiver) {
+  Receiver& r = *receivers_[receiver];
+  UdpmSocket* s = r.socket.get();
   int delivered = 0;
-  while (ready > 0) {
-    for (size_t i = 0; i < fds_.size(); ++i) {
-      if (fds_[i].revents & POLLIN) {
-        polled_[i]->handle();
+  s->drain([&](const char* channel, const uint8_t* data, int size) {
+    for (auto& h : handlers_) {
+      if (h->socket == s && std::strcmp(h->channel.c_str(), channel) == 0) {
+        h->deliver(data, size);
         ++delivered;
       }
     }
+  });
+  r.malformed.store(s->malformed(), std::memory_order_relaxed);
+  return delivered;
+}
+
+// Drains every ready socket until none has anything left.
+int LcmBus::deliver(int ready) {
+  int delivered = 0;
+  while (ready > 0) {
+    for (size_t i = 0; i < fds_.size(); ++i)
+      if (fds_[i].revents & POLLIN) delivered += drain(i);
     ready = ::poll(fds_.data(), fds_.size(), 0);
   }
   return delivered;

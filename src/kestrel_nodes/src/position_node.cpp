@@ -20,6 +20,7 @@
 #include "kestrel_msgs/GoTo.h"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
+#include "kestrel_nodes/loop_handoff.hpp"
 #include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/receive.hpp"
@@ -66,8 +67,11 @@ class PositionNode {
     ticks_.onResend([this] { out_.republish(); });
     countAllocations(ticks_, s);
     status_every_ = static_cast<int>(0.1 / s.dt());  // 10 Hz
+    // Every snapshot the loop handed over is published, whatever the
+    // lockstep speed (a status per 0.1 s of sim time, and one per change).
     status_timer_ = nh.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) {
-      if (status_due_.exchange(false)) publishStatus();
+      StatusSnapshot snap;
+      while (to_ros_.pop(snap)) publishStatus(snap);
     });
   }
 
@@ -78,7 +82,8 @@ class PositionNode {
   }
   void report(TimingReport& r) const {
     ticks_.report(r);
-    r.counters.emplace_back("undecodable", bus_.undecodable());
+    bus_.report(r);
+    r.counters.emplace_back("status_dropped", to_ros_.dropped());
   }
 
  private:
@@ -91,48 +96,75 @@ class PositionNode {
       before = loop_.supervisor().state();
       sp = loop_.update(k, e);
       after = loop_.supervisor().state();
-      last_position_ = e.position;
-      last_t_ = t;
+      if (before != after || k % status_every_ == 0) to_ros_.push(snapshot(t, e.position));  // sent by the ROS thread
     }
     codec_.encode(ticks_.current(), sp, msg_);
     out_.publish(msg_);
     if (before != after) ROS_INFO("flight state: %s -> %s", kestrel::toString(before), kestrel::toString(after));
-    if (before != after || k % status_every_ == 0) status_due_ = true;  // built and sent on the ROS thread
-    checkMission();
+    checkMission(t, e.position);
   }
 
-  void checkMission() {
+  void checkMission(double t, const Eigen::Vector3d& position) {
     const kestrel::MissionSequencer* mission = loop_.mission();
     if (!mission || finished_) return;
     if (mission->status() != kestrel::MissionStatus::kCompleted && mission->status() != kestrel::MissionStatus::kFailed)
       return;
     const bool ok = mission->status() == kestrel::MissionStatus::kCompleted;
-    ROS_INFO("mission %s at t = %.3f s: %s", ok ? "completed" : "failed", last_t_, mission->message().c_str());
+    ROS_INFO("mission %s at t = %.3f s: %s", ok ? "completed" : "failed", t, mission->message().c_str());
     if (!result_file_.empty()) {
       std::ofstream f(result_file_);
       f << (ok ? "completed" : "failed: " + mission->message()) << "\n";
     }
-    publishStatus();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      to_ros_.push(snapshot(t, position));  // the final status (run() waits for it to go out)
+    }
     finished_ = exit_when_mission_ends_;
   }
 
-  void publishStatus() {
+  // What the status says at one tick (mutex_ held): plain values, so the
+  // loop hands it over without allocating.
+  struct StatusSnapshot {
+    kestrel::FlightState state{kestrel::FlightState::kLanded};
+    bool armed{false}, at_goal{false}, has_mission{false};
+    kestrel::MissionStatus mission{kestrel::MissionStatus::kIdle};
+    Eigen::Vector3d goal{Eigen::Vector3d::Zero()}, reference{Eigen::Vector3d::Zero()},
+        position{Eigen::Vector3d::Zero()};
+    double goal_yaw{0.0}, reference_time{0.0}, t{0.0};
+  };
+  StatusSnapshot snapshot(double t, const Eigen::Vector3d& position) const {
+    const kestrel::FlightSupervisor& sup = loop_.supervisor();
+    StatusSnapshot n;
+    n.state = sup.state();
+    n.armed = sup.armed();
+    n.at_goal = sup.atGoal();
+    n.goal = sup.goal();
+    n.goal_yaw = sup.goalYaw();
+    n.has_mission = loop_.mission() != nullptr;
+    if (n.has_mission) n.mission = loop_.mission()->status();
+    n.reference = sup.reference().position;
+    n.reference_time = loop_.referenceTime();
+    n.t = t;
+    n.position = position;
+    return n;
+  }
+
+  void publishStatus(const StatusSnapshot& n) {
     kestrel_msgs::FlightStatus s;
+    s.state = kestrel::toString(n.state);
+    s.armed = n.armed;
+    s.at_goal = n.at_goal;
+    s.goal = toPoint(n.goal);
+    s.goal_yaw = n.goal_yaw;
+    s.mission = n.has_mission ? kestrel::toString(n.mission) : "none";
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      const kestrel::FlightSupervisor& sup = loop_.supervisor();
-      s.state = kestrel::toString(sup.state());
-      s.armed = sup.armed();
-      s.at_goal = sup.atGoal();
-      s.goal = toPoint(sup.goal());
-      s.goal_yaw = sup.goalYaw();
-      s.mission = loop_.mission() ? kestrel::toString(loop_.mission()->status()) : "none";
       s.message = last_message_;
-      s.reference = toPoint(sup.reference().position);
-      s.reference_time = loop_.referenceTime();
-      s.header.stamp = ros::Time(last_t_);
-      s.position = toPoint(last_position_);
     }
+    s.reference = toPoint(n.reference);
+    s.reference_time = n.reference_time;
+    s.header.stamp = ros::Time(n.t);
+    s.position = toPoint(n.position);
     s.header.frame_id = "world";
     status_pub_.publish(s);
     markers_pub_.publish(referenceMarkers(s));
@@ -214,10 +246,8 @@ class PositionNode {
   std::vector<ros::ServiceServer> services_;
   ros::Subscriber goal_sub_;
   int status_every_{100};
-  std::atomic<bool> status_due_{false};
+  LoopHandoff<StatusSnapshot> to_ros_{64, StatusSnapshot{}};
   ros::WallTimer status_timer_;
-  Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};
-  double last_t_{0.0};
   std::string last_message_;
   std::string result_file_;
   bool exit_when_mission_ends_{false};

@@ -82,7 +82,7 @@ class PredictorNode {
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
   void report(TimingReport& r) const {
     ticks_.report(r);
-    r.counters.emplace_back("undecodable", bus_.undecodable());
+    bus_.report(r);
     r.counters.emplace_back("ros_dropped", to_ros_.dropped());
   }
 

@@ -141,7 +141,7 @@ class SimulatorNode {
   }
   void report(TimingReport& r) const {
     ticks_.report(r);
-    r.counters.emplace_back("undecodable", bus_.undecodable());
+    bus_.report(r);
     r.counters.emplace_back("viz_dropped", viz_.dropped());
   }
 

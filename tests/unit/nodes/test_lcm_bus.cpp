@@ -1,10 +1,12 @@
-// LcmBus (kestrel_nodes/lcm_bus.hpp) on loopback multicast: only the links a
-// node subscribes on get a receive thread, and a subscription queues the
-// link's queue_capacity messages while the node's thread is busy (LCM's own
-// default, 30, would drop the rest). Runs inside scripts/test's loopback
+// LcmBus (kestrel_nodes/lcm_bus.hpp) on loopback multicast: a node reads its
+// subscriptions on its own thread (no LCM receive thread at all), a stall of
+// that thread is absorbed by the socket's receive buffer and what overflows
+// it is counted, and a datagram that is not an LCM message for the link is
+// counted or ignored, never delivered. Runs inside scripts/test's loopback
 // namespace (ttl=0 ports of their own, away from config/links.yaml's).
 #include <gtest/gtest.h>
 #include <dirent.h>
+#include <lcm/lcm.h>
 
 #include <chrono>
 #include <string>
@@ -24,36 +26,52 @@ int threads() {
   return n;
 }
 
-kestrel_config::LinksConfig twoLinks(int queue_capacity) {
+kestrel_config::Link link(const std::string& channel, const std::string& url) {
+  kestrel_config::Link l{channel, url, {}};
+  const std::string wrong = kestrel_config::parseUdpmUrl(url, l.udpm);
+  EXPECT_EQ(wrong, "") << url;
+  return l;
+}
+
+kestrel_config::LinksConfig twoLinks(int recv_buf_size) {
   kestrel_config::LinksConfig c;
-  c.links["in"] = {"in", "udpm://239.255.76.67:7691?ttl=0", queue_capacity};
-  c.links["out"] = {"out", "udpm://239.255.76.67:7692?ttl=0", queue_capacity};
+  const std::string opts = "?ttl=0&recv_buf_size=" + std::to_string(recv_buf_size);
+  c.links["in"] = link("in", "udpm://239.255.76.67:7691" + opts);
+  c.links["out"] = link("out", "udpm://239.255.76.67:7692" + opts);
   return c;
 }
 
-TEST(LcmBus, OnlySubscribedLinksGetAReceiveThread) {
-  kestrel_nodes::LcmBus bus(twoLinks(1000), "test_bus");
+int64_t counter(const kestrel_nodes::LcmBus& bus, const std::string& name) {
+  kestrel_nodes::TimingReport r;
+  bus.report(r);
+  for (const auto& c : r.counters)
+    if (c.first == name) return c.second;
+  ADD_FAILURE() << "no counter '" << name << "' in the bus report";
+  return -1;
+}
+
+TEST(LcmBus, NoLinkGetsAReceiveThread) {
+  kestrel_nodes::LcmBus bus(twoLinks(2097152), "test_bus");
   const int before = threads();
+  int received = 0;
+  bus.subscribe<kestrel_lcm::imu_t>("in", [&](const kestrel_lcm::imu_t&) { ++received; });
   kestrel_lcm::imu_t m{};
   bus.publish("out", m);  // a link this node only publishes on
-  bus.poll(0);
-  EXPECT_EQ(threads(), before) << "publishing and polling must not start a receive thread for 'out'";
-  bus.subscribe<kestrel_lcm::imu_t>("in", [](const kestrel_lcm::imu_t&) {});
-  bus.poll(0);
-  EXPECT_EQ(threads(), before + 1) << "one receive thread, for the subscribed link 'in'";
+  bus.publish("in", m);   // loopback: this process receives its own messages
+  for (int i = 0; i < 20 && received == 0; ++i) bus.poll(50);
+  EXPECT_EQ(received, 1) << "the message published on 'in' reaches its subscription";
+  EXPECT_EQ(threads(), before) << "subscribing, publishing and polling start no thread: the caller reads the socket";
 }
 
 // Messages sent while the node is not polling; how many it then receives.
-int receivedAfterABurst(int queue_capacity, int burst) {
-  kestrel_nodes::LcmBus bus(twoLinks(queue_capacity), "test_bus");
+int receivedAfterABurst(kestrel_nodes::LcmBus& bus, int burst) {
   int received = 0;
   bus.subscribe<kestrel_lcm::imu_t>("in", [&](const kestrel_lcm::imu_t&) { ++received; });
-  bus.poll(0);  // the receive thread is up
   kestrel_lcm::imu_t m{};
   for (int k = 0; k < burst; ++k) {
     m.tick = k;
-    bus.publish("in", m);  // loopback: this process receives its own messages
-    if (k % 50 == 49) std::this_thread::sleep_for(std::chrono::milliseconds(2));  // stay within the socket buffer
+    bus.publish("in", m);
+    if (k % 50 == 49) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the node's thread was busy all along
   while (bus.poll(50) > 0) {
@@ -61,10 +79,35 @@ int receivedAfterABurst(int queue_capacity, int burst) {
   return received;
 }
 
-TEST(LcmBus, TheQueueHoldsTheLinksCapacityWhileTheNodeIsBusy) {
-  EXPECT_EQ(receivedAfterABurst(1000, 500), 500) << "a 500-message stall fits a 1000-message queue";
-  const int small = receivedAfterABurst(30, 500);
-  EXPECT_LT(small, 100) << "with LCM's default of 30 the burst overflows the queue (the test can tell)";
+TEST(LcmBus, TheSocketBufferHoldsAStallAndCountsWhatOverflows) {
+  {
+    kestrel_nodes::LcmBus bus(twoLinks(2097152), "test_bus");
+    EXPECT_EQ(receivedAfterABurst(bus, 1000), 1000) << "a 1000-message stall fits the 2 MB buffer of links.yaml";
+    EXPECT_EQ(counter(bus, "socket_drops"), 0);
+  }
+  kestrel_nodes::LcmBus bus(twoLinks(16384), "test_bus");
+  const int received = receivedAfterABurst(bus, 1000);
+  EXPECT_LT(received, 500) << "a 16 kB buffer overflows in the same stall (the test can tell)";
+  EXPECT_EQ(counter(bus, "socket_drops"), 1000 - received) << "every datagram the kernel dropped is counted";
+}
+
+TEST(LcmBus, ForeignDatagramsAreCountedOrIgnoredNeverDelivered) {
+  kestrel_nodes::LcmBus bus(twoLinks(2097152), "test_bus");
+  int received = 0;
+  bus.subscribe<kestrel_lcm::imu_t>("in", [&](const kestrel_lcm::imu_t&) { ++received; });
+  lcm_t* raw = lcm_create("udpm://239.255.76.67:7691?ttl=0");
+  ASSERT_NE(raw, nullptr);
+  const uint8_t junk[5] = {1, 2, 3, 4, 5};
+  lcm_publish(raw, "test_bus/in", junk, sizeof junk);  // the link's channel, not an imu_t
+  kestrel_lcm::imu_t m{};
+  uint8_t bytes[512];
+  const int size = m.encode(bytes, 0, sizeof bytes);
+  ASSERT_GT(size, 0);
+  lcm_publish(raw, "other_vehicle/in", bytes, static_cast<unsigned>(size));  // another channel on the same port
+  lcm_destroy(raw);
+  for (int i = 0; i < 10; ++i) bus.poll(20);
+  EXPECT_EQ(received, 0) << "neither the junk nor another channel's message reaches the handler";
+  EXPECT_EQ(counter(bus, "undecodable"), 1) << "the junk on the link's channel is counted, the other channel is not";
 }
 
 }  // namespace

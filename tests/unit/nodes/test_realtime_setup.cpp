@@ -2,12 +2,9 @@
 // test: what SchedulingGranted reports is what the kernel has for the
 // thread; a refusal (a CPU that is not there, SCHED_FIFO and mlockall
 // without the privileges for them) is listed with the setting and the errno
-// text and the rest still applies; LCM's receive thread takes the
-// scheduling of the thread that subscribes, which is what nodeMain's thread
-// layout relies on. The LCM case runs inside scripts/test's loopback
-// namespace (a ttl=0 port of its own).
+// text and the rest still applies. (A node's LCM sockets are read by the
+// thread these settings are on: test_lcm_bus shows no receive thread starts.)
 #include <gtest/gtest.h>
-#include <dirent.h>
 #include <linux/capability.h>
 #include <pthread.h>
 #include <sys/prctl.h>
@@ -19,12 +16,9 @@
 #include <algorithm>
 #include <fstream>
 #include <functional>
-#include <set>
 #include <string>
 #include <thread>
 
-#include "kestrel_lcm/imu_t.hpp"
-#include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/realtime_setup.hpp"
 
 namespace {
@@ -200,55 +194,6 @@ TEST(RealtimeSetup, ThreadSchedulingPutsAThreadBack) {
     EXPECT_EQ(after.policy, before.policy);
     EXPECT_EQ(after.timer_slack_ns, before.timer_slack_ns);
     EXPECT_TRUE(CPU_EQUAL(&after.cpus, &before.cpus));
-  });
-}
-
-std::set<int> taskIds() {
-  std::set<int> out;
-  if (DIR* d = opendir("/proc/self/task")) {
-    while (dirent* e = readdir(d))
-      if (e->d_name[0] != '.') out.insert(std::stoi(e->d_name));
-    closedir(d);
-  }
-  return out;
-}
-
-// nodeMain applies the loop's settings before the node subscribes, so that
-// LCM's receive threads (started at the first subscription, by the
-// subscribing thread) have them too.
-TEST(RealtimeSetup, LcmReceiveThreadTakesTheSubscribersScheduling) {
-  const int first = onlineCpus().front();
-  onThread([&] {
-    NodeScheduling want;
-    want.scheduler = SchedulerPolicy::kFifo;  // granted when the test may (root); the CPUs and the slack always
-    want.priority = 10;
-    want.cpus = {first};
-    want.timer_slack_ns = 3000;
-    const SchedulingGranted g = kestrel_nodes::applyScheduling(want, "test");
-    kestrel_config::LinksConfig links;
-    links.links["in"] = {"in", "udpm://239.255.76.67:7693?ttl=0", 10};
-    const std::set<int> before = taskIds();
-    kestrel_nodes::LcmBus bus(links, "test_realtime");
-    bus.subscribe<kestrel_lcm::imu_t>("in", [](const kestrel_lcm::imu_t&) {});
-    std::vector<int> started;
-    for (int t : taskIds())
-      if (!before.count(t)) started.push_back(t);
-    ASSERT_EQ(started.size(), 1u) << "one receive thread for the one subscribed link";
-    const pid_t tid = started.front();
-    sched_param p{};
-    sched_getparam(tid, &p);
-    EXPECT_EQ(sched_getscheduler(tid), g.policy == "fifo" ? SCHED_FIFO : SCHED_OTHER) << "granted: " << g.describe();
-    EXPECT_EQ(p.sched_priority, g.priority);
-    cpu_set_t cpus;
-    CPU_ZERO(&cpus);
-    sched_getaffinity(tid, sizeof(cpus), &cpus);
-    EXPECT_EQ(CPU_COUNT(&cpus), 1);
-    EXPECT_TRUE(CPU_ISSET(first, &cpus));
-    // Another thread's slack is readable with CAP_SYS_NICE only.
-    unsigned long slack = 0;
-    if (std::ifstream("/proc/" + std::to_string(tid) + "/timerslack_ns") >> slack) {
-      EXPECT_EQ(slack, g.timer_slack_ns) << "the receive thread's slack is its creator's (0 under SCHED_FIFO)";
-    }
   });
 }
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "kestrel_config/udpm_url.hpp"
 #include "kestrel/chain/chain_config.hpp"
 #include "kestrel/supervisor/mission.hpp"
 
@@ -18,13 +19,13 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// One LCM link: the channel (without the vehicle prefix), its provider URL,
-// and how many messages a subscriber's queue holds (LCM's default is 30: a
-// 30 ms stall at 1 kHz; 1000 matches the 2 MB socket buffers' second of slack).
+// One LCM link: the channel (without the vehicle prefix) and its udpm
+// provider URL, as written and parsed. A subscriber's queue is the socket's
+// receive buffer (the URL's recv_buf_size), read by the node's own thread.
 struct Link {
   std::string channel;
   std::string url;
-  int queue_capacity{1000};
+  UdpmUrl udpm;
 };
 
 // The LCM transport of config/links.yaml (its `links:` block). The link

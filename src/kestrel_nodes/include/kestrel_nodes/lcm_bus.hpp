@@ -1,36 +1,37 @@
-// The LCM side of a node: one lcm::LCM per provider URL (each hot link has
-// its own multicast port), typed subscriptions by link name, and a poll that
-// first delivers every pending message and only then returns, so that a
-// node sees all inputs that have arrived before it computes. The last
-// message published on each link is kept, encoded, so it can be sent again
-// as it was (the lockstep resend).
+// The LCM side of a node: typed subscriptions by link name, a poll that
+// first delivers every pending message and only then returns (so that a
+// node sees all inputs that have arrived before it computes), and outlets
+// that keep the last message published on each link, encoded, so it can be
+// sent again as it was (the lockstep resend).
 //
-// Only the instances a node subscribes on are polled: LCM 1.3.1 starts an
-// instance's receive thread at its first getFileno(), so polling a link the
-// node only publishes on would wake a thread for every message on it (about
-// 19k extra context switches a second over the chain). Each subscription's
-// queue holds the link's queue_capacity messages (links file), not LCM's
-// default 30, so a stall of the node's thread up to that long loses nothing.
+// Sending goes through LCM (one lcm::LCM per provider URL, publish only: a
+// publish-only udpm instance starts no thread). Receiving does not: each
+// subscribed URL gets a UdpmSocket that the node's own thread reads
+// (udpm_socket.hpp says why: LCM's receive thread costs two wake-ups a
+// message). The wire format is LCM's, so LCM tools see the same traffic.
+// A subscriber's queue is its socket's receive buffer (the URL's
+// recv_buf_size); what overflows it is counted (socket_drops).
 //
 // Nothing allocates per message once the first has been sent and received:
 // a link is resolved once into an Outlet, encoding reuses the Outlet's
-// buffer, and a subscription decodes into a message object it keeps (LCM's
-// C++ typed and untyped handlers would build a message, and a std::string
-// of the channel, for every message; the C API is used instead).
+// buffer, a socket reads into a buffer it keeps, and a subscription decodes
+// into a message object it keeps.
 #pragma once
 #include <lcm/lcm-cpp.hpp>
 #include <poll.h>
 
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "kestrel_config/config.hpp"
+#include "kestrel_nodes/loop_timing.hpp"
+#include "kestrel_nodes/udpm_socket.hpp"
 
 namespace kestrel_nodes {
 
@@ -39,7 +40,6 @@ class LcmBus {
   LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle);
   LcmBus(const LcmBus&) = delete;
   LcmBus& operator=(const LcmBus&) = delete;
-  ~LcmBus();
 
   // Where a node sends one link's messages.
   class Outlet {
@@ -69,14 +69,9 @@ class LcmBus {
   template <typename Msg>
   void subscribe(const std::string& link, std::function<void(const Msg&)> handler) {
     auto h = std::make_unique<Handler<Msg>>(std::move(handler));
-    lcm::LCM& l = instance(link);
-    lcm_subscription_t* s = lcm_subscribe(l.getUnderlyingLCM(), channel(link).c_str(), &Handler<Msg>::handle, h.get());
-    if (!s || lcm_subscription_set_queue_capacity(s, links_.at(link).queue_capacity) != 0)
-      throw std::runtime_error("LCM: cannot subscribe to link '" + link + "'");
-    h->lcm = l.getUnderlyingLCM();
-    h->subscription = s;
+    h->channel = channel(link);
+    h->socket = &socket(link);
     handlers_.push_back(std::move(h));
-    pollOn(l);
   }
 
   // Convenience for a one-off send (resolves the link by name).
@@ -92,34 +87,42 @@ class LcmBus {
   // The same, waiting until the CLOCK_MONOTONIC time deadline_ns at most
   // (returns at once when it has passed).
   int pollUntil(int64_t deadline_ns);
-  // Messages an LCM handler could not decode (a broken or foreign message).
-  int64_t undecodable() const;
+
+  // Counters for the node's timing report (read from the ROS thread):
+  // undecodable (not an LCM message, or one its handler could not decode)
+  // and socket_drops (datagrams that overflowed a receive buffer).
+  void report(TimingReport& out) const;
 
   std::string channel(const std::string& link) const;
 
  private:
   struct HandlerBase {
     virtual ~HandlerBase() = default;
-    lcm_t* lcm{nullptr};
-    lcm_subscription_t* subscription{nullptr};
-    std::atomic<int64_t> undecodable{0};  // read by the ROS thread (timing report)
+    virtual void deliver(const uint8_t* data, int size) = 0;
+    std::string channel;
+    UdpmSocket* socket{nullptr};
+    std::atomic<int64_t> undecodable{0};
   };
   template <typename Msg>
   struct Handler : HandlerBase {
     explicit Handler(std::function<void(const Msg&)> f) : fn(std::move(f)) {}
-    static void handle(const lcm_recv_buf_t* rbuf, const char*, void* self) {
-      auto* h = static_cast<Handler*>(self);
-      if (h->msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
-        h->undecodable.store(h->undecodable.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+    void deliver(const uint8_t* data, int size) override {
+      if (msg.decode(data, 0, size) < 0) {
+        LoopTiming::increment(undecodable);
         return;
       }
-      h->fn(h->msg);
+      fn(msg);
     }
     std::function<void(const Msg&)> fn;
     Msg msg;  // decoded into, message after message
   };
+  struct Receiver {
+    std::unique_ptr<UdpmSocket> socket;
+    std::atomic<int64_t> malformed{0};  // the socket's count, copied for the ROS thread
+  };
   lcm::LCM& instance(const std::string& link);
-  void pollOn(lcm::LCM& l);  // adds a subscribed instance to the poll set, once
+  UdpmSocket& socket(const std::string& link);  // opened at the first subscription on its URL
+  int drain(size_t receiver);
   int deliver(int ready);
 
   kestrel_config::LinksConfig links_;
@@ -127,9 +130,11 @@ class LcmBus {
   std::map<std::string, std::unique_ptr<lcm::LCM>> by_url_;
   std::vector<std::unique_ptr<HandlerBase>> handlers_;
   std::map<std::string, std::unique_ptr<Outlet>> outlets_;  // by link
-  // The poll set, built at subscription (nothing allocates per poll).
+  // One per subscribed URL, in the order of fds_ (built at subscription:
+  // nothing allocates per poll).
+  std::vector<std::unique_ptr<Receiver>> receivers_;
+  std::vector<std::string> receiver_urls_;
   std::vector<pollfd> fds_;
-  std::vector<lcm::LCM*> polled_;
 };
 
 }  // namespace kestrel_nodes

@@ -24,9 +24,9 @@ namespace kestrel_nodes {
 // Which thread runs how (docs/realtime.md "Scheduling"): the first
 // NodeHandle starts roscpp's threads while the process is still as it was
 // started; the node's realtime settings (/kestrel/realtime_file) then go on
-// the main thread, before the node is built, so the LCM receive threads its
-// subscriptions start inherit them; the ROS callback thread, started last,
-// puts itself back to what roscpp's threads have.
+// the main thread, before the node is built (the node's LCM sockets are
+// read by that thread: there is no LCM receive thread); the ROS callback
+// thread, started last, puts itself back to what roscpp's threads have.
 template <typename Node>
 int nodeMain(int argc, char** argv, const char* name) {
   ros::init(argc, argv, name);

@@ -8,9 +8,9 @@
 // kernel.
 //
 // Threads inherit their creator's scheduling class, priority, CPUs and
-// timer slack: applied on the main thread before the node is built, it
-// reaches LCM's receive threads (started when the node subscribes) and
-// not roscpp's (started with the first NodeHandle, before). The thread
+// timer slack: applied on the main thread, which runs the loop and reads
+// the node's LCM sockets, it does not reach roscpp's threads (started with
+// the first NodeHandle, before). The thread
 // that runs ROS callbacks puts itself back to what roscpp's threads have
 // (ThreadScheduling, ros_callback_thread.hpp).
 #pragma once

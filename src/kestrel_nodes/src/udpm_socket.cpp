@@ -1,0 +1,90 @@
+#include "kestrel_nodes/udpm_socket.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <linux/sock_diag.h>
+#include <netinet/in.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace kestrel_nodes {
+namespace {
+
+constexpr uint32_t kShortMagic = 0x4c433032;  // "LC02"
+constexpr int kHeaderBytes = 8;               // magic, sequence number
+constexpr int kMaxChannelBytes = 63;          // LCM_MAX_CHANNEL_NAME_LENGTH
+
+}  // namespace
+
+UdpmSocket::UdpmSocket(const kestrel_config::UdpmUrl& url)
+    : requested_(url.recv_buf_size), buffer_(65536) {
+  const std::string where = " (udpm://" + url.group + ":" + std::to_string(url.port) + ")";
+  auto fail = [&](const std::string& step) {
+    const std::string why = std::strerror(errno);
+    if (fd_ >= 0) ::close(fd_);
+    throw std::runtime_error("LCM receive socket" + where + ": " + step + ": " + why);
+  };
+  fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd_ < 0) fail("socket()");
+  const int on = 1;
+  // Every process on the host binds the same port, as LCM's own sockets do.
+  if (setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on) < 0) fail("SO_REUSEADDR");
+  if (requested_ > 0 && setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &requested_, sizeof requested_) < 0 &&
+      setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &requested_, sizeof requested_) < 0)
+    fail("SO_RCVBUF " + std::to_string(requested_));
+  socklen_t len = sizeof granted_;
+  getsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &granted_, &len);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_ANY);
+  addr.sin_port = htons(static_cast<uint16_t>(url.port));
+  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) < 0) fail("bind");
+  ip_mreq group{};
+  if (inet_pton(AF_INET, url.group.c_str(), &group.imr_multiaddr) != 1) {
+    errno = EINVAL;
+    fail("group address");
+  }
+  group.imr_interface.s_addr = htonl(INADDR_ANY);
+  if (setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &group, sizeof group) < 0) fail("IP_ADD_MEMBERSHIP");
+  const int flags = fcntl(fd_, F_GETFL, 0);
+  if (flags < 0 || fcntl(fd_, F_SETFL, flags | O_NONBLOCK) < 0) fail("O_NONBLOCK");
+}
+
+UdpmSocket::~UdpmSocket() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+long UdpmSocket::receiveOne() {
+  for (;;) {
+    const ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
+    if (n < 0 && errno == EINTR) continue;
+    return n < 0 ? -1 : static_cast<long>(n);  // EAGAIN: nothing waits (any other error reads as nothing too)
+  }
+}
+
+int64_t UdpmSocket::dropped() const {
+  // SO_MEMINFO reads the socket's drop count now (SO_RXQ_OVFL would carry
+  // it only on the next datagram that fits, after the drops).
+  uint32_t info[SK_MEMINFO_VARS] = {};
+  socklen_t len = sizeof info;
+  if (getsockopt(fd_, SOL_SOCKET, SO_MEMINFO, info, &len) < 0 || len <= SK_MEMINFO_DROPS * sizeof(uint32_t)) return -1;
+  return info[SK_MEMINFO_DROPS];
+}
+
+bool UdpmSocket::parse(int size, const char*& channel, int& offset) const {
+  if (size < kHeaderBytes + 1) return false;
+  uint32_t magic = 0;
+  std::memcpy(&magic, buffer_.data(), sizeof magic);
+  if (ntohl(magic) != kShortMagic) return false;
+  const char* name = reinterpret_cast<const char*>(buffer_.data() + kHeaderBytes);
+  const int room = std::min(size - kHeaderBytes, kMaxChannelBytes + 1);
+  const void* nul = std::memchr(name, '\0', static_cast<size_t>(room));
+  if (!nul) return false;
+  channel = name;
+  offset = kHeaderBytes + static_cast<int>(static_cast<const char*>(nul) - name) + 1;
+  return true;
+}
+
+}  // namespace kestrel_nodes
