@@ -83,14 +83,14 @@ int LcmBus::drain(size_t receiver) {
   return delivered;
 }
 
-// Drains every ready socket until none has anything left.
+// Drains every ready socket. A message that arrives meanwhile on another
+// socket waits for the next poll, which returns at once: the tick scheduler
+// decides what is ready, so no second poll is spent looking for it here.
 int LcmBus::deliver(int ready) {
   int delivered = 0;
-  while (ready > 0) {
-    for (size_t i = 0; i < fds_.size(); ++i)
-      if (fds_[i].revents & POLLIN) delivered += drain(i);
-    ready = ::poll(fds_.data(), fds_.size(), 0);
-  }
+  if (ready <= 0) return 0;
+  for (size_t i = 0; i < fds_.size(); ++i)
+    if (fds_[i].revents & POLLIN) delivered += drain(i);
   return delivered;
 }
 

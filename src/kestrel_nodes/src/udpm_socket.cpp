@@ -19,7 +19,16 @@ constexpr int kMaxChannelBytes = 63;          // LCM_MAX_CHANNEL_NAME_LENGTH
 }  // namespace
 
 UdpmSocket::UdpmSocket(const kestrel_config::UdpmUrl& url)
-    : requested_(url.recv_buf_size), buffer_(65536) {
+    : requested_(url.recv_buf_size),
+      buffer_(static_cast<size_t>(kBatch) * kSlotBytes),
+      iovecs_(kBatch),
+      headers_(kBatch) {
+  for (int i = 0; i < kBatch; ++i) {
+    iovecs_[i] = {buffer_.data() + static_cast<size_t>(i) * kSlotBytes, kSlotBytes};
+    headers_[i] = {};
+    headers_[i].msg_hdr.msg_iov = &iovecs_[i];
+    headers_[i].msg_hdr.msg_iovlen = 1;
+  }
   const std::string where = " (udpm://" + url.group + ":" + std::to_string(url.port) + ")";
   auto fail = [&](const std::string& step) {
     const std::string why = std::strerror(errno);
@@ -56,11 +65,12 @@ UdpmSocket::~UdpmSocket() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-long UdpmSocket::receiveOne() {
+int UdpmSocket::receiveBatch() {
+  for (int i = 0; i < kBatch; ++i) headers_[i].msg_hdr.msg_flags = 0;
   for (;;) {
-    const ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
+    const int n = ::recvmmsg(fd_, headers_.data(), kBatch, 0, nullptr);
     if (n < 0 && errno == EINTR) continue;
-    return n < 0 ? -1 : static_cast<long>(n);  // EAGAIN: nothing waits (any other error reads as nothing too)
+    return n < 0 ? 0 : n;  // EAGAIN: nothing waits (any other error reads as nothing too)
   }
 }
 
@@ -73,12 +83,12 @@ int64_t UdpmSocket::dropped() const {
   return info[SK_MEMINFO_DROPS];
 }
 
-bool UdpmSocket::parse(int size, const char*& channel, int& offset) const {
+bool UdpmSocket::parse(const uint8_t* data, int size, const char*& channel, int& offset) {
   if (size < kHeaderBytes + 1) return false;
   uint32_t magic = 0;
-  std::memcpy(&magic, buffer_.data(), sizeof magic);
+  std::memcpy(&magic, data, sizeof magic);
   if (ntohl(magic) != kShortMagic) return false;
-  const char* name = reinterpret_cast<const char*>(buffer_.data() + kHeaderBytes);
+  const char* name = reinterpret_cast<const char*>(data + kHeaderBytes);
   const int room = std::min(size - kHeaderBytes, kMaxChannelBytes + 1);
   const void* nul = std::memchr(name, '\0', static_cast<size_t>(room));
   if (!nul) return false;

@@ -1,6 +1,6 @@
 // The LCM side of a node: typed subscriptions by link name, a poll that
-// first delivers every pending message and only then returns (so that a
-// node sees all inputs that have arrived before it computes), and outlets
+// delivers every message waiting on the sockets it found ready before it
+// returns (the tick scheduler then decides what is complete), and outlets
 // that keep the last message published on each link, encoded, so it can be
 // sent again as it was (the lockstep resend).
 //
@@ -81,8 +81,8 @@ class LcmBus {
   }
   void republish(const std::string& link) { outlet(link).republish(); }
 
-  // Waits up to timeout_ms for traffic, then delivers everything pending.
-  // Returns the number of messages delivered.
+  // Waits up to timeout_ms for traffic, then delivers everything waiting on
+  // the sockets that had some. Returns the number of messages delivered.
   int poll(int timeout_ms);
   // The same, waiting until the CLOCK_MONOTONIC time deadline_ns at most
   // (returns at once when it has passed).

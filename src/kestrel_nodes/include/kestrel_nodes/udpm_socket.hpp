@@ -1,8 +1,9 @@
 // The receive side of one LCM udpm group:port, read by the node's own
 // thread. LCM 1.3.1's udpm provider always reads its socket on a receive
 // thread of its own and wakes the caller through a pipe: two wake-ups per
-// message, about 25 us a hop on this machine, 3 hops from IMU to motor
-// command (docs/realtime.md). This socket joins the group as the provider
+// message where one would do, on each of the 3 hops from IMU to motor
+// command (the bench's relay measures both ways: docs/benchmarks.md,
+// "realtime"). This socket joins the group as the provider
 // does (SO_REUSEADDR, INADDR_ANY, IP_ADD_MEMBERSHIP on the default
 // interface) and parses LCM's wire format itself, so LCM publishers,
 // lcm-logger and lcm-spy see the same traffic as before.
@@ -11,8 +12,9 @@
 // a sequence number (uint32), the channel name and its terminating NUL, then
 // the encoded message. A message too big for one datagram (over about 1400
 // bytes) is fragmented by LCM ("LC03"); no fast link is that big (the
-// largest, state_estimate, is a few hundred bytes), so fragments are counted
-// as not decodable here, never pieced together.
+// largest, state_estimate, is a few hundred bytes), so fragments, and
+// datagrams longer than a slot, are counted as not decodable here, never
+// pieced together.
 //
 // The queue is the socket's receive buffer (the URL's recv_buf_size, forced
 // past net.core.rmem_max where the process may): a datagram that does not
@@ -20,6 +22,7 @@
 // SO_MEMINFO), where LCM's queue of 30 dropped them uncounted.
 #pragma once
 #include <sys/socket.h>
+#include <sys/uio.h>
 
 #include <cerrno>
 #include <cstdint>
@@ -54,32 +57,47 @@ class UdpmSocket {
   // Reads every datagram waiting, without blocking, and calls
   // on_message(const char* channel, const uint8_t* data, int size) for each
   // LCM short message. Returns the number of datagrams read.
+  // One recvmmsg reads up to kBatch datagrams, so the usual wake-up (one
+  // message) costs one call, not a read and a second one that finds none.
   template <typename OnMessage>
   int drain(OnMessage&& on_message) {
     int read = 0;
     for (;;) {
-      const long n = receiveOne();
-      if (n < 0) return read;
-      ++read;
-      const char* channel = nullptr;
-      int offset = 0;
-      if (!parse(static_cast<int>(n), channel, offset)) {
-        ++malformed_;
-        continue;
+      const int n = receiveBatch();
+      for (int i = 0; i < n; ++i) {
+        const char* channel = nullptr;
+        int offset = 0;
+        const uint8_t* data = slot(i);
+        const int size = static_cast<int>(headers_[i].msg_len);
+        if ((headers_[i].msg_hdr.msg_flags & MSG_TRUNC) || !parse(data, size, channel, offset)) {
+          ++malformed_;
+          continue;
+        }
+        on_message(channel, data + offset, size - offset);
       }
-      on_message(channel, buffer_.data() + offset, static_cast<int>(n) - offset);
+      read += n;
+      if (n < kBatch) return read;
     }
   }
 
+  // The largest datagram read whole: LCM sends a message of up to 1400
+  // bytes with its channel as one datagram (lcm_udpm.c,
+  // LCM_SHORT_MESSAGE_MAX_SIZE), plus its 8-byte header.
+  static constexpr int kSlotBytes = 2048;
+  static constexpr int kBatch = 8;
+
  private:
-  long receiveOne();  // bytes of the next datagram in buffer_, or -1 when none waits
-  bool parse(int size, const char*& channel, int& offset) const;
+  int receiveBatch();  // datagrams now in the slots (0 when none waits)
+  const uint8_t* slot(int i) const { return buffer_.data() + static_cast<size_t>(i) * kSlotBytes; }
+  static bool parse(const uint8_t* data, int size, const char*& channel, int& offset);
 
   int fd_{-1};
   int granted_{0};
   int requested_{0};
   int64_t malformed_{0};
-  std::vector<uint8_t> buffer_;  // one datagram, the largest UDP allows
+  std::vector<uint8_t> buffer_;       // kBatch slots of kSlotBytes
+  std::vector<iovec> iovecs_;         // one per slot
+  std::vector<mmsghdr> headers_;      // one per slot
 };
 
 }  // namespace kestrel_nodes
