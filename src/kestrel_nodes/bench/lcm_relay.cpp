@@ -258,24 +258,24 @@ class Stage {
     if (k > forwarded_) forwarded_ = k;
   }
 
-  // Waits up to timeout_ms, then handles every message pending (as
-  // LcmBus::poll). Returns the number handled.
+  // Waits up to timeout_ms, then handles every message waiting (as
+  // LcmBus::poll: the socket drained once; LCM's queue until it is empty).
+  // Returns the number handled.
   int waitAndHandle(int timeout_ms) {
     int handled = 0;
-    int ready = ::poll(&fd_, 1, timeout_ms);
-    while (ready > 0) {
-      if (socket_) {
-        socket_->drain([&](const char* channel, const uint8_t* data, int size) {
-          if (in_name_ != channel) return;
-          onMessage(data, static_cast<size_t>(size));
-          ++handled;
-        });
-      } else {
-        if (in_->handle() != 0) fail("lcm handle() failed on " + channelName(in_ch_));
+    if (::poll(&fd_, 1, timeout_ms) <= 0) return 0;
+    if (socket_) {
+      socket_->drain([&](const char* channel, const uint8_t* data, int size) {
+        if (in_name_ != channel) return;
+        onMessage(data, static_cast<size_t>(size));
         ++handled;
-      }
-      ready = ::poll(&fd_, 1, 0);
+      });
+      return handled;
     }
+    do {
+      if (in_->handle() != 0) fail("lcm handle() failed on " + channelName(in_ch_));
+      ++handled;
+    } while (::poll(&fd_, 1, 0) > 0);
     return handled;
   }
 
