@@ -50,6 +50,7 @@ UdpmSocket& LcmBus::socket(const std::string& link) {
                              << " bytes, asked for " << s.requestedBufferBytes()
                              << ": less slack for a stalled thread (raise net.core.rmem_max, or run as root)");
   fds_.push_back({r->socket->fd(), POLLIN, 0});
+  polled_.push_back(0);
   receiver_urls_.push_back(l.url);
   receivers_.push_back(std::move(r));
   return *receivers_.back()->socket;
@@ -83,30 +84,47 @@ int LcmBus::drain(size_t receiver) {
   return delivered;
 }
 
-// Drains every ready socket. A message that arrives meanwhile on another
-// socket waits for the next poll, which returns at once: the tick scheduler
-// decides what is ready, so no second poll is spent looking for it here.
-int LcmBus::deliver(int ready) {
+// Waits (timeout null: not at all) on the sockets a handler wants woken
+// for (all of them when none does), then reads every subscribed socket: one
+// that was not waited on costs a read that usually finds nothing, far less
+// than a wake-up of its own.
+int LcmBus::waitAndDeliver(const timespec* timeout) {
+  nfds_t n = 0;
+  for (size_t i = 0; i < receivers_.size(); ++i) {
+    bool wanted = false;
+    for (const auto& h : handlers_)
+      if (h->socket == receivers_[i]->socket.get() && (!h->wake || h->wake())) wanted = true;
+    if (!wanted) continue;
+    fds_[n] = {receivers_[i]->socket->fd(), POLLIN, 0};
+    polled_[n++] = i;
+  }
+  if (n == 0) {  // nothing is waited for in particular: any message wakes
+    for (size_t i = 0; i < receivers_.size(); ++i) {
+      fds_[n] = {receivers_[i]->socket->fd(), POLLIN, 0};
+      polled_[n++] = i;
+    }
+  }
+  static const timespec kNoWait{0, 0};
+  ::ppoll(fds_.data(), n, timeout ? timeout : &kNoWait, nullptr);  // woken, timed out or interrupted: read all
   int delivered = 0;
-  if (ready <= 0) return 0;
-  for (size_t i = 0; i < fds_.size(); ++i)
-    if (fds_[i].revents & POLLIN) delivered += drain(i);
+  for (size_t i = 0; i < receivers_.size(); ++i) delivered += drain(i);
   return delivered;
 }
 
 int LcmBus::poll(int timeout_ms) {
-  if (fds_.empty()) return 0;
-  return deliver(::poll(fds_.data(), fds_.size(), timeout_ms));
+  if (receivers_.empty()) return 0;
+  const timespec wait{static_cast<time_t>(timeout_ms / 1000), static_cast<long>(timeout_ms % 1000) * 1000000L};
+  return waitAndDeliver(&wait);
 }
 
 int LcmBus::pollUntil(int64_t deadline_ns) {
   const int64_t left = std::max<int64_t>(0, deadline_ns - monotonicNs());
   const timespec wait{static_cast<time_t>(left / 1000000000LL), static_cast<long>(left % 1000000000LL)};
-  if (fds_.empty()) {
+  if (receivers_.empty()) {
     nanosleep(&wait, nullptr);
     return 0;
   }
-  return deliver(::ppoll(fds_.data(), fds_.size(), &wait, nullptr));
+  return waitAndDeliver(&wait);
 }
 
 }  // namespace kestrel_nodes

@@ -14,6 +14,19 @@ bool TickScheduler::ready() const {
   return true;
 }
 
+bool TickScheduler::wakesFor(const detail::InputBase& input) const {
+  if (!trigger_ || &input == trigger_ || !started_) return true;
+  if (lockstep_) return trigger_->ready(next_) && !input.ready(next_);
+  if (waiting_tick_ >= 0 && input.waitingFor(waiting_tick_)) return true;
+  if (&input == watchdog_) {
+    // Armed two ticks after the last trigger (or before the first): the
+    // watchdog then computes on each of this input's messages, as it must.
+    const TickStamp last = trigger_->newestStamp();
+    return last.tick < 0 || monotonicNs() - last.received_ns > static_cast<int64_t>(2e9 * dt_);
+  }
+  return false;
+}
+
 void TickScheduler::armAllocationCount(double t) {
   if (counting_allocations_ || !alloc_arm_ || !(t >= count_allocations_from_s_)) return;
   counting_allocations_ = true;
@@ -54,6 +67,7 @@ int TickScheduler::run(const Compute& compute) {
     return computed;
   }
   wait_until_ns_ = 0;
+  waiting_tick_ = -1;
   while (trigger_) {
     const int64_t k = trigger_->oldestFrom(started_ ? next_ : 0);
     if (k < 0) break;
@@ -63,6 +77,7 @@ int TickScheduler::run(const Compute& compute) {
       for (const detail::InputBase* in : inputs_) waiting = waiting || in->waitingFor(k);
       if (waiting && monotonicNs() < until) {
         wait_until_ns_ = until;
+        waiting_tick_ = k;
         break;
       }
     }

@@ -314,3 +314,57 @@ TEST(TickSchedulerRealtime, ASilentInputIsNeitherWaitedForNorCountedLate) {
   EXPECT_EQ(n.run(), 1) << "no wait for an input silent for longer than kSilentTicks";
   EXPECT_EQ(n.join.late(), 0);
 }
+
+// wakesFor: a node wakes for its trigger, and for another input only while
+// a tick waits on it (every socket is read at each wake-up, so an input that
+// does not wake the node is collected with the next trigger).
+TEST(TickSchedulerLockstep, WakesForTheTriggerAndForAnInputOnlyWhileTheTickWaitsOnIt) {
+  JoinNode n(true);
+  EXPECT_TRUE(n.trigger.wakesNode());
+  EXPECT_TRUE(n.join.wakesNode()) << "before the first tick every input wakes";
+  n.trigger.put(0, timeOf(0), 100);
+  n.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(n.run(), 1);
+  EXPECT_TRUE(n.trigger.wakesNode());
+  EXPECT_FALSE(n.join.wakesNode()) << "tick 1's trigger is not here: its join need not wake the node";
+  n.join.put(1, timeOf(1), 201);
+  EXPECT_FALSE(n.join.wakesNode()) << "join 1 is here already";
+  n.trigger.put(2, timeOf(2), 102);  // lost: tick 1's trigger never comes, 2 comes
+  n.trigger.put(1, timeOf(1), 101);
+  EXPECT_EQ(n.run(), 1);
+  EXPECT_TRUE(n.join.wakesNode()) << "tick 2's trigger is here and its join is not: wake for it";
+  n.join.put(2, timeOf(2), 202);
+  EXPECT_FALSE(n.join.wakesNode());
+  EXPECT_EQ(n.run(), 1);
+}
+
+TEST(TickSchedulerRealtime, WakesForAnInputOfItsOwnTickWhileTheTickWaitsAndForTheWatchdogWhenItMayFire) {
+  JoinNode n(false);
+  n.ticks.realtimeWait(50000000);
+  n.trigger.put(0, timeOf(0), 100);
+  n.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(n.run(), 1);
+  EXPECT_FALSE(n.join.wakesNode()) << "no tick waits";
+  n.trigger.put(1, timeOf(1), 101);
+  EXPECT_EQ(n.run(), 0);
+  EXPECT_TRUE(n.join.wakesNode()) << "tick 1 waits for join 1";
+  n.join.put(1, timeOf(1), 201);
+  EXPECT_EQ(n.run(), 1);
+  EXPECT_FALSE(n.join.wakesNode());
+
+  JoinNode w(false);
+  w.ticks.watchdog(w.join, 0.050);
+  EXPECT_TRUE(w.join.wakesNode()) << "before the first trigger the watchdog input wakes";
+  w.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(w.run(), 1) << "the watchdog computes on it";
+  EXPECT_TRUE(w.join.wakesNode()) << "still no trigger: the watchdog may fire on each message";
+  w.trigger.put(1, timeOf(1), 101);
+  w.join.put(1, timeOf(1), 201);
+  EXPECT_EQ(w.run(), 1);
+  EXPECT_FALSE(w.join.wakesNode()) << "a trigger came just now: the watchdog cannot fire";
+  const int64_t two_ticks_ns = 2000000;
+  const int64_t since = kestrel_nodes::monotonicNs();
+  while (kestrel_nodes::monotonicNs() - since <= two_ticks_ns) {
+  }
+  EXPECT_TRUE(w.join.wakesNode()) << "two ticks without a trigger: the watchdog input wakes again";
+}

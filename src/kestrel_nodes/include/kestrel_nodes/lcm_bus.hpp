@@ -66,11 +66,18 @@ class LcmBus {
   // The outlet of a link (resolved once; the reference stays valid).
   Outlet& outlet(const std::string& link);
 
+  // wake: whether a message of this link should end a poll now (none:
+  // always). A poll waits only on the sockets some handler wants woken for,
+  // and reads every subscribed socket when it returns, so what is not waited
+  // for is delivered with the next message that is (tick_scheduler.hpp,
+  // wakesFor: a node wakes once a tick, not once a message).
   template <typename Msg>
-  void subscribe(const std::string& link, std::function<void(const Msg&)> handler) {
+  void subscribe(const std::string& link, std::function<void(const Msg&)> handler,
+                 std::function<bool()> wake = {}) {
     auto h = std::make_unique<Handler<Msg>>(std::move(handler));
     h->channel = channel(link);
     h->socket = &socket(link);
+    h->wake = std::move(wake);
     handlers_.push_back(std::move(h));
   }
 
@@ -81,8 +88,9 @@ class LcmBus {
   }
   void republish(const std::string& link) { outlet(link).republish(); }
 
-  // Waits up to timeout_ms for traffic, then delivers everything waiting on
-  // the sockets that had some. Returns the number of messages delivered.
+  // Waits up to timeout_ms for a message that wakes (see subscribe), then
+  // delivers every message waiting on any subscribed socket. Returns the
+  // number of messages delivered.
   int poll(int timeout_ms);
   // The same, waiting until the CLOCK_MONOTONIC time deadline_ns at most
   // (returns at once when it has passed).
@@ -101,6 +109,7 @@ class LcmBus {
     virtual void deliver(const uint8_t* data, int size) = 0;
     std::string channel;
     UdpmSocket* socket{nullptr};
+    std::function<bool()> wake;  // empty: always
     std::atomic<int64_t> undecodable{0};
   };
   template <typename Msg>
@@ -123,18 +132,19 @@ class LcmBus {
   lcm::LCM& instance(const std::string& link);
   UdpmSocket& socket(const std::string& link);  // opened at the first subscription on its URL
   int drain(size_t receiver);
-  int deliver(int ready);
+  int waitAndDeliver(const timespec* timeout);
 
   kestrel_config::LinksConfig links_;
   std::string vehicle_;
   std::map<std::string, std::unique_ptr<lcm::LCM>> by_url_;
   std::vector<std::unique_ptr<HandlerBase>> handlers_;
   std::map<std::string, std::unique_ptr<Outlet>> outlets_;  // by link
-  // One per subscribed URL, in the order of fds_ (built at subscription:
-  // nothing allocates per poll).
+  // One per subscribed URL; fds_ and polled_ have room for all (sized at
+  // subscription: nothing allocates per poll).
   std::vector<std::unique_ptr<Receiver>> receivers_;
   std::vector<std::string> receiver_urls_;
   std::vector<pollfd> fds_;
+  std::vector<size_t> polled_;  // fds_[i] is receivers_[polled_[i]]
 };
 
 }  // namespace kestrel_nodes

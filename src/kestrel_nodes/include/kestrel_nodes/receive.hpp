@@ -6,6 +6,7 @@
 #include <ros/console.h>
 #include <ros/this_node.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -16,8 +17,11 @@ namespace kestrel_nodes {
 
 // Lcm: the LCM type of the link; Content: what decode fills; sink(tick, t,
 // content, origin_ns).
+// wake: whether the node should wake for this link now (LcmBus::subscribe;
+// none: always).
 template <typename Lcm, typename Content, typename Sink>
-void receiveInto(LcmBus& bus, const std::string& link, const LcmCodec& codec, Sink sink) {
+void receiveInto(LcmBus& bus, const std::string& link, const LcmCodec& codec, Sink sink,
+                 std::function<bool()> wake = {}) {
   bus.subscribe<Lcm>(link, [&codec, link, sink = std::move(sink), content = Content{}](const Lcm& m) mutable {
     const Decoded d = codec.decode(m, content);
     if (!d.ok()) {
@@ -26,17 +30,19 @@ void receiveInto(LcmBus& bus, const std::string& link, const LcmCodec& codec, Si
       return;
     }
     sink(m.tick, m.t, content, m.origin_ns);
-  });
+  }, std::move(wake));
 }
 
 // Into a scheduler input (Trigger, Join or Stream) of the content type,
-// which is then named after the link in the timing report.
+// which is then named after the link in the timing report; the node wakes
+// for it when its scheduler waits on it (TickScheduler::wakesFor).
 template <typename Lcm, template <typename> class Input, typename Content>
 void receive(LcmBus& bus, const std::string& link, const LcmCodec& codec, Input<Content>& input) {
   input.setName(link);
-  receiveInto<Lcm, Content>(bus, link, codec, [&input](int64_t tick, double t, const Content& c, int64_t origin_ns) {
-    input.put(tick, t, c, origin_ns);
-  });
+  receiveInto<Lcm, Content>(
+      bus, link, codec,
+      [&input](int64_t tick, double t, const Content& c, int64_t origin_ns) { input.put(tick, t, c, origin_ns); },
+      [&input] { return input.wakesNode(); });
 }
 
 }  // namespace kestrel_nodes

@@ -190,6 +190,15 @@ class TickScheduler {
   // The loop's timing and every input's lost / late counts.
   void report(TimingReport& out) const;
 
+  // Whether the node should wake when a message of `input` arrives: its
+  // trigger always; another input only while the tick it is needed for
+  // waits on it (lockstep: the trigger of next() is here, the input's
+  // message is not; realtime: a tick waits for it, or the watchdog may fire
+  // on it). Every subscribed socket is read at every wake-up anyway, so an
+  // input that is not waited for is not missed, only collected with the next
+  // trigger: one wake-up per tick instead of one per message.
+  bool wakesFor(const detail::InputBase& input) const;
+
   // For the clock node: every input has what tick next() needs (lockstep;
   // always true in realtime).
   bool ready() const;
@@ -226,6 +235,7 @@ class TickScheduler {
   double count_allocations_from_s_{1e300};
   int64_t realtime_wait_ns_{500000};
   int64_t wait_until_ns_{0};
+  int64_t waiting_tick_{-1};  // realtime: the tick that waits until wait_until_ns_
   bool counting_allocations_{false};
   void (*alloc_arm_)() = nullptr;
   uint64_t (*alloc_count_)() = nullptr;
@@ -259,6 +269,8 @@ class Input : public detail::InputBase {
   }
   // The first tick received (-1 before the first message).
   int64_t firstTick() const { return first_tick_; }
+  // Whether a message of this input should wake the node (TickScheduler::wakesFor).
+  bool wakesNode() const { return scheduler_.wakesFor(*this); }
 
  protected:
   explicit Input(TickScheduler& s) : scheduler_(s), slots_(static_cast<size_t>(TickScheduler::kCapacity)) {
