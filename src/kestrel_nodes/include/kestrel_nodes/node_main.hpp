@@ -22,8 +22,8 @@ namespace kestrel_nodes {
 // name: the ROS node name.
 //
 // Which thread runs how (docs/realtime.md "Scheduling"): the first
-// NodeHandle starts roscpp's threads while the process is still as it was
-// started; the node's realtime settings (/kestrel/realtime_file) then go on
+// NodeHandle (and a first wall timer) start roscpp's threads while the
+// process is still as it was started; the node's realtime settings (/kestrel/realtime_file) then go on
 // the main thread, before the node is built (the node's LCM sockets are
 // read by that thread: there is no LCM receive thread); the ROS callback
 // thread, started last, puts itself back to what roscpp's threads have.
@@ -32,6 +32,10 @@ int nodeMain(int argc, char** argv, const char* name) {
   ros::init(argc, argv, name);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
+  // roscpp starts its wall-timer thread at the first wall timer; one started
+  // and stopped here makes that thread now, with the process's scheduling,
+  // not the loop's (the nodes' own timers come after the settings below).
+  nh.createWallTimer(ros::WallDuration(3600.0), [](const ros::WallTimerEvent&) {}, true, true).stop();
   NodeSetup setup = loadNodeSetup(name);
   const ThreadScheduling plain = ThreadScheduling::ofCallingThread();
   setup.granted = setUpNodeScheduling(name);
