@@ -50,7 +50,6 @@ UdpmSocket& LcmBus::socket(const std::string& link) {
                              << " bytes, asked for " << s.requestedBufferBytes()
                              << ": less slack for a stalled thread (raise net.core.rmem_max, or run as root)");
   fds_.push_back({r->socket->fd(), POLLIN, 0});
-  polled_.push_back(0);
   receiver_urls_.push_back(l.url);
   receivers_.push_back(std::move(r));
   return *receivers_.back()->socket;
@@ -84,28 +83,20 @@ int LcmBus::drain(size_t receiver) {
   return delivered;
 }
 
-// Waits (timeout null: not at all) on the sockets a handler wants woken
-// for (all of them when none does), then reads every subscribed socket: one
-// that was not waited on costs a read that usually finds nothing, far less
-// than a wake-up of its own.
-int LcmBus::waitAndDeliver(const timespec* timeout) {
+// Waits on the sockets a handler wants woken for (all of them when none
+// does), then reads every subscribed socket: one that was not waited on
+// costs a read that usually finds nothing, far less than a wake-up of its own.
+int LcmBus::waitAndDeliver(const timespec& timeout) {
   nfds_t n = 0;
-  for (size_t i = 0; i < receivers_.size(); ++i) {
+  for (const auto& r : receivers_) {
     bool wanted = false;
     for (const auto& h : handlers_)
-      if (h->socket == receivers_[i]->socket.get() && (!h->wake || h->wake())) wanted = true;
-    if (!wanted) continue;
-    fds_[n] = {receivers_[i]->socket->fd(), POLLIN, 0};
-    polled_[n++] = i;
+      if (h->socket == r->socket.get() && (!h->wake || h->wake())) wanted = true;
+    if (wanted) fds_[n++] = {r->socket->fd(), POLLIN, 0};
   }
-  if (n == 0) {  // nothing is waited for in particular: any message wakes
-    for (size_t i = 0; i < receivers_.size(); ++i) {
-      fds_[n] = {receivers_[i]->socket->fd(), POLLIN, 0};
-      polled_[n++] = i;
-    }
-  }
-  static const timespec kNoWait{0, 0};
-  ::ppoll(fds_.data(), n, timeout ? timeout : &kNoWait, nullptr);  // woken, timed out or interrupted: read all
+  if (n == 0)  // nothing is waited for in particular: any message wakes
+    for (const auto& r : receivers_) fds_[n++] = {r->socket->fd(), POLLIN, 0};
+  ::ppoll(fds_.data(), n, &timeout, nullptr);  // woken, timed out or interrupted: read all
   int delivered = 0;
   for (size_t i = 0; i < receivers_.size(); ++i) delivered += drain(i);
   return delivered;
@@ -114,7 +105,7 @@ int LcmBus::waitAndDeliver(const timespec* timeout) {
 int LcmBus::poll(int timeout_ms) {
   if (receivers_.empty()) return 0;
   const timespec wait{static_cast<time_t>(timeout_ms / 1000), static_cast<long>(timeout_ms % 1000) * 1000000L};
-  return waitAndDeliver(&wait);
+  return waitAndDeliver(wait);
 }
 
 int LcmBus::pollUntil(int64_t deadline_ns) {
@@ -124,7 +115,7 @@ int LcmBus::pollUntil(int64_t deadline_ns) {
     nanosleep(&wait, nullptr);
     return 0;
   }
-  return waitAndDeliver(&wait);
+  return waitAndDeliver(wait);
 }
 
 }  // namespace kestrel_nodes

@@ -19,6 +19,7 @@
 #pragma once
 #include <lcm/lcm-cpp.hpp>
 #include <poll.h>
+#include <time.h>
 
 #include <atomic>
 #include <cstdint>
@@ -132,19 +133,18 @@ class LcmBus {
   lcm::LCM& instance(const std::string& link);
   UdpmSocket& socket(const std::string& link);  // opened at the first subscription on its URL
   int drain(size_t receiver);
-  int waitAndDeliver(const timespec* timeout);
+  int waitAndDeliver(const timespec& timeout);
 
   kestrel_config::LinksConfig links_;
   std::string vehicle_;
   std::map<std::string, std::unique_ptr<lcm::LCM>> by_url_;
   std::vector<std::unique_ptr<HandlerBase>> handlers_;
   std::map<std::string, std::unique_ptr<Outlet>> outlets_;  // by link
-  // One per subscribed URL; fds_ and polled_ have room for all (sized at
-  // subscription: nothing allocates per poll).
+  // One per subscribed URL; fds_ has room for all (sized at subscription:
+  // nothing allocates per poll).
   std::vector<std::unique_ptr<Receiver>> receivers_;
   std::vector<std::string> receiver_urls_;
   std::vector<pollfd> fds_;
-  std::vector<size_t> polled_;  // fds_[i] is receivers_[polled_[i]]
 };
 
 }  // namespace kestrel_nodes
