@@ -106,7 +106,7 @@ class PositionNode {
 
   void checkMission(double t, const Eigen::Vector3d& position) {
     const kestrel::MissionSequencer* mission = loop_.mission();
-    if (!mission || finished_) return;
+    if (!mission || mission_reported_) return;
     if (mission->status() != kestrel::MissionStatus::kCompleted && mission->status() != kestrel::MissionStatus::kFailed)
       return;
     const bool ok = mission->status() == kestrel::MissionStatus::kCompleted;
@@ -119,6 +119,7 @@ class PositionNode {
       std::lock_guard<std::mutex> lock(mutex_);
       to_ros_.push(snapshot(t, position));  // the final status (run() waits for it to go out)
     }
+    mission_reported_ = true;  // once: the mission stays ended while the node flies on
     finished_ = exit_when_mission_ends_;
   }
 
@@ -252,6 +253,7 @@ class PositionNode {
   std::string result_file_;
   bool exit_when_mission_ends_{false};
   bool finished_{false};
+  bool mission_reported_{false};
 };
 
 }  // namespace
