@@ -77,7 +77,8 @@ class SimulatorNode {
         slip_us_(ticks_.timing().counter("slip_us")),
         sim_ticks_(ticks_.timing().counter("ticks")),
         steady_ticks_(ticks_.timing().counter("steady_ticks")),
-        steady_wall_us_(ticks_.timing().counter("steady_wall_us")) {
+        steady_wall_us_(ticks_.timing().counter("steady_wall_us")),
+        resent_ticks_(ticks_.timing().counter("resent_ticks")) {
     // ~duration > 0 overrides the scenario's duration_s (0: run until stopped).
     pnh.param("duration", duration_, 0.0);
     if (!(duration_ > 0.0)) duration_ = s.scenario.duration_s;
@@ -152,10 +153,15 @@ class SimulatorNode {
   void runLockstep() {
     while (!done()) {
       publishTick(monotonicNs());
+      bool resent = false;
       while (ros::ok() && !ticks_.ready()) {
-        if (bus_.poll(resend_timeout_ms_) == 0 && !ticks_.ready()) repeatSensors();  // nothing came: repeat the tick
+        if (bus_.poll(resend_timeout_ms_) == 0 && !ticks_.ready()) {  // nothing came: repeat the tick
+          repeatSensors();
+          resent = true;
+        }
       }
-      advance();
+      if (resent) LoopTiming::increment(resent_ticks_);
+      advance(!resent);
     }
   }
 
@@ -176,7 +182,7 @@ class SimulatorNode {
       const int64_t answer_by = std::max(deadline, now + period_ns_);
       while (!commandHere() && monotonicNs() < answer_by && ros::ok()) bus_.pollUntil(answer_by);
       if (!commandHere()) LoopTiming::increment(zoh_ticks_);
-      advance();  // under command k, or the newest earlier one
+      advance(true);  // under command k, or the newest earlier one
       bus_.pollUntil(deadline);  // at once when behind: the next tick follows
       start = deadline;
     }
@@ -184,7 +190,8 @@ class SimulatorNode {
 
   // Integrates the current tick under its motor command (lockstep), the
   // newest up to it (realtime), motors stopped until the first comes.
-  void advance() {
+  // answered: the chain answered the tick without a resend (lockstep).
+  void advance(bool answered) {
     ticks_.armAllocationCount(sim_.time());
     ticks_.prepare();
     const TickMessage<MotorCommand>* c = command_.forTick(sim_.tick());
@@ -194,10 +201,14 @@ class SimulatorNode {
     ticks_.advance();
     LoopTiming::increment(sim_ticks_);
     // The steady rate: ticks and wall time from the end of tick kSteadyFrom
-    // on, after every node is up (the first ticks wait for them).
+    // on, after every node is up (the first ticks wait for them), to the
+    // last tick the chain answered without a resend: a stall in the middle
+    // of the flight counts, the end of a mission does not (once the position
+    // controller has exited, the last ticks go round on resends, about 1 s,
+    // until roslaunch stops the simulator).
     const int64_t now = monotonicNs();
     if (sim_.tick() == kSteadyFrom) steady_start_ns_ = now;
-    if (steady_start_ns_ > 0) {
+    if (steady_start_ns_ > 0 && answered) {
       steady_ticks_.store(sim_.tick() - kSteadyFrom, std::memory_order_relaxed);
       steady_wall_us_.store((now - steady_start_ns_) / 1000, std::memory_order_relaxed);
     }
@@ -275,6 +286,7 @@ class SimulatorNode {
   std::atomic<int64_t>& sim_ticks_;
   std::atomic<int64_t>& steady_ticks_;
   std::atomic<int64_t>& steady_wall_us_;
+  std::atomic<int64_t>& resent_ticks_;  // lockstep: ticks whose sensors went out again (no answer in time)
   static constexpr int64_t kSteadyFrom = 1000;
   int64_t steady_start_ns_{0};
   std::atomic<double> sim_time_{0.0};
