@@ -58,7 +58,8 @@ class EscNode {
         telemetry_drawn_(sizedFor(rotors_)) {
     telemetry_pub_ = nh.advertise<kestrel_msgs::EscTelemetry>("esc/telemetry", 10);
     status_pub_ = nh.advertise<std_msgs::String>("esc/status", 1, true);
-    telemetry_timer_ = nh.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) { publishTelemetry(); });
+    telemetry_timer_ = nh.createWallTimer(ros::WallDuration(handoffDrainPeriod(s.lockstep(), telemetry_every_ * s.dt())),
+                                          [this](const ros::WallTimerEvent&) { publishTelemetry(); });
     say(std::string("ok, mode ") + kestrel::toString(s.chain().esc_bank.mode), false);
     // Tick k: the thrust setpoint and the rotor feedback of tick k.
     receive<kestrel_lcm::rotor_thrust_setpoint_t>(bus_, "rotor_thrust_setpoint", codec_, setpoints_);

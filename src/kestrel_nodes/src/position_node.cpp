@@ -68,8 +68,9 @@ class PositionNode {
     countAllocations(ticks_, s);
     status_every_ = static_cast<int>(0.1 / s.dt());  // 10 Hz
     // Every snapshot the loop handed over is published, whatever the
-    // lockstep speed (a status per 0.1 s of sim time, and one per change).
-    status_timer_ = nh.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) {
+    // lockstep speed (a status per 0.1 s of sim time, and one per change),
+    // drained every 20 ms in realtime (at most 20 ms after its tick).
+    status_timer_ = nh.createWallTimer(ros::WallDuration(handoffDrainPeriod(s.lockstep(), 0.02)), [this](const ros::WallTimerEvent&) {
       StatusSnapshot snap;
       while (to_ros_.pop(snap)) publishStatus(snap);
     });

@@ -62,7 +62,10 @@ class PredictorNode {
     // effect), NaN while there is none; compare with the links' configuration.
     latency_pub_ = nh.advertise<std_msgs::Float64>("estimate/latency", 1);
     horizon_pub_ = nh.advertise<visualization_msgs::MarkerArray>("estimate/horizon_markers", 2);
-    ros_timer_ = nh.createWallTimer(ros::WallDuration(0.005), [this](const ros::WallTimerEvent&) { publishRos(); });
+    // Drained at the estimate's 50 Hz (the measurements come at 200 Hz of
+    // sim time, four a drain in realtime).
+    ros_timer_ = nh.createWallTimer(ros::WallDuration(handoffDrainPeriod(s.lockstep(), viz_every_ * s.dt())),
+                                    [this](const ros::WallTimerEvent&) { publishRos(); });
     compensation_srv_ = nh.advertiseService("predictor/set_compensation", &PredictorNode::onSetCompensation, this);
     receive<kestrel_lcm::mocap_t>(bus_, "mocap", codec_, mocaps_);
     receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, commands_);

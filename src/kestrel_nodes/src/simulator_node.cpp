@@ -90,7 +90,11 @@ class SimulatorNode {
       std::exit(2);
     }
     max_behind_ns_ = static_cast<int64_t>(max_catch_up_ms * 1e6);
-    double viz_rate = 50.0, clock_rate = 200.0;
+    // /clock at 100 Hz of wall time, as gazebo_ros's pub_clock_frequency:
+    // every node subscribes to it (use_sim_time), so each message wakes two
+    // threads in each of them; at 200 Hz that was about 0.04 of a core of
+    // the realtime chain's 0.31 (docs/realtime.md "CPU").
+    double viz_rate = 50.0, clock_rate = 100.0;
     pnh.param("viz_rate_hz", viz_rate, viz_rate);
     pnh.param("clock_rate_hz", clock_rate, clock_rate);
     if (!(viz_rate > 0.0) || !(clock_rate > 0.0) || !(duration_ >= 0.0) || resend_timeout_ms_ < 1) {
@@ -115,9 +119,11 @@ class SimulatorNode {
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 2, true);
     rotor_pub_ = nh.advertise<std_msgs::Float64MultiArray>("rotor_speeds", 10);
     // /clock at a wall-clock rate and the viz at its sim-time rate, both
-    // from the ROS thread: the loop only stores the time and hands snapshots over.
+    // from the ROS thread: the loop only stores the time and hands snapshots
+    // over (loop_handoff.hpp: drained once a viz period in realtime).
     clock_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / clock_rate), [this](const ros::WallTimerEvent&) { publishClock(); });
-    viz_timer_ = nh.createWallTimer(ros::WallDuration(0.005), [this](const ros::WallTimerEvent&) { publishViz(); });
+    viz_timer_ = nh.createWallTimer(ros::WallDuration(handoffDrainPeriod(s.lockstep(), viz_every_ * s.dt())),
+                                    [this](const ros::WallTimerEvent&) { publishViz(); });
     // Tick k -> k+1 under the motor command of tick k; its latency from the
     // sensor sample measured as it arrives.
     command_.setName("motor_command");

@@ -6,6 +6,7 @@
 // ROS serialisation and its allocations never run on the loop. A full ring
 // drops the snapshot and counts it (dropped()).
 #pragma once
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -47,5 +48,15 @@ class LoopHandoff {
   std::atomic<size_t> head_{0}, tail_{0};
   std::atomic<int64_t> dropped_{0};
 };
+
+// How often (wall time) the ROS thread drains a handoff whose snapshots come
+// every content_period_s of sim time. Realtime: at that period, one snapshot
+// a wake-up (each wake-up of a roscpp timer costs two threads a context
+// switch). Lockstep runs 10-15x faster than real time: every 5 ms at most,
+// so that a drain publishes a few messages, never more than a publisher's
+// queue holds (a burst larger than that is dropped by roscpp).
+inline double handoffDrainPeriod(bool lockstep, double content_period_s) {
+  return lockstep ? std::min(content_period_s, 0.005) : content_period_s;
+}
 
 }  // namespace kestrel_nodes
