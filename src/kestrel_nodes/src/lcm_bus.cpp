@@ -56,14 +56,22 @@ UdpmSocket& LcmBus::socket(const std::string& link) {
 }
 
 void LcmBus::report(TimingReport& out) const {
-  int64_t undecodable = 0, dropped = 0;
-  for (const auto& h : handlers_) undecodable += h->undecodable.load(std::memory_order_relaxed);
+  int64_t undecodable = 0, dropped = 0, refused = 0;
+  for (const auto& h : handlers_) {
+    undecodable += h->undecodable.load(std::memory_order_relaxed);
+    for (int i = 1; i < kRefusalReasons; ++i) {
+      const int64_t n = h->refused[i].load(std::memory_order_relaxed);
+      refused += n;
+      if (n > 0) out.counters.emplace_back("refused_" + h->link + "_" + toString(static_cast<Refusal>(i)), n);
+    }
+  }
   for (const auto& r : receivers_) {
     undecodable += r->malformed.load(std::memory_order_relaxed);
     dropped += std::max<int64_t>(0, r->socket->dropped());
   }
   out.counters.emplace_back("undecodable", undecodable);
   out.counters.emplace_back("socket_drops", dropped);
+  out.counters.emplace_back("refused", refused);
 }
 
 // Reads one socket dry, handing each message to the handlers of its channel.

@@ -1,5 +1,7 @@
 #include "kestrel_nodes/lcm_codec.hpp"
 
+#include <cmath>
+#include <initializer_list>
 #include <vector>
 
 namespace kestrel_nodes {
@@ -35,16 +37,125 @@ void take(const std::vector<double>& v, Eigen::VectorXd& out) {
   if (out.size() != static_cast<Eigen::Index>(v.size())) out.resize(static_cast<Eigen::Index>(v.size()));
   for (size_t i = 0; i < v.size(); ++i) out[static_cast<Eigen::Index>(i)] = v[i];
 }
-// Into a vector of length n: zeros when the message has another length.
-void takeOrZero(const std::vector<double>& v, size_t n, Eigen::VectorXd& out) {
-  if (out.size() != static_cast<Eigen::Index>(n)) out.resize(static_cast<Eigen::Index>(n));
-  if (v.size() != n) out.setZero();
-  else for (size_t i = 0; i < n; ++i) out[static_cast<Eigen::Index>(i)] = v[i];
+
+Decoded refused(const char* field, std::string problem, Refusal why) { return Decoded{field, std::move(problem), why}; }
+
+bool finite(const double* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+bool finite(const std::vector<double>& v) { return finite(v.data(), static_cast<int>(v.size())); }
+
+// Every message: a tick, a sim time and an origin stamp no sender makes negative.
+template <typename Lcm>
+Decoded checkStamp(const Lcm& m) {
+  if (m.tick < 0) return refused("tick", std::to_string(m.tick) + " is negative", Refusal::kOutOfRange);
+  if (!std::isfinite(m.t)) return refused("t", "not finite", Refusal::kNotFinite);
+  if (m.t < 0.0) return refused("t", std::to_string(m.t) + " s is negative", Refusal::kOutOfRange);
+  if (m.origin_ns < 0) return refused("origin_ns", std::to_string(m.origin_ns) + " is negative", Refusal::kOutOfRange);
+  return {};
 }
 
-Decoded refused(const char* field, std::string problem) { return Decoded{field, std::move(problem)}; }
+// Finite values (n of them) in a field.
+Decoded checkFinite(const char* field, const double* v, int n) {
+  return finite(v, n) ? Decoded{} : refused(field, "not finite", Refusal::kNotFinite);
+}
+// A quaternion (w, x, y, z): finite and of unit norm within 1e-3 (senders
+// compute unit quaternions; this catches garbage, not rounding).
+Decoded checkQuaternion(const char* field, const double q[4]) {
+  if (!finite(q, 4)) return refused(field, "not finite", Refusal::kNotFinite);
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (std::fabs(norm - 1.0) > 1e-3)
+    return refused(field, "norm " + std::to_string(norm) + ", a rotation has norm 1 (within 1e-3)", Refusal::kOutOfRange);
+  return {};
+}
+// A per-rotor array: the vehicle's length, finite.
+Decoded checkRotors(const char* field, const std::vector<double>& v, size_t rotors) {
+  if (v.size() != rotors)
+    return refused(field, std::to_string(v.size()) + " values, the vehicle has " + std::to_string(rotors) + " rotors",
+                   Refusal::kCount);
+  return finite(v) ? Decoded{} : refused(field, "not finite", Refusal::kNotFinite);
+}
+
+// The first refusal of a list of checks, in order.
+Decoded first(std::initializer_list<Decoded> checks) {
+  for (const Decoded& d : checks)
+    if (!d.ok()) return d;
+  return {};
+}
+
+// The encoded size of a prototype message (LCM's hash included, as in a datagram).
+template <typename Lcm>
+int sizeOf(const Lcm& m) {
+  return m.getEncodedSize();
+}
+
+int32_t bigEndianInt32(const uint8_t* p) {
+  return static_cast<int32_t>((static_cast<uint32_t>(p[0]) << 24) | (static_cast<uint32_t>(p[1]) << 16) |
+                              (static_cast<uint32_t>(p[2]) << 8) | static_cast<uint32_t>(p[3]));
+}
 
 }  // namespace
+
+const char* toString(Refusal r) {
+  switch (r) {
+    case Refusal::kNone: return "none";
+    case Refusal::kSize: return "size";
+    case Refusal::kCount: return "count";
+    case Refusal::kDecode: return "decode";
+    case Refusal::kNotFinite: return "not_finite";
+    case Refusal::kOutOfRange: return "out_of_range";
+  }
+  return "unknown";
+}
+
+Decoded WireShape::admit(const uint8_t* data, int bytes) const {
+  if (size >= 0 && bytes != size)
+    return refused("size", std::to_string(bytes) + " bytes, this type is " + std::to_string(size) + " for the vehicle",
+                   Refusal::kSize);
+  if (count_offset >= 0) {
+    if (bytes < count_offset + 4) return refused("n", "missing", Refusal::kSize);
+    const int32_t n = bigEndianInt32(data + count_offset);
+    if (n != count)
+      return refused("n", std::to_string(n) + " rotors, the vehicle has " + std::to_string(count), Refusal::kCount);
+  }
+  return {};
+}
+
+// --- wire shapes --------------------------------------------------------------
+// The count offsets follow kestrel_lcm.lcm: the 8-byte type hash, tick (8),
+// t (8), origin_ns (8), then n (rotor_thrust_setpoint_t: after the 1-byte
+// `armed`). test_lcm_codec checks them against LCM's own encoding.
+
+WireShape LcmCodec::shapeOf(const kestrel_lcm::imu_t*) const { return {sizeOf(kestrel_lcm::imu_t{}), -1, 0}; }
+WireShape LcmCodec::shapeOf(const kestrel_lcm::mocap_t*) const { return {sizeOf(kestrel_lcm::mocap_t{}), -1, 0}; }
+WireShape LcmCodec::shapeOf(const kestrel_lcm::attitude_setpoint_t*) const {
+  return {sizeOf(kestrel_lcm::attitude_setpoint_t{}), -1, 0};
+}
+WireShape LcmCodec::shapeOf(const kestrel_lcm::state_estimate_t*) const {
+  return {sizeOf(kestrel_lcm::state_estimate_t{}), -1, 0};
+}
+WireShape LcmCodec::shapeOf(const kestrel_lcm::rotor_feedback_t*) const {
+  kestrel_lcm::rotor_feedback_t m{};
+  m.n = static_cast<int32_t>(rotors_);
+  m.speed.assign(rotors_, 0.0);
+  m.power.assign(rotors_, 0.0);
+  return {sizeOf(m), 32, m.n};
+}
+WireShape LcmCodec::shapeOf(const kestrel_lcm::motor_command_t*) const {
+  kestrel_lcm::motor_command_t m{};
+  m.n = static_cast<int32_t>(rotors_);
+  m.command.assign(rotors_, 0.0);
+  m.speed_setpoint.assign(rotors_, 0.0);
+  return {sizeOf(m), 32, m.n};
+}
+WireShape LcmCodec::shapeOf(const kestrel_lcm::rotor_thrust_setpoint_t*) const {
+  kestrel_lcm::rotor_thrust_setpoint_t m{};
+  m.n = static_cast<int32_t>(rotors_);
+  m.thrust.assign(rotors_, 0.0);
+  return {sizeOf(m), 33, m.n};
+}
 
 // --- imu_t ------------------------------------------------------------------
 
@@ -57,6 +168,10 @@ void LcmCodec::encode(const TickStamp& st, const ImuMessage& m, kestrel_lcm::imu
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::imu_t& m, ImuMessage& out) const {
+  const Decoded d = first({checkStamp(m), checkFinite("gyro", m.gyro, 3), checkFinite("specific_force", m.specific_force, 3),
+                           checkQuaternion("truth_attitude", m.truth_attitude),
+                           checkFinite("truth_angular_velocity", m.truth_angular_velocity, 3)});
+  if (!d.ok()) return d;
   out.reading.gyro = vec3(m.gyro);
   out.reading.specific_force = vec3(m.specific_force);
   out.truth.attitude = quat(m.truth_attitude);
@@ -75,6 +190,12 @@ void LcmCodec::encode(const TickStamp& st, const MocapMessage& m, kestrel_lcm::m
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::mocap_t& m, MocapMessage& out) const {
+  Decoded d = checkStamp(m);
+  if (d.ok() && m.has_measurement) {
+    d = first({std::isfinite(m.stamp) ? Decoded{} : refused("stamp", "not finite", Refusal::kNotFinite),
+               checkFinite("position", m.position, 3), checkQuaternion("attitude", m.attitude)});
+  }
+  if (!d.ok()) return d;
   if (m.has_measurement) out = kestrel::PoseMeasurement{m.stamp, vec3(m.position), quat(m.attitude)};
   else out.reset();
   return {};
@@ -90,8 +211,10 @@ void LcmCodec::encode(const TickStamp& st, const RotorFeedback& m, kestrel_lcm::
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::rotor_feedback_t& m, RotorFeedback& out) const {
-  takeOrZero(m.speed, rotors_, out.speed);
-  takeOrZero(m.power, rotors_, out.power);
+  const Decoded d = first({checkStamp(m), checkRotors("speed", m.speed, rotors_), checkRotors("power", m.power, rotors_)});
+  if (!d.ok()) return d;
+  take(m.speed, out.speed);
+  take(m.power, out.power);
   return {};
 }
 
@@ -106,9 +229,11 @@ void LcmCodec::encode(const TickStamp& st, const MotorCommand& m, kestrel_lcm::m
 
 Decoded LcmCodec::decode(const kestrel_lcm::motor_command_t& m, MotorCommand& out) const {
   if (m.n < 0 || static_cast<size_t>(m.n) != rotors_)
-    return refused("n", std::to_string(m.n) + " rotors, the vehicle has " + std::to_string(rotors_));
+    return refused("n", std::to_string(m.n) + " rotors, the vehicle has " + std::to_string(rotors_), Refusal::kCount);
+  const Decoded d = first({checkStamp(m), checkRotors("command", m.command, rotors_),
+                           checkRotors("speed_setpoint", m.speed_setpoint, rotors_)});
+  if (!d.ok()) return d;
   take(m.command, out.command);
-  if (!out.command.allFinite()) return refused("command", "not finite");
   take(m.speed_setpoint, out.speed_setpoint);
   return {};
 }
@@ -124,6 +249,9 @@ void LcmCodec::encode(const TickStamp& st, const kestrel::RotorThrustSetpoint& m
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::rotor_thrust_setpoint_t& m, kestrel::RotorThrustSetpoint& out) const {
+  const Decoded d =
+      first({checkStamp(m), checkRotors("thrust", m.thrust, rotors_), checkFinite("unallocated", m.unallocated, 4)});
+  if (!d.ok()) return d;
   out.armed = m.armed;
   take(m.thrust, out.thrust);
   for (int i = 0; i < 4; ++i) out.unallocated[i] = m.unallocated[i];
@@ -149,6 +277,21 @@ void LcmCodec::encode(const TickStamp& st, const kestrel::AttitudeSetpoint& s, k
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::attitude_setpoint_t& m, kestrel::AttitudeSetpoint& s) const {
+  if (m.mode != 0 && m.mode != 1)
+    return refused("mode", std::to_string(m.mode) + " is not a mode (0 attitude + thrust, 1 thrust vector + yaw)",
+                   Refusal::kOutOfRange);
+  const Decoded d =
+      first({checkStamp(m), std::isfinite(m.stamp) ? Decoded{} : refused("stamp", "not finite", Refusal::kNotFinite),
+             std::isfinite(m.thrust) ? Decoded{} : refused("thrust", "not finite", Refusal::kNotFinite),
+             m.mode == 0 ? checkQuaternion("attitude", m.attitude) : checkFinite("attitude", m.attitude, 4),
+             checkFinite("angular_velocity", m.angular_velocity, 3),
+             checkFinite("angular_acceleration", m.angular_acceleration, 3),
+             checkFinite("thrust_vector", m.thrust_vector, 3),
+             std::isfinite(m.yaw) ? Decoded{} : refused("yaw", "not finite", Refusal::kNotFinite),
+             std::isfinite(m.mocap_stamp) ? Decoded{} : refused("mocap_stamp", "not finite", Refusal::kNotFinite),
+             m.mocap_valid ? checkQuaternion("mocap_attitude", m.mocap_attitude)
+                           : checkFinite("mocap_attitude", m.mocap_attitude, 4)});
+  if (!d.ok()) return d;
   s.stamp = m.stamp;
   s.armed = m.armed;
   s.thrust = m.thrust;
@@ -181,6 +324,16 @@ void LcmCodec::encode(const TickStamp& st, const kestrel::StateEstimate& e, kest
 }
 
 Decoded LcmCodec::decode(const kestrel_lcm::state_estimate_t& m, kestrel::StateEstimate& e) const {
+  Decoded d = checkStamp(m);
+  if (d.ok() && m.valid)
+    d = first({std::isfinite(m.stamp) ? Decoded{} : refused("stamp", "not finite", Refusal::kNotFinite),
+               std::isfinite(m.horizon) ? Decoded{} : refused("horizon", "not finite", Refusal::kNotFinite),
+               checkFinite("position", m.position, 3), checkFinite("velocity", m.velocity, 3),
+               checkQuaternion("attitude", m.attitude), checkFinite("external_acceleration", m.external_acceleration, 3)});
+  if (d.ok() && m.measured_valid)
+    d = first({std::isfinite(m.measured_stamp) ? Decoded{} : refused("measured_stamp", "not finite", Refusal::kNotFinite),
+               checkQuaternion("measured_attitude", m.measured_attitude)});
+  if (!d.ok()) return d;
   e.valid = m.valid;
   e.stamp = m.stamp;
   e.horizon = m.horizon;

@@ -5,15 +5,19 @@
 // counted or ignored, never delivered. Runs inside scripts/test's loopback
 // namespace (ttl=0 ports of their own, away from config/links.yaml's).
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <dirent.h>
 #include <lcm/lcm.h>
 
 #include <chrono>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "kestrel_lcm/imu_t.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/lcm_codec.hpp"
 
 namespace {
 
@@ -108,6 +112,49 @@ TEST(LcmBus, ForeignDatagramsAreCountedOrIgnoredNeverDelivered) {
   for (int i = 0; i < 10; ++i) bus.poll(20);
   EXPECT_EQ(received, 0) << "neither the junk nor another channel's message reaches the handler";
   EXPECT_EQ(counter(bus, "undecodable"), 1) << "the junk on the link's channel is counted, the other channel is not";
+}
+
+// A valid-fingerprint rotor_feedback_t with a negative rotor count killed
+// the ESC (std::length_error inside LCM's decode); a NaN one reached the
+// loop. Through a subscription with the codec's shape and verdict, neither
+// reaches the handler, neither throws, and each is counted by link and reason.
+TEST(LcmBus, MalformedAndNonFiniteMessagesAreRefusedAndCountedNeverThrown) {
+  kestrel_nodes::LcmBus bus(twoLinks(2097152), "test_bus");
+  const kestrel_nodes::LcmCodec codec(4);
+  int received = 0;
+  kestrel_nodes::RotorFeedback content;
+  bus.subscribe<kestrel_lcm::rotor_feedback_t>(
+      "in",
+      [&](const kestrel_lcm::rotor_feedback_t& m) {
+        const kestrel_nodes::Decoded d = codec.decode(m, content);
+        if (d.ok()) ++received;
+        return d;
+      },
+      {}, codec.shape<kestrel_lcm::rotor_feedback_t>());
+  kestrel_lcm::rotor_feedback_t m{};
+  codec.encode(kestrel_nodes::TickStamp{1, 0.001, 1, 0},
+               kestrel_nodes::RotorFeedback{Eigen::Vector4d::Ones(), Eigen::Vector4d::Ones()}, m);
+  std::vector<uint8_t> good(static_cast<size_t>(m.getEncodedSize()));
+  m.encode(good.data(), 0, static_cast<int>(good.size()));
+  std::vector<uint8_t> negative = good;
+  for (int i = 0; i < 4; ++i) negative[32 + static_cast<size_t>(i)] = 0xFF;  // n = -1, big-endian
+  m.speed[2] = std::nan("");
+  std::vector<uint8_t> nan(static_cast<size_t>(m.getEncodedSize()));
+  m.encode(nan.data(), 0, static_cast<int>(nan.size()));
+
+  lcm_t* raw = lcm_create("udpm://239.255.76.67:7691?ttl=0");
+  ASSERT_NE(raw, nullptr);
+  lcm_publish(raw, "test_bus/in", negative.data(), static_cast<unsigned>(negative.size()));
+  lcm_publish(raw, "test_bus/in", nan.data(), static_cast<unsigned>(nan.size()));
+  lcm_publish(raw, "test_bus/in", good.data(), static_cast<unsigned>(good.size()));
+  lcm_destroy(raw);
+  for (int i = 0; i < 10 && received == 0; ++i) EXPECT_NO_THROW(bus.poll(20));
+  for (int i = 0; i < 3; ++i) bus.poll(5);
+  EXPECT_EQ(received, 1) << "only the well-formed message reaches the node";
+  EXPECT_EQ(counter(bus, "refused_in_count"), 1) << "the negative rotor count, refused on the raw bytes";
+  EXPECT_EQ(counter(bus, "refused_in_not_finite"), 1) << "the NaN rotor speed, refused by the codec";
+  EXPECT_EQ(counter(bus, "refused"), 2);
+  EXPECT_EQ(counter(bus, "undecodable"), 1) << "only the one that never decoded";
 }
 
 }  // namespace

@@ -200,7 +200,8 @@ TEST(TickSchedulerRealtime, AStreamHandsOverUpToTheLagInOrderAndCountsOneThatIsL
 TEST(TickSchedulerRealtime, TheWatchdogTicksOnTheNewestJoinOnceTheTriggerIsSilentForItsTimeout) {
   JoinNode n(false);
   n.ticks.watchdog(n.join, 0.050);
-  n.trigger.put(0, timeOf(0), 100);
+  const int64_t t0 = kestrel_nodes::monotonicNs() - 1000000000LL;  // stamps 1 ms a tick, as the simulator's
+  n.trigger.put(0, timeOf(0), 100, t0);
   n.join.put(0, timeOf(0), 200);
   EXPECT_EQ(n.run(), 1);
   for (int64_t k = 1; k <= 49; ++k) n.join.put(k, timeOf(k), 200 + static_cast<int>(k));
@@ -212,7 +213,7 @@ TEST(TickSchedulerRealtime, TheWatchdogTicksOnTheNewestJoinOnceTheTriggerIsSilen
   EXPECT_EQ(n.computed[1], (JoinNode::Row{52, 100, 252})) << "the trigger reads as its newest";
   EXPECT_DOUBLE_EQ(n.times[1], timeOf(52)) << "t is the watchdog input's";
   EXPECT_EQ(n.run(), 0) << "nothing newer: nothing to compute";
-  n.trigger.put(53, timeOf(53), 153);  // setpoints are back
+  n.trigger.put(53, timeOf(53), 153, t0 + 53000000LL);  // setpoints are back
   n.join.put(53, timeOf(53), 253);
   EXPECT_EQ(n.run(), 1);
   EXPECT_EQ(n.computed[2], (JoinNode::Row{53, 153, 253}));
@@ -307,10 +308,11 @@ TEST(TickSchedulerRealtime, ATickWaitsBrieflyForAnInputOfItsOwnTickThenGoesOnWit
 TEST(TickSchedulerRealtime, ASilentInputIsNeitherWaitedForNorCountedLate) {
   JoinNode n(false);
   n.ticks.realtimeWait(50000000);
-  n.join.put(0, timeOf(0), 200);
-  n.trigger.put(0, timeOf(0), 100);
+  const int64_t t0 = kestrel_nodes::monotonicNs() - 1000000000LL;
+  n.join.put(0, timeOf(0), 200, t0);
+  n.trigger.put(0, timeOf(0), 100, t0);
   EXPECT_EQ(n.run(), 1);
-  n.trigger.put(500, timeOf(500), 600);  // the join's sender stopped 500 ticks ago
+  n.trigger.put(500, timeOf(500), 600, t0 + 500000000LL);  // the join's sender stopped 500 ticks (0.5 s) ago
   EXPECT_EQ(n.run(), 1) << "no wait for an input silent for longer than kSilentTicks";
   EXPECT_EQ(n.join.late(), 0);
 }
@@ -367,4 +369,64 @@ TEST(TickSchedulerRealtime, WakesForAnInputOfItsOwnTickWhileTheTickWaitsAndForTh
   while (kestrel_nodes::monotonicNs() - since <= two_ticks_ns) {
   }
   EXPECT_TRUE(w.join.wakesNode()) << "two ticks without a trigger: the watchdog input wakes again";
+}
+
+namespace {
+int64_t counterOf(const TickScheduler& s, const std::string& name) {
+  kestrel_nodes::TimingReport r;
+  s.report(r);
+  for (const auto& c : r.counters)
+    if (c.first == name) return c.second;
+  return 0;
+}
+}  // namespace
+
+// A message with a tick far ahead latched its receiver: in lockstep it
+// waited for that tick forever, in realtime every real message after it was
+// dropped as older. Refused, counted, and the node flies on.
+TEST(TickSchedulerLockstep, AMessageFarAheadOfTheChainIsRefusedAndCounted) {
+  JoinNode n(true);
+  n.trigger.setName("trigger");
+  for (int64_t k = 0; k < 3; ++k) {
+    n.join.put(k, timeOf(k), 200 + static_cast<int>(k));
+    n.trigger.put(k, timeOf(k), 100 + static_cast<int>(k));
+  }
+  EXPECT_EQ(n.run(), 3);
+  n.trigger.put(1000000, timeOf(1000000), 999);
+  n.join.put(3, timeOf(3), 203);
+  n.trigger.put(3, timeOf(3), 103);
+  EXPECT_EQ(n.run(), 1) << "tick 3 is computed: the far one was not kept";
+  EXPECT_EQ(n.computed.back(), (JoinNode::Row{3, 103, 203}));
+  EXPECT_EQ(counterOf(n.ticks, "refused_trigger_tick"), 1);
+  EXPECT_EQ(counterOf(n.ticks, "lost_trigger"), 0) << "a refused message opens no gap";
+  n.trigger.put(3 + TickScheduler::kFutureTicks, timeOf(103), 1);
+  EXPECT_EQ(counterOf(n.ticks, "refused_trigger_tick"), 1) << "within the window it is kept (a lost stretch)";
+}
+
+TEST(TickSchedulerRealtime, ATickAheadOfItsOriginStampIsRefusedAStallOrACatchUpIsNot) {
+  JoinNode n(false);
+  n.trigger.setName("trigger");
+  n.ticks.realtimeWait(0);
+  const int64_t t0 = kestrel_nodes::monotonicNs() - 1000000000LL;  // a second ago
+  auto origin = [t0](double after_s) { return t0 + static_cast<int64_t>(after_s * 1e9); };
+  n.trigger.put(0, timeOf(0), 100, origin(0.0));
+  EXPECT_EQ(n.run(), 1);
+  n.trigger.put(1000, timeOf(1000), 999, origin(0.001));  // 1000 ticks in 1 ms of wall time: forged
+  EXPECT_EQ(n.run(), 0);
+  EXPECT_EQ(counterOf(n.ticks, "refused_trigger_tick"), 1);
+  n.trigger.put(1, timeOf(1), 101, origin(0.5));  // after a 0.5 s stall: one tick later, much later on the wall
+  for (int64_t k = 2; k <= 11; ++k)                // the simulator catching up 10 ms of ticks back-to-back
+    n.trigger.put(k, timeOf(k), 100 + static_cast<int>(k), origin(0.5001));
+  EXPECT_EQ(n.run(), 11) << "a stall and a catch-up burst are the simulator's own";
+  EXPECT_EQ(counterOf(n.ticks, "refused_trigger_tick"), 1);
+  n.trigger.put(12, timeOf(12), 112, kestrel_nodes::monotonicNs() + 5000000000LL);  // 5 s in the future
+  EXPECT_EQ(n.run(), 0);
+  EXPECT_EQ(counterOf(n.ticks, "refused_trigger_tick"), 2) << "no sample comes from the future";
+  n.trigger.put(12, timeOf(12), 112, origin(0.502));
+  EXPECT_EQ(n.run(), 1);
+  n.trigger.put(5000, timeOf(5000), 1, 0);  // no origin stamp: judged by this node's own receive times
+  EXPECT_EQ(counterOf(n.ticks, "refused_trigger_tick"), 3);
+  n.trigger.put(20, timeOf(20), 120, 0);  // 8 ticks on: within the slack
+  EXPECT_EQ(n.run(), 1);
+  EXPECT_EQ(counterOf(n.ticks, "refused_trigger_tick"), 3);
 }

@@ -27,10 +27,13 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <exception>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "kestrel_config/config.hpp"
+#include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/loop_timing.hpp"
 #include "kestrel_nodes/udpm_socket.hpp"
 
@@ -72,13 +75,26 @@ class LcmBus {
   // and reads every subscribed socket when it returns, so what is not waited
   // for is delivered with the next message that is (tick_scheduler.hpp,
   // wakesFor: a node wakes once a tick, not once a message).
-  template <typename Msg>
-  void subscribe(const std::string& link, std::function<void(const Msg&)> handler,
-                 std::function<bool()> wake = {}) {
-    auto h = std::make_unique<Handler<Msg>>(std::move(handler));
+  // shape: what the raw bytes must look like before LCM decodes them
+  // (lcm_codec.hpp, WireShape). The handler returns the codec's verdict
+  // (Decoded) or nothing; every refusal, at the door or by the handler, is
+  // counted per link and reason (report: refused_<link>_<reason>).
+  template <typename Msg, typename F>
+  void subscribe(const std::string& link, F handler, std::function<bool()> wake = {}, WireShape shape = {}) {
+    std::function<Decoded(const Msg&)> fn;
+    if constexpr (std::is_void_v<std::invoke_result_t<F&, const Msg&>>)
+      fn = [h = std::move(handler)](const Msg& m) mutable {
+        h(m);
+        return Decoded{};
+      };
+    else
+      fn = std::move(handler);
+    auto h = std::make_unique<Handler<Msg>>(std::move(fn));
+    h->link = link;
     h->channel = channel(link);
     h->socket = &socket(link);
     h->wake = std::move(wake);
+    h->shape = shape;
     handlers_.push_back(std::move(h));
   }
 
@@ -98,8 +114,10 @@ class LcmBus {
   int pollUntil(int64_t deadline_ns);
 
   // Counters for the node's timing report (read from the ROS thread):
-  // undecodable (not an LCM message, or one its handler could not decode)
-  // and socket_drops (datagrams that overflowed a receive buffer).
+  // undecodable (not an LCM datagram, or a message of the wrong shape or
+  // that LCM could not decode), socket_drops (datagrams that overflowed a
+  // receive buffer), refused (every message refused, whatever the reason)
+  // and refused_<link>_<reason> for each reason that occurred.
   void report(TimingReport& out) const;
 
   std::string channel(const std::string& link) const;
@@ -108,22 +126,39 @@ class LcmBus {
   struct HandlerBase {
     virtual ~HandlerBase() = default;
     virtual void deliver(const uint8_t* data, int size) = 0;
+    void refuse(Refusal why) {
+      LoopTiming::increment(refused[static_cast<int>(why)]);
+      if (why == Refusal::kSize || why == Refusal::kCount || why == Refusal::kDecode) LoopTiming::increment(undecodable);
+    }
+    std::string link;
     std::string channel;
     UdpmSocket* socket{nullptr};
     std::function<bool()> wake;  // empty: always
+    WireShape shape;
     std::atomic<int64_t> undecodable{0};
+    std::atomic<int64_t> refused[kRefusalReasons] = {};
   };
   template <typename Msg>
   struct Handler : HandlerBase {
-    explicit Handler(std::function<void(const Msg&)> f) : fn(std::move(f)) {}
+    explicit Handler(std::function<Decoded(const Msg&)> f) : fn(std::move(f)) {}
+    // The bytes' shape first (LCM's decode would resize to any count they
+    // claim), then LCM's decode (which also refuses another type's hash or
+    // a truncated message), then the handler: nothing refused goes further
+    // and nothing here throws out of the loop.
     void deliver(const uint8_t* data, int size) override {
-      if (msg.decode(data, 0, size) < 0) {
-        LoopTiming::increment(undecodable);
-        return;
+      const Decoded fits = shape.admit(data, size);
+      if (!fits.ok()) return refuse(fits.reason);
+      int decoded = -1;
+      try {
+        decoded = msg.decode(data, 0, size);
+      } catch (const std::exception&) {
+        decoded = -1;
       }
-      fn(msg);
+      if (decoded < 0) return refuse(Refusal::kDecode);
+      const Decoded d = fn(msg);
+      if (!d.ok()) refuse(d.reason == Refusal::kNone ? Refusal::kOutOfRange : d.reason);
     }
-    std::function<void(const Msg&)> fn;
+    std::function<Decoded(const Msg&)> fn;
     Msg msg;  // decoded into, message after message
   };
   struct Receiver {

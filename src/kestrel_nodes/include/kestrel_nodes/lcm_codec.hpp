@@ -4,7 +4,11 @@
 // beside the content (TickStamp, TickMessage); encode fills a message the
 // node keeps (its vectors keep their storage: nothing allocates per tick); decode fills the content and says whether the
 // message is accepted, naming the field it refuses (the nodes drop a refused
-// message at the door: it never reaches a loop).
+// message at the door: it never reaches a loop). Refused: a per-rotor array
+// of another length than the vehicle's, any NaN or infinity, a negative
+// tick, time or origin stamp, a quaternion off unit norm by more than 1e-3
+// (where the message says it is valid), an unknown setpoint mode. Before
+// that, the raw bytes must have the type's shape (WireShape).
 //
 // Values cross unchanged: in particular quaternions are not re-normalised
 // (the sender computed them unit; re-normalising would change the last bits
@@ -32,12 +36,39 @@
 
 namespace kestrel_nodes {
 
+// Why a message was refused, for the per-link counters (refused_<link>_<reason>).
+enum class Refusal {
+  kNone,
+  kSize,        // the datagram is not this type's size for the vehicle
+  kCount,       // a per-rotor array count is not the vehicle's rotor count
+  kDecode,      // LCM could not decode it (another type, truncated)
+  kNotFinite,   // a NaN or an infinity
+  kOutOfRange,  // a value no sender produces (negative tick, non-unit quaternion, unknown mode)
+};
+constexpr int kRefusalReasons = 6;
+const char* toString(Refusal r);
+
 // The outcome of one decode: accepted, or the field refused and why.
 struct Decoded {
   std::string field;    // empty when accepted
-  std::string problem;  // e.g. "4 values, the vehicle has 4 rotors"
+  std::string problem;  // e.g. "3 values, the vehicle has 4 rotors"
+  Refusal reason{Refusal::kNone};
   bool ok() const { return field.empty(); }
   std::string what() const { return field + ": " + problem; }
+};
+
+// What a datagram of an LCM type must look like for this vehicle before
+// LCM's generated decode may see it: its exact size in bytes and, for the
+// types with per-rotor arrays, the big-endian int32 count at count_offset
+// equal to the rotor count. LCM's decode resizes its vectors to whatever
+// count the bytes say (a negative one throws std::length_error, a large one
+// allocates gigabytes), so that is checked on the raw bytes first.
+struct WireShape {
+  int size{-1};          // -1: any
+  int count_offset{-1};  // -1: no per-rotor array
+  int32_t count{0};
+  // Refusal::kNone, or why the bytes do not fit.
+  Decoded admit(const uint8_t* data, int bytes) const;
 };
 
 // The contents of the messages the core has no single struct for.
@@ -66,6 +97,12 @@ class LcmCodec {
   explicit LcmCodec(size_t rotors) : rotors_(rotors) {}
   size_t rotors() const { return rotors_; }
 
+  // The wire shape of each message type for this vehicle (see WireShape).
+  template <typename Lcm>
+  WireShape shape() const {
+    return shapeOf(static_cast<const Lcm*>(nullptr));
+  }
+
   // simulator -> attitude controller, predictor (telemetry)
   void encode(const TickStamp& s, const ImuMessage& m, kestrel_lcm::imu_t& out) const;
   Decoded decode(const kestrel_lcm::imu_t& m, ImuMessage& out) const;
@@ -74,8 +111,7 @@ class LcmCodec {
   void encode(const TickStamp& s, const MocapMessage& m, kestrel_lcm::mocap_t& out) const;
   Decoded decode(const kestrel_lcm::mocap_t& m, MocapMessage& out) const;
 
-  // simulator -> ESC. A feedback of another length than the rotor count
-  // reads as zeros (as stopped rotors).
+  // simulator -> ESC.
   void encode(const TickStamp& s, const RotorFeedback& m, kestrel_lcm::rotor_feedback_t& out) const;
   Decoded decode(const kestrel_lcm::rotor_feedback_t& m, RotorFeedback& out) const;
 
@@ -83,8 +119,7 @@ class LcmCodec {
   void encode(const TickStamp& s, const MotorCommand& m, kestrel_lcm::motor_command_t& out) const;
   Decoded decode(const kestrel_lcm::motor_command_t& m, MotorCommand& out) const;
 
-  // attitude controller -> ESC (a thrust vector of another length is the
-  // ESC bank's to refuse: it then runs disarmed)
+  // attitude controller -> ESC
   void encode(const TickStamp& s, const kestrel::RotorThrustSetpoint& m, kestrel_lcm::rotor_thrust_setpoint_t& out) const;
   Decoded decode(const kestrel_lcm::rotor_thrust_setpoint_t& m, kestrel::RotorThrustSetpoint& out) const;
 
@@ -97,6 +132,13 @@ class LcmCodec {
   Decoded decode(const kestrel_lcm::state_estimate_t& m, kestrel::StateEstimate& out) const;
 
  private:
+  WireShape shapeOf(const kestrel_lcm::imu_t*) const;
+  WireShape shapeOf(const kestrel_lcm::mocap_t*) const;
+  WireShape shapeOf(const kestrel_lcm::rotor_feedback_t*) const;
+  WireShape shapeOf(const kestrel_lcm::motor_command_t*) const;
+  WireShape shapeOf(const kestrel_lcm::rotor_thrust_setpoint_t*) const;
+  WireShape shapeOf(const kestrel_lcm::attitude_setpoint_t*) const;
+  WireShape shapeOf(const kestrel_lcm::state_estimate_t*) const;
   size_t rotors_;
 };
 

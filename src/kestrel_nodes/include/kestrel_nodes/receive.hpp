@@ -22,15 +22,19 @@ namespace kestrel_nodes {
 template <typename Lcm, typename Content, typename Sink>
 void receiveInto(LcmBus& bus, const std::string& link, const LcmCodec& codec, Sink sink,
                  std::function<bool()> wake = {}) {
-  bus.subscribe<Lcm>(link, [&codec, link, sink = std::move(sink), content = Content{}](const Lcm& m) mutable {
-    const Decoded d = codec.decode(m, content);
-    if (!d.ok()) {
-      ROS_ERROR_THROTTLE(1.0, "%s: %s of tick %lld refused: %s", ros::this_node::getName().c_str(), link.c_str(),
-                         static_cast<long long>(m.tick), d.what().c_str());
-      return;
-    }
-    sink(m.tick, m.t, content, m.origin_ns);
-  }, std::move(wake));
+  bus.subscribe<Lcm>(
+      link,
+      [&codec, link, sink = std::move(sink), content = Content{}](const Lcm& m) mutable {
+        const Decoded d = codec.decode(m, content);
+        if (!d.ok()) {
+          ROS_ERROR_THROTTLE(1.0, "%s: %s of tick %lld refused: %s", ros::this_node::getName().c_str(), link.c_str(),
+                             static_cast<long long>(m.tick), d.what().c_str());
+          return d;
+        }
+        sink(m.tick, m.t, content, m.origin_ns);
+        return d;
+      },
+      std::move(wake), codec.shape<Lcm>());
 }
 
 // Into a scheduler input (Trigger, Join or Stream) of the content type,

@@ -113,11 +113,13 @@ class InputBase {
   // were not there when their tick was computed (realtime).
   int64_t lost() const { return lost_.load(std::memory_order_relaxed); }
   int64_t late() const { return late_.load(std::memory_order_relaxed); }
+  // Messages refused for a tick that cannot be the sender's (see Input::keep).
+  int64_t refusedTicks() const { return refused_ticks_.load(std::memory_order_relaxed); }
 
  protected:
   InputBase() = default;
   std::string name_{"input"};
-  std::atomic<int64_t> lost_{0}, late_{0};
+  std::atomic<int64_t> lost_{0}, late_{0}, refused_ticks_{0};
 };
 
 }  // namespace detail
@@ -131,6 +133,16 @@ class TickScheduler {
   // An input whose newest message is this many ticks older than the tick
   // being computed is silent (its sender stopped): never waited for.
   static constexpr int64_t kSilentTicks = 100;
+  // How far ahead a message's tick may be (Input::keep): lockstep, of the
+  // node's next tick and of the input's newest (the chain runs in step, a
+  // few ticks apart at most); realtime, of the input's newest by more than
+  // the wall time between their origin stamps allows (the simulator runs
+  // up to ~max_catch_up_ms of ticks back-to-back after a stall).
+  static constexpr int64_t kFutureTicks = 100;
+  static constexpr int64_t kRealtimeAheadTicks = 20;
+  // An origin stamp (CLOCK_MONOTONIC of this host) later than now by this
+  // much is refused: no sample comes from the future.
+  static constexpr int64_t kOriginAheadNs = 1000000;
 
   explicit TickScheduler(bool lockstep, double dt = 0.001)
       : lockstep_(lockstep),
@@ -278,6 +290,12 @@ class Input : public detail::InputBase {
   }
   void keep(int64_t tick, double t, const T& v, int64_t origin_ns) {
     if (tick < 0) return;
+    if (!plausible(tick, origin_ns)) {
+      // A far-future tick would make the node wait for it (lockstep) or
+      // drop every real message as older (realtime): refused and counted.
+      LoopTiming::increment(this->refused_ticks_);
+      return;
+    }
     // One that fills a gap was counted lost when the gap opened: it came, late.
     if (tick < newest_tick_ && !at(tick) && lost() > 0) LoopTiming::increment(this->lost_, -1);
     TickMessage<T>& m = slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)];
@@ -289,6 +307,27 @@ class Input : public detail::InputBase {
     if (first_tick_ < 0) first_tick_ = tick;
     if (newest_tick_ >= 0 && tick > newest_tick_ + 1) LoopTiming::increment(this->lost_, tick - newest_tick_ - 1);
     if (tick > newest_tick_) newest_tick_ = tick;
+  }
+  // Whether tick (with its origin stamp) can be the sender's next: see
+  // TickScheduler::kFutureTicks. The first message is taken as it comes (a
+  // node started late joins at the tick in flight).
+  bool plausible(int64_t tick, int64_t origin_ns) const {
+    if (origin_ns > 0 && origin_ns > monotonicNs() + TickScheduler::kOriginAheadNs) return false;
+    if (newest_tick_ < 0 || tick <= newest_tick_) return true;
+    if (scheduler_.lockstep())
+      return tick <= newest_tick_ + TickScheduler::kFutureTicks ||
+             (scheduler_.started_ && tick <= scheduler_.next() + TickScheduler::kFutureTicks);
+    // Realtime: no further ahead than the wall time since the newest allows,
+    // by the senders' origin stamps or by this node's own receive times (a
+    // node stalled itself finds the ticks of its stall queued, all received
+    // now).
+    const TickMessage<T>* last = newest();
+    if (!last) return true;
+    const double ahead = static_cast<double>(tick - newest_tick_) - static_cast<double>(TickScheduler::kRealtimeAheadTicks);
+    const double per_tick_ns = scheduler_.dt_ * 1e9;
+    if (origin_ns > 0 && last->origin_ns > 0 && ahead <= static_cast<double>(origin_ns - last->origin_ns) / per_tick_ns)
+      return true;
+    return ahead <= static_cast<double>(monotonicNs() - last->received_ns) / per_tick_ns;
   }
   void requestResend() { scheduler_.requestResend(); }
   void countLate() { LoopTiming::increment(this->late_); }
