@@ -159,6 +159,7 @@ class SimulatorNode {
   void runLockstep() {
     while (!done()) {
       publishTick(monotonicNs());
+      mocap_out_.publish(mocap_msg_);
       bool resent = false;
       while (ros::ok() && !ticks_.ready()) {
         if (bus_.poll(resend_timeout_ms_) == 0 && !ticks_.ready()) {  // nothing came: repeat the tick
@@ -187,6 +188,12 @@ class SimulatorNode {
       const int64_t deadline = start + period_ns_;
       const int64_t answer_by = std::max(deadline, now + period_ns_);
       while (!commandHere() && monotonicNs() < answer_by && ros::ok()) bus_.pollUntil(answer_by);
+      // Motion capture goes out once the onboard loop has answered: the
+      // predictor has the uplink's ticks of slack, the send (and the wake-up
+      // of the predictor's core) would sit on the IMU-to-motor path. Not in
+      // lockstep: with no uplink delay configured, attitude tick k would
+      // wait for the estimate of k, and so for this mocap.
+      mocap_out_.publish(mocap_msg_);
       if (!commandHere()) LoopTiming::increment(zoh_ticks_);
       advance(true);  // under command k, or the newest earlier one
       bus_.pollUntil(deadline);  // at once when behind: the next tick follows
@@ -243,8 +250,7 @@ class SimulatorNode {
     feedback_.power = f.rotor_power;
     codec_.encode(stamp, feedback_, feedback_msg_);
     feedback_out_.publish(feedback_msg_);
-    codec_.encode(stamp, f.mocap, mocap_msg_);
-    mocap_out_.publish(mocap_msg_);
+    codec_.encode(stamp, f.mocap, mocap_msg_);  // sent by the loop (runLockstep, runRealtime)
   }
   void repeatSensors() {
     imu_out_.republish();
