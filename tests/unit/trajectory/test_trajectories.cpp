@@ -155,6 +155,26 @@ TEST(MinimumSnapTrajectory, BadWaypointsAreRefusedNamingTheField) {
   EXPECT_THROW(kestrel::MinimumSnapTrajectory(w, {1.0, 1.0, 1.0, 1.0}), std::invalid_argument);
 }
 
+// The solve is O(segments^3): a 250-segment request held the position
+// controller's service thread for 6 s. Bounded, and refused naming the limit.
+TEST(MinimumSnapTrajectory, ARequestOfMoreThanTheMaximumSegmentsIsRefusedNamingTheLimit) {
+  const size_t most = kestrel::MinimumSnapTrajectory::kMaxSegments;
+  std::vector<kestrel::Waypoint> w(most + 1);
+  for (size_t i = 0; i < w.size(); ++i) w[i].position = Eigen::Vector3d(0.1 * static_cast<double>(i), 0.0, 1.0);
+  kestrel::ParamCheck ok;
+  kestrel::MinimumSnapTrajectory::validate(w, std::vector<double>(most, 0.5), ok);
+  EXPECT_TRUE(ok.ok()) << "the maximum itself is flown: " << ok.summary();
+  w.emplace_back();
+  kestrel::ParamCheck c;
+  kestrel::MinimumSnapTrajectory::validate(w, std::vector<double>(most + 1, 0.5), c);
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.summary().find("at most " + std::to_string(most + 1) + " waypoints"), std::string::npos) << c.summary();
+  std::vector<kestrel::Waypoint> huge(1000000);
+  kestrel::ParamCheck h;
+  kestrel::MinimumSnapTrajectory::validate(huge, std::vector<double>(999999, std::nan("")), h);
+  EXPECT_LT(h.summary().size(), 200u) << "one refusal, not a million";
+}
+
 TEST(HelixTrajectory, Mishra2017HelixStartsAtRestAndRunsAtItsSpeed) {
   kestrel::HelixParams p;  // radius 1 m, 0.5 rad/s, climb 0.1 m/s, 50 s, 2 s ramp
   const kestrel::HelixTrajectory h(p);

@@ -65,6 +65,12 @@ QuinticTrajectory smoothGoTo(const Eigen::Vector3d& from, double yaw_from, const
 
 void MinimumSnapTrajectory::validate(const std::vector<Waypoint>& w, const std::vector<double>& times,
                                      ParamCheck& check) {
+  if (w.size() > kMaxSegments + 1 || times.size() > kMaxSegments) {
+    check.fail("waypoints", "at most " + std::to_string(kMaxSegments + 1) + " waypoints (" + std::to_string(kMaxSegments) +
+                                " segments; got " + std::to_string(w.size()) + " waypoints, " +
+                                std::to_string(times.size()) + " segment times)");
+    return;  // nothing else is looked at: a huge request costs no more than this
+  }
   if (w.size() < 2) check.fail("waypoints", "needs at least 2 waypoints (got " + std::to_string(w.size()) + ")");
   if (times.size() + 1 != w.size())
     check.fail("segment_times", "needs one time per segment: " + std::to_string(w.size() > 0 ? w.size() - 1 : 0) +

@@ -68,6 +68,12 @@ class MinimumSnapTrajectory : public Trajectory {
   // Integral of |snap|^2 over the whole trajectory (exact, from the coefficients).
   double snapCost() const;
 
+  // At most this many segments: the solve is a dense LU of 8 x segments
+  // unknowns per axis, O(segments^3) (250 segments held the position
+  // controller's service thread, and an emergency stop behind it, for 6 s).
+  // Measured here (Release, one core): 16 segments 5 ms, 32 segments 41 ms,
+  // 64 segments 298 ms.
+  static constexpr size_t kMaxSegments = 32;
   static void validate(const std::vector<Waypoint>& waypoints, const std::vector<double>& segment_times,
                        ParamCheck& check);
 
