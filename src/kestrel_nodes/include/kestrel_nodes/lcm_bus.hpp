@@ -116,7 +116,8 @@ class LcmBus {
   // Counters for the node's timing report (read from the ROS thread):
   // undecodable (not an LCM datagram, or a message of the wrong shape or
   // that LCM could not decode), socket_drops (datagrams that overflowed a
-  // receive buffer), refused (every message refused, whatever the reason)
+  // receive buffer), refused (every message the bus or its handler refused;
+  // the scheduler counts refused ticks apart, refused_<link>_tick)
   // and refused_<link>_<reason> for each reason that occurred.
   void report(TimingReport& out) const;
 
