@@ -44,7 +44,11 @@ position:                     # PD + gravity compensation (offboard)
 esc:                          # per-rotor speed loop (1 kHz)
   mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed) | thrust (PI on estimated thrust)
   watchdog_timeout_s: 0.05    # no thrust setpoint for this long -> failsafe
-  failsafe: stop              # stop (motors off) | idle
+  failsafe: descend           # stop (motors off) | idle | descend (the last setpoint, ramped to
+                              # descent_thrust_ratio of it over descent_ramp_s; motors off descent_s after the trip)
+  descent_thrust_ratio: 0.97  # about -0.3 m/s^2 from hover: a second of link loss costs ~0.1 m and 0.24 m/s
+  descent_ramp_s: 0.3
+  descent_s: 3.0              # then stop: from a 1 m hover the ground comes at ~2.76 s, 0.77 m/s
   # The ESC's own identification (static thrust test). It never reads the
   # simulator's truth; a scenario's `truth:` factors move the simulator away
   # from it.

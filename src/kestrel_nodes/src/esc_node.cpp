@@ -110,7 +110,11 @@ class EscNode {
     if (tripped_)
       say("watchdog: no thrust setpoint for " + std::to_string(static_cast<int>(std::lround(age * 1000.0))) +
               " ms (timeout " + std::to_string(static_cast<int>(p.watchdog_timeout_s * 1000.0)) + " ms), failsafe " +
-              kestrel::toString(p.failsafe),
+              kestrel::toString(p.failsafe) +
+              (p.failsafe == kestrel::EscFailsafe::kDescend
+                   ? " (the last setpoint at " + std::to_string(static_cast<int>(std::lround(p.descent_thrust_ratio * 100.0))) +
+                         " %, motors off after " + std::to_string(p.descent_s) + " s)"
+                   : std::string()),
           true);
     else
       say("setpoints back, watchdog released", false);
