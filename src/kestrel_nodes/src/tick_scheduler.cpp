@@ -109,6 +109,7 @@ void TickScheduler::report(TimingReport& out) const {
   for (const detail::InputBase* in : inputs_) {
     out.counters.emplace_back("lost_" + in->name(), in->lost());
     if (!lockstep_) out.counters.emplace_back("late_" + in->name(), in->late());
+    if (!lockstep_) out.counters.emplace_back("stale_" + in->name(), in->stale());
     if (in->refusedTicks() > 0) out.counters.emplace_back("refused_" + in->name() + "_tick", in->refusedTicks());
   }
 }

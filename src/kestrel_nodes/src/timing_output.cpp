@@ -52,7 +52,9 @@ void TimingOutput::publishDiagnostics() {
   st.hardware_id = node_;
   int64_t trouble = 0, refused = 0;
   for (const auto& c : r.counters) {
-    if (c.first.rfind("late_", 0) == 0 || c.first.rfind("lost_", 0) == 0 || c.first == "missed_ticks") trouble += c.second;
+    if (c.first.rfind("late_", 0) == 0 || c.first.rfind("lost_", 0) == 0 || c.first.rfind("stale_", 0) == 0 ||
+        c.first == "missed_ticks")
+      trouble += c.second;
     if (c.first.rfind("refused_", 0) == 0) refused += c.second;
     diagnostic_msgs::KeyValue kv;
     kv.key = c.first;
@@ -69,7 +71,7 @@ void TimingOutput::publishDiagnostics() {
     st.values.push_back(kv);
   }
   st.level = trouble > 0 || refused > 0 ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
-  st.message = trouble > 0 ? std::to_string(trouble) + " late, lost or missed messages/ticks so far" : "on time";
+  st.message = trouble > 0 ? std::to_string(trouble) + " late, lost, stale or missed messages/ticks so far" : "on time";
   if (refused > 0) st.message += ", " + std::to_string(refused) + " messages refused (refused_<link>_<reason>)";
   a.status.push_back(st);
   diagnostics_pub_.publish(a);

@@ -430,3 +430,27 @@ TEST(TickSchedulerRealtime, ATickAheadOfItsOriginStampIsRefusedAStallOrACatchUpI
   EXPECT_EQ(n.run(), 1);
   EXPECT_EQ(counterOf(n.ticks, "refused_trigger_tick"), 3);
 }
+
+// A trigger older than the last computed tick (realtime) is dropped and
+// counted as stale; in lockstep the same message is a resend request.
+TEST(TickSchedulerRealtime, AMessageForATickAlreadyPastIsDroppedAndCountedStale) {
+  JoinNode n(false);
+  n.trigger.setName("trigger");
+  n.ticks.realtimeWait(0);
+  n.trigger.put(0, timeOf(0), 100);
+  n.trigger.put(1, timeOf(1), 101);
+  EXPECT_EQ(n.run(), 2);
+  n.trigger.put(0, timeOf(0), 100);
+  EXPECT_EQ(n.run(), 0);
+  EXPECT_EQ(counterOf(n.ticks, "stale_trigger"), 1);
+  EXPECT_EQ(n.resends, 0);
+  JoinNode l(true);
+  l.trigger.setName("trigger");
+  l.trigger.put(0, timeOf(0), 100);
+  l.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(l.run(), 1);
+  l.trigger.put(0, timeOf(0), 100);
+  l.run();
+  EXPECT_EQ(l.resends, 1) << "lockstep: a repeat asks for the last output again";
+  EXPECT_EQ(counterOf(l.ticks, "stale_trigger"), 0) << "and is not stale";
+}

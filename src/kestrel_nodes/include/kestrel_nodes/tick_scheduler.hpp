@@ -115,11 +115,15 @@ class InputBase {
   int64_t late() const { return late_.load(std::memory_order_relaxed); }
   // Messages refused for a tick that cannot be the sender's (see Input::keep).
   int64_t refusedTicks() const { return refused_ticks_.load(std::memory_order_relaxed); }
+  // Realtime: messages dropped because their tick was already past (a
+  // trigger older than the last computed tick, a stream message after its
+  // tick was handed over). Lockstep: such a message is a resend request.
+  int64_t stale() const { return stale_.load(std::memory_order_relaxed); }
 
  protected:
   InputBase() = default;
   std::string name_{"input"};
-  std::atomic<int64_t> lost_{0}, late_{0}, refused_ticks_{0};
+  std::atomic<int64_t> lost_{0}, late_{0}, refused_ticks_{0}, stale_{0};
 };
 
 }  // namespace detail
@@ -364,6 +368,7 @@ class Trigger : public Input<T> {
   void put(int64_t tick, double t, const T& v, int64_t origin_ns = 0) {
     if (this->scheduler_.started_ && tick < this->scheduler_.next()) {
       if (this->scheduler_.lockstep()) this->requestResend();
+      else LoopTiming::increment(this->stale_);
       return;
     }
     this->keep(tick, t, v, origin_ns);
@@ -422,7 +427,10 @@ class Stream : public Input<T> {
   using Take = std::function<void(const TickMessage<T>&)>;
   Stream(TickScheduler& s, int64_t lag, Take take) : Input<T>(s), lag_(lag), take_(std::move(take)) {}
   void put(int64_t tick, double t, const T& v, int64_t origin_ns = 0) {
-    if (tick <= handed_until_) return;  // a repeat of one already handed over, or too late
+    if (tick <= handed_until_) {  // a repeat of one already handed over, or too late
+      if (!this->scheduler_.lockstep()) LoopTiming::increment(this->stale_);
+      return;
+    }
     this->keep(tick, t, v, origin_ns);
   }
   // The tick of the last message handed over (-1 before the first).
