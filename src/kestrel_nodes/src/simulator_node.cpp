@@ -93,7 +93,7 @@ class SimulatorNode {
     // /clock at 100 Hz of wall time, as gazebo_ros's pub_clock_frequency:
     // every node subscribes to it (use_sim_time), so each message wakes two
     // threads in each of them; at 200 Hz that was about 0.04 of a core of
-    // the realtime chain's 0.31 (docs/realtime.md "CPU").
+    // the realtime chain's 0.31 (docs/realtime.md, "One wake-up per tick").
     double viz_rate = 50.0, clock_rate = 100.0;
     pnh.param("viz_rate_hz", viz_rate, viz_rate);
     pnh.param("clock_rate_hz", clock_rate, clock_rate);
