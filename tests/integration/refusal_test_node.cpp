@@ -131,23 +131,23 @@ std::vector<Injection> injections(const kestrel_nodes::LcmCodec& codec, int64_t 
   kestrel::RotorThrustSetpoint ts;
   ts.thrust = ones;
   codec.encode(st, ts, th);
-  auto counted = [&](const std::string& link, const std::string& node, Bytes good, size_t at, Bytes short_one) {
+  auto counted = [&](const std::string& link, const std::string& node, Bytes good, int at, Bytes short_one) {
     Bytes negative = good;
-    setBigEndian(negative, at, -1);
+    setBigEndian(negative, static_cast<size_t>(at), -1);
     out.push_back({link, node, "count", negative});
     out.push_back({link, node, "size", std::move(short_one)});
   };
-  counted("rotor_feedback", "esc", bytesOf(fb), 32, [&] {
+  counted("rotor_feedback", "esc", bytesOf(fb), codec.shape<kestrel_lcm::rotor_feedback_t>().count_offset, [&] {
     kestrel_lcm::rotor_feedback_t m{};
     codec.encode(st, kestrel_nodes::RotorFeedback{three, three}, m);
     return bytesOf(m);
   }());
-  counted("motor_command", "simulator", bytesOf(mc), 32, [&] {
+  counted("motor_command", "simulator", bytesOf(mc), codec.shape<kestrel_lcm::motor_command_t>().count_offset, [&] {
     kestrel_lcm::motor_command_t m{};
     codec.encode(st, kestrel_nodes::MotorCommand{three, three}, m);
     return bytesOf(m);
   }());
-  counted("rotor_thrust_setpoint", "esc", bytesOf(th), 33, [&] {
+  counted("rotor_thrust_setpoint", "esc", bytesOf(th), codec.shape<kestrel_lcm::rotor_thrust_setpoint_t>().count_offset, [&] {
     kestrel_lcm::rotor_thrust_setpoint_t m{};
     kestrel::RotorThrustSetpoint t3;
     t3.thrust = three;

@@ -113,7 +113,7 @@ class EscNode {
               kestrel::toString(p.failsafe) +
               (p.failsafe == kestrel::EscFailsafe::kDescend
                    ? " (the last setpoint at " + std::to_string(static_cast<int>(std::lround(p.descent_thrust_ratio * 100.0))) +
-                         " %, motors off after " + std::to_string(p.descent_s) + " s)"
+                         " %, motors off after " + std::to_string(std::lround(p.descent_s * 1000.0)) + " ms)"
                    : std::string()),
           true);
     else

@@ -85,10 +85,18 @@ Decoded first(std::initializer_list<Decoded> checks) {
   return {};
 }
 
-// The encoded size of a prototype message (LCM's hash included, as in a datagram).
+// The shape of a type without per-rotor arrays: its encoded size (LCM's
+// hash included, as in a datagram).
 template <typename Lcm>
-int sizeOf(const Lcm& m) {
-  return m.getEncodedSize();
+WireShape fixedShape() {
+  return {Lcm{}.getEncodedSize(), -1, 0};
+}
+// A type with per-rotor arrays of n: LCM sizes it from its count field alone.
+template <typename Lcm>
+WireShape countedShape(size_t rotors, int count_offset) {
+  Lcm m{};
+  m.n = static_cast<int32_t>(rotors);
+  return {m.getEncodedSize(), count_offset, m.n};
 }
 
 int32_t bigEndianInt32(const uint8_t* p) {
@@ -128,33 +136,22 @@ Decoded WireShape::admit(const uint8_t* data, int bytes) const {
 // t (8), origin_ns (8), then n (rotor_thrust_setpoint_t: after the 1-byte
 // `armed`). test_lcm_codec checks them against LCM's own encoding.
 
-WireShape LcmCodec::shapeOf(const kestrel_lcm::imu_t*) const { return {sizeOf(kestrel_lcm::imu_t{}), -1, 0}; }
-WireShape LcmCodec::shapeOf(const kestrel_lcm::mocap_t*) const { return {sizeOf(kestrel_lcm::mocap_t{}), -1, 0}; }
+WireShape LcmCodec::shapeOf(const kestrel_lcm::imu_t*) const { return fixedShape<kestrel_lcm::imu_t>(); }
+WireShape LcmCodec::shapeOf(const kestrel_lcm::mocap_t*) const { return fixedShape<kestrel_lcm::mocap_t>(); }
 WireShape LcmCodec::shapeOf(const kestrel_lcm::attitude_setpoint_t*) const {
-  return {sizeOf(kestrel_lcm::attitude_setpoint_t{}), -1, 0};
+  return fixedShape<kestrel_lcm::attitude_setpoint_t>();
 }
 WireShape LcmCodec::shapeOf(const kestrel_lcm::state_estimate_t*) const {
-  return {sizeOf(kestrel_lcm::state_estimate_t{}), -1, 0};
+  return fixedShape<kestrel_lcm::state_estimate_t>();
 }
 WireShape LcmCodec::shapeOf(const kestrel_lcm::rotor_feedback_t*) const {
-  kestrel_lcm::rotor_feedback_t m{};
-  m.n = static_cast<int32_t>(rotors_);
-  m.speed.assign(rotors_, 0.0);
-  m.power.assign(rotors_, 0.0);
-  return {sizeOf(m), 32, m.n};
+  return countedShape<kestrel_lcm::rotor_feedback_t>(rotors_, 32);
 }
 WireShape LcmCodec::shapeOf(const kestrel_lcm::motor_command_t*) const {
-  kestrel_lcm::motor_command_t m{};
-  m.n = static_cast<int32_t>(rotors_);
-  m.command.assign(rotors_, 0.0);
-  m.speed_setpoint.assign(rotors_, 0.0);
-  return {sizeOf(m), 32, m.n};
+  return countedShape<kestrel_lcm::motor_command_t>(rotors_, 32);
 }
 WireShape LcmCodec::shapeOf(const kestrel_lcm::rotor_thrust_setpoint_t*) const {
-  kestrel_lcm::rotor_thrust_setpoint_t m{};
-  m.n = static_cast<int32_t>(rotors_);
-  m.thrust.assign(rotors_, 0.0);
-  return {sizeOf(m), 33, m.n};
+  return countedShape<kestrel_lcm::rotor_thrust_setpoint_t>(rotors_, 33);
 }
 
 // --- imu_t ------------------------------------------------------------------

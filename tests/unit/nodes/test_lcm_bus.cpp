@@ -137,7 +137,8 @@ TEST(LcmBus, MalformedAndNonFiniteMessagesAreRefusedAndCountedNeverThrown) {
   std::vector<uint8_t> good(static_cast<size_t>(m.getEncodedSize()));
   m.encode(good.data(), 0, static_cast<int>(good.size()));
   std::vector<uint8_t> negative = good;
-  for (int i = 0; i < 4; ++i) negative[32 + static_cast<size_t>(i)] = 0xFF;  // n = -1, big-endian
+  const auto at = static_cast<size_t>(codec.shape<kestrel_lcm::rotor_feedback_t>().count_offset);
+  for (size_t i = 0; i < 4; ++i) negative[at + i] = 0xFF;  // n = -1, big-endian
   m.speed[2] = std::nan("");
   std::vector<uint8_t> nan(static_cast<size_t>(m.getEncodedSize()));
   m.encode(nan.data(), 0, static_cast<int>(nan.size()));

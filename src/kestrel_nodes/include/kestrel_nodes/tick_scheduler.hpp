@@ -294,7 +294,8 @@ class Input : public detail::InputBase {
   }
   void keep(int64_t tick, double t, const T& v, int64_t origin_ns) {
     if (tick < 0) return;
-    if (!plausible(tick, origin_ns)) {
+    const int64_t now = monotonicNs();
+    if (!plausible(tick, origin_ns, now)) {
       // A far-future tick would make the node wait for it (lockstep) or
       // drop every real message as older (realtime): refused and counted.
       LoopTiming::increment(this->refused_ticks_);
@@ -306,7 +307,7 @@ class Input : public detail::InputBase {
     m.tick = tick;
     m.t = t;
     m.origin_ns = origin_ns;
-    m.received_ns = monotonicNs();
+    m.received_ns = now;
     m.value = v;
     if (first_tick_ < 0) first_tick_ = tick;
     if (newest_tick_ >= 0 && tick > newest_tick_ + 1) LoopTiming::increment(this->lost_, tick - newest_tick_ - 1);
@@ -315,8 +316,8 @@ class Input : public detail::InputBase {
   // Whether tick (with its origin stamp) can be the sender's next: see
   // TickScheduler::kFutureTicks. The first message is taken as it comes (a
   // node started late joins at the tick in flight).
-  bool plausible(int64_t tick, int64_t origin_ns) const {
-    if (origin_ns > 0 && origin_ns > monotonicNs() + TickScheduler::kOriginAheadNs) return false;
+  bool plausible(int64_t tick, int64_t origin_ns, int64_t now) const {
+    if (origin_ns > 0 && origin_ns > now + TickScheduler::kOriginAheadNs) return false;
     if (newest_tick_ < 0 || tick <= newest_tick_) return true;
     if (scheduler_.lockstep())
       return tick <= newest_tick_ + TickScheduler::kFutureTicks ||
@@ -331,7 +332,7 @@ class Input : public detail::InputBase {
     const double per_tick_ns = scheduler_.dt_ * 1e9;
     if (origin_ns > 0 && last->origin_ns > 0 && ahead <= static_cast<double>(origin_ns - last->origin_ns) / per_tick_ns)
       return true;
-    return ahead <= static_cast<double>(monotonicNs() - last->received_ns) / per_tick_ns;
+    return ahead <= static_cast<double>(now - last->received_ns) / per_tick_ns;
   }
   void requestResend() { scheduler_.requestResend(); }
   void countLate() { LoopTiming::increment(this->late_); }
