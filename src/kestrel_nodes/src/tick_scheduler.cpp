@@ -86,6 +86,7 @@ int TickScheduler::run(const Compute& compute) {
     handOver(k);
     computeTick(compute, trigger_->stampAt(k));
     next_ = k + 1;
+    trigger_next_ = next_;
     ++computed;
   }
   if (watchdog_) {

@@ -49,6 +49,14 @@ std::ostream& operator<<(std::ostream& o, const JoinNode::Row& r) {
   return o << "(" << r.tick << ", " << r.trigger << ", " << r.join << ")";
 }
 
+int64_t counterOf(const TickScheduler& s, const std::string& name) {
+  kestrel_nodes::TimingReport r;
+  s.report(r);
+  for (const auto& c : r.counters)
+    if (c.first == name) return c.second;
+  return 0;
+}
+
 }  // namespace
 
 TEST(TickSchedulerLockstep, ComputesATickOnceAllItsInputsAreThereInTickOrder) {
@@ -219,6 +227,40 @@ TEST(TickSchedulerRealtime, TheWatchdogTicksOnTheNewestJoinOnceTheTriggerIsSilen
   EXPECT_EQ(n.computed[2], (JoinNode::Row{53, 153, 253}));
 }
 
+// The ESC at start-up in realtime: rotor feedback comes every tick, the
+// attitude controller is not up yet, so the watchdog computes each tick on
+// the feedback. Once setpoints start, each one arrives after the feedback
+// of its tick (the simulator sends the feedback first). The first of them
+// is late for its own tick, but it must end the watchdog: from the next
+// tick on, every tick is computed from its setpoint, not on the feedback
+// with none (which once latched the ESC on "no setpoint" for a whole flight).
+TEST(TickSchedulerRealtime, ATriggerBehindTheWatchdogInputStandsTheWatchdogDown) {
+  JoinNode n(false);
+  n.ticks.watchdog(n.join, 0.050);
+  const int64_t t0 = kestrel_nodes::monotonicNs() - 1000000000LL;
+  for (int64_t k = 0; k < 5; ++k) {
+    n.join.put(k, timeOf(k), 200 + static_cast<int>(k), t0 + k * 1000000LL);
+    EXPECT_EQ(n.run(), 1) << "tick " << k << ": no setpoint yet, the watchdog computes on the feedback";
+  }
+  n.join.put(5, timeOf(5), 205, t0 + 5000000LL);
+  EXPECT_EQ(n.run(), 1) << "tick 5 on the watchdog: its setpoint is not here yet";
+  n.trigger.put(5, timeOf(5), 105, t0 + 5000000LL);
+  EXPECT_EQ(n.run(), 0) << "tick 5 was computed already: its setpoint is not flown late";
+  EXPECT_EQ(n.trigger.stale(), 0) << "but it is kept, not dropped as stale";
+  for (int64_t k = 6; k < 10; ++k) {
+    n.join.put(k, timeOf(k), 200 + static_cast<int>(k), t0 + k * 1000000LL);
+    EXPECT_EQ(n.run(), 0) << "tick " << k << ": the setpoints are back, the tick waits for its own";
+    n.trigger.put(k, timeOf(k), 100 + static_cast<int>(k), t0 + k * 1000000LL);
+    EXPECT_EQ(n.run(), 1) << "tick " << k << ": computed from its setpoint";
+  }
+  ASSERT_EQ(n.computed.size(), 10u);
+  for (int64_t k = 0; k < 6; ++k)
+    EXPECT_EQ(n.computed[static_cast<size_t>(k)].trigger, -1) << "tick " << k << " flew no setpoint (watchdog)";
+  for (int64_t k = 6; k < 10; ++k)
+    EXPECT_EQ(n.computed[static_cast<size_t>(k)], (JoinNode::Row{k, 100 + static_cast<int>(k), 200 + static_cast<int>(k)}));
+  EXPECT_EQ(counterOf(n.ticks, "watchdog_ticks"), 6) << "the watchdog computed ticks 0-5 only";
+}
+
 TEST(TickSchedulerLockstep, HasNoWatchdog) {
   JoinNode n(true);
   n.ticks.watchdog(n.join, 0.050);
@@ -370,16 +412,6 @@ TEST(TickSchedulerRealtime, WakesForAnInputOfItsOwnTickWhileTheTickWaitsAndForTh
   }
   EXPECT_TRUE(w.join.wakesNode()) << "two ticks without a trigger: the watchdog input wakes again";
 }
-
-namespace {
-int64_t counterOf(const TickScheduler& s, const std::string& name) {
-  kestrel_nodes::TimingReport r;
-  s.report(r);
-  for (const auto& c : r.counters)
-    if (c.first == name) return c.second;
-  return 0;
-}
-}  // namespace
 
 // A message with a tick far ahead latched its receiver: in lockstep it
 // waited for that tick forever, in realtime every real message after it was

@@ -21,8 +21,8 @@
 // the resend action once, which repeats the node's last output.
 //
 // Realtime (event-driven): every Trigger message computes its tick once, in
-// tick order (one older than the last computed is dropped; a gap in the
-// ticks is counted as missed). Joins and Streams read by tick exactly as in
+// tick order (one older than the last computed from a trigger message is
+// dropped; a gap in the ticks is counted as missed). Joins and Streams read by tick exactly as in
 // lockstep when their message is on time: a Join reads the message of
 // k - lag, a Stream hands over every message up to k - lag. A message that
 // is not there yet when tick k is computed is late: the Join reads the
@@ -240,6 +240,13 @@ class TickScheduler {
   double dt_;
   bool started_{false};  // the first tick is known
   int64_t next_{0};
+  // Realtime: the tick after the last one computed from its trigger
+  // message. A trigger message older than that is stale; one for a tick
+  // the watchdog computed (it came after the watchdog input's message of
+  // its tick) is kept though not computed: it shows the sender is back, so
+  // the watchdog stands down, instead of every later message of a sender
+  // that always comes second being dropped and the watchdog never letting go.
+  int64_t trigger_next_{0};
   std::vector<detail::InputBase*> inputs_;
   const detail::InputBase* trigger_{nullptr};
   const detail::InputBase* watchdog_{nullptr};
@@ -367,8 +374,9 @@ class Trigger : public Input<T> {
  public:
   explicit Trigger(TickScheduler& s) : Input<T>(s) { s.trigger_ = this; }
   void put(int64_t tick, double t, const T& v, int64_t origin_ns = 0) {
-    if (this->scheduler_.started_ && tick < this->scheduler_.next()) {
-      if (this->scheduler_.lockstep()) this->requestResend();
+    const bool lockstep = this->scheduler_.lockstep();
+    if (this->scheduler_.started_ && tick < (lockstep ? this->scheduler_.next() : this->scheduler_.trigger_next_)) {
+      if (lockstep) this->requestResend();
       else LoopTiming::increment(this->stale_);
       return;
     }
