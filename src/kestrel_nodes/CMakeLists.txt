@@ -55,6 +55,9 @@ endforeach()
 add_executable(kestrel_lcm_relay bench/lcm_relay.cpp)
 target_include_directories(kestrel_lcm_relay PRIVATE ${LCM_INCLUDE_DIRS})
 target_link_libraries(kestrel_lcm_relay kestrel_udpm_socket ${LCM_LIBRARIES})
+# The host's timing floor beside the realtime flights (scripts/bench): a
+# bare 1 kHz timer loop with the simulator's scheduling, nothing else.
+add_executable(kestrel_timer_floor bench/timer_floor.cpp)
 
 # Nodes fly: they never reach the evaluation library or the batch runner
 # (nor do the libraries they pick up through catkin).

@@ -265,7 +265,7 @@ class Stage {
     int handled = 0;
     if (::poll(&fd_, 1, timeout_ms) <= 0) return 0;
     if (socket_) {
-      socket_->drain([&](const char* channel, const uint8_t* data, int size) {
+      socket_->drain([&](const char* channel, const uint8_t* data, int size, int64_t) {
         if (in_name_ != channel) return;
         onMessage(data, static_cast<size_t>(size));
         ++handled;

@@ -79,7 +79,8 @@ int LcmBus::drain(size_t receiver) {
   Receiver& r = *receivers_[receiver];
   UdpmSocket* s = r.socket.get();
   int delivered = 0;
-  s->drain([&](const char* channel, const uint8_t* data, int size) {
+  s->drain([&](const char* channel, const uint8_t* data, int size, int64_t received_ns) {
+    received_ns_ = received_ns;
     for (auto& h : handlers_) {
       if (h->socket == s && std::strcmp(h->channel.c_str(), channel) == 0) {
         h->deliver(data, size);

@@ -15,9 +15,10 @@
 // other at once until the schedule is met again, each still waiting for its
 // own command (closed loop: never an open-loop burst); further behind (the
 // host stalled us for long) the schedule moves instead: the world pauses
-// with the host (slipped_ticks, slip_us). The command's latency from the sensor sample is
-// measured on arrival (imu_to_motor_us), the tick's start lateness is
-// period_jitter_us.
+// with the host (slipped_ticks, slip_us). The command's latency from the
+// sensor sample is measured on arrival (imu_to_motor_us at the kernel's
+// receive stamp, imu_to_motor_loop_us when the loop took it in), the tick's
+// start lateness is period_jitter_us.
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -72,6 +73,7 @@ class SimulatorNode {
         viz_(64, VizSnapshot{0.0, sim_.state(), sim_.rotorSpeeds()}),
         tick_lateness_(ticks_.timing().histogram("period_jitter_us", 1.0, 20000)),
         imu_to_motor_(ticks_.timing().histogram("imu_to_motor_us", 1.0, 20000)),
+        imu_to_motor_loop_(ticks_.timing().histogram("imu_to_motor_loop_us", 1.0, 20000)),
         zoh_ticks_(ticks_.timing().counter("zoh_ticks")),
         slipped_ticks_(ticks_.timing().counter("slipped_ticks")),
         slip_us_(ticks_.timing().counter("slip_us")),
@@ -124,13 +126,19 @@ class SimulatorNode {
     clock_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / clock_rate), [this](const ros::WallTimerEvent&) { publishClock(); });
     viz_timer_ = nh.createWallTimer(ros::WallDuration(handoffDrainPeriod(s.lockstep(), viz_every_ * s.dt())),
                                     [this](const ros::WallTimerEvent&) { publishViz(); });
-    // Tick k -> k+1 under the motor command of tick k; its latency from the
-    // sensor sample measured as it arrives.
+    // Tick k -> k+1 under the motor command of tick k. Its latency from the
+    // sensor sample: to the kernel's receive stamp (the ESC's send reaching
+    // this socket; what an outside listener on the link sees), and to the
+    // moment this loop took it in (adds the simulator's own wake-up).
     command_.setName("motor_command");
     receiveInto<kestrel_lcm::motor_command_t, MotorCommand>(
         bus_, "motor_command", codec_, [this](int64_t tick, double t, const MotorCommand& c, int64_t origin_ns) {
-          if (tick == sim_.tick() && !command_.at(tick) && origin_ns > 0)
-            imu_to_motor_.add(static_cast<double>(monotonicNs() - origin_ns) * 1e-3);
+          if (tick == sim_.tick() && !command_.at(tick) && origin_ns > 0) {
+            const int64_t taken = monotonicNs();
+            const int64_t received = bus_.receivedNs() > 0 ? bus_.receivedNs() : taken;
+            imu_to_motor_.add(static_cast<double>(received - origin_ns) * 1e-3);
+            imu_to_motor_loop_.add(static_cast<double>(taken - origin_ns) * 1e-3);
+          }
           command_.put(tick, t, c, origin_ns);
         });
     // Sized once: the loop's encodes reuse the storage.
@@ -239,18 +247,21 @@ class SimulatorNode {
   }
 
   // Sampled once per tick: a repeated tick republishes the same readings.
+  // The IMU goes last: the attitude controller it wakes shares this CPU at
+  // the same priority (config/realtime_fifo.yaml) and runs once this loop
+  // waits, so whatever is sent after it sits on the IMU-to-motor path.
   void publishSensors(int64_t origin_ns) {
     const kestrel::SensorFrame& f = world_.sense();
     const TickStamp stamp{f.tick, f.t, origin_ns, 0};
-    imu_.reading = f.imu;
-    imu_.truth = sim_.state();
-    codec_.encode(stamp, imu_, imu_msg_);
-    imu_out_.publish(imu_msg_);
     feedback_.speed = f.rotor_speed;
     feedback_.power = f.rotor_power;
     codec_.encode(stamp, feedback_, feedback_msg_);
     feedback_out_.publish(feedback_msg_);
     codec_.encode(stamp, f.mocap, mocap_msg_);  // sent by the loop (runLockstep, runRealtime)
+    imu_.reading = f.imu;
+    imu_.truth = sim_.state();
+    codec_.encode(stamp, imu_, imu_msg_);
+    imu_out_.publish(imu_msg_);
   }
   void repeatSensors() {
     imu_out_.republish();
@@ -291,7 +302,8 @@ class SimulatorNode {
   LoopHandoff<VizSnapshot> viz_;
   VizSnapshot viz_snapshot_, viz_drawn_;
   Histogram& tick_lateness_;  // realtime: how late each tick started [us]
-  Histogram& imu_to_motor_;   // sensors of tick k sent -> motor command k received [us]
+  Histogram& imu_to_motor_;       // sensors of tick k sent -> motor command k at the socket [us]
+  Histogram& imu_to_motor_loop_;  // ... -> motor command k taken in by the loop [us]
   std::atomic<int64_t>& zoh_ticks_;
   std::atomic<int64_t>& slipped_ticks_;
   std::atomic<int64_t>& slip_us_;

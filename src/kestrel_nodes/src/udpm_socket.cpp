@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <linux/sock_diag.h>
 #include <netinet/in.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,13 @@ namespace {
 constexpr uint32_t kShortMagic = 0x4c433032;  // "LC02"
 constexpr int kHeaderBytes = 8;               // magic, sequence number
 constexpr int kMaxChannelBytes = 63;          // LCM_MAX_CHANNEL_NAME_LENGTH
+constexpr size_t kControlBytes = CMSG_SPACE(sizeof(timespec));
+
+int64_t nanoseconds(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
 
 }  // namespace
 
@@ -22,7 +30,8 @@ UdpmSocket::UdpmSocket(const kestrel_config::UdpmUrl& url)
     : requested_(url.recv_buf_size),
       buffer_(static_cast<size_t>(kBatch) * kSlotBytes),
       iovecs_(kBatch),
-      headers_(kBatch) {
+      headers_(kBatch),
+      control_(static_cast<size_t>(kBatch) * kControlBytes) {
   for (int i = 0; i < kBatch; ++i) {
     iovecs_[i] = {buffer_.data() + static_cast<size_t>(i) * kSlotBytes, kSlotBytes};
     headers_[i] = {};
@@ -40,6 +49,7 @@ UdpmSocket::UdpmSocket(const kestrel_config::UdpmUrl& url)
   const int on = 1;
   // Every process on the host binds the same port, as LCM's own sockets do.
   if (setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on) < 0) fail("SO_REUSEADDR");
+  if (setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) < 0) fail("SO_TIMESTAMPNS");
   if (requested_ > 0 && setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &requested_, sizeof requested_) < 0 &&
       setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &requested_, sizeof requested_) < 0)
     fail("SO_RCVBUF " + std::to_string(requested_));
@@ -66,12 +76,29 @@ UdpmSocket::~UdpmSocket() {
 }
 
 int UdpmSocket::receiveBatch() {
-  for (int i = 0; i < kBatch; ++i) headers_[i].msg_hdr.msg_flags = 0;
+  for (int i = 0; i < kBatch; ++i) {
+    msghdr& h = headers_[i].msg_hdr;
+    h.msg_flags = 0;
+    h.msg_control = control_.data() + static_cast<size_t>(i) * kControlBytes;
+    h.msg_controllen = kControlBytes;  // the kernel shortens it to what it wrote
+  }
   for (;;) {
     const int n = ::recvmmsg(fd_, headers_.data(), kBatch, 0, nullptr);
     if (n < 0 && errno == EINTR) continue;
+    if (n > 0) realtime_to_monotonic_ns_ = nanoseconds(CLOCK_MONOTONIC) - nanoseconds(CLOCK_REALTIME);
     return n < 0 ? 0 : n;  // EAGAIN: nothing waits (any other error reads as nothing too)
   }
+}
+
+int64_t UdpmSocket::receivedNs(int i) const {
+  msghdr h = headers_[i].msg_hdr;
+  for (cmsghdr* c = CMSG_FIRSTHDR(&h); c; c = CMSG_NXTHDR(&h, c)) {
+    if (c->cmsg_level != SOL_SOCKET || c->cmsg_type != SCM_TIMESTAMPNS) continue;
+    timespec ts{};
+    std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+    return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec + realtime_to_monotonic_ns_;
+  }
+  return 0;
 }
 
 int64_t UdpmSocket::dropped() const {

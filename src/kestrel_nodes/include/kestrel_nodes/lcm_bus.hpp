@@ -123,6 +123,11 @@ class LcmBus {
 
   std::string channel(const std::string& link) const;
 
+  // The kernel's receive time of the message a handler is being given
+  // (CLOCK_MONOTONIC ns; 0 if the kernel stamped none): when the sender's
+  // message reached this process, not when the loop got round to it.
+  int64_t receivedNs() const { return received_ns_; }
+
  private:
   struct HandlerBase {
     virtual ~HandlerBase() = default;
@@ -181,6 +186,7 @@ class LcmBus {
   std::vector<std::unique_ptr<Receiver>> receivers_;
   std::vector<std::string> receiver_urls_;
   std::vector<pollfd> fds_;
+  int64_t received_ns_{0};
 };
 
 }  // namespace kestrel_nodes

@@ -20,6 +20,11 @@
 // past net.core.rmem_max where the process may): a datagram that does not
 // fit is dropped by the kernel and counted (the socket's drop count,
 // SO_MEMINFO), where LCM's queue of 30 dropped them uncounted.
+//
+// Each datagram carries the kernel's receive time (SO_TIMESTAMPNS): on
+// loopback that is the moment the sender's sendmsg delivered it, whatever
+// this process was doing then, so a latency taken from it is the chain's,
+// not the reader's wake-up.
 #pragma once
 #include <sys/socket.h>
 #include <sys/uio.h>
@@ -55,8 +60,10 @@ class UdpmSocket {
   int64_t malformed() const { return malformed_; }
 
   // Reads every datagram waiting, without blocking, and calls
-  // on_message(const char* channel, const uint8_t* data, int size) for each
-  // LCM short message. Returns the number of datagrams read.
+  // on_message(const char* channel, const uint8_t* data, int size,
+  // int64_t received_ns) for each LCM short message; received_ns is the
+  // kernel's receive time on CLOCK_MONOTONIC (0 if the kernel gave none).
+  // Returns the number of datagrams read.
   // One recvmmsg reads up to kBatch datagrams, so the usual wake-up (one
   // message) costs one call, not a read and a second one that finds none.
   template <typename OnMessage>
@@ -73,7 +80,7 @@ class UdpmSocket {
           ++malformed_;
           continue;
         }
-        on_message(channel, data + offset, size - offset);
+        on_message(channel, data + offset, size - offset, receivedNs(i));
       }
       read += n;
       if (n < kBatch) return read;
@@ -88,6 +95,9 @@ class UdpmSocket {
 
  private:
   int receiveBatch();  // datagrams now in the slots (0 when none waits)
+  // Slot i's kernel stamp (CLOCK_REALTIME) moved to CLOCK_MONOTONIC with the
+  // offset read when the batch was received.
+  int64_t receivedNs(int i) const;
   const uint8_t* slot(int i) const { return buffer_.data() + static_cast<size_t>(i) * kSlotBytes; }
   static bool parse(const uint8_t* data, int size, const char*& channel, int& offset);
 
@@ -98,6 +108,8 @@ class UdpmSocket {
   std::vector<uint8_t> buffer_;       // kBatch slots of kSlotBytes
   std::vector<iovec> iovecs_;         // one per slot
   std::vector<mmsghdr> headers_;      // one per slot
+  std::vector<uint8_t> control_;      // one SCM_TIMESTAMPNS per slot
+  int64_t realtime_to_monotonic_ns_{0};
 };
 
 }  // namespace kestrel_nodes
