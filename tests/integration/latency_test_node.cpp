@@ -169,6 +169,17 @@ TEST_F(Latency, C_TheDelayedMeasurementAndTheHorizonAreDrawn) {
         horizon = *m;
         have_horizon = true;
       });
+  // The subscriptions connect in wall time while lockstep runs at about 10x:
+  // wait for the first pose, or a slow connection leaves the leg unrecorded.
+  const ros::WallTime connect_by = ros::WallTime::now() + ros::WallDuration(10.0);
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> l(lock);
+      if (!poses.empty()) break;
+    }
+    ASSERT_LT(ros::WallTime::now(), connect_by) << "no mocap/pose within 10 s of subscribing";
+    ros::WallDuration(0.001).sleep();
+  }
   const double start = ros::Time::now().toSec();
   kestrel_msgs::StartTrajectory leg;
   leg.request.type = "quintic";
