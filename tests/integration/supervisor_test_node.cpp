@@ -1,7 +1,9 @@
 // The flight supervisor over ROS (lockstep): every command in the states
 // where it makes no sense is refused with a message and changes nothing;
 // trajectories (start_trajectory) and hold work in flight; targets that are
-// non-finite or outside the fence are refused naming the reason.
+// non-finite, outside the fence, below the minimum flight height or past the
+// flight envelope (the infeasible circle) are refused naming the
+// reason; land_now descends fast and touches down slowly.
 #include <cmath>
 #include <limits>
 
@@ -106,7 +108,19 @@ TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
   r = start(snap);
   EXPECT_FALSE(r.accepted);
   EXPECT_NE(r.message.find("segment_times"), std::string::npos) << r.message;
+  // The infeasible circle: 0.5 m at 10 rad/s needs 50 m/s^2.
+  kestrel_msgs::StartTrajectory::Request fast = circleFrom(g0);
+  fast.angular_rate = 10.0;
+  r = start(fast);
+  EXPECT_FALSE(r.accepted) << r.message;
+  EXPECT_NE(r.message.find("horizontal acceleration"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("position.max_horizontal_accel"), std::string::npos) << r.message;
+  // The go-to at z = 0 in flight.
+  const auto low = client->goTo(g0.x(), g0.y(), 0.0);
+  EXPECT_FALSE(low.accepted) << low.message;
+  EXPECT_NE(low.message.find("minimum flight height"), std::string::npos) << low.message;
   EXPECT_EQ(goal(), g0) << "refusals change nothing";
+  EXPECT_EQ(client->state(), "flying");
 
   // A circle: the vehicle leaves the start and stays on the circle.
   const kestrel_msgs::StartTrajectory::Request circle = circleFrom(g0);
@@ -157,6 +171,36 @@ TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
   EXPECT_EQ(client->state(), "flying");
   ASSERT_TRUE(client->trigger("land").success);
   ASSERT_TRUE(client->waitState("landed", 15.0));
+}
+
+// land_now from 2.5 m: down at the fast rate, slowing near the ground,
+// landed and disarmed (docs/safety.md).
+TEST_F(Supervisor, C_LandNowDescendsFastAndTouchesDownSlowly) {
+  ASSERT_TRUE(client->trigger("takeoff").success);
+  ASSERT_TRUE(client->waitState("flying", 15.0));
+  const Eigen::Vector3d p = client->position();
+  ASSERT_TRUE(client->goTo(p.x(), p.y(), 2.5).accepted);
+  ASSERT_TRUE(client->waitSim(5.0));
+  const double called = ros::Time::now().toSec();
+  const auto r = client->trigger("land_now");
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_TRUE(client->waitState("landed", 15.0));
+  const double landed = ros::Time::now().toSec();
+  // Descent speed between ground-truth samples (50 Hz).
+  const auto samples = client->samplesSince(called);
+  double fastest = 0.0, touchdown = 0.0;
+  for (size_t i = 1; i < samples.size(); ++i) {
+    const double dt = samples[i].t - samples[i - 1].t;
+    if (dt <= 0.0) continue;
+    const double down = (samples[i - 1].position.z() - samples[i].position.z()) / dt;
+    fastest = std::max(fastest, down);
+    if (samples[i].position.z() < 0.1) touchdown = std::max(touchdown, down);
+  }
+  ASSERT_GT(samples.size(), 50u) << "ground truth over the descent";
+  EXPECT_GT(fastest, 0.8) << "fast descent [m/s] (fast_descent_rate 1.0)";
+  EXPECT_LT(fastest, 1.3) << "but not a fall [m/s]";
+  EXPECT_LT(touchdown, 0.6) << "speed in the last 0.1 m [m/s] (descent_rate 0.4)";
+  EXPECT_LT(landed - called, 5.5) << "from 2.5 m to landed [s] (land at 0.4 m/s alone takes > 6 s)";
 }
 
 }  // namespace

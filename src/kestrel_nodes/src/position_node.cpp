@@ -1,6 +1,6 @@
 // Position controller and flight supervisor: predicted state in, collective
 // thrust and attitude setpoint out (over the uplink). Owns the ROS
-// supervisory interface: takeoff / land / emergency_stop (std_srvs/Trigger),
+// supervisory interface: takeoff / land / land_now / emergency_stop (std_srvs/Trigger),
 // goto (kestrel_msgs/GoTo) and the goal topic (geometry_msgs/PoseStamped),
 // status (kestrel_msgs/FlightStatus) and reference markers for rviz.
 // Flies the scenario's mission when it has one, and writes its result.
@@ -55,6 +55,7 @@ class PositionNode {
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("reference_markers", 2, true);
     services_.push_back(nh.advertiseService("takeoff", &PositionNode::onTakeoff, this));
     services_.push_back(nh.advertiseService("land", &PositionNode::onLand, this));
+    services_.push_back(nh.advertiseService("land_now", &PositionNode::onLandNow, this));
     services_.push_back(nh.advertiseService("emergency_stop", &PositionNode::onEmergency, this));
     services_.push_back(nh.advertiseService("goto", &PositionNode::onGoTo, this));
     services_.push_back(nh.advertiseService("hold", &PositionNode::onHold, this));
@@ -95,9 +96,12 @@ class PositionNode {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       before = loop_.supervisor().state();
+      const int64_t events = loop_.supervisor().envelopeEvents();
       sp = loop_.update(k, e);
       after = loop_.supervisor().state();
-      if (before != after || k % status_every_ == 0) to_ros_.push(snapshot(t, e.position));  // sent by the ROS thread
+      // Sent by the ROS thread, which also logs what the envelope monitor did.
+      if (before != after || events != loop_.supervisor().envelopeEvents() || k % status_every_ == 0)
+        to_ros_.push(snapshot(t, e.position));
     }
     codec_.encode(ticks_.current(), sp, msg_);
     out_.publish(msg_);
@@ -133,6 +137,8 @@ class PositionNode {
     Eigen::Vector3d goal{Eigen::Vector3d::Zero()}, reference{Eigen::Vector3d::Zero()},
         position{Eigen::Vector3d::Zero()};
     double goal_yaw{0.0}, reference_time{0.0}, t{0.0};
+    int64_t envelope_events{0};
+    kestrel::CommandMessage envelope_event;
   };
   StatusSnapshot snapshot(double t, const Eigen::Vector3d& position) const {
     const kestrel::FlightSupervisor& sup = loop_.supervisor();
@@ -148,10 +154,18 @@ class PositionNode {
     n.reference_time = loop_.referenceTime();
     n.t = t;
     n.position = position;
+    n.envelope_events = sup.envelopeEvents();
+    n.envelope_event = sup.lastEnvelopeEvent();
     return n;
   }
 
   void publishStatus(const StatusSnapshot& n) {
+    if (n.envelope_events != envelope_events_reported_) {
+      envelope_events_reported_ = n.envelope_events;
+      ROS_WARN("%s (t = %.3f s)", n.envelope_event.c_str(), n.t);
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_message_ = n.envelope_event.c_str();
+    }
     kestrel_msgs::FlightStatus s;
     s.state = kestrel::toString(n.state);
     s.armed = n.armed;
@@ -190,6 +204,10 @@ class PositionNode {
     std::lock_guard<std::mutex> lock(mutex_);
     return answer(loop_.supervisor().land(), res.success, res.message);
   }
+  bool onLandNow(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().landNow(), res.success, res.message);
+  }
   bool onEmergency(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     return answer(loop_.supervisor().emergencyStop(), res.success, res.message);
@@ -214,9 +232,12 @@ class PositionNode {
   bool onStartTrajectory(kestrel_msgs::StartTrajectory::Request& req, kestrel_msgs::StartTrajectory::Response& res) {
     std::string error;
     const auto trajectory = trajectoryFromRequest(req, error);
+    // The envelope check samples the whole trajectory (every 10 ms): done
+    // before the lock, so the position loop never waits for it.
+    const kestrel::EnvelopeCheck verdict = trajectory ? loop_.supervisor().check(*trajectory) : kestrel::EnvelopeCheck{};
     std::lock_guard<std::mutex> lock(mutex_);
     if (!trajectory) return answer(kestrel::CommandResult{false, error}, res.accepted, res.message);
-    return answer(loop_.supervisor().followTrajectory(trajectory), res.accepted, res.message);
+    return answer(loop_.supervisor().followTrajectory(trajectory, verdict), res.accepted, res.message);
   }
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
     if (!msg->header.frame_id.empty() && msg->header.frame_id != "world") {
@@ -255,6 +276,7 @@ class PositionNode {
   bool exit_when_mission_ends_{false};
   bool finished_{false};
   bool mission_reported_{false};
+  int64_t envelope_events_reported_{0};  // ROS thread
 };
 
 }  // namespace

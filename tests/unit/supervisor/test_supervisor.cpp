@@ -93,11 +93,12 @@ struct Rig {
 const FlightState kAllStates[] = {FlightState::kLanded, FlightState::kTakingOff, FlightState::kFlying,
                                   FlightState::kLanding, FlightState::kEmergency, FlightState::kArmed};
 
-enum class Command { kTakeoff, kLand, kGoTo, kEstop, kArm, kDisarm, kHold };
+enum class Command { kTakeoff, kLand, kLandNow, kGoTo, kEstop, kArm, kDisarm, kHold };
 const char* name(Command c) {
   switch (c) {
     case Command::kTakeoff: return "takeoff";
     case Command::kLand: return "land";
+    case Command::kLandNow: return "land_now";
     case Command::kGoTo: return "goto";
     case Command::kEstop: return "estop";
     case Command::kArm: return "arm";
@@ -131,6 +132,10 @@ Expectation expected(FlightState s, Command c) {
     case Command::kLand:
       if (s == FlightState::kFlying || s == FlightState::kTakingOff) return {true, FlightState::kLanding};
       return {false, s};
+    case Command::kLandNow:
+      if (s == FlightState::kFlying || s == FlightState::kTakingOff || s == FlightState::kLanding)
+        return {true, FlightState::kLanding};
+      return {false, s};
     case Command::kGoTo:
       if (s == FlightState::kFlying) return {true, FlightState::kFlying};
       return {false, s};
@@ -143,8 +148,8 @@ Expectation expected(FlightState s, Command c) {
 TEST(FlightSupervisor, EveryCommandInEveryState) {
   const Vector3d target(1.0, -1.0, 1.5);
   for (FlightState s : kAllStates) {
-    for (Command c : {Command::kTakeoff, Command::kLand, Command::kGoTo, Command::kEstop, Command::kArm, Command::kDisarm,
-                      Command::kHold}) {
+    for (Command c : {Command::kTakeoff, Command::kLand, Command::kLandNow, Command::kGoTo, Command::kEstop, Command::kArm,
+                      Command::kDisarm, Command::kHold}) {
       SCOPED_TRACE(std::string(name(c)) + " in state " + kestrel::toString(s));
       Rig rig;
       rig.bringTo(s);
@@ -153,6 +158,7 @@ TEST(FlightSupervisor, EveryCommandInEveryState) {
       switch (c) {
         case Command::kTakeoff: r = rig.sup.takeoff(0.0); break;
         case Command::kLand: r = rig.sup.land(); break;
+        case Command::kLandNow: r = rig.sup.landNow(); break;
         case Command::kGoTo: r = rig.sup.goTo(target, 0.3); break;
         case Command::kEstop: r = rig.sup.emergencyStop(); break;
         case Command::kArm: r = rig.sup.arm(); break;
@@ -555,4 +561,172 @@ TEST(FlightSupervisor, TrajectoryOnlyWhileFlyingInTheFenceFromTheGoal) {
   EXPECT_FALSE(rig.sup.followingTrajectory());
 }
 
+// --- the flight envelope (flight_envelope.hpp) ---------------------------
+
+std::shared_ptr<const kestrel::Trajectory> circle(const Vector3d& start, double radius, double rate, double ramp = 1.0) {
+  kestrel::HelixParams h;
+  h.center = start - Vector3d(radius, 0.0, 0.0);
+  h.radius = radius;
+  h.angular_rate = rate;
+  h.climb_rate = 0.0;
+  h.duration = 6.0;
+  h.ramp_time = ramp;
+  return std::make_shared<kestrel::HelixTrajectory>(h);
+}
+
+// The example: radius 0.5 m at 10 rad/s needs r w^2 = 50 m/s^2
+// against the law's 6; it was accepted, flown at 75-80 degrees of tilt and
+// into the ground. Refused, naming the limit and when it is passed.
+TEST(FlightEnvelope, TheInfeasibleCircleIsRefusedNamingTheLimitAndTheTime) {
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  const Vector3d goal = rig.sup.goal();
+  const CommandResult r = rig.sup.followTrajectory(circle(goal, 0.5, 10.0));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_TRUE(contains(r.message, "horizontal acceleration")) << r.message;
+  EXPECT_TRUE(contains(r.message, "position.max_horizontal_accel 6 m/s^2")) << r.message;
+  EXPECT_TRUE(contains(r.message, "at t = ")) << r.message;
+  EXPECT_FALSE(rig.sup.followingTrajectory()) << "nothing changed";
+  EXPECT_EQ(rig.sup.goal(), goal);
+  // The same circle at 2 rad/s (2 m/s^2, 1 m/s) is flown.
+  const CommandResult ok = rig.sup.followTrajectory(circle(goal, 0.5, 2.0));
+  EXPECT_TRUE(ok.accepted) << ok.message;
+}
+
+TEST(FlightEnvelope, EachLimitIsCheckedAndNamed) {
+  const auto gentle = circle(Vector3d(1.0, 0.0, 1.0), 1.0, 1.0);  // 1 m/s, 1 m/s^2 after the ramp
+  kestrel::FlightEnvelope e;
+  EXPECT_TRUE(kestrel::checkTrajectory(*gentle, e).ok) << kestrel::checkTrajectory(*gentle, e).why.c_str();
+  EXPECT_EQ(kestrel::checkTrajectory(*gentle, e).checked, gentle.get());
+  struct Case {
+    const char* what;
+    void (*tighten)(kestrel::FlightEnvelope&);
+  };
+  const Case cases[] = {
+      {"supervisor.max_speed 0.5 m/s", [](kestrel::FlightEnvelope& x) { x.max_speed = 0.5; }},
+      {"horizontal acceleration", [](kestrel::FlightEnvelope& x) { x.max_horizontal_accel = 0.5; }},
+      {"tilt", [](kestrel::FlightEnvelope& x) { x.max_tilt = 0.05; }},  // atan(1 / 9.81) = 5.8 deg
+      {"collective thrust", [](kestrel::FlightEnvelope& x) { x.max_thrust_accel = 9.0; }},
+      {"body rate", [](kestrel::FlightEnvelope& x) { x.max_body_rate = 0.05; }},
+      {"height 1 m", [](kestrel::FlightEnvelope& x) { x.min_height = 1.5; }},
+      {"x 1 m at t = 0.00 s is above the geofence's 0.5 m", [](kestrel::FlightEnvelope& x) { x.fence_max = Vector3d(0.5, 5.0, 5.0); }},
+  };
+  for (const Case& c : cases) {
+    kestrel::FlightEnvelope tight;
+    c.tighten(tight);
+    const kestrel::EnvelopeCheck v = kestrel::checkTrajectory(*gentle, tight);
+    EXPECT_FALSE(v.ok) << c.what;
+    EXPECT_TRUE(contains(v.why.c_str(), c.what)) << "expected '" << c.what << "' in: " << v.why.c_str();
+  }
+  kestrel::FlatReference down;
+  down.acceleration = Vector3d(0.0, 0.0, -6.0);
+  EXPECT_TRUE(contains(kestrel::checkReference(down, 0.0, e).why.c_str(), "downward acceleration 6 m/s^2"));
+  down.position.x() = NAN;
+  EXPECT_TRUE(contains(kestrel::checkReference(down, 0.0, e).why.c_str(), "non-finite"));
+}
+
+TEST(FlightEnvelope, NoTargetBelowTheMinimumFlightHeight) {
+  Rig rig;
+  EXPECT_FALSE(rig.sup.takeoff(0.1).accepted) << "a takeoff to 0.1 m";
+  rig.bringTo(FlightState::kFlying);
+  const Vector3d goal = rig.sup.goal();
+  const CommandResult r = rig.sup.goTo(Vector3d(0.5, 0.5, 0.0), 0.0);  // the go-to at z = 0
+  EXPECT_FALSE(r.accepted);
+  EXPECT_TRUE(contains(r.message, "minimum flight height")) << r.message;
+  EXPECT_TRUE(contains(r.message, "use land")) << r.message;
+  EXPECT_EQ(rig.sup.goal(), goal) << "goal unchanged";
+  EXPECT_TRUE(rig.sup.goTo(Vector3d(0.5, 0.5, rig.params.min_flight_height), 0.0).accepted) << "at the minimum: accepted";
+}
+
+TEST(FlightEnvelope, AVerdictIsForItsOwnTrajectoryOnly) {
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  const auto a = circle(rig.sup.goal(), 0.5, 10.0), b = circle(rig.sup.goal(), 0.5, 2.0);
+  const kestrel::EnvelopeCheck of_b = rig.sup.check(*b);
+  ASSERT_TRUE(of_b.ok);
+  const CommandResult r = rig.sup.followTrajectory(a, of_b);
+  EXPECT_FALSE(r.accepted) << "b's verdict does not admit a";
+  EXPECT_TRUE(rig.sup.followTrajectory(b, of_b).accepted);
+}
+
+TEST(EnvelopeMonitor, TiltPastTheLimitCancelsTheTrajectoryAndHolds) {
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  ASSERT_TRUE(rig.sup.followTrajectory(circle(rig.sup.goal(), 0.5, 2.0)).accepted);
+  for (int i = 0; i < 64; ++i) rig.tick();
+  ASSERT_TRUE(rig.sup.followingTrajectory());
+  rig.x.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(1.15, Vector3d::UnitX()));  // 66 deg: the seed's gust
+  for (int i = 0; i < 64; ++i) rig.tick(false);
+  EXPECT_TRUE(rig.sup.followingTrajectory()) << "66 deg for 1 s: below the monitor's limit";
+  EXPECT_EQ(rig.sup.envelopeEvents(), 0);
+  rig.x.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(1.4, Vector3d::UnitX()));  // 80 deg
+  const Vector3d here = rig.x.position;
+  rig.tick(false);
+  EXPECT_TRUE(rig.sup.followingTrajectory()) << "one update (1/64 s) is within monitor_time 0.2 s";
+  for (int i = 0; i < 14; ++i) rig.tick(false);
+  EXPECT_FALSE(rig.sup.followingTrajectory());
+  EXPECT_EQ(rig.sup.goal(), here);
+  EXPECT_EQ(rig.sup.state(), FlightState::kFlying);
+  EXPECT_EQ(rig.sup.envelopeEvents(), 1);
+  EXPECT_TRUE(contains(rig.sup.lastEnvelopeEvent().c_str(), "tilt 80 deg")) << rig.sup.lastEnvelopeEvent().c_str();
+  for (int i = 0; i < 64; ++i) rig.tick(false);
+  EXPECT_EQ(rig.sup.envelopeEvents(), 1) << "once per breach";
+}
+
+TEST(EnvelopeMonitor, OutsideTheFenceGoesBackInsideOnce) {
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  rig.x.position = Vector3d(rig.params.fence_max.x() + 0.5, 0.0, 1.0);  // blown out
+  rig.tick(false);
+  EXPECT_EQ(rig.sup.envelopeEvents(), 1);
+  EXPECT_LE(rig.sup.goal().x(), rig.params.fence_max.x() - 0.1 + 1e-12) << "the nearest point 0.1 m inside";
+  EXPECT_DOUBLE_EQ(rig.sup.goal().z(), 1.0);
+  for (int i = 0; i < 10; ++i) rig.tick(false);
+  EXPECT_EQ(rig.sup.envelopeEvents(), 1) << "once, on the way out";
+  EXPECT_TRUE(contains(rig.sup.lastEnvelopeEvent().c_str(), "outside the geofence")) << rig.sup.lastEnvelopeEvent().c_str();
+}
+
+TEST(EnvelopeMonitor, GroundContactWhileFlyingLands) {
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  rig.x.position.z() = rig.params.ground_height;  // pushed onto the ground
+  rig.x.velocity.setZero();
+  rig.tick(false);
+  rig.tick(false);
+  EXPECT_EQ(rig.sup.state(), FlightState::kLanding);
+  EXPECT_TRUE(contains(rig.sup.lastEnvelopeEvent().c_str(), "on the ground while flying"));
+  for (int i = 0; i < 64 && rig.sup.state() != FlightState::kLanded; ++i) rig.tick();
+  EXPECT_EQ(rig.sup.state(), FlightState::kLanded) << "then landed and disarmed";
+}
+
+TEST(FlightSupervisor, LandNowDescendsFastThenSlowsNearTheGround) {
+  auto descent = [](bool now, double& fastest_high, double& fastest_low) {
+    Rig rig;
+    rig.bringTo(FlightState::kFlying);
+    EXPECT_TRUE(rig.sup.goTo(Vector3d(0.0, 0.0, 3.0), 0.0).accepted);
+    for (int i = 0; i < 64; ++i) rig.tick();
+    EXPECT_TRUE((now ? rig.sup.landNow() : rig.sup.land()).accepted);
+    fastest_high = fastest_low = 0.0;
+    int n = 0;
+    for (; n < 64 * 60 && rig.sup.state() != FlightState::kLanded; ++n) {
+      rig.tick();
+      const double above = rig.x.position.z() - rig.params.ground_height;
+      // (the tick that crosses fast_descent_until still moves at the fast rate)
+      if (above > rig.params.fast_descent_until + 0.05) fastest_high = std::max(fastest_high, -rig.x.velocity.z());
+      if (above < rig.params.fast_descent_until - 0.05 && above > 0.01)
+        fastest_low = std::max(fastest_low, -rig.x.velocity.z());
+    }
+    EXPECT_EQ(rig.sup.state(), FlightState::kLanded);
+    return n * kDt;
+  };
+  double now_high, now_low, land_high, land_low;
+  const double t_now = descent(true, now_high, now_low), t_land = descent(false, land_high, land_low);
+  const kestrel::SupervisorParams p = supervisorParams();
+  EXPECT_DOUBLE_EQ(now_high, p.fast_descent_rate) << "land_now: fast high up";
+  EXPECT_DOUBLE_EQ(now_low, p.descent_rate) << "and touches down at the landing rate";
+  EXPECT_DOUBLE_EQ(land_high, p.descent_rate);
+  EXPECT_LT(t_now, 0.6 * t_land) << "land_now " << t_now << " s, land " << t_land << " s from 3 m";
+}
+
 }  // namespace
+

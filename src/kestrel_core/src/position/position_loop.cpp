@@ -6,9 +6,26 @@
 
 namespace kestrel {
 
+namespace {
+
+// The envelope's part that is the law's and the vehicle's: a reference past
+// the law's limits cannot be tracked (the law clips its command to them).
+FlightEnvelope lawLimits(const VehicleParams& nominal, const PdPositionParams& law) {
+  FlightEnvelope e;
+  e.max_horizontal_accel = law.max_horizontal_accel;
+  e.max_up_accel = law.max_up_accel;
+  e.max_down_accel = law.max_down_accel;
+  e.max_tilt = law.max_tilt;
+  e.max_thrust_accel = nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount()) / nominal.mass;
+  e.gravity = nominal.gravity;
+  return e;
+}
+
+}  // namespace
+
 PositionLoop::PositionLoop(const VehicleParams& nominal, const PdPositionParams& law, const SupervisorParams& sup,
                            double dt, int decimation)
-    : supervisor_(sup),
+    : supervisor_(sup, lawLimits(nominal, law)),
       law_(makePositionLaw(law, nominal.mass, nominal.gravity,
                            nominal.minRotorThrust() * static_cast<double>(nominal.rotorCount()),
                            nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount()))),

@@ -33,6 +33,13 @@ FieldTable<SupervisorParams> SupervisorParams::fields() {
       .vector("fence_min", &P::fence_min, finiteOnly())
       .vector("fence_max", &P::fence_max, finiteOnly())
       .number("max_trajectory_start_offset", &P::max_trajectory_start_offset, positive(), Need::kOptional)
+      .number("min_flight_height", &P::min_flight_height, between(0.0, 10.0), Need::kOptional)
+      .number("max_speed", &P::max_speed, between(0.1, 50.0), Need::kOptional)
+      .number("max_body_rate", &P::max_body_rate, between(0.1, 50.0), Need::kOptional)
+      .number("fast_descent_rate", &P::fast_descent_rate, between(0.05, 5.0), Need::kOptional)
+      .number("fast_descent_until", &P::fast_descent_until, between(0.0, 10.0), Need::kOptional)
+      .number("monitor_max_tilt", &P::monitor_max_tilt, between(0.1, 3.0), Need::kOptional)
+      .number("monitor_time", &P::monitor_time, between(0.0, 10.0), Need::kOptional)
       .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);
 }
 
@@ -41,6 +48,14 @@ void SupervisorParams::validate(ParamCheck& check) const {
   if (fence_min.allFinite() && fence_max.allFinite())
     for (int i = 0; i < 3; ++i)
       if (!(fence_max[i] > fence_min[i])) check.fail("fence_max", "must exceed fence_min on every axis");
+}
+
+FlightSupervisor::FlightSupervisor(const SupervisorParams& p, const FlightEnvelope& limits) : p_(p), envelope_(limits) {
+  envelope_.max_speed = p.max_speed;
+  envelope_.max_body_rate = p.max_body_rate;
+  envelope_.min_height = p.ground_height + p.min_flight_height;
+  envelope_.fence_min = p.fence_min;
+  envelope_.fence_max = p.fence_max;
 }
 
 bool FlightSupervisor::atRestOnGround() const {
@@ -58,6 +73,10 @@ CommandResult FlightSupervisor::takeoff(double height) {
   if (state_ == FlightState::kEmergency && !atRestOnGround())
     return refuse("takeoff refused: after an emergency stop the vehicle must first be at rest on the ground");
   const double h = height > 0.0 ? height : p_.takeoff_height;
+  if (h < p_.min_flight_height)
+    return refuse(CommandMessage::format("takeoff refused: height %g m is below supervisor.min_flight_height %g m",
+                                         h, p_.min_flight_height)
+                      .c_str());
   Eigen::Vector3d target = last_.position;
   target.z() = p_.ground_height + h;
   if (!inFence(target)) return refuse("takeoff refused: target height outside the geofence");
@@ -71,9 +90,21 @@ CommandResult FlightSupervisor::land() {
   if (state_ != FlightState::kFlying && state_ != FlightState::kTakingOff)
     return refuse(std::string("land refused: vehicle is ") + toString(state_));
   pending_land_ = true;
+  fast_descent_ = false;
   trajectory_.reset();
   pending_trajectory_ = false;
   return {true, "landing"};
+}
+
+CommandResult FlightSupervisor::landNow() {
+  if (state_ != FlightState::kFlying && state_ != FlightState::kTakingOff && state_ != FlightState::kLanding)
+    return refuse(std::string("land_now refused: vehicle is ") + toString(state_));
+  if (state_ != FlightState::kLanding) pending_land_ = true;
+  fast_descent_ = true;
+  trajectory_.reset();
+  pending_trajectory_ = false;
+  return {true, CommandMessage::format("landing now: %g m/s down to %g m above the ground, then %g m/s",
+                                       p_.fast_descent_rate, p_.fast_descent_until, p_.descent_rate)};
 }
 
 CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) {
@@ -85,6 +116,12 @@ CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) 
        << "] .. [" << p_.fence_max.transpose() << "]; goal unchanged";
     return refuse(os.str());
   }
+  if (target.z() < envelope_.min_height)
+    return refuse(CommandMessage::format("goto refused: target z %g m is below the minimum flight height %g m "
+                                         "(supervisor.min_flight_height %g m above the ground; to land, use land); "
+                                         "goal unchanged",
+                                         target.z(), envelope_.min_height, p_.min_flight_height)
+                      .c_str());
   if (state_ != FlightState::kFlying)
     return refuse(std::string("goto refused: vehicle is ") + toString(state_) + ", goto needs flying");
   goal_ = target;
@@ -99,16 +136,17 @@ CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajector
   if (!tr) return refuse("trajectory refused: none given");
   if (state_ != FlightState::kFlying)
     return refuse(std::string("trajectory refused: only while flying (state ") + toString(state_) + ")");
+  const EnvelopeCheck verdict = check(*tr);
+  return followTrajectory(std::move(tr), verdict);
+}
+
+CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajectory> tr, const EnvelopeCheck& verdict) {
+  if (!tr) return refuse("trajectory refused: none given");
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("trajectory refused: only while flying (state ") + toString(state_) + ")");
+  if (verdict.checked != tr.get()) return refuse("trajectory refused: its envelope check is of another trajectory");
+  if (!verdict.ok) return refuse(std::string("trajectory refused: ") + verdict.why.c_str() + "; nothing changed");
   const double T = tr->duration();
-  if (!std::isfinite(T) || T < 0.0) return refuse("trajectory refused: duration must be finite and >= 0 s");
-  for (double t = 0.0;; t = std::min(t + 0.1, T)) {
-    const FlatReference r = tr->at(t);
-    if (!r.position.allFinite() || !r.velocity.allFinite() || !r.acceleration.allFinite() || !std::isfinite(r.yaw))
-      return refuse("trajectory refused: non-finite reference at t = " + std::to_string(t) + " s; nothing changed");
-    if (!inFence(r.position))
-      return refuse("trajectory refused: leaves the geofence at t = " + std::to_string(t) + " s; nothing changed");
-    if (t >= T) break;
-  }
   const double offset = (tr->at(0.0).position - goal_).norm();
   if (offset > p_.max_trajectory_start_offset)
     return refuse("trajectory refused: starts " + std::to_string(offset) + " m from the current goal (limit " +
@@ -137,18 +175,66 @@ CommandResult FlightSupervisor::hold() {
   if (state_ != FlightState::kFlying)
     return refuse(std::string("hold refused: only while flying (state ") + toString(state_) + ")");
   if (!inFence(last_.position)) return refuse("hold refused: the vehicle is outside the geofence; goal unchanged");
-  goal_ = last_.position;
-  goal_yaw_ = yawOf(last_.attitude);
+  holdAt(last_.position, yawOf(last_.attitude));
+  return {true, "holding here"};
+}
+
+void FlightSupervisor::holdAt(const Eigen::Vector3d& p, double yaw) {
+  goal_ = p;
+  goal_yaw_ = yaw;
   at_goal_ = false;
   trajectory_.reset();
   pending_trajectory_ = false;
-  return {true, "holding here"};
+}
+
+// The in-flight monitor (see the header): acts once per breach, then the
+// breach must clear before it acts again on the same cause.
+void FlightSupervisor::monitorEnvelope(const PositionEstimate& x, double dt) {
+  if (state_ != FlightState::kFlying && state_ != FlightState::kTakingOff) {
+    tilt_time_ = 0.0;
+    return;
+  }
+  auto event = [this](const CommandMessage& m) {
+    ++envelope_events_;
+    last_event_ = m;
+  };
+  const Eigen::Vector3d body_z = x.attitude * Eigen::Vector3d::UnitZ();
+  const double tilt = std::acos(std::clamp(body_z.z(), -1.0, 1.0));
+  const bool was_past = tilt_time_ >= p_.monitor_time;
+  tilt_time_ = tilt > p_.monitor_max_tilt ? tilt_time_ + dt : 0.0;
+  if (!was_past && tilt_time_ >= p_.monitor_time && state_ == FlightState::kFlying) {
+    Eigen::Vector3d here = x.position.cwiseMax(p_.fence_min).cwiseMin(p_.fence_max);
+    here.z() = std::max(here.z(), envelope_.min_height);
+    holdAt(here, yawOf(x.attitude));
+    event(CommandMessage::format("envelope: tilt %.0f deg past supervisor.monitor_max_tilt %.0f deg for %.2f s: "
+                                 "trajectory cancelled, holding here",
+                                 tilt * 180.0 / M_PI, p_.monitor_max_tilt * 180.0 / M_PI, p_.monitor_time));
+  }
+  const bool outside = !inFence(x.position);
+  if (outside && !outside_ && state_ == FlightState::kFlying) {  // once, on the way out
+    const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.1).cwiseMin(0.25 * (p_.fence_max - p_.fence_min));
+    Eigen::Vector3d inside = x.position.cwiseMax(p_.fence_min + margin).cwiseMin(p_.fence_max - margin);
+    inside.z() = std::max(inside.z(), envelope_.min_height);
+    holdAt(inside, goal_yaw_);
+    event(CommandMessage::format("envelope: outside the geofence at (%.2f, %.2f, %.2f): trajectory cancelled, "
+                                 "back to (%.2f, %.2f, %.2f)",
+                                 x.position.x(), x.position.y(), x.position.z(), inside.x(), inside.y(), inside.z()));
+  }
+  outside_ = outside;
+  if (state_ == FlightState::kFlying && x.position.z() - p_.ground_height < p_.landed_height) {
+    pending_land_ = true;
+    fast_descent_ = false;
+    trajectory_.reset();
+    pending_trajectory_ = false;
+    event("envelope: on the ground while flying: landing");
+  }
 }
 
 CommandResult FlightSupervisor::emergencyStop() {
   trajectory_.reset();
   state_ = FlightState::kEmergency;
   pending_takeoff_ = pending_land_ = false;
+  fast_descent_ = false;
   return {true, "emergency stop: motors cut"};
 }
 
@@ -160,6 +246,7 @@ bool FlightSupervisor::trajectoryAt(double t, FlatReference& out) const {
 
 const PositionReference& FlightSupervisor::update(double t, const PositionEstimate& x, double dt) {
   last_ = x;
+  monitorEnvelope(x, dt);
   if (pending_trajectory_) {
     pending_trajectory_ = false;
     trajectory_start_ = t;
@@ -246,10 +333,14 @@ const PositionReference& FlightSupervisor::update(double t, const PositionEstima
     case FlightState::kLanding: {
       // Descend at a fixed rate to slightly below the ground so the vehicle
       // settles with thrust under its weight, then disarm once still.
+      // land_now: fast_descent_rate down to fast_descent_until, then the same.
       const double floor = p_.ground_height - 0.1;
+      const double rate = fast_descent_ && ref_.position.z() > p_.ground_height + p_.fast_descent_until
+                              ? p_.fast_descent_rate
+                              : p_.descent_rate;
       if (ref_.position.z() > floor) {
-        ref_.position.z() = std::max(floor, ref_.position.z() - p_.descent_rate * dt);
-        ref_.velocity.z() = ref_.position.z() > floor ? -p_.descent_rate : 0.0;
+        ref_.position.z() = std::max(floor, ref_.position.z() - rate * dt);
+        ref_.velocity.z() = ref_.position.z() > floor ? -rate : 0.0;
       }
       still_time_ = still ? still_time_ + dt : 0.0;
       if (still_time_ >= p_.landed_time) state_ = FlightState::kLanded;

@@ -7,8 +7,17 @@
 //   FLYING --goto--> FLYING (new goal)      FLYING/TAKING_OFF --land--> LANDING
 //   FLYING --trajectory--> FLYING (following it; at its end the goal is its
 //   end point; goto, land or another trajectory take over at once)
+//   FLYING/TAKING_OFF --land_now--> LANDING (fast descent, slowing near the ground)
 //   LANDING --(on ground, still)--> LANDED  any --estop--> EMERGENCY (motors cut)
 //   EMERGENCY --takeoff (once at rest on the ground)--> TAKING_OFF
+//
+// Envelope (flight_envelope.hpp): a trajectory is checked along its whole
+// length before it is accepted; go-to, takeoff and trajectory targets stay
+// at least min_flight_height above the ground. In flight the envelope
+// monitor acts on its own (each action counted and described, envelopeEvents):
+//   tilt past monitor_max_tilt for monitor_time  -> trajectory cancelled, hold here
+//   outside the geofence                         -> trajectory cancelled, goal the nearest point inside
+//   on the ground while flying                   -> land (then landed, disarmed)
 #pragma once
 #include <Eigen/Core>
 #include <memory>
@@ -18,6 +27,7 @@
 #include "kestrel/common/fixed_text.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/loop_messages.hpp"
+#include "kestrel/supervisor/flight_envelope.hpp"
 #include "kestrel/trajectory/trajectory.hpp"
 
 namespace kestrel {
@@ -37,6 +47,16 @@ struct SupervisorParams {
   Eigen::Vector3d fence_min{-10.0, -10.0, 0.0};
   Eigen::Vector3d fence_max{10.0, 10.0, 5.0};
   double max_trajectory_start_offset{0.2};  // [m] from the current goal
+  double min_flight_height{0.2};   // [m] above ground: lowest go-to, takeoff or trajectory point
+  double max_speed{5.0};           // [m/s] a trajectory's reference speed
+  double max_body_rate{6.0};       // [rad/s] a trajectory's feed-forward body rate
+  double fast_descent_rate{1.0};   // land_now [m/s]
+  double fast_descent_until{0.5};  // [m] above ground: land_now slows to descent_rate below it
+  // In flight, tilt past this for monitor_time: hold here. Above what the
+  // vehicle recovers from: the seed's 8.7 m/s wind step tilts it to 66 deg
+  // (helix_wind, batch runner), the infeasible circle flew at 75-80.
+  double monitor_max_tilt{1.3};    // [rad] (74 deg)
+  double monitor_time{0.2};        // [s]
   void validate(ParamCheck& check) const;
   static FieldTable<SupervisorParams> fields();  // names, limits, units (field_table.hpp)
 };
@@ -52,18 +72,34 @@ struct CommandResult {
 
 class FlightSupervisor {
  public:
-  explicit FlightSupervisor(const SupervisorParams& p) : p_(p) {}
+  // limits: the position law's and the vehicle's part of the envelope
+  // (PositionLoop fills it; the defaults are PdPositionParams' defaults and
+  // no thrust limit). The supervisor's own part comes from p.
+  explicit FlightSupervisor(const SupervisorParams& p, const FlightEnvelope& limits = {});
 
   CommandResult takeoff(double height);  // height <= 0: the configured default
   CommandResult arm();     // landed and at rest only
   CommandResult disarm();  // armed on the ground only
   CommandResult land();
+  // Land fast but safely: descend at fast_descent_rate down to
+  // fast_descent_until above the ground, then at descent_rate (a trajectory
+  // in progress ends). Emergency stop keeps its meaning: motors cut.
+  CommandResult landNow();
   CommandResult goTo(const Eigen::Vector3d& target, double yaw);
   CommandResult emergencyStop();
   // Follow a trajectory from the next update on (flying only). Its start
   // must be within max_trajectory_start_offset of the current goal, and
-  // every point (sampled every 0.1 s) inside the geofence and finite.
+  // every point (every 10 ms) inside the envelope (flight_envelope.hpp).
   CommandResult followTrajectory(std::shared_ptr<const Trajectory> trajectory);
+  // The same with the envelope verdict taken beforehand by check() (which
+  // reads only what does not change after construction, so a caller may
+  // run it without the lock it holds around the supervisor's commands).
+  CommandResult followTrajectory(std::shared_ptr<const Trajectory> trajectory, const EnvelopeCheck& verdict);
+  EnvelopeCheck check(const Trajectory& trajectory) const { return checkTrajectory(trajectory, envelope_); }
+  const FlightEnvelope& envelope() const { return envelope_; }
+  // What the in-flight monitor did: how many times, and the last (text).
+  int64_t envelopeEvents() const { return envelope_events_; }
+  const CommandMessage& lastEnvelopeEvent() const { return last_event_; }
   // Stop where the vehicle is (flying only): the goal becomes the current
   // position and heading; a trajectory in progress ends.
   CommandResult hold();
@@ -95,8 +131,16 @@ class FlightSupervisor {
   CommandResult refuse(const std::string& why) const { return {false, why}; }
   bool inFence(const Eigen::Vector3d& p) const;
   bool atRestOnGround() const;
+  void monitorEnvelope(const PositionEstimate& x, double dt);
+  void holdAt(const Eigen::Vector3d& p, double yaw);
 
   SupervisorParams p_;
+  FlightEnvelope envelope_;
+  int64_t envelope_events_{0};
+  CommandMessage last_event_;
+  double tilt_time_{0.0};  // [s] the estimate's tilt has been past monitor_max_tilt
+  bool fast_descent_{false};
+  bool outside_{false};  // the last estimate was outside the geofence
   FlightState state_{FlightState::kLanded};
   PositionReference ref_;
   std::shared_ptr<const Trajectory> trajectory_;
