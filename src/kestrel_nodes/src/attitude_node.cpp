@@ -35,7 +35,8 @@ namespace {
 class AttitudeNode {
  public:
   AttitudeNode(ros::NodeHandle& nh, ros::NodeHandle&, const NodeSetup& s)
-      : loop_(s.chain().nominal, s.chain().estimator, s.chain().attitude, s.dt(), s.chain().allocation),
+      : setup_(s),
+        loop_(s.chain().nominal, s.chain().estimator, s.chain().attitude, s.dt(), s.chain().allocation),
         uplink_(s.chain().uplink_delay_s, s.chain().uplink_jitter_s, s.chain().uplink_jitter_seed, s.dt(),
                 static_cast<size_t>(kestrel::linkTicks(s.chain().uplink_delay_s, s.dt()))),
         bus_(s.links(), s.vehicle()),
@@ -46,6 +47,7 @@ class AttitudeNode {
         setpoints_(ticks_, static_cast<int64_t>(uplink_.lagTicks())),
         setpoint_age_(ticks_.timing().histogram("setpoint_age_ticks", 1.0, 4000)),
         uplink_silent_ticks_(ticks_.timing().counter("uplink_silent_ticks")),
+        setpoint_loss_(ticks_.timing().counter("setpoint_loss")),
         dt_(s.dt()),
         requested_(static_cast<int>(loop_.law())),
         active_(static_cast<int>(loop_.law())) {
@@ -81,6 +83,14 @@ class AttitudeNode {
     const kestrel::RotorThrustSetpoint& out = loop_.update(imu.reading, arrived, t, &imu.truth);
     codec_.encode(ticks_.current(), out, msg_);
     out_.publish(msg_);
+    // Rare (a lost uplink), so said from the loop, once per loss.
+    if (loop_.setpointLoss().activations() > setpoint_loss_.load(std::memory_order_relaxed)) {
+      LoopTiming::increment(setpoint_loss_);
+      const kestrel::SetpointLossParams& p = setup_.chain().attitude.setpoint_loss;
+      ROS_WARN("attitude_controller: no attitude setpoint for %.0f ms at t = %.3f s: level, descending at %.2f m/s, "
+               "motors off after %.1f s unless setpoints return",
+               p.timeout_s * 1e3, t, p.descent_rate, p.motors_off_s);
+    }
   }
 
   // The age measures the uplink while it runs. Ticks flown while the due
@@ -134,6 +144,7 @@ class AttitudeNode {
     law_pub_.publish(m);
   }
 
+  const NodeSetup& setup_;
   kestrel::AttitudeLoop loop_;
   kestrel::UplinkDelay uplink_;
   LcmBus bus_;
@@ -144,6 +155,7 @@ class AttitudeNode {
   Join<kestrel::AttitudeSetpoint> setpoints_;
   Histogram& setpoint_age_;  // ticks from issue to the tick that flies it
   std::atomic<int64_t>& uplink_silent_ticks_;
+  std::atomic<int64_t>& setpoint_loss_;  // times the loop flew its setpoint-loss fallback
   std::array<double, TickScheduler::kSilentTicks> pending_ages_{};
   int pending_{0};
   bool silent_{false};

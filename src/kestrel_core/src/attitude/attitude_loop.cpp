@@ -13,6 +13,7 @@ AttitudeLoop::AttitudeLoop(const VehicleParams& nominal, const ComplementaryFilt
       estimator_(est),
       law_(makeAttitudeLaw(laws.law, laws, nominal.inertia())),
       mixer_(nominal, nominal.minRotorThrust(), nominal.maxRotorThrust()),
+      fallback_(laws.setpoint_loss, nominal.mass, nominal.gravity),
       allocation_(allocation),
       dt_(dt),
       rotors_(nominal.rotorCount()) {
@@ -26,13 +27,14 @@ void AttitudeLoop::setLaw(AttitudeLawType type) {
   unallocated_.setZero();
 }
 
-const RotorThrustSetpoint& AttitudeLoop::update(const ImuReading& imu, const AttitudeSetpoint& sp, double t,
+const RotorThrustSetpoint& AttitudeLoop::update(const ImuReading& imu, const AttitudeSetpoint& newest, double t,
                                                 const RigidBodyState* truth) {
-  if (sp.mocap_valid) estimator_.addAttitudeMeasurement(sp.mocap_attitude, sp.mocap_stamp);
+  if (newest.mocap_valid) estimator_.addAttitudeMeasurement(newest.mocap_attitude, newest.mocap_stamp);
   estimator_.update(imu.gyro, imu.specific_force, dt_, t);
   const bool use_truth = estimator_.params().source == AttitudeSource::kTruth && truth;
   attitude_ = use_truth ? truth->attitude : estimator_.attitude();
   const Eigen::Vector3d w = use_truth ? truth->angular_velocity : estimator_.angularVelocity(imu.gyro);
+  const AttitudeSetpoint& sp = fallback_.apply(newest, t, attitude_, imu.specific_force, dt_);
   RotorThrustSetpoint& out = out_;
   out.armed = sp.armed;
   if (!sp.armed) {

@@ -4,14 +4,15 @@ namespace kestrel {
 
 void AttitudeLawParams::validate(ParamCheck& check) const {
   ParamCheck q("quaternion_pd"), e("euler_pid"), b("backstepping"), s("sliding_mode"), g("geometric"),
-      r("reduced_attitude");
+      r("reduced_attitude"), l("setpoint_loss");
   quaternion_pd.validate(q);
   euler_pid.validate(e);
   backstepping.validate(b);
   sliding_mode.validate(s);
   geometric.validate(g);
   reduced_attitude.validate(r);
-  for (const ParamCheck* c : {&q, &e, &b, &s, &g, &r}) check.merge(*c);
+  setpoint_loss.validate(l);
+  for (const ParamCheck* c : {&q, &e, &b, &s, &g, &r, &l}) check.merge(*c);
 }
 
 std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const AttitudeLawParams& p,

@@ -29,6 +29,14 @@ void ChainConfig::validateLatency(ParamCheck& check) const {
   const double dt = sim.dt;
   if (mocap.rate_hz > 1.0 / dt) check.inRange("mocap_rate_hz", mocap.rate_hz, 1.0, 1.0 / dt);  // one sample a tick
   if (telemetry_delay_s < dt) check.inRange("telemetry_delay_s", telemetry_delay_s, dt, 1.0);
+  // A setpoint is up to one position period old when issued and reaches the
+  // attitude loop after the uplink: older than that is a lost uplink
+  // (setpoint_loss.hpp), so the loss timeout must be longer.
+  const double oldest = uplink_delay_s + uplink_jitter_s + 1.0 / position_rate_hz + dt;
+  if (!(attitude.setpoint_loss.timeout_s > oldest))
+    check.fail("uplink_delay_s", "plus uplink_jitter_s and a position period (" + std::to_string(oldest) +
+                                     " s) must stay below attitude.setpoint_loss.timeout_s (" +
+                                     std::to_string(attitude.setpoint_loss.timeout_s) + " s)");
 }
 
 void ControllerConfig::validate(ParamCheck& check, double dt) const {

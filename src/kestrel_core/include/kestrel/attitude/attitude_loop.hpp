@@ -2,6 +2,8 @@
 // attitude law to body torques, allocation to per-rotor thrusts. The law can
 // be switched in flight (setLaw); the new one starts clean. The torque the
 // mixer could not allocate last tick goes back to the law (anti-windup).
+// When the setpoints stop coming, the loop flies level and descends on its
+// own (setpoint_loss.hpp, AttitudeLawParams::setpoint_loss).
 #pragma once
 #include <memory>
 
@@ -9,6 +11,7 @@
 #include "kestrel/attitude/law_registry.hpp"
 #include "kestrel/common/loop_messages.hpp"
 #include "kestrel/attitude/mixer.hpp"
+#include "kestrel/attitude/setpoint_loss.hpp"
 
 namespace kestrel {
 
@@ -31,6 +34,7 @@ class AttitudeLoop {
   const Mixer& mixer() const { return mixer_; }
   const Eigen::Vector3d& torque() const { return torque_; }  // last commanded [N m]
   long refusedTicks() const { return refused_; }             // ticks the law refused its inputs
+  const SetpointLossFallback& setpointLoss() const { return fallback_; }
 
  private:
   AttitudeLawParams laws_;
@@ -38,6 +42,7 @@ class AttitudeLoop {
   ComplementaryFilter estimator_;
   std::unique_ptr<AttitudeLaw> law_;
   Mixer mixer_;
+  SetpointLossFallback fallback_;
   AllocationMode allocation_;
   double dt_;
   size_t rotors_;

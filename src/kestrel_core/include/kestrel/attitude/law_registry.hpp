@@ -9,6 +9,7 @@
 #include "kestrel/attitude/laws/quaternion_pd_law.hpp"
 #include "kestrel/attitude/laws/reduced_attitude_law.hpp"
 #include "kestrel/attitude/laws/sliding_mode_law.hpp"
+#include "kestrel/attitude/setpoint_loss.hpp"
 
 namespace kestrel {
 
@@ -20,7 +21,9 @@ struct AttitudeLawParams {
   SlidingModeParams sliding_mode;
   GeometricParams geometric;
   ReducedAttitudeParams reduced_attitude;
-  void validate(ParamCheck& check) const;  // every law's gains, whichever flies
+  // What the loop flies when its setpoints stop, whichever law flies (setpoint_loss.hpp).
+  SetpointLossParams setpoint_loss;
+  void validate(ParamCheck& check) const;  // every law's gains, whichever flies, and setpoint_loss
 };
 
 std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const AttitudeLawParams& p,
