@@ -26,6 +26,11 @@
        priority, memory lock, CPUs, timer slack; docs/realtime.md). Empty:
        plain scheduling, nothing applied. -->
   <arg name="realtime_file" default=""/>
+  <!-- Whether the loss of the ESC, attitude controller, predictor or
+       position controller ends the launch (true), or the others fly on with
+       their failsafes (false: fault experiments, docs/safety.md). The
+       simulator is always required. -->
+  <arg name="nodes_required" default="true"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/kestrel/mode" value="$(arg mode)"/>
@@ -42,10 +47,10 @@
       <param name="log_file" value="$(arg sim_log)"/>
       <param name="duration" value="$(arg duration)"/>
     </node>
-    <node pkg="kestrel_nodes" type="esc_node" name="esc" output="screen" required="true"/>
-    <node pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="true"/>
-    <node pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="true"/>
-    <node pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="true">
+    <node pkg="kestrel_nodes" type="esc_node" name="esc" output="screen" required="$(arg nodes_required)"/>
+    <node pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="$(arg nodes_required)"/>
+    <node pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="$(arg nodes_required)"/>
+    <node pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="$(arg nodes_required)">
       <param name="result_file" value="$(arg result_file)"/>
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
     </node>

@@ -80,7 +80,8 @@ class SimulatorNode {
         sim_ticks_(ticks_.timing().counter("ticks")),
         steady_ticks_(ticks_.timing().counter("steady_ticks")),
         steady_wall_us_(ticks_.timing().counter("steady_wall_us")),
-        resent_ticks_(ticks_.timing().counter("resent_ticks")) {
+        resent_ticks_(ticks_.timing().counter("resent_ticks")),
+        command_timeout_ticks_count_(ticks_.timing().counter("motor_command_timeout_ticks")) {
     // ~duration > 0 overrides the scenario's duration_s (0: run until stopped).
     pnh.param("duration", duration_, 0.0);
     if (!(duration_ > 0.0)) duration_ = s.scenario.duration_s;
@@ -92,6 +93,18 @@ class SimulatorNode {
       std::exit(2);
     }
     max_behind_ns_ = static_cast<int64_t>(max_catch_up_ms * 1e6);
+    // Realtime: a motor command older than this stops the motors (they spin
+    // down through the motor model), as an ESC stops on signal loss; until
+    // then the newest is held (zero-order hold, zoh_ticks), as a stalled
+    // ESC's PWM timer keeps its duty cycle. 1 s: an ESC process stalled for
+    // half a second is bridged, one that is gone stops the motors.
+    double command_timeout_ms = 1000.0;
+    pnh.param("motor_command_timeout_ms", command_timeout_ms, command_timeout_ms);
+    if (!(command_timeout_ms >= 1.0 && command_timeout_ms <= 10000.0)) {
+      ROS_FATAL("simulator: ~motor_command_timeout_ms must be in [1, 10000] (got %g)", command_timeout_ms);
+      std::exit(2);
+    }
+    command_timeout_ticks_ = std::max<int64_t>(1, std::llround(command_timeout_ms * 1e-3 / s.dt()));
     // /clock at 100 Hz of wall time, as gazebo_ros's pub_clock_frequency:
     // every node subscribes to it (use_sim_time), so each message wakes two
     // threads in each of them; at 200 Hz that was about 0.04 of a core of
@@ -216,6 +229,10 @@ class SimulatorNode {
     ticks_.armAllocationCount(sim_.time());
     ticks_.prepare();
     const TickMessage<MotorCommand>* c = command_.forTick(sim_.tick());
+    if (c && !setup_.lockstep() && sim_.tick() - c->tick > command_timeout_ticks_) {
+      c = nullptr;  // the ESC has gone quiet: motors stopped
+      LoopTiming::increment(command_timeout_ticks_count_);
+    }
     const Eigen::VectorXd& commands = c ? c->value.command : stopped_;
     if (log_) log_->write(kestrel_log::simulatorRecord(sim_, commands, world_.wind()));
     world_.step(commands);
@@ -299,6 +316,7 @@ class SimulatorNode {
   Join<MotorCommand> command_;
   int64_t period_ns_;
   int64_t max_behind_ns_{10000000};
+  int64_t command_timeout_ticks_{250};
   LoopHandoff<VizSnapshot> viz_;
   VizSnapshot viz_snapshot_, viz_drawn_;
   Histogram& tick_lateness_;  // realtime: how late each tick started [us]
@@ -311,6 +329,7 @@ class SimulatorNode {
   std::atomic<int64_t>& steady_ticks_;
   std::atomic<int64_t>& steady_wall_us_;
   std::atomic<int64_t>& resent_ticks_;  // lockstep: ticks whose sensors went out again (no answer in time)
+  std::atomic<int64_t>& command_timeout_ticks_count_;  // realtime ticks flown with the motors stopped (ESC quiet)
   static constexpr int64_t kSteadyFrom = 1000;
   int64_t steady_start_ns_{0};
   std::atomic<double> sim_time_{0.0};
