@@ -111,6 +111,18 @@ TEST_F(Flight, C_NonFiniteGoalRefusedGoalKept) {
   g.pose.orientation.w = 1.0;
   pub.publish(g);
   ASSERT_TRUE(client->waitSim(1.0));
+  // A zero quaternion (no rotation at all) and an empty frame_id: refused,
+  // no longer taken silently as yaw 0 and the world frame.
+  g.pose.position.x = 0.5;
+  g.pose.orientation.w = 0.0;
+  pub.publish(g);
+  ASSERT_TRUE(client->waitSim(1.0));
+  EXPECT_NE(client->status().message.find("orientation"), std::string::npos) << client->status().message;
+  g.pose.orientation.w = 1.0;
+  g.header.frame_id = "";
+  pub.publish(g);
+  ASSERT_TRUE(client->waitSim(1.0));
+  EXPECT_NE(client->status().message.find("frame_id"), std::string::npos) << client->status().message;
   const auto after = client->status().goal;
   EXPECT_DOUBLE_EQ(after.x, before.x);
   EXPECT_DOUBLE_EQ(after.y, before.y);

@@ -51,6 +51,7 @@ TEST_F(LawSwitch, EveryLawInFlightWithoutAJump) {
   for (const std::string& law : order) {
     const auto r = setLaw(law);
     ASSERT_TRUE(r.success) << law << ": " << r.message;
+    EXPECT_EQ(r.active, law) << "active: the law flying after the call";
     ASSERT_TRUE(client->waitFor([&] { return activeLaw() == law; }, 2.0)) << "expected " << law << ", active "
                                                                          << activeLaw();
     ASSERT_TRUE(client->waitSim(2.0));

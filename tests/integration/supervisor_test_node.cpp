@@ -4,8 +4,10 @@
 // non-finite, outside the fence, below the minimum flight height or past the
 // flight envelope (the infeasible circle) are refused naming the
 // reason; land_now descends fast and touches down slowly.
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "flight_client.hpp"
 #include "kestrel_msgs/StartTrajectory.h"
@@ -201,6 +203,40 @@ TEST_F(Supervisor, C_LandNowDescendsFastAndTouchesDownSlowly) {
   EXPECT_LT(fastest, 1.3) << "but not a fall [m/s]";
   EXPECT_LT(touchdown, 0.6) << "speed in the last 0.1 m [m/s] (descent_rate 0.4)";
   EXPECT_LT(landed - called, 5.5) << "from 2.5 m to landed [s] (land at 0.4 m/s alone takes > 6 s)";
+}
+
+// The commands that make the vehicle safe have a thread of their own: an
+// emergency stop sent while a slow request (a 32-segment minimum-snap
+// trajectory of 320 s: its solve and its envelope check) is being served is
+// answered first.
+TEST_F(Supervisor, D_EmergencyStopIsNotHeldUpByASlowRequest) {
+  ASSERT_TRUE(client->trigger("takeoff").success);
+  ASSERT_TRUE(client->waitState("flying", 15.0));
+  const Eigen::Vector3d g = goal();
+  kestrel_msgs::StartTrajectory::Request slow;
+  slow.type = "minimum_snap";
+  for (int i = 0; i <= 32; ++i) {
+    geometry_msgs::Point p;
+    p.x = g.x() + 0.3 * std::sin(0.5 * i);
+    p.y = g.y() + 0.3 * (1.0 - std::cos(0.5 * i));
+    p.z = g.z();
+    slow.waypoints.push_back(p);
+  }
+  slow.segment_times.assign(32, 10.0);
+  std::atomic<int> order{0};
+  int trajectory_answered = 0, stop_answered = 0;
+  std::thread t([&] {
+    start(slow);
+    trajectory_answered = ++order;
+  });
+  ros::WallDuration(0.02).sleep();  // the slow request is in (it takes > 40 ms to serve)
+  const auto r = client->trigger("emergency_stop");
+  stop_answered = ++order;
+  t.join();
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(stop_answered, 1) << "the emergency stop was answered after the trajectory request";
+  EXPECT_EQ(trajectory_answered, 2);
+  ASSERT_TRUE(client->waitState("emergency", 2.0));
 }
 
 }  // namespace

@@ -117,7 +117,7 @@ class AttitudeNode {
   // Law switching (ROS, supervisory): the service thread only records the
   // request; the loop applies it at the start of its next tick.
   bool onSetLaw(kestrel_msgs::SetAttitudeLaw::Request& req, kestrel_msgs::SetAttitudeLaw::Response& res) {
-    kestrel::AttitudeLawType t;
+    kestrel::AttitudeLawType t = kestrel::AttitudeLawType::kQuaternionPd;
     if (!kestrel::parseAttitudeLaw(req.law, t)) {
       res.success = false;
       res.message = "law '" + req.law + "' is not known (expected one of " + kestrel::attitudeLawNames() + ")";
@@ -126,7 +126,8 @@ class AttitudeNode {
       res.success = true;
       res.message = std::string("switching to ") + kestrel::toString(t) + " at the next tick";
     }
-    res.active = kestrel::toString(static_cast<kestrel::AttitudeLawType>(active_.load()));
+    // The law flying after the call (the srv's promise): the new one once accepted.
+    res.active = kestrel::toString(res.success ? t : static_cast<kestrel::AttitudeLawType>(active_.load()));
     return true;
   }
 

@@ -5,6 +5,7 @@
 // status (kestrel_msgs/FlightStatus) and reference markers for rviz.
 // Flies the scenario's mission when it has one, and writes its result.
 #include <geometry_msgs/PoseStamped.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -12,6 +13,7 @@
 #include <atomic>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <mutex>
 
 #include "kestrel/common/so3.hpp"
@@ -24,6 +26,7 @@
 #include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/receive.hpp"
+#include "kestrel_nodes/ros_callback_thread.hpp"
 #include "kestrel_nodes/ros_convert.hpp"
 #include "kestrel_nodes/tick_scheduler.hpp"
 #include "kestrel_nodes/trajectory_request.hpp"
@@ -53,12 +56,18 @@ class PositionNode {
     pnh.param("exit_when_mission_ends", exit_when_mission_ends_, false);
     status_pub_ = nh.advertise<kestrel_msgs::FlightStatus>("status", 10, true);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("reference_markers", 2, true);
+    // The commands that make the vehicle safe are served by a thread of
+    // their own: a slow request on the main callback thread (a long
+    // trajectory's envelope check) never keeps them waiting.
+    ros::NodeHandle safety(nh);
+    safety.setCallbackQueue(&safety_queue_);
+    services_.push_back(safety.advertiseService("emergency_stop", &PositionNode::onEmergency, this));
+    services_.push_back(safety.advertiseService("land", &PositionNode::onLand, this));
+    services_.push_back(safety.advertiseService("land_now", &PositionNode::onLandNow, this));
+    services_.push_back(safety.advertiseService("hold", &PositionNode::onHold, this));
+    safety_thread_ = std::make_unique<RosCallbackThread>(s.callbacks, &safety_queue_);
     services_.push_back(nh.advertiseService("takeoff", &PositionNode::onTakeoff, this));
-    services_.push_back(nh.advertiseService("land", &PositionNode::onLand, this));
-    services_.push_back(nh.advertiseService("land_now", &PositionNode::onLandNow, this));
-    services_.push_back(nh.advertiseService("emergency_stop", &PositionNode::onEmergency, this));
     services_.push_back(nh.advertiseService("goto", &PositionNode::onGoTo, this));
-    services_.push_back(nh.advertiseService("hold", &PositionNode::onHold, this));
     services_.push_back(nh.advertiseService("arm", &PositionNode::onArm, this));
     services_.push_back(nh.advertiseService("disarm", &PositionNode::onDisarm, this));
     services_.push_back(nh.advertiseService("start_trajectory", &PositionNode::onStartTrajectory, this));
@@ -240,14 +249,20 @@ class PositionNode {
     return answer(loop_.supervisor().followTrajectory(trajectory, verdict), res.accepted, res.message);
   }
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
-    if (!msg->header.frame_id.empty() && msg->header.frame_id != "world") {
-      ROS_WARN("goal refused: frame_id must be 'world' (got '%s'); goal unchanged", msg->header.frame_id.c_str());
-      last_message_ = "goal refused: frame_id must be 'world'";
-      return;
-    }
     const auto& o = msg->pose.orientation;
     const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
-    const double yaw = q.norm() > 1e-6 ? kestrel::yawOf(q.normalized()) : 0.0;
+    std::string refused;
+    if (msg->header.frame_id != "world")
+      refused = "goal refused: frame_id must be 'world' (got '" + msg->header.frame_id + "'); goal unchanged";
+    else if (std::isfinite(q.norm()) && !(q.norm() > 1e-6))
+      refused = "goal refused: orientation is a zero quaternion, not a rotation; goal unchanged";
+    if (!refused.empty()) {
+      ROS_WARN("%s", refused.c_str());
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_message_ = refused;
+      return;
+    }
+    const double yaw = kestrel::yawOf(q.normalized());
     uint8_t ok;
     std::string text;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -266,6 +281,7 @@ class PositionNode {
   Trigger<kestrel::StateEstimate> estimates_;
   std::mutex mutex_;
   ros::Publisher status_pub_, markers_pub_;
+  ros::CallbackQueue safety_queue_;  // before the services that use it
   std::vector<ros::ServiceServer> services_;
   ros::Subscriber goal_sub_;
   int status_every_{100};
@@ -277,6 +293,7 @@ class PositionNode {
   bool finished_{false};
   bool mission_reported_{false};
   int64_t envelope_events_reported_{0};  // ROS thread
+  std::unique_ptr<RosCallbackThread> safety_thread_;  // last: stops first
 };
 
 }  // namespace

@@ -11,14 +11,15 @@
 
 namespace kestrel_nodes {
 
-RosCallbackThread::RosCallbackThread(const ThreadScheduling& as) : thread_([this, as] { run(as); }) {}
+RosCallbackThread::RosCallbackThread(const ThreadScheduling& as, ros::CallbackQueue* queue)
+    : thread_([this, as, queue] { run(as, queue ? queue : ros::getGlobalCallbackQueue()); }) {}
 
 RosCallbackThread::~RosCallbackThread() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
 }
 
-void RosCallbackThread::run(const ThreadScheduling& as) {
+void RosCallbackThread::run(const ThreadScheduling& as, ros::CallbackQueue* queue) {
   // Signals (SIGINT: roscpp's shutdown request) go to the other threads, as with AsyncSpinner.
   sigset_t all;
   sigfillset(&all);
@@ -26,7 +27,6 @@ void RosCallbackThread::run(const ThreadScheduling& as) {
   if (!as.applyToCallingThread())
     ROS_WARN("ROS callback thread: cannot take roscpp's scheduling (%s); it runs as the loop thread",
              std::generic_category().message(errno).c_str());
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   while (!stop_ && ros::ok()) {
     if (queue->isEnabled()) queue->callAvailable(ros::WallDuration(0.1));
     else std::this_thread::sleep_for(std::chrono::milliseconds(10));  // ros::shutdown() under way

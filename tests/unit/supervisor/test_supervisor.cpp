@@ -638,6 +638,16 @@ TEST(FlightEnvelope, NoTargetBelowTheMinimumFlightHeight) {
   EXPECT_TRUE(rig.sup.goTo(Vector3d(0.5, 0.5, rig.params.min_flight_height), 0.0).accepted) << "at the minimum: accepted";
 }
 
+TEST(FlightSupervisor, GoalYawIsWrapped) {
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  ASSERT_TRUE(rig.sup.goTo(rig.sup.goal(), 1e6).accepted);
+  EXPECT_NEAR(rig.sup.goalYaw(), std::remainder(1e6, 2.0 * M_PI), 1e-9);
+  EXPECT_LE(std::abs(rig.sup.goalYaw()), M_PI);
+  ASSERT_TRUE(rig.sup.goTo(rig.sup.goal(), 3.5 * M_PI).accepted);
+  EXPECT_NEAR(rig.sup.goalYaw(), -0.5 * M_PI, 1e-12);
+}
+
 TEST(FlightEnvelope, AVerdictIsForItsOwnTrajectoryOnly) {
   Rig rig;
   rig.bringTo(FlightState::kFlying);

@@ -125,7 +125,7 @@ CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) 
   if (state_ != FlightState::kFlying)
     return refuse(std::string("goto refused: vehicle is ") + toString(state_) + ", goto needs flying");
   goal_ = target;
-  goal_yaw_ = yaw;
+  goal_yaw_ = std::remainder(yaw, 2.0 * M_PI);  // (-pi, pi]: the status shows the heading, not the turns
   at_goal_ = false;
   trajectory_.reset();  // a go-to takes over from a trajectory
   pending_trajectory_ = false;

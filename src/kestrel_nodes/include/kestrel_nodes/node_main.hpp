@@ -37,11 +37,11 @@ int nodeMain(int argc, char** argv, const char* name) {
   // not the loop's (the nodes' own timers come after the settings below).
   nh.createWallTimer(ros::WallDuration(3600.0), [](const ros::WallTimerEvent&) {}, true, true).stop();
   NodeSetup setup = loadNodeSetup(name);
-  const ThreadScheduling plain = ThreadScheduling::ofCallingThread();
+  setup.callbacks = ThreadScheduling::ofCallingThread();
   setup.granted = setUpNodeScheduling(name);
   Node node(nh, pnh, setup);
   TimingOutput timing(nh, name, setup, [&node](TimingReport& r) { node.report(r); });
-  const RosCallbackThread callbacks(plain);
+  const RosCallbackThread callbacks(setup.callbacks);
   timing.loopStarted();
   node.run();
   alloc::disarm();  // the report and shutdown allocate; the loop is over

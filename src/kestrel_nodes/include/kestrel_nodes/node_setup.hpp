@@ -24,6 +24,9 @@ struct NodeSetup {
   // (/kestrel/realtime_file, realtime_setup.hpp); set by nodeMain before
   // the node is built.
   SchedulingGranted granted;
+  // What roscpp's threads run with (read before the loop's settings): for a
+  // thread of the node's own that runs ROS callbacks. Set by nodeMain.
+  ThreadScheduling callbacks{ThreadScheduling::ofCallingThread()};
   // Sim time from which the loop counts its heap allocations
   // (/kestrel/count_allocations_from_s; unset: never).
   double count_allocations_from_s{1e300};

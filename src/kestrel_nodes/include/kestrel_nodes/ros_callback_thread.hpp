@@ -17,18 +17,23 @@
 
 #include "kestrel_nodes/realtime_setup.hpp"
 
+namespace ros {
+class CallbackQueue;
+}
+
 namespace kestrel_nodes {
 
 class RosCallbackThread {
  public:
-  explicit RosCallbackThread(const ThreadScheduling& as);
+  // queue: the callback queue it runs (null: the global one).
+  explicit RosCallbackThread(const ThreadScheduling& as, ros::CallbackQueue* queue = nullptr);
   // Stops the thread and waits for it (at most one callback and 0.1 s).
   ~RosCallbackThread();
   RosCallbackThread(const RosCallbackThread&) = delete;
   RosCallbackThread& operator=(const RosCallbackThread&) = delete;
 
  private:
-  void run(const ThreadScheduling& as);
+  void run(const ThreadScheduling& as, ros::CallbackQueue* queue);
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
