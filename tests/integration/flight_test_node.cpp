@@ -116,13 +116,16 @@ TEST_F(Flight, C_NonFiniteGoalRefusedGoalKept) {
   g.pose.position.x = 0.5;
   g.pose.orientation.w = 0.0;
   pub.publish(g);
-  ASSERT_TRUE(client->waitSim(1.0));
-  EXPECT_NE(client->status().message.find("orientation"), std::string::npos) << client->status().message;
+  // The refusal reaches the status on the ROS side (wall time) while
+  // lockstep runs about 10x: wait for it, up to 10 s of sim time.
+  auto says = [](const char* what) {
+    return client->waitFor([what] { return client->status().message.find(what) != std::string::npos; }, 10.0);
+  };
+  EXPECT_TRUE(says("orientation")) << client->status().message;
   g.pose.orientation.w = 1.0;
   g.header.frame_id = "";
   pub.publish(g);
-  ASSERT_TRUE(client->waitSim(1.0));
-  EXPECT_NE(client->status().message.find("frame_id"), std::string::npos) << client->status().message;
+  EXPECT_TRUE(says("frame_id")) << client->status().message;
   const auto after = client->status().goal;
   EXPECT_DOUBLE_EQ(after.x, before.x);
   EXPECT_DOUBLE_EQ(after.y, before.y);
