@@ -49,10 +49,7 @@ const RotorThrustSetpoint& AttitudeLoop::update(const ImuReading& imu, const Att
   ref.angular_acceleration = sp.angular_acceleration;
   double collective = sp.thrust;
   if (sp.mode == AttitudeSetpointMode::kThrustVectorYaw) {
-    const double norm = sp.thrust_vector.norm();
-    ref.attitude = norm > 1e-9 && sp.thrust_vector.allFinite()
-                       ? attitudeFromThrustAndYaw(sp.thrust_vector / norm, sp.yaw)
-                       : Eigen::Quaterniond(Eigen::AngleAxisd(sp.yaw, Eigen::Vector3d::UnitZ()));
+    ref.attitude = attitudeOfThrustVector(sp.thrust_vector, sp.yaw);
     collective = std::max(0.0, sp.thrust_vector.dot(attitude_ * Eigen::Vector3d::UnitZ()));
   } else {
     ref.attitude = sp.attitude;

@@ -40,10 +40,8 @@ const AttitudeSetpoint& SetpointLossFallback::apply(const AttitudeSetpoint& sp, 
   Eigen::Quaterniond sp_attitude = sp.attitude;
   double sp_thrust = sp.thrust;
   if (sp.mode == AttitudeSetpointMode::kThrustVectorYaw) {
-    const double norm = sp.thrust_vector.norm();
-    sp_thrust = norm;
-    sp_attitude = norm > 1e-9 ? attitudeFromThrustAndYaw(sp.thrust_vector / norm, sp.yaw)
-                              : Eigen::Quaterniond(Eigen::AngleAxisd(sp.yaw, Eigen::Vector3d::UnitZ()));
+    sp_thrust = sp.thrust_vector.norm();
+    sp_attitude = attitudeOfThrustVector(sp.thrust_vector, sp.yaw);
   }
   // Level, the last heading; thrust for the descent rate on the
   // accelerometer's vertical speed.

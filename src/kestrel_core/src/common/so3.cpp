@@ -26,6 +26,12 @@ Eigen::Quaterniond attitudeFromThrustAndYaw(const Eigen::Vector3d& thrust_dir, d
   return Eigen::Quaterniond(R).normalized();
 }
 
+Eigen::Quaterniond attitudeOfThrustVector(const Eigen::Vector3d& thrust_vector, double yaw) {
+  const double norm = thrust_vector.norm();
+  return norm > 1e-9 && thrust_vector.allFinite() ? attitudeFromThrustAndYaw(thrust_vector / norm, yaw)
+                                                  : Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+}
+
 Eigen::Vector3d attitudeError(const Eigen::Quaterniond& current, const Eigen::Quaterniond& desired) {
   Eigen::Quaterniond e = current.conjugate() * desired;
   if (e.w() < 0.0) e.coeffs() = -e.coeffs();

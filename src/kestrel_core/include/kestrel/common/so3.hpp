@@ -12,6 +12,11 @@ double yawOf(const Eigen::Quaterniond& q);
 // projected on the horizontal plane) is exactly yaw.
 Eigen::Quaterniond attitudeFromThrustAndYaw(const Eigen::Vector3d& thrust_dir, double yaw);
 
+// The attitude a thrust-vector setpoint (world force, heading) asks for:
+// attitudeFromThrustAndYaw, or level at yaw when the vector is zero or not
+// finite (no direction to align with).
+Eigen::Quaterniond attitudeOfThrustVector(const Eigen::Vector3d& thrust_vector, double yaw);
+
 // Rotation vector (body frame) that takes `current` to `desired`, taken the
 // short way round (|angle| <= pi).
 Eigen::Vector3d attitudeError(const Eigen::Quaterniond& current, const Eigen::Quaterniond& desired);
