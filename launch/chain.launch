@@ -31,6 +31,12 @@
        their failsafes (false: fault experiments, docs/safety.md). The
        simulator is always required. -->
   <arg name="nodes_required" default="true"/>
+  <!-- The nodes refuse to start where an interface other than loopback is up
+       (ROS 1 has no authentication: docs/safety.md, "The network"); true serves
+       ROS on those interfaces too, for a network you trust. scripts/launch runs
+       roslaunch in a loopback-only namespace instead. -->
+  <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)"/>
+  <env name="KESTREL_ALLOW_NETWORK" value="$(arg allow_network)"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="/kestrel/mode" value="$(arg mode)"/>

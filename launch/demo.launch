@@ -9,6 +9,7 @@
   <arg name="sim_log" default=""/>
   <arg name="timing_dir" default=""/>
   <arg name="realtime_file" default=""/>
+  <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)"/>
   <include file="$(dirname)/chain.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rviz" value="$(arg rviz)"/>
@@ -18,5 +19,6 @@
     <arg name="sim_log" value="$(arg sim_log)"/>
     <arg name="timing_dir" value="$(arg timing_dir)"/>
     <arg name="realtime_file" value="$(arg realtime_file)"/>
+    <arg name="allow_network" value="$(arg allow_network)"/>
   </include>
 </launch>

@@ -5,8 +5,8 @@
 # Defines:
 #   ROOT                    absolute path of the repository / catkin workspace root
 #   in_loopback_netns CMD…  runs CMD inside a fresh network namespace that only has
-#                           loopback (with a multicast route), when running as root;
-#                           otherwise runs CMD directly (with a notice)
+#                           loopback (with a multicast route), for root and other
+#                           users alike (KESTREL_NO_NETNS=1: in the host namespace)
 #   reexec_in_loopback_netns "$0" "$@"
 #                           re-runs the calling script inside that namespace unless
 #                           it already runs there; use as the first action of a script
@@ -58,8 +58,13 @@ fi
 
 # --- loopback-only network namespace ---------------------------------------
 # KESTREL_NETNS is exported to the child: "loopback" inside the private namespace,
-# "host" when running in the host namespace (non-root, unshare failed, or disabled
-# with KESTREL_NO_NETNS=1).  Scripts use it to avoid re-executing themselves twice.
+# "host" when running in the host namespace (disabled with KESTREL_NO_NETNS=1).
+# Scripts use it to avoid re-executing themselves twice.  Root gets a network
+# namespace (unshare -n); any other user a user namespace with one (unshare -rn:
+# root there, with no more rights on the host than before).  The nodes refuse to
+# start where an interface other than loopback is up unless the network is
+# allowed (KESTREL_ALLOW_NETWORK=1; src/kestrel_nodes/.../network_containment.hpp),
+# so the host namespace is for a trusted network only.
 in_loopback_netns() {
     if [ "$#" -eq 0 ]; then
         echo "in_loopback_netns: no command given" >&2
@@ -69,13 +74,14 @@ in_loopback_netns() {
         "$@"               # already decided (nested call): just run it
         return $?
     fi
+    local how=(-n)
+    [ "$(id -u)" -eq 0 ] || how=(-r -n)
     if [ "${KESTREL_NO_NETNS:-0}" = 1 ]; then
-        log "KESTREL_NO_NETNS=1: running in the host network namespace"
-    elif [ "$(id -u)" -ne 0 ]; then
-        log "not root: cannot create a loopback-only network namespace;" \
-            "running in the host namespace (LCM URLs use ttl=0, so LCM stays host-local)"
-    elif unshare -n -- true 2>/dev/null; then
-        KESTREL_NETNS=loopback unshare -n -- /bin/bash -c '
+        log "KESTREL_NO_NETNS=1: running in the host network namespace; the nodes serve ROS" \
+            "on its interfaces (KESTREL_ALLOW_NETWORK=1): use it on a trusted network only"
+        export KESTREL_ALLOW_NETWORK=1
+    elif unshare "${how[@]}" -- true 2>/dev/null; then
+        KESTREL_NETNS=loopback unshare "${how[@]}" -- /bin/bash -c '
             set -e
             ip link set lo up
             ip link set lo multicast on
@@ -84,7 +90,10 @@ in_loopback_netns() {
             exec "$@"' in_loopback_netns "$@"
         return $?
     else
-        log "unshare -n failed (no CAP_SYS_ADMIN?): running in the host network namespace"
+        log "cannot create a loopback-only network namespace (unshare ${how[*]} failed:" \
+            "no user namespaces here?). To run on this host's network anyway, on a network" \
+            "you trust, set KESTREL_NO_NETNS=1"
+        return 2
     fi
     KESTREL_NETNS=host "$@"
 }

@@ -22,14 +22,14 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
 
 # The receive side of an LCM udpm link, read by the caller's thread
 # (udpm_socket.hpp): the nodes and the bench's relay use the same one.
-add_library(kestrel_udpm_socket STATIC src/udpm_socket.cpp)
+add_library(kestrel_udpm_socket STATIC src/udpm_socket.cpp src/udpm_sender.cpp src/loopback.cpp)
 set_target_properties(kestrel_udpm_socket PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # What the five nodes share: the LCM bus, the message codec, the tick
 # scheduler, the loop timing, the rviz markers, the start-up configuration,
 # the realtime scheduling and the ROS callback thread.
 add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/loop_timing.cpp src/node_setup.cpp
-            src/realtime_setup.cpp src/ros_callback_thread.cpp src/tick_scheduler.cpp src/timing_output.cpp
+            src/network_containment.cpp src/realtime_setup.cpp src/ros_callback_thread.cpp src/tick_scheduler.cpp src/timing_output.cpp
             src/visualisation.cpp)
 target_link_libraries(kestrel_node_common kestrel_udpm_socket ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})

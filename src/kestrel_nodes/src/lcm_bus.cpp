@@ -15,14 +15,13 @@ std::string LcmBus::channel(const std::string& link) const {
   return kestrel_config::channelName(vehicle_, links_.at(link));
 }
 
-lcm::LCM& LcmBus::instance(const std::string& link) {
-  const std::string& url = links_.at(link).url;
-  auto it = by_url_.find(url);
-  if (it != by_url_.end()) return *it->second;
-  auto l = std::make_unique<lcm::LCM>(url);
-  if (!l->good()) throw std::runtime_error("LCM: cannot open provider " + url + " for link '" + link + "'");
-  lcm::LCM& ref = *l;
-  by_url_[url] = std::move(l);
+UdpmSender& LcmBus::sender(const std::string& link) {
+  const kestrel_config::Link& l = links_.at(link);
+  auto it = senders_.find(l.url);
+  if (it != senders_.end()) return *it->second;
+  auto s = std::make_unique<UdpmSender>(l.udpm);
+  UdpmSender& ref = *s;
+  senders_[l.url] = std::move(s);
   return ref;
 }
 
@@ -30,7 +29,7 @@ LcmBus::Outlet& LcmBus::outlet(const std::string& link) {
   auto it = outlets_.find(link);
   if (it != outlets_.end()) return *it->second;
   auto o = std::make_unique<Outlet>();
-  o->lcm_ = &instance(link);
+  o->sender_ = &sender(link);
   o->channel_ = channel(link);
   Outlet& ref = *o;
   outlets_[link] = std::move(o);
@@ -69,6 +68,9 @@ void LcmBus::report(TimingReport& out) const {
     undecodable += r->malformed.load(std::memory_order_relaxed);
     dropped += std::max<int64_t>(0, r->socket->dropped());
   }
+  int64_t send_failures = 0;
+  for (const auto& s : senders_) send_failures += s.second->failed();
+  out.counters.emplace_back("send_failures", send_failures);
   out.counters.emplace_back("undecodable", undecodable);
   out.counters.emplace_back("socket_drops", dropped);
   out.counters.emplace_back("refused", refused);

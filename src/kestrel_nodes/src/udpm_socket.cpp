@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "kestrel_nodes/loopback.hpp"
+
 namespace kestrel_nodes {
 namespace {
 
@@ -55,18 +57,22 @@ UdpmSocket::UdpmSocket(const kestrel_config::UdpmUrl& url)
     fail("SO_RCVBUF " + std::to_string(requested_));
   socklen_t len = sizeof granted_;
   getsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &granted_, &len);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_ANY);
-  addr.sin_port = htons(static_cast<uint16_t>(url.port));
-  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) < 0) fail("bind");
-  ip_mreq group{};
+  // On loopback only (loopback.hpp): bound to the group's address, the
+  // group joined on lo, no other group's traffic handed over.
+  ip_mreqn group{};
   if (inet_pton(AF_INET, url.group.c_str(), &group.imr_multiaddr) != 1) {
     errno = EINVAL;
     fail("group address");
   }
-  group.imr_interface.s_addr = htonl(INADDR_ANY);
-  if (setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &group, sizeof group) < 0) fail("IP_ADD_MEMBERSHIP");
+  group.imr_ifindex = loopbackIndex();
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr = group.imr_multiaddr;
+  addr.sin_port = htons(static_cast<uint16_t>(url.port));
+  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) < 0) fail("bind");
+  const int off = 0;
+  if (setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_ALL, &off, sizeof off) < 0) fail("IP_MULTICAST_ALL 0");
+  if (setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &group, sizeof group) < 0) fail("IP_ADD_MEMBERSHIP on lo");
   const int flags = fcntl(fd_, F_GETFL, 0);
   if (flags < 0 || fcntl(fd_, F_SETFL, flags | O_NONBLOCK) < 0) fail("O_NONBLOCK");
 }

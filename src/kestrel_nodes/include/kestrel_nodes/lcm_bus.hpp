@@ -4,11 +4,11 @@
 // that keep the last message published on each link, encoded, so it can be
 // sent again as it was (the lockstep resend).
 //
-// Sending goes through LCM (one lcm::LCM per provider URL, publish only: a
-// publish-only udpm instance starts no thread). Receiving does not: each
-// subscribed URL gets a UdpmSocket that the node's own thread reads
-// (udpm_socket.hpp says why: LCM's receive thread costs two wake-ups a
-// message). The wire format is LCM's, so LCM tools see the same traffic.
+// Sending and receiving are on loopback only (loopback.hpp): each URL a
+// node sends on gets a UdpmSender, each subscribed URL a UdpmSocket that the
+// node's own thread reads (udpm_socket.hpp says why: LCM's receive thread
+// costs two wake-ups a message). The wire format is LCM's, so LCM tools see
+// the same traffic.
 // A subscriber's queue is its socket's receive buffer (the URL's
 // recv_buf_size); what overflows it is counted (socket_drops).
 //
@@ -17,7 +17,6 @@
 // buffer, a socket reads into a buffer it keeps, and a subscription decodes
 // into a message object it keeps.
 #pragma once
-#include <lcm/lcm-cpp.hpp>
 #include <poll.h>
 #include <time.h>
 
@@ -35,6 +34,7 @@
 #include "kestrel_config/config.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/loop_timing.hpp"
+#include "kestrel_nodes/udpm_sender.hpp"
 #include "kestrel_nodes/udpm_socket.hpp"
 
 namespace kestrel_nodes {
@@ -62,8 +62,8 @@ class LcmBus {
 
    private:
     friend class LcmBus;
-    void send() { lcm_->publish(channel_, bytes_.data(), static_cast<unsigned>(bytes_.size())); }
-    lcm::LCM* lcm_{nullptr};
+    void send() { sender_->send(channel_, bytes_.data(), static_cast<int>(bytes_.size())); }
+    UdpmSender* sender_{nullptr};
     std::string channel_;
     std::vector<uint8_t> bytes_;  // the last message, encoded
   };
@@ -114,6 +114,7 @@ class LcmBus {
   int pollUntil(int64_t deadline_ns);
 
   // Counters for the node's timing report (read from the ROS thread):
+  // send_failures (messages the kernel refused or too big for a datagram),
   // undecodable (not an LCM datagram, or a message of the wrong shape or
   // that LCM could not decode), socket_drops (datagrams that overflowed a
   // receive buffer), refused (every message the bus or its handler refused;
@@ -171,14 +172,14 @@ class LcmBus {
     std::unique_ptr<UdpmSocket> socket;
     std::atomic<int64_t> malformed{0};  // the socket's count, copied for the ROS thread
   };
-  lcm::LCM& instance(const std::string& link);
+  UdpmSender& sender(const std::string& link);  // opened at the first outlet on its URL
   UdpmSocket& socket(const std::string& link);  // opened at the first subscription on its URL
   int drain(size_t receiver);
   int waitAndDeliver(const timespec& timeout);
 
   kestrel_config::LinksConfig links_;
   std::string vehicle_;
-  std::map<std::string, std::unique_ptr<lcm::LCM>> by_url_;
+  std::map<std::string, std::unique_ptr<UdpmSender>> senders_;  // by URL
   std::vector<std::unique_ptr<HandlerBase>> handlers_;
   std::map<std::string, std::unique_ptr<Outlet>> outlets_;  // by link
   // One per subscribed URL; fds_ has room for all (sized at subscription:

@@ -10,6 +10,7 @@
 
 #include "kestrel_nodes/alloc_counter.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/network_containment.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/realtime_setup.hpp"
 #include "kestrel_nodes/ros_callback_thread.hpp"
@@ -18,7 +19,8 @@
 
 namespace kestrel_nodes {
 
-// Node(nh, private nh, setup) with run() and report(TimingReport&) const;
+// A node starts only where its servers cannot be reached from another host
+// (network_containment.hpp). Node(nh, private nh, setup) with run() and report(TimingReport&) const;
 // name: the ROS node name.
 //
 // Which thread runs how (docs/realtime.md "Scheduling"): the first
@@ -29,6 +31,7 @@ namespace kestrel_nodes {
 // thread, started last, puts itself back to what roscpp's threads have.
 template <typename Node>
 int nodeMain(int argc, char** argv, const char* name) {
+  refuseUnlessContained(name);  // before ros::init: nothing is served yet
   ros::init(argc, argv, name);
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");

@@ -3,10 +3,11 @@
 // thread of its own and wakes the caller through a pipe: two wake-ups per
 // message where one would do, on each of the 3 hops from IMU to motor
 // command (the bench's relay measures both ways: docs/benchmarks.md,
-// "realtime"). This socket joins the group as the provider
-// does (SO_REUSEADDR, INADDR_ANY, IP_ADD_MEMBERSHIP on the default
-// interface) and parses LCM's wire format itself, so LCM publishers,
-// lcm-logger and lcm-spy see the same traffic as before.
+// "realtime"). This socket shares the port as the provider
+// does (SO_REUSEADDR), joins the group on loopback only (loopback.hpp: what
+// comes from another host is never taken) and parses LCM's wire format
+// itself, so LCM publishers sending on lo, lcm-logger and lcm-spy see the
+// same traffic as before.
 //
 // LCM's short message (one datagram): the magic "LC02" (big-endian uint32),
 // a sequence number (uint32), the channel name and its terminating NUL, then
