@@ -52,6 +52,12 @@ foreach(t IN LISTS KESTREL_UNIT_TESTS)
     target_compile_definitions(${name} PRIVATE KESTREL_CONFIG_DIR="${KESTREL_CONFIG_DIR}")
   endif()
 endforeach()
+# The fuzz corpus replay runs the fuzz targets' doors (tests/fuzz/, the same
+# code scripts/fuzz builds with clang and libFuzzer).
+if(TARGET test_fuzz_corpus)
+  target_sources(test_fuzz_corpus PRIVATE ${KESTREL_UNIT_DIR}/../fuzz/fuzz_targets.cpp)
+  target_link_libraries(test_fuzz_corpus kestrel_config)
+endif()
 
 # Shell integration tests: every tests/integration/*.sh is one ctest test
 # (_ctest_kestrel_tests_integration_sh_<file>.sh) through catkin's run_tests.py,

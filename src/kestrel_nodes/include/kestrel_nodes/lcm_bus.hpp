@@ -148,20 +148,11 @@ class LcmBus {
   template <typename Msg>
   struct Handler : HandlerBase {
     explicit Handler(std::function<Decoded(const Msg&)> f) : fn(std::move(f)) {}
-    // The bytes' shape first (LCM's decode would resize to any count they
-    // claim), then LCM's decode (which also refuses another type's hash or
-    // a truncated message), then the handler: nothing refused goes further
-    // and nothing here throws out of the loop.
+    // The door (lcm_codec.hpp, admitAndDecode), then the handler: nothing
+    // refused goes further and nothing here throws out of the loop.
     void deliver(const uint8_t* data, int size) override {
-      const Decoded fits = shape.admit(data, size);
-      if (!fits.ok()) return refuse(fits.reason);
-      int decoded = -1;
-      try {
-        decoded = msg.decode(data, 0, size);
-      } catch (const std::exception&) {
-        decoded = -1;
-      }
-      if (decoded < 0) return refuse(Refusal::kDecode);
+      const Decoded door = admitAndDecode(shape, data, size, msg);
+      if (!door.ok()) return refuse(door.reason);
       const Decoded d = fn(msg);
       if (!d.ok()) refuse(d.reason == Refusal::kNone ? Refusal::kOutOfRange : d.reason);
     }

@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <string>
 
@@ -70,6 +71,25 @@ struct WireShape {
   // Refusal::kNone, or why the bytes do not fit.
   Decoded admit(const uint8_t* data, int bytes) const;
 };
+
+// The door every received message goes through before its codec decode:
+// the bytes' shape first (LCM's decode would resize to any count they
+// claim), then LCM's generated decode (which refuses another type's hash or
+// a truncated message, and must not throw out of the loop). Fills msg;
+// Refusal::kNone when it decoded.
+template <typename Lcm>
+Decoded admitAndDecode(const WireShape& shape, const uint8_t* data, int size, Lcm& msg) {
+  Decoded fits = shape.admit(data, size);
+  if (!fits.ok()) return fits;
+  int decoded = -1;
+  try {
+    decoded = msg.decode(data, 0, size);
+  } catch (const std::exception&) {
+    decoded = -1;
+  }
+  if (decoded < 0) return Decoded{"bytes", "LCM cannot decode them as this type", Refusal::kDecode};
+  return Decoded{};
+}
 
 // The contents of the messages the core has no single struct for.
 // imu_t: the onboard IMU, and the simulator's truth for the estimator's

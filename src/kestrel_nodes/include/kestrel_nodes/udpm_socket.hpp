@@ -94,13 +94,16 @@ class UdpmSocket {
   static constexpr int kSlotBytes = 2048;
   static constexpr int kBatch = 8;
 
+  // An LCM short message's framing: true with the channel (NUL-terminated,
+  // inside data) and the offset of the message when data[0, size) is one.
+  static bool parse(const uint8_t* data, int size, const char*& channel, int& offset);
+
  private:
   int receiveBatch();  // datagrams now in the slots (0 when none waits)
   // Slot i's kernel stamp (CLOCK_REALTIME) moved to CLOCK_MONOTONIC with the
   // offset read when the batch was received.
   int64_t receivedNs(int i) const;
   const uint8_t* slot(int i) const { return buffer_.data() + static_cast<size_t>(i) * kSlotBytes; }
-  static bool parse(const uint8_t* data, int size, const char*& channel, int& offset);
 
   int fd_{-1};
   int granted_{0};
