@@ -9,13 +9,18 @@
   <arg name="sim_log" default=""/>
   <arg name="timing_dir" default=""/>
   <arg name="realtime_file" default=""/>
+  <!-- true: the position controller ends the launch when the mission ends
+       (roslaunch then reports the required node's exit in red); scripts/demo
+       leaves it false and ends roslaunch with a SIGINT once the result is
+       written, as Ctrl-C does. -->
+  <arg name="exit_when_mission_ends" default="false"/>
   <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)"/>
   <include file="$(dirname)/chain.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="result_file" value="$(arg result_file)"/>
-    <arg name="exit_when_mission_ends" value="true"/>
+    <arg name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
     <arg name="sim_log" value="$(arg sim_log)"/>
     <arg name="timing_dir" value="$(arg timing_dir)"/>
     <arg name="realtime_file" value="$(arg realtime_file)"/>

@@ -62,6 +62,7 @@ supervisor:
   climb_accel: 1.0            # [m/s^2] takeoff reference acceleration/braking
   descent_rate: 0.4
   arrival_tolerance: 0.05
+  yaw_arrival_tolerance: 0.1  # [rad] at_goal needs the yaw too
   landed_height: 0.03
   landed_time: 0.5
   fence_min: [-5.0, -5.0, 0.0]

@@ -2,6 +2,7 @@
 // hover at 1 m, a 1 m go-to step, refusal of a non-finite goal, landing.
 // With ~report_file set, writes the measured figures as JSON (scripts/bench).
 #include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
 
 #include <cmath>
 #include <fstream>
@@ -93,6 +94,46 @@ TEST_F(Flight, B_GoToStepSettles) {
   EXPECT_GE(s.settling_time, 0.0) << "never settled within 5 cm; final error " << s.final_error << " m";
   EXPECT_LT(s.settling_time, 3.0) << "settling time into the 5 cm band, expected < 3 s";
   EXPECT_LT(s.overshoot, 0.20) << "overshoot, expected < 20 %";
+}
+
+// estimate/odometry's twist.angular is the estimate's body rate (the rate of
+// its attitude): on a 0.6 rad yaw turn, the yaw it integrates to against the
+// simulator's true body rate's (each message's rate over the time to the next).
+TEST_F(Flight, B2_EstimateOdometryCarriesTheBodyRate) {
+  ASSERT_EQ(client->state(), "flying");
+  struct Turned {
+    double yaw{0.0}, last_t{-1.0}, last_rate{0.0}, first_t{-1.0};
+    int messages{0};
+    std::string what() const {
+      return std::to_string(messages) + " messages over [" + std::to_string(first_t) + ", " + std::to_string(last_t) + "] s";
+    }
+  };
+  std::mutex m;
+  Turned truth, estimate;
+  auto integrate = [&m](Turned& into) {
+    return [&m, &into](const nav_msgs::Odometry::ConstPtr& o) {
+      std::lock_guard<std::mutex> l(m);
+      const double t = o->header.stamp.toSec();
+      if (into.last_t >= 0.0 && t > into.last_t) into.yaw += into.last_rate * (t - into.last_t);
+      if (into.first_t < 0.0) into.first_t = t;
+      ++into.messages;
+      into.last_t = t;
+      into.last_rate = o->twist.twist.angular.z;
+    };
+  };
+  ros::Subscriber a = client->nh().subscribe<nav_msgs::Odometry>("ground_truth/odometry", 1000, integrate(truth));
+  ros::Subscriber b = client->nh().subscribe<nav_msgs::Odometry>("estimate/odometry", 1000, integrate(estimate));
+  ASSERT_TRUE(client->waitFor([&] {
+    std::lock_guard<std::mutex> l(m);
+    return truth.messages > 0 && estimate.messages > 0;
+  }, 30.0)) << "no odometry: truth " << truth.what() << ", estimate " << estimate.what();
+  const auto r = client->goTo(1.0, 0.0, 1.0, 0.6);
+  ASSERT_TRUE(r.accepted) << r.message;
+  ASSERT_TRUE(client->waitSim(4.0));
+  std::lock_guard<std::mutex> l(m);
+  EXPECT_NEAR(truth.yaw, 0.6, 0.1) << "yaw turned by the true body rate [rad]; " << truth.what();
+  EXPECT_NEAR(estimate.yaw, truth.yaw, 0.1) << "yaw turned by estimate/odometry's angular.z against the truth's; "
+                                            << estimate.what() << "; truth " << truth.what();
 }
 
 TEST_F(Flight, C_NonFiniteGoalRefusedGoalKept) {

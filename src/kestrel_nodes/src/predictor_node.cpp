@@ -17,6 +17,7 @@
 #include <cmath>
 #include <optional>
 
+#include "kestrel/common/so3.hpp"
 #include "kestrel/links/telemetry_delay.hpp"
 #include "kestrel/predictor/predictor_loop.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
@@ -128,7 +129,14 @@ class PredictorNode {
       const kestrel::StateEstimate& e = r.estimate;
       if (r.draw_estimate) {
         const std::string frame = setup_.vehicle() + "/base_link_est";
-        odom_pub_.publish(toOdometry(r.t, frame, e.position, e.velocity, e.attitude, Eigen::Vector3d::Zero()));
+        // The estimate carries no body rate: the rate of its attitude between
+        // this snapshot and the previous one (attitudeError: body frame).
+        Eigen::Vector3d rate = Eigen::Vector3d::Zero();
+        if (last_odometry_t_ >= 0.0 && r.t > last_odometry_t_)
+          rate = kestrel::attitudeError(last_odometry_attitude_, e.attitude) / (r.t - last_odometry_t_);
+        last_odometry_t_ = r.t;
+        last_odometry_attitude_ = e.attitude;
+        odom_pub_.publish(toOdometry(r.t, frame, e.position, e.velocity, e.attitude, rate));
         tf_.sendTransform(toTransform(r.t, frame, e.position, e.attitude));
         if (r.newest && horizon_pub_.getNumSubscribers() > 0)
           horizon_pub_.publish(horizonMarkers(r.t, *r.newest, e, std::isnan(r.latency) ? std::nullopt : std::optional<double>(r.latency)));
@@ -175,6 +183,8 @@ class PredictorNode {
   int viz_every_;
   LoopHandoff<RosSnapshot> to_ros_{64, RosSnapshot{}};
   RosSnapshot snapshot_, drawn_;
+  double last_odometry_t_{-1.0};  // ROS thread: the previous estimate/odometry's time and attitude
+  Eigen::Quaterniond last_odometry_attitude_{Eigen::Quaterniond::Identity()};
   ros::WallTimer ros_timer_;
   ros::Publisher odom_pub_, meas_pub_, latency_pub_, horizon_pub_;
   ros::ServiceServer compensation_srv_;

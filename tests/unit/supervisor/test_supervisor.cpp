@@ -740,3 +740,21 @@ TEST(FlightSupervisor, LandNowDescendsFastThenSlowsNearTheGround) {
 
 }  // namespace
 
+
+TEST(FlightSupervisor, AtGoalNeedsTheGoalYawToo) {
+  Rig rig;
+  rig.bringTo(FlightState::kFlying);
+  ASSERT_TRUE(rig.sup.goTo(rig.sup.goal(), 1.0).accepted);
+  const auto at_yaw = [&](double yaw) {
+    rig.x.position = rig.sup.goal();
+    rig.x.velocity.setZero();
+    rig.x.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3d::UnitZ()));
+    rig.tick(false);
+    return rig.sup.atGoal();
+  };
+  EXPECT_FALSE(at_yaw(0.0)) << "at the position with yaw 0, goal yaw 1: not at the goal";
+  EXPECT_FALSE(at_yaw(1.0 - 1.5 * rig.params.yaw_arrival_tolerance));
+  EXPECT_TRUE(at_yaw(1.0 - 0.5 * rig.params.yaw_arrival_tolerance));
+  ASSERT_TRUE(rig.sup.goTo(rig.sup.goal(), M_PI - 0.01).accepted);
+  EXPECT_TRUE(at_yaw(-M_PI + 0.02)) << "0.03 rad away across +-pi: at the goal";
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "kestrel/common/euler_angles.hpp"
 #include "kestrel/common/so3.hpp"
 
 namespace kestrel {
@@ -28,6 +29,7 @@ FieldTable<SupervisorParams> SupervisorParams::fields() {
       .number("climb_accel", &P::climb_accel, positive())
       .number("descent_rate", &P::descent_rate, positive())
       .number("arrival_tolerance", &P::arrival_tolerance, positive())
+      .number("yaw_arrival_tolerance", &P::yaw_arrival_tolerance, between(0.001, 3.2), Need::kOptional)
       .number("landed_height", &P::landed_height, positive())
       .number("landed_time", &P::landed_time, positive())
       .vector("fence_min", &P::fence_min, finiteOnly())
@@ -347,7 +349,8 @@ const PositionReference& FlightSupervisor::update(double t, const PositionEstima
       break;
     }
   }
-  at_goal_ = state_ == FlightState::kFlying && (x.position - goal_).norm() < p_.arrival_tolerance;
+  at_goal_ = state_ == FlightState::kFlying && (x.position - goal_).norm() < p_.arrival_tolerance &&
+             std::abs(wrapAngle(yawOf(x.attitude) - goal_yaw_)) < p_.yaw_arrival_tolerance;
   return ref_;
 }
 

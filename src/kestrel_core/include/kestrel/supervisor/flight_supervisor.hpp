@@ -42,6 +42,7 @@ struct SupervisorParams {
   double descent_rate{0.4};       // landing reference speed [m/s]
   double ground_height{0.0};
   double arrival_tolerance{0.05}; // [m] "at the goal"
+  double yaw_arrival_tolerance{0.1};  // [rad] and at its yaw
   double landed_height{0.03};     // [m] above ground counts as touched down
   double landed_time{0.5};        // [s] still on the ground before disarming
   Eigen::Vector3d fence_min{-10.0, -10.0, 0.0};
@@ -124,7 +125,8 @@ class FlightSupervisor {
   const Eigen::Vector3d& goal() const { return goal_; }
   double goalYaw() const { return goal_yaw_; }
   const PositionReference& reference() const { return ref_; }
-  // True while the estimate has stayed within arrival_tolerance of the goal.
+  // True while the estimate is within arrival_tolerance of the goal and
+  // yaw_arrival_tolerance of its yaw.
   bool atGoal() const { return at_goal_; }
 
  private:
