@@ -39,7 +39,7 @@ class AttitudeNode {
         loop_(s.chain().nominal, s.chain().estimator, s.chain().attitude, s.dt(), s.chain().allocation),
         uplink_(s.chain().uplink_delay_s, s.chain().uplink_jitter_s, s.chain().uplink_jitter_seed, s.dt(),
                 static_cast<size_t>(kestrel::linkTicks(s.chain().uplink_delay_s, s.dt()))),
-        bus_(s.links(), s.vehicle()),
+        bus_(s.links(), s.vehicle(), s.injected_loss),
         out_(bus_.outlet("rotor_thrust_setpoint")),
         codec_(s.chain().nominal.rotorCount()),
         ticks_(s.lockstep(), s.dt()),
@@ -72,7 +72,10 @@ class AttitudeNode {
  private:
   void tick(int64_t k, double t) {
     applyRequestedLaw(k);
-    const ImuMessage& imu = imus_.forTick(k)->value;
+    // (Dropped by failure injection, lockstep: the newest before it, held.)
+    const TickMessage<ImuMessage>* sample = imus_.forTick(k);
+    if (!sample) return;
+    const ImuMessage& imu = sample->value;
     if (first_tick_ < 0) first_tick_ = k;
     // Before the first d ticks have passed no setpoint can have been issued d ticks ago.
     const bool issued_yet = k - first_tick_ >= static_cast<int64_t>(uplink_.lagTicks());

@@ -8,8 +8,9 @@
 
 namespace kestrel_nodes {
 
-LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle)
-    : links_(links), vehicle_(vehicle) {}
+LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle,
+               std::vector<kestrel_config::LinkLossWindow> injected_loss)
+    : links_(links), vehicle_(vehicle), injected_(std::move(injected_loss)) {}
 
 std::string LcmBus::channel(const std::string& link) const {
   return kestrel_config::channelName(vehicle_, links_.at(link));

@@ -50,6 +50,23 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
     ROS_FATAL("%s: refusing to start: %s", node_name.c_str(), e.what());
     std::exit(2);
   }
+  std::string loss;
+  ros::param::get("/kestrel/inject_link_loss", loss);
+  if (!loss.empty()) {
+    std::vector<std::string> links;
+    for (const auto& l : s.links().links) links.push_back(l.first);
+    std::vector<kestrel_config::LinkLossWindow> all;
+    const std::string error = kestrel_config::parseLinkLoss(loss, links, all);
+    if (!error.empty()) {
+      ROS_FATAL("%s: refusing to start: /kestrel/%s", node_name.c_str(), error.c_str());
+      std::exit(2);
+    }
+    for (const auto& w : all)
+      if (w.node.empty() || w.node == node_name) s.injected_loss.push_back(w);
+    for (const auto& w : s.injected_loss)
+      ROS_WARN("%s: failure injection: drops every '%s' message of sim time [%.3f, %.3f) s", node_name.c_str(),
+               w.link.c_str(), w.from_s, w.from_s + w.duration_s);
+  }
   ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle().c_str(), mode.c_str(), s.dt());
   return s;
 }

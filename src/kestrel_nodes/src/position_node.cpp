@@ -42,7 +42,7 @@ class PositionNode {
       : setup_(s),
         loop_(s.chain().nominal, s.chain().position, s.chain().supervisor, s.dt(),
               static_cast<int>(std::lround(1.0 / (s.chain().position_rate_hz * s.dt())))),
-        bus_(s.links(), s.vehicle()),
+        bus_(s.links(), s.vehicle(), s.injected_loss),
         out_(bus_.outlet("attitude_setpoint")),
         codec_(s.chain().nominal.rotorCount()),
         ticks_(s.lockstep(), s.dt()),
@@ -99,7 +99,19 @@ class PositionNode {
 
  private:
   void tick(int64_t k, double t) {
-    const kestrel::StateEstimate& e = estimates_.forTick(k)->value;
+    const TickMessage<kestrel::StateEstimate>* estimate = estimates_.forTick(k);
+    if (!estimate) return;
+    if (estimate->tick != k) {
+      // Lockstep, the estimate of tick k dropped by failure injection: no
+      // position control without it. The last setpoint goes out again with
+      // the stamp of when it was computed, so the attitude loop sees it age
+      // and flies its setpoint-loss descent after its timeout (as in
+      // realtime, where no tick is computed without an estimate).
+      codec_.encode(ticks_.current(), last_sp_, msg_);
+      out_.publish(msg_);
+      return;
+    }
+    const kestrel::StateEstimate& e = estimate->value;
     kestrel::AttitudeSetpoint sp;
     kestrel::FlightState before, after;
     {
@@ -114,6 +126,7 @@ class PositionNode {
     }
     codec_.encode(ticks_.current(), sp, msg_);
     out_.publish(msg_);
+    last_sp_ = sp;
     if (before != after) ROS_INFO("flight state: %s -> %s", kestrel::toString(before), kestrel::toString(after));
     checkMission(t, e.position);
   }
@@ -279,6 +292,7 @@ class PositionNode {
   kestrel_lcm::attitude_setpoint_t msg_{};
   TickScheduler ticks_;
   Trigger<kestrel::StateEstimate> estimates_;
+  kestrel::AttitudeSetpoint last_sp_;  // the last one computed (sent again while estimates are dropped)
   std::mutex mutex_;
   ros::Publisher status_pub_, markers_pub_;
   ros::CallbackQueue safety_queue_;  // before the services that use it

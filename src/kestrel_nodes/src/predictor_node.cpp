@@ -49,7 +49,7 @@ class PredictorNode {
       : setup_(s),
         loop_(s.chain().predictor),
         telemetry_(s.chain().telemetry_delay_s, s.dt()),
-        bus_(s.links(), s.vehicle()),
+        bus_(s.links(), s.vehicle(), s.injected_loss),
         out_(bus_.outlet("state_estimate")),
         codec_(s.chain().nominal.rotorCount()),
         ticks_(s.lockstep(), s.dt()),
@@ -95,7 +95,9 @@ class PredictorNode {
     const int request = compensate_request_.exchange(-1);
     if (request >= 0) loop_.setCompensate(request == 1);
     telemetry_.deliver(k, [this](const kestrel::ImuSample& s) { loop_.addImu(s); });
-    const MocapMessage& meas = mocaps_.forTick(k)->value;
+    const TickMessage<MocapMessage>* m = mocaps_.forTick(k);
+    // Dropped by failure injection (lockstep): no sample this tick.
+    const MocapMessage& meas = m && m->tick == k ? m->value : no_sample_;
     const kestrel::StateEstimate e = loop_.update(t, meas);
     if (meas && (!newest_ || meas->stamp > newest_->stamp)) newest_ = meas;
     if (loop_.lastStatus() != last_status_) {
@@ -176,6 +178,7 @@ class PredictorNode {
   kestrel_lcm::state_estimate_t msg_{};
   TickScheduler ticks_;
   Trigger<MocapMessage> mocaps_;
+  const MocapMessage no_sample_{};
   Stream<kestrel::AttitudeSetpoint> commands_;
   std::atomic<int> compensate_request_{-1};
   MocapMessage newest_;  // the newest delayed measurement (by time stamp)

@@ -62,7 +62,7 @@ class SimulatorNode {
       : setup_(s),
         world_(s.chain()),  // its world part (WorldConfig)
         sim_(world_.sim()),
-        bus_(s.links(), s.vehicle()),
+        bus_(s.links(), s.vehicle(), s.injected_loss),
         imu_out_(bus_.outlet("imu")),
         feedback_out_(bus_.outlet("rotor_feedback")),
         mocap_out_(bus_.outlet("mocap")),
@@ -223,13 +223,15 @@ class SimulatorNode {
   }
 
   // Integrates the current tick under its motor command (lockstep), the
-  // newest up to it (realtime), motors stopped until the first comes.
+  // newest up to it (realtime, or dropped by failure injection), motors
+  // stopped until the first comes and when the newest is older than
+  // ~motor_command_timeout_ms.
   // answered: the chain answered the tick without a resend (lockstep).
   void advance(bool answered) {
     ticks_.armAllocationCount(sim_.time());
     ticks_.prepare();
     const TickMessage<MotorCommand>* c = command_.forTick(sim_.tick());
-    if (c && !setup_.lockstep() && sim_.tick() - c->tick > command_timeout_ticks_) {
+    if (c && sim_.tick() - c->tick > command_timeout_ticks_) {
       c = nullptr;  // the ESC has gone quiet: motors stopped
       LoopTiming::increment(command_timeout_ticks_count_);
     }

@@ -56,7 +56,7 @@ int TickScheduler::run(const Compute& compute) {
       }
       handOver(next_);
       if (!ready()) break;
-      computeTick(compute, trigger_ ? trigger_->stampAt(next_) : TickStamp{next_, 0.0, 0, 0});
+      computeTick(compute, trigger_ ? trigger_->slotStampAt(next_) : TickStamp{next_, 0.0, 0, 0});
       ++next_;
       ++computed;
     }
@@ -112,6 +112,7 @@ void TickScheduler::report(TimingReport& out) const {
     if (!lockstep_) out.counters.emplace_back("late_" + in->name(), in->late());
     if (!lockstep_) out.counters.emplace_back("stale_" + in->name(), in->stale());
     if (in->refusedTicks() > 0) out.counters.emplace_back("refused_" + in->name() + "_tick", in->refusedTicks());
+    if (in->injected() > 0) out.counters.emplace_back("injected_loss_" + in->name(), in->injected());
   }
 }
 

@@ -486,3 +486,76 @@ TEST(TickSchedulerRealtime, AMessageForATickAlreadyPastIsDroppedAndCountedStale)
   EXPECT_EQ(l.resends, 1) << "lockstep: a repeat asks for the last output again";
   EXPECT_EQ(counterOf(l.ticks, "stale_trigger"), 0) << "and is not stale";
 }
+
+// Failure injection (docs/safety.md, "Link loss"): a dropped message is not
+// waited for in lockstep; its tick reads the newest before it, and the
+// counters say injected, not lost.
+TEST(TickSchedulerLockstep, ADroppedTriggerOrJoinMessageIsNotWaitedForAndReadsTheNewestBefore) {
+  JoinNode n(true);
+  n.trigger.setName("trigger");
+  n.join.setName("join");
+  n.trigger.put(0, timeOf(0), 100);
+  n.join.put(0, timeOf(0), 200);
+  n.trigger.drop(1, timeOf(1));  // the trigger of tick 1 dropped
+  n.join.put(1, timeOf(1), 201);
+  n.trigger.put(2, timeOf(2), 102);
+  n.join.drop(2, timeOf(2));  // the join of tick 2 dropped
+  n.trigger.put(3, timeOf(3), 103);
+  n.join.put(3, timeOf(3), 203);
+  EXPECT_EQ(n.run(), 4) << "no tick waits for a dropped message";
+  const std::vector<JoinNode::Row> want{{0, 100, 200}, {1, 100, 201}, {2, 102, 201}, {3, 103, 203}};
+  EXPECT_EQ(n.computed, want);
+  EXPECT_DOUBLE_EQ(n.times[1], timeOf(1)) << "a dropped trigger's tick keeps its own time";
+  EXPECT_EQ(counterOf(n.ticks, "injected_loss_trigger"), 1);
+  EXPECT_EQ(counterOf(n.ticks, "injected_loss_join"), 1);
+  EXPECT_EQ(counterOf(n.ticks, "lost_trigger") + counterOf(n.ticks, "lost_join"), 0)
+      << "what was dropped on purpose is not lost";
+  EXPECT_EQ(n.resends, 0);
+}
+
+TEST(TickSchedulerLockstep, ADroppedLaggedJoinOrStreamMessageIsNotWaitedFor) {
+  TickScheduler ticks(true);
+  Trigger<int> trigger(ticks);
+  Join<int> uplink(ticks, 5);
+  std::vector<int> handed;
+  Stream<int> history(ticks, 1, [&handed](const TickMessage<int>& m) { handed.push_back(m.value); });
+  std::vector<int> read;
+  for (int64_t k = 0; k < 10; ++k) {
+    trigger.put(k, timeOf(k), static_cast<int>(k));
+    if (k >= 3 && k <= 5) {
+      uplink.drop(k, timeOf(k));
+      history.drop(k, timeOf(k));
+    } else {
+      uplink.put(k, timeOf(k), 100 + static_cast<int>(k));
+      history.put(k, timeOf(k), 200 + static_cast<int>(k));
+    }
+  }
+  ticks.run([&](int64_t k, double) {
+    const TickMessage<int>* m = uplink.forTick(k);
+    read.push_back(m ? m->value : -1);
+  });
+  EXPECT_EQ(read, (std::vector<int>{-1, -1, -1, -1, -1, 100, 101, 102, 102, 102}))
+      << "ticks 8..10 read tick 2's setpoint: 3..5 were dropped";
+  EXPECT_EQ(handed, (std::vector<int>{200, 201, 202, 206, 207, 208, 209}))
+      << "the stream skips what was dropped (209: handed over as tick 10 starts, before it waits for its trigger)";
+}
+
+// Realtime: a dropped trigger is never computed, so the watchdog acts as for
+// a silent sender (the ESC's setpoint loss in scripts/faults).
+TEST(TickSchedulerRealtime, ADroppedTriggerIsNotComputedAndTheWatchdogActs) {
+  JoinNode n(false);
+  n.ticks.watchdog(n.join, 0.050);
+  const int64_t t0 = kestrel_nodes::monotonicNs() - 1000000000LL;
+  n.trigger.put(0, timeOf(0), 100, t0);
+  n.join.put(0, timeOf(0), 200);
+  EXPECT_EQ(n.run(), 1);
+  for (int64_t k = 1; k <= 60; ++k) {
+    n.trigger.drop(k, timeOf(k), t0 + k * 1000000LL);
+    n.join.put(k, timeOf(k), 200 + static_cast<int>(k));
+  }
+  EXPECT_EQ(n.run(), 1) << "the watchdog's tick, none for the dropped triggers";
+  ASSERT_EQ(n.computed.size(), 2u);
+  EXPECT_EQ(n.computed[1], (JoinNode::Row{60, 100, 260}));
+  EXPECT_EQ(counterOf(n.ticks, "watchdog_ticks"), 1);
+  EXPECT_EQ(counterOf(n.ticks, "injected_loss_input"), 60);
+}

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "kestrel_config/config.hpp"
+#include "kestrel_config/link_loss.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/loop_timing.hpp"
 #include "kestrel_nodes/udpm_sender.hpp"
@@ -41,7 +42,9 @@ namespace kestrel_nodes {
 
 class LcmBus {
  public:
-  LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle);
+  // injected_loss: failure injection (kestrel_config/link_loss.hpp), none by default.
+  LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle,
+         std::vector<kestrel_config::LinkLossWindow> injected_loss = {});
   LcmBus(const LcmBus&) = delete;
   LcmBus& operator=(const LcmBus&) = delete;
 
@@ -124,6 +127,14 @@ class LcmBus {
 
   std::string channel(const std::string& link) const;
 
+  // Failure injection: whether a link's message of sim time t is to be
+  // dropped (receive.hpp asks it of every message).
+  bool injectedLoss(const std::string& link, double t) const {
+    for (const auto& w : injected_)
+      if (w.link == link && w.covers(t)) return true;
+    return false;
+  }
+
   // The kernel's receive time of the message a handler is being given
   // (CLOCK_MONOTONIC ns; 0 if the kernel stamped none): when the sender's
   // message reached this process, not when the loop got round to it.
@@ -179,6 +190,7 @@ class LcmBus {
   std::vector<std::string> receiver_urls_;
   std::vector<pollfd> fds_;
   int64_t received_ns_{0};
+  std::vector<kestrel_config::LinkLossWindow> injected_;
 };
 
 }  // namespace kestrel_nodes

@@ -8,8 +8,10 @@
 #include <ros/ros.h>
 
 #include <string>
+#include <vector>
 
 #include "kestrel_config/config.hpp"
+#include "kestrel_config/link_loss.hpp"
 #include "kestrel_config/scenario.hpp"
 #include "kestrel_nodes/realtime_setup.hpp"
 
@@ -30,6 +32,9 @@ struct NodeSetup {
   // Sim time from which the loop counts its heap allocations
   // (/kestrel/count_allocations_from_s; unset: never).
   double count_allocations_from_s{1e300};
+  // Failure injection: link losses this node's receivers act out
+  // (/kestrel/inject_link_loss, kestrel_config/link_loss.hpp; none by default).
+  std::vector<kestrel_config::LinkLossWindow> injected_loss;
   bool lockstep() const { return mode == TimeMode::kLockstep; }
   // The parts of the scenario every node reads.
   const kestrel::ChainConfig& chain() const { return scenario.chain; }

@@ -39,13 +39,18 @@ void receiveInto(LcmBus& bus, const std::string& link, const LcmCodec& codec, Si
 
 // Into a scheduler input (Trigger, Join or Stream) of the content type,
 // which is then named after the link in the timing report; the node wakes
-// for it when its scheduler waits on it (TickScheduler::wakesFor).
+// for it when its scheduler waits on it (TickScheduler::wakesFor). A
+// message failure injection drops (LcmBus::injectedLoss) goes to the input
+// as dropped (its tick does not wait for it).
 template <typename Lcm, template <typename> class Input, typename Content>
 void receive(LcmBus& bus, const std::string& link, const LcmCodec& codec, Input<Content>& input) {
   input.setName(link);
   receiveInto<Lcm, Content>(
       bus, link, codec,
-      [&input](int64_t tick, double t, const Content& c, int64_t origin_ns) { input.put(tick, t, c, origin_ns); },
+      [&input, &bus, link](int64_t tick, double t, const Content& c, int64_t origin_ns) {
+        if (bus.injectedLoss(link, t)) input.drop(tick, t, origin_ns);
+        else input.put(tick, t, c, origin_ns);
+      },
       [&input] { return input.wakesNode(); });
 }
 

@@ -69,6 +69,9 @@ struct TickMessage {
   int64_t origin_ns{0};
   int64_t received_ns{0};
   T value{};
+  // Received and dropped by failure injection (Input::drop): the stamp is
+  // known, the content is not; at() does not return it.
+  bool lost{false};
 };
 
 // The stamp of the tick being computed: its trigger message's (or the
@@ -98,6 +101,7 @@ class InputBase {
   // The oldest held tick at or after `from`, -1 if none.
   virtual int64_t oldestFrom(int64_t from) const = 0;
   virtual TickStamp stampAt(int64_t tick) const = 0;
+  virtual TickStamp slotStampAt(int64_t tick) const { return stampAt(tick); }
   // The newest message's stamp (tick -1 before the first).
   virtual TickStamp newestStamp() const = 0;
   // Realtime: what tick k reads is due and not here, and worth waiting for
@@ -119,11 +123,13 @@ class InputBase {
   // trigger older than the last computed tick, a stream message after its
   // tick was handed over). Lockstep: such a message is a resend request.
   int64_t stale() const { return stale_.load(std::memory_order_relaxed); }
+  // Messages dropped by failure injection (Input::dropInjected).
+  int64_t injected() const { return injected_.load(std::memory_order_relaxed); }
 
  protected:
   InputBase() = default;
   std::string name_{"input"};
-  std::atomic<int64_t> lost_{0}, late_{0}, refused_ticks_{0}, stale_{0};
+  std::atomic<int64_t> lost_{0}, late_{0}, refused_ticks_{0}, stale_{0}, injected_{0};
 };
 
 }  // namespace detail
@@ -277,16 +283,18 @@ class Input : public detail::InputBase {
  public:
   const TickMessage<T>* at(int64_t tick) const {
     if (tick < 0) return nullptr;
-    const TickMessage<T>& m = slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)];
-    return m.tick == tick ? &m : nullptr;
+    const TickMessage<T>& m = slot(tick);
+    return m.tick == tick && !m.lost ? &m : nullptr;
   }
+  // Whether the message of `tick` was dropped by failure injection.
+  bool lostAt(int64_t tick) const { return tick >= 0 && slot(tick).tick == tick && slot(tick).lost; }
   // The last message kept (the senders send in tick order); null before the first.
   const TickMessage<T>* newest() const { return at(newest_tick_); }
   // The newest message of a tick at or before `tick`, null if none is held.
   const TickMessage<T>* newestUpTo(int64_t tick) const {
     if (newest_tick_ < 0) return nullptr;
-    if (newest_tick_ <= tick) return newest();
-    for (int64_t j = tick; j >= 0 && j > tick - TickScheduler::kCapacity; --j)
+    const int64_t from = tick < newest_tick_ ? tick : newest_tick_;
+    for (int64_t j = from; j >= 0 && j > from - TickScheduler::kCapacity; --j)
       if (const TickMessage<T>* m = at(j)) return m;
     return nullptr;
   }
@@ -309,15 +317,20 @@ class Input : public detail::InputBase {
       return;
     }
     // One that fills a gap was counted lost when the gap opened: it came, late.
-    if (tick < newest_tick_ && !at(tick) && lost() > 0) LoopTiming::increment(this->lost_, -1);
+    if (tick < newest_tick_ && !at(tick) && !lostAt(tick) && lost() > 0) LoopTiming::increment(this->lost_, -1);
     TickMessage<T>& m = slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)];
     m.tick = tick;
     m.t = t;
     m.origin_ns = origin_ns;
     m.received_ns = now;
     m.value = v;
+    m.lost = false;
     if (first_tick_ < 0) first_tick_ = tick;
-    if (newest_tick_ >= 0 && tick > newest_tick_ + 1) LoopTiming::increment(this->lost_, tick - newest_tick_ - 1);
+    if (newest_tick_ >= 0 && tick > newest_tick_ + 1) {  // a gap: lost, but for what failure injection dropped
+      int64_t gap = 0;
+      for (int64_t j = newest_tick_ + 1; j < tick; ++j) gap += j > tick - TickScheduler::kCapacity && lostAt(j) ? 0 : 1;
+      LoopTiming::increment(this->lost_, gap);
+    }
     if (tick > newest_tick_) newest_tick_ = tick;
   }
   // Whether tick (with its origin stamp) can be the sender's next: see
@@ -341,6 +354,21 @@ class Input : public detail::InputBase {
       return true;
     return ahead <= static_cast<double>(now - last->received_ns) / per_tick_ns;
   }
+  // Failure injection (docs/safety.md, "Link loss"): the message of `tick`
+  // came and is dropped. In lockstep the tick does not wait for it (every
+  // role reads the newest message before it, as for a late one in
+  // realtime); in realtime it is simply not there. Counted (injected).
+  void dropInjected(int64_t tick, double t, int64_t origin_ns) {
+    if (tick < 0 || at(tick) || lostAt(tick)) return;
+    LoopTiming::increment(this->injected_);
+    TickMessage<T>& m = slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)];
+    m.tick = tick;
+    m.t = t;
+    m.origin_ns = origin_ns;
+    m.received_ns = monotonicNs();
+    m.lost = true;
+  }
+  const TickMessage<T>& slot(int64_t tick) const { return slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)]; }
   void requestResend() { scheduler_.requestResend(); }
   void countLate() { LoopTiming::increment(this->late_); }
   // The sender is up and has sent within the last 100 ticks before `tick`
@@ -361,6 +389,13 @@ class Input : public detail::InputBase {
     return m ? TickStamp{m->tick, m->t, m->origin_ns, m->received_ns} : TickStamp{};
   }
   TickStamp newestStamp() const override { return stampAt(newest_tick_); }
+  // The stamp of `tick`'s message, also when it was dropped (lockstep: the
+  // tick of a dropped trigger is computed with it).
+  TickStamp slotStampAt(int64_t tick) const override {
+    if (tick < 0 || slot(tick).tick != tick) return TickStamp{};
+    const TickMessage<T>& m = slot(tick);
+    return TickStamp{m.tick, m.t, m.origin_ns, m.received_ns};
+  }
 
   TickScheduler& scheduler_;
   std::vector<TickMessage<T>> slots_;
@@ -382,16 +417,22 @@ class Trigger : public Input<T> {
     }
     this->keep(tick, t, v, origin_ns);
   }
-  // The message tick k computes on: the one of tick k; in realtime, when
-  // the watchdog computes a tick of its own, the newest (null before the
-  // first).
+  void drop(int64_t tick, double t, int64_t origin_ns = 0) {
+    if (this->scheduler_.started_ && tick < (this->scheduler_.lockstep() ? this->scheduler_.next() : this->scheduler_.trigger_next_))
+      return;
+    this->dropInjected(tick, t, origin_ns);
+  }
+  // The message tick k computes on: the one of tick k; when it is not there
+  // (realtime: the watchdog computes a tick of its own; lockstep: it was
+  // dropped by failure injection), the newest before it (null before the
+  // first). m->tick != k says which.
   const TickMessage<T>* forTick(int64_t k) const {
     const TickMessage<T>* m = this->at(k);
-    return m || this->scheduler_.lockstep() ? m : this->newestUpTo(k);
+    return m ? m : this->newestUpTo(k);
   }
 
  private:
-  bool ready(int64_t k) const override { return this->at(k) != nullptr; }
+  bool ready(int64_t k) const override { return this->at(k) != nullptr || this->lostAt(k); }
 };
 
 // An input a tick is computed with: the message of tick k - lag (see the
@@ -407,6 +448,10 @@ class Join : public Input<T> {
     }
     this->keep(tick, t, v, origin_ns);
   }
+  void drop(int64_t tick, double t, int64_t origin_ns = 0) {
+    if (this->scheduler_.lockstep() && tick < this->scheduler_.next() - lag_) return;
+    this->dropInjected(tick, t, origin_ns);
+  }
   int64_t lag() const { return lag_; }
   // The message tick k reads: that of tick k - lag when it is here, else the
   // newest before it (null when there is none).
@@ -415,7 +460,7 @@ class Join : public Input<T> {
  private:
   bool ready(int64_t k) const override {
     const int64_t due = k - lag_;
-    if (this->at(due)) return true;
+    if (this->at(due) || this->lostAt(due)) return true;
     if (lag_ == 0 || this->firstTick() < 0) return false;
     return due < this->firstTick() || this->newest_tick_ > due;
   }
@@ -442,6 +487,9 @@ class Stream : public Input<T> {
     }
     this->keep(tick, t, v, origin_ns);
   }
+  void drop(int64_t tick, double t, int64_t origin_ns = 0) {
+    if (tick > handed_until_) this->dropInjected(tick, t, origin_ns);
+  }
   // The tick of the last message handed over (-1 before the first).
   int64_t handedUntil() const { return handed_until_; }
 
@@ -451,7 +499,7 @@ class Stream : public Input<T> {
   bool ready(int64_t k) const override {
     const int64_t due = k - lag_;
     if (due < 0 || handed_until_ >= due) return true;
-    return this->oldestFrom(handed_until_ + 1) > due || this->at(due) != nullptr;
+    return this->oldestFrom(handed_until_ + 1) > due || this->at(due) != nullptr || this->lostAt(due);
   }
   bool waitingFor(int64_t k) const override {
     const int64_t due = k - lag_;
@@ -463,6 +511,7 @@ class Stream : public Input<T> {
       handed_until_ = j;
       take_(*this->at(j));
     }
+    if (this->lostAt(due) && handed_until_ < due) handed_until_ = due;  // dropped: nothing to hand over
     if (!this->scheduler_.lockstep() && this->sending(due) && handed_until_ < due) this->countLate();
   }
 
