@@ -35,6 +35,8 @@
        (ROS 1 has no authentication: docs/safety.md, "The network"); true serves
        ROS on those interfaces too, for a network you trust. scripts/launch runs
        roslaunch in a loopback-only namespace instead. -->
+  <!-- Failure injection (docs/safety.md, "Link loss"): LINK[@NODE]:FROM_S:DURATION_S[,...]. -->
+  <arg name="inject_link_loss" default=""/>
   <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)"/>
   <env name="KESTREL_ALLOW_NETWORK" value="$(arg allow_network)"/>
 
@@ -47,6 +49,7 @@
   <param name="/kestrel/timing_dir" value="$(arg timing_dir)"/>
   <param name="/kestrel/count_allocations_from_s" value="$(arg count_allocations_from_s)" type="double"/>
   <param name="/kestrel/realtime_file" value="$(arg realtime_file)"/>
+  <param name="/kestrel/inject_link_loss" value="$(arg inject_link_loss)" type="str"/>
 
   <group ns="$(arg vehicle)">
     <node pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">

@@ -1,6 +1,7 @@
 #include "kestrel_nodes/lcm_bus.hpp"
 
 #include <ros/console.h>
+#include <ros/this_node.h>
 #include <time.h>
 
 #include <algorithm>
@@ -14,6 +15,13 @@ LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehi
 
 std::string LcmBus::channel(const std::string& link) const {
   return kestrel_config::channelName(vehicle_, links_.at(link));
+}
+
+void LcmBus::announceInjectedLoss(const std::string& link) const {
+  for (const auto& w : injected_)
+    if (w.link == link)
+      ROS_WARN("%s: failure injection: drops every '%s' message of sim time [%.3f, %.3f) s",
+               ros::this_node::getName().c_str(), link.c_str(), w.from_s, w.from_s + w.duration_s);
 }
 
 UdpmSender& LcmBus::sender(const std::string& link) {

@@ -63,9 +63,6 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
     }
     for (const auto& w : all)
       if (w.node.empty() || w.node == node_name) s.injected_loss.push_back(w);
-    for (const auto& w : s.injected_loss)
-      ROS_WARN("%s: failure injection: drops every '%s' message of sim time [%.3f, %.3f) s", node_name.c_str(),
-               w.link.c_str(), w.from_s, w.from_s + w.duration_s);
   }
   ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle().c_str(), mode.c_str(), s.dt());
   return s;

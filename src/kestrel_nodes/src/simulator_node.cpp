@@ -93,12 +93,13 @@ class SimulatorNode {
       std::exit(2);
     }
     max_behind_ns_ = static_cast<int64_t>(max_catch_up_ms * 1e6);
-    // Realtime: a motor command older than this stops the motors (they spin
-    // down through the motor model), as an ESC stops on signal loss; until
-    // then the newest is held (zero-order hold, zoh_ticks), as a stalled
-    // ESC's PWM timer keeps its duty cycle. 1 s: an ESC process stalled for
-    // half a second is bridged, one that is gone stops the motors.
-    double command_timeout_ms = 1000.0;
+    // A motor command older than this stops the motors (they spin down
+    // through the motor model), as an ESC stops on signal loss; until then
+    // the newest is held (zero-order hold, zoh_ticks), as a stalled ESC's
+    // PWM timer keeps its duty cycle. 1.2 s: a link loss or an ESC stall of
+    // up to 1 s (what the failsafe design covers, docs/safety.md) is
+    // bridged, an ESC that is gone stops the motors.
+    double command_timeout_ms = 1200.0;
     pnh.param("motor_command_timeout_ms", command_timeout_ms, command_timeout_ms);
     if (!(command_timeout_ms >= 1.0 && command_timeout_ms <= 10000.0)) {
       ROS_FATAL("simulator: ~motor_command_timeout_ms must be in [1, 10000] (got %g)", command_timeout_ms);
@@ -146,6 +147,7 @@ class SimulatorNode {
     command_.setName("motor_command");
     receiveInto<kestrel_lcm::motor_command_t, MotorCommand>(
         bus_, "motor_command", codec_, [this](int64_t tick, double t, const MotorCommand& c, int64_t origin_ns) {
+          if (bus_.injectedLoss("motor_command", t)) return command_.drop(tick, t, origin_ns);
           if (tick == sim_.tick() && !command_.at(tick) && origin_ns > 0) {
             const int64_t taken = monotonicNs();
             const int64_t received = bus_.receivedNs() > 0 ? bus_.receivedNs() : taken;

@@ -513,6 +513,21 @@ TEST(TickSchedulerLockstep, ADroppedTriggerOrJoinMessageIsNotWaitedForAndReadsTh
   EXPECT_EQ(n.resends, 0);
 }
 
+TEST(TickSchedulerLockstep, ALossLongerThanTheRingStillReadsTheLastMessageBeforeIt) {
+  JoinNode n(true);
+  n.trigger.put(0, timeOf(0), 100);
+  n.join.put(0, timeOf(0), 200);
+  const int64_t loss = 3 * TickScheduler::kCapacity;
+  int computed = n.run();
+  for (int64_t k = 1; k <= loss; ++k) {
+    n.trigger.put(k, timeOf(k), 100);
+    n.join.drop(k, timeOf(k));
+    computed += n.run();
+  }
+  EXPECT_EQ(computed, loss + 1);
+  EXPECT_EQ(n.computed.back(), (JoinNode::Row{loss, 100, 200})) << "the ESC's view: the setpoint before the loss";
+}
+
 TEST(TickSchedulerLockstep, ADroppedLaggedJoinOrStreamMessageIsNotWaitedFor) {
   TickScheduler ticks(true);
   Trigger<int> trigger(ticks);
@@ -558,4 +573,23 @@ TEST(TickSchedulerRealtime, ADroppedTriggerIsNotComputedAndTheWatchdogActs) {
   EXPECT_EQ(n.computed[1], (JoinNode::Row{60, 100, 260}));
   EXPECT_EQ(counterOf(n.ticks, "watchdog_ticks"), 1);
   EXPECT_EQ(counterOf(n.ticks, "injected_loss_input"), 60);
+}
+
+// The simulator (a clock node, no trigger) after a motor-command loss longer
+// than kFutureTicks: the first command after it is the sender's next, not a
+// message from the future (the dropped ticks count as the sender's).
+TEST(TickSchedulerLockstep, TheClockNodeTakesTheFirstMessageAfterALongLoss) {
+  TickScheduler ticks(true);
+  Join<int> command(ticks);
+  command.setName("command");
+  const int64_t loss = 3 * TickScheduler::kFutureTicks;
+  for (int64_t k = 0; k <= loss + 1; ++k) {
+    if (k == 0 || k == loss + 1) command.put(k, timeOf(k), static_cast<int>(k));
+    else command.drop(k, timeOf(k));
+    ASSERT_TRUE(ticks.ready()) << "tick " << k;
+    ticks.prepare();
+    ticks.advance();
+  }
+  EXPECT_EQ(counterOf(ticks, "refused_command_tick"), 0);
+  EXPECT_EQ(counterOf(ticks, "injected_loss_command"), loss);
 }

@@ -99,6 +99,7 @@ class LcmBus {
     h->wake = std::move(wake);
     h->shape = shape;
     handlers_.push_back(std::move(h));
+    announceInjectedLoss(link);
   }
 
   // Convenience for a one-off send (resolves the link by name).
@@ -174,7 +175,8 @@ class LcmBus {
     std::unique_ptr<UdpmSocket> socket;
     std::atomic<int64_t> malformed{0};  // the socket's count, copied for the ROS thread
   };
-  UdpmSender& sender(const std::string& link);  // opened at the first outlet on its URL
+  UdpmSender& sender(const std::string& link);
+  void announceInjectedLoss(const std::string& link) const;  // a WARN per window on this link  // opened at the first outlet on its URL
   UdpmSocket& socket(const std::string& link);  // opened at the first subscription on its URL
   int drain(size_t receiver);
   int waitAndDeliver(const timespec& timeout);

@@ -47,6 +47,7 @@
 // message (a value type that allocates, such as Eigen::VectorXd, reuses its
 // slot's storage when the size stays the same).
 #pragma once
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -69,9 +70,6 @@ struct TickMessage {
   int64_t origin_ns{0};
   int64_t received_ns{0};
   T value{};
-  // Received and dropped by failure injection (Input::drop): the stamp is
-  // known, the content is not; at() does not return it.
-  bool lost{false};
 };
 
 // The stamp of the tick being computed: its trigger message's (or the
@@ -283,11 +281,13 @@ class Input : public detail::InputBase {
  public:
   const TickMessage<T>* at(int64_t tick) const {
     if (tick < 0) return nullptr;
-    const TickMessage<T>& m = slot(tick);
-    return m.tick == tick && !m.lost ? &m : nullptr;
+    const TickMessage<T>& m = slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)];
+    return m.tick == tick ? &m : nullptr;
   }
   // Whether the message of `tick` was dropped by failure injection.
-  bool lostAt(int64_t tick) const { return tick >= 0 && slot(tick).tick == tick && slot(tick).lost; }
+  bool lostAt(int64_t tick) const {
+    return tick >= 0 && dropped_[static_cast<size_t>(tick % TickScheduler::kCapacity)].tick == tick;
+  }
   // The last message kept (the senders send in tick order); null before the first.
   const TickMessage<T>* newest() const { return at(newest_tick_); }
   // The newest message of a tick at or before `tick`, null if none is held.
@@ -304,7 +304,10 @@ class Input : public detail::InputBase {
   bool wakesNode() const { return scheduler_.wakesFor(*this); }
 
  protected:
-  explicit Input(TickScheduler& s) : scheduler_(s), slots_(static_cast<size_t>(TickScheduler::kCapacity)) {
+  explicit Input(TickScheduler& s)
+      : scheduler_(s),
+        slots_(static_cast<size_t>(TickScheduler::kCapacity)),
+        dropped_(static_cast<size_t>(TickScheduler::kCapacity)) {
     s.add(this);
   }
   void keep(int64_t tick, double t, const T& v, int64_t origin_ns) {
@@ -324,7 +327,6 @@ class Input : public detail::InputBase {
     m.origin_ns = origin_ns;
     m.received_ns = now;
     m.value = v;
-    m.lost = false;
     if (first_tick_ < 0) first_tick_ = tick;
     if (newest_tick_ >= 0 && tick > newest_tick_ + 1) {  // a gap: lost, but for what failure injection dropped
       int64_t gap = 0;
@@ -339,8 +341,8 @@ class Input : public detail::InputBase {
   bool plausible(int64_t tick, int64_t origin_ns, int64_t now) const {
     if (origin_ns > 0 && origin_ns > now + TickScheduler::kOriginAheadNs) return false;
     if (newest_tick_ < 0 || tick <= newest_tick_) return true;
-    if (scheduler_.lockstep())
-      return tick <= newest_tick_ + TickScheduler::kFutureTicks ||
+    if (scheduler_.lockstep())  // (the sender's newest tick may be one that was dropped)
+      return tick <= std::max(newest_tick_, newest_dropped_) + TickScheduler::kFutureTicks ||
              (scheduler_.started_ && tick <= scheduler_.next() + TickScheduler::kFutureTicks);
     // Realtime: no further ahead than the wall time since the newest allows,
     // by the senders' origin stamps or by this node's own receive times (a
@@ -358,17 +360,14 @@ class Input : public detail::InputBase {
   // came and is dropped. In lockstep the tick does not wait for it (every
   // role reads the newest message before it, as for a late one in
   // realtime); in realtime it is simply not there. Counted (injected).
+  // Kept apart from the messages (a ring of stamps), so that a long loss
+  // never overwrites the newest message before it, which its ticks read.
   void dropInjected(int64_t tick, double t, int64_t origin_ns) {
     if (tick < 0 || at(tick) || lostAt(tick)) return;
     LoopTiming::increment(this->injected_);
-    TickMessage<T>& m = slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)];
-    m.tick = tick;
-    m.t = t;
-    m.origin_ns = origin_ns;
-    m.received_ns = monotonicNs();
-    m.lost = true;
+    dropped_[static_cast<size_t>(tick % TickScheduler::kCapacity)] = TickStamp{tick, t, origin_ns, monotonicNs()};
+    if (tick > newest_dropped_) newest_dropped_ = tick;
   }
-  const TickMessage<T>& slot(int64_t tick) const { return slots_[static_cast<size_t>(tick % TickScheduler::kCapacity)]; }
   void requestResend() { scheduler_.requestResend(); }
   void countLate() { LoopTiming::increment(this->late_); }
   // The sender is up and has sent within the last 100 ticks before `tick`
@@ -392,13 +391,13 @@ class Input : public detail::InputBase {
   // The stamp of `tick`'s message, also when it was dropped (lockstep: the
   // tick of a dropped trigger is computed with it).
   TickStamp slotStampAt(int64_t tick) const override {
-    if (tick < 0 || slot(tick).tick != tick) return TickStamp{};
-    const TickMessage<T>& m = slot(tick);
-    return TickStamp{m.tick, m.t, m.origin_ns, m.received_ns};
+    return lostAt(tick) ? dropped_[static_cast<size_t>(tick % TickScheduler::kCapacity)] : stampAt(tick);
   }
 
   TickScheduler& scheduler_;
   std::vector<TickMessage<T>> slots_;
+  std::vector<TickStamp> dropped_;  // failure injection's dropped ticks, slot = tick mod capacity
+  int64_t newest_dropped_{-1};
   int64_t newest_tick_{-1};
   int64_t first_tick_{-1};
 };
