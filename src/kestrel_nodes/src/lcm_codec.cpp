@@ -47,12 +47,21 @@ bool finite(const double* v, int n) {
 }
 bool finite(const std::vector<double>& v) { return finite(v.data(), static_cast<int>(v.size())); }
 
-// Every message: a tick, a sim time and an origin stamp no sender makes negative.
+// Every message: a tick, a sim time and an origin stamp no sender makes
+// negative, nor larger than any flight (LcmCodec::kMaxTick, kMaxTime: found
+// by fuzzing, a first message of tick INT64_MAX overflowed the scheduler's
+// next tick).
 template <typename Lcm>
 Decoded checkStamp(const Lcm& m) {
   if (m.tick < 0) return refused("tick", std::to_string(m.tick) + " is negative", Refusal::kOutOfRange);
+  if (m.tick > LcmCodec::kMaxTick)
+    return refused("tick", std::to_string(m.tick) + " is past the largest, " + std::to_string(LcmCodec::kMaxTick),
+                   Refusal::kOutOfRange);
   if (!std::isfinite(m.t)) return refused("t", "not finite", Refusal::kNotFinite);
   if (m.t < 0.0) return refused("t", std::to_string(m.t) + " s is negative", Refusal::kOutOfRange);
+  if (m.t > LcmCodec::kMaxTime)
+    return refused("t", std::to_string(m.t) + " s is past the largest, " + std::to_string(LcmCodec::kMaxTime) + " s",
+                   Refusal::kOutOfRange);
   if (m.origin_ns < 0) return refused("origin_ns", std::to_string(m.origin_ns) + " is negative", Refusal::kOutOfRange);
   return {};
 }

@@ -335,6 +335,14 @@ TEST(LcmCodec, RefusesWhatNoSenderProducesNamingTheField) {
   EXPECT_EQ(c.decode(m, imu_out).field, "t");
   m = encoded<kestrel_lcm::imu_t>(c, imu, TickStamp{3, 0.003, -1, 0});
   EXPECT_EQ(c.decode(m, imu_out).field, "origin_ns");
+  // Found by fuzzing: a first message of tick INT64_MAX overflowed the scheduler.
+  m = encoded<kestrel_lcm::imu_t>(c, imu, TickStamp{std::numeric_limits<int64_t>::max(), 0.0, 0, 0});
+  EXPECT_EQ(c.decode(m, imu_out).field, "tick");
+  EXPECT_NE(c.decode(m, imu_out).what().find("past the largest"), std::string::npos) << c.decode(m, imu_out).what();
+  m = encoded<kestrel_lcm::imu_t>(c, imu, TickStamp{LcmCodec::kMaxTick, 0.0, 0, 0});
+  EXPECT_TRUE(c.decode(m, imu_out).ok()) << "the largest tick itself is accepted";
+  m = encoded<kestrel_lcm::imu_t>(c, imu, TickStamp{3, 1e300, 0, 0});
+  EXPECT_EQ(c.decode(m, imu_out).field, "t");
   m = encoded<kestrel_lcm::imu_t>(c, imu);
   m.truth_attitude[0] = 0.5;  // |q| = 0.5
   const Decoded d = c.decode(m, imu_out);

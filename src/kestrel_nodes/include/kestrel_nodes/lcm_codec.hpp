@@ -6,7 +6,7 @@
 // message is accepted, naming the field it refuses (the nodes drop a refused
 // message at the door: it never reaches a loop). Refused: a per-rotor array
 // of another length than the vehicle's, any NaN or infinity, a negative
-// tick, time or origin stamp, a quaternion off unit norm by more than 1e-3
+// tick, time or origin stamp, a tick or time past kMaxTick / kMaxTime, a quaternion off unit norm by more than 1e-3
 // (where the message says it is valid), an unknown setpoint mode. Before
 // that, the raw bytes must have the type's shape (WireShape).
 //
@@ -115,6 +115,10 @@ class LcmCodec {
  public:
   // rotors: how many the vehicle has (per-rotor fields are checked against it).
   explicit LcmCodec(size_t rotors) : rotors_(rotors) {}
+  // The largest tick and sim time a message may carry: 2^40 ticks (35 years
+  // at 1 kHz), 1e9 s. Beyond them tick + 1 and the like could overflow.
+  static constexpr int64_t kMaxTick = int64_t{1} << 40;
+  static constexpr double kMaxTime = 1e9;
   size_t rotors() const { return rotors_; }
 
   // The wire shape of each message type for this vehicle (see WireShape).
