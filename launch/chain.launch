@@ -31,6 +31,12 @@
        their failsafes (false: fault experiments, docs/safety.md). The
        simulator is always required. -->
   <arg name="nodes_required" default="true"/>
+  <!-- Whether roslaunch restarts the ESC, attitude controller, predictor and
+       position controller when they die (needs nodes_required:=false: a
+       required node cannot respawn). A restarted node joins the chain at the
+       tick in flight; the position controller takes a flight in progress
+       over, holding where the vehicle is (docs/safety.md). -->
+  <arg name="respawn" default="false"/>
   <!-- The nodes refuse to start where an interface other than loopback is up
        (ROS 1 has no authentication: docs/safety.md, "The network"); true serves
        ROS on those interfaces too, for a network you trust. scripts/launch runs
@@ -56,10 +62,10 @@
       <param name="log_file" value="$(arg sim_log)"/>
       <param name="duration" value="$(arg duration)"/>
     </node>
-    <node pkg="kestrel_nodes" type="esc_node" name="esc" output="screen" required="$(arg nodes_required)"/>
-    <node pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="$(arg nodes_required)"/>
-    <node pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="$(arg nodes_required)"/>
-    <node pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="$(arg nodes_required)">
+    <node pkg="kestrel_nodes" type="esc_node" name="esc" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)"/>
+    <node pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)"/>
+    <node pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)"/>
+    <node pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
       <param name="result_file" value="$(arg result_file)"/>
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
     </node>

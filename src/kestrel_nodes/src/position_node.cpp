@@ -112,6 +112,13 @@ class PositionNode {
       return;
     }
     const kestrel::StateEstimate& e = estimate->value;
+    if (!joined_ && e.valid) {
+      joined_ = true;
+      // The chain was already this far into its flight: this process is a
+      // restart (roslaunch respawn), not the start of the flight (the five
+      // nodes start within about a second of each other).
+      if (t >= kRestartAfterS) resumeInFlight(t, e);
+    }
     kestrel::AttitudeSetpoint sp;
     kestrel::FlightState before, after;
     {
@@ -291,6 +298,18 @@ class PositionNode {
   LcmCodec codec_;
   kestrel_lcm::attitude_setpoint_t msg_{};
   TickScheduler ticks_;
+  void resumeInFlight(double t, const kestrel::StateEstimate& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const kestrel::CommandResult r = loop_.resumeInFlight(e);
+    if (r.accepted)
+      ROS_WARN("position_controller: started at t = %.2f s with the vehicle in the air (a restart): %s%s", t,
+               r.message.c_str(), setup_.scenario.mission ? "; the mission is not flown again" : "");
+    else
+      ROS_INFO("position_controller: started at t = %.2f s: %s", t, r.message.c_str());
+  }
+
+  static constexpr double kRestartAfterS = 2.0;
+  bool joined_{false};  // the first valid estimate has been seen
   Trigger<kestrel::StateEstimate> estimates_;
   kestrel::AttitudeSetpoint last_sp_;  // the last one computed (sent again while estimates are dropped)
   std::mutex mutex_;

@@ -758,3 +758,35 @@ TEST(FlightSupervisor, AtGoalNeedsTheGoalYawToo) {
   ASSERT_TRUE(rig.sup.goTo(rig.sup.goal(), M_PI - 0.01).accepted);
   EXPECT_TRUE(at_yaw(-M_PI + 0.02)) << "0.03 rad away across +-pi: at the goal";
 }
+
+// A position controller restarted in flight (roslaunch respawn) takes the
+// flight over from a fresh supervisor: holding where the vehicle is.
+TEST(FlightSupervisor, ResumeInFlightOnlyFromAFreshStartAboveTheGround) {
+  {
+    Rig rig;
+    const CommandResult r = rig.sup.resumeInFlight(Vector3d(0.5, -0.5, 1.2), 0.4);
+    ASSERT_TRUE(r.accepted) << r.message;
+    EXPECT_EQ(rig.sup.state(), FlightState::kFlying);
+    EXPECT_TRUE(rig.sup.goal().isApprox(Vector3d(0.5, -0.5, 1.2)));
+    EXPECT_DOUBLE_EQ(rig.sup.goalYaw(), 0.4);
+    rig.x.position = Vector3d(0.5, -0.5, 1.2);
+    rig.tick(false);
+    EXPECT_TRUE(rig.sup.reference().position.isApprox(Vector3d(0.5, -0.5, 1.2))) << "the reference holds there, no jump";
+    EXPECT_TRUE(rig.sup.armed());
+    EXPECT_FALSE(rig.sup.resumeInFlight(Vector3d(0.0, 0.0, 1.0), 0.0).accepted) << "only once, from landed";
+  }
+  {
+    Rig rig;
+    const CommandResult r = rig.sup.resumeInFlight(Vector3d(0.0, 0.0, 0.5 * rig.params.min_flight_height), 0.0);
+    EXPECT_FALSE(r.accepted);
+    EXPECT_NE(std::string(r.message.c_str()).find("min_flight_height"), std::string::npos) << r.message;
+    EXPECT_EQ(rig.sup.state(), FlightState::kLanded) << "nothing changed";
+    EXPECT_FALSE(rig.sup.resumeInFlight(Vector3d(50.0, 0.0, 1.0), 0.0).accepted) << "outside the fence";
+    EXPECT_FALSE(rig.sup.resumeInFlight(Vector3d(0.0, std::nan(""), 1.0), 0.0).accepted) << "not finite";
+  }
+  {
+    Rig rig;
+    rig.bringTo(FlightState::kFlying);
+    EXPECT_FALSE(rig.sup.resumeInFlight(Vector3d(0.0, 0.0, 1.0), 0.0).accepted) << "a supervisor already flying";
+  }
+}

@@ -33,6 +33,13 @@ PositionLoop::PositionLoop(const VehicleParams& nominal, const PdPositionParams&
       decimation_(decimation < 1 ? 1 : decimation),
       disturbance_(law.disturbance) {}
 
+CommandResult PositionLoop::resumeInFlight(const StateEstimate& x) {
+  if (!x.valid) return {false, "resume in flight refused: no valid estimate"};
+  CommandResult r = supervisor_.resumeInFlight(x.position, yawOf(x.attitude));
+  if (r.accepted) mission_.reset();
+  return r;
+}
+
 AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   const double t = static_cast<double>(tick) * dt_;
   held_.stamp = t;

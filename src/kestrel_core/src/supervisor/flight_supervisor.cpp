@@ -173,6 +173,21 @@ CommandResult FlightSupervisor::disarm() {
   return {true, "disarmed"};
 }
 
+CommandResult FlightSupervisor::resumeInFlight(const Eigen::Vector3d& position, double yaw) {
+  if (state_ != FlightState::kLanded || pending_takeoff_)
+    return refuse(std::string("resume in flight refused: vehicle is ") + toString(state_) + ", not a fresh start");
+  if (!position.allFinite() || !std::isfinite(yaw)) return refuse("resume in flight refused: estimate not finite");
+  if (position.z() < p_.ground_height + p_.min_flight_height)
+    return refuse("resume in flight refused: below supervisor.min_flight_height, on the ground");
+  if (!inFence(position)) return refuse("resume in flight refused: outside the geofence");
+  state_ = FlightState::kFlying;
+  holdAt(position, wrapAngle(yaw));
+  ref_.position = position;
+  ref_.yaw = goal_yaw_;
+  return {true, CommandMessage::format("resumed in flight: holding at (%.2f, %.2f, %.2f)", position.x(), position.y(),
+                                       position.z())};
+}
+
 CommandResult FlightSupervisor::hold() {
   if (state_ != FlightState::kFlying)
     return refuse(std::string("hold refused: only while flying (state ") + toString(state_) + ")");

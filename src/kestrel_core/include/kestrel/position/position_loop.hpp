@@ -23,6 +23,11 @@ class PositionLoop {
   // How the command goes to the vehicle (loop_messages.hpp); default attitude + thrust.
   void setSetpointMode(AttitudeSetpointMode m) { setpoint_mode_ = m; }
 
+  // The node restarted in flight (FlightSupervisor::resumeInFlight): the
+  // supervisor holds where the vehicle is and the mission, if any, is
+  // dropped (it starts with a takeoff).
+  CommandResult resumeInFlight(const StateEstimate& x);
+
   // Called every tick with the (predicted) state for tick k.
   AttitudeSetpoint update(int64_t tick, const StateEstimate& x);
 

@@ -88,6 +88,11 @@ class FlightSupervisor {
   CommandResult landNow();
   CommandResult goTo(const Eigen::Vector3d& target, double yaw);
   CommandResult emergencyStop();
+  // A supervisor that starts while the vehicle flies (its node restarted,
+  // roslaunch respawn) takes the flight over: landed (never commanded) and
+  // above ground + min_flight_height, inside the fence -> flying, holding
+  // at `position` with `yaw`. Refused otherwise, nothing changed.
+  CommandResult resumeInFlight(const Eigen::Vector3d& position, double yaw);
   // Follow a trajectory from the next update on (flying only). Its start
   // must be within max_trajectory_start_offset of the current goal, and
   // every point (every 10 ms) inside the envelope (flight_envelope.hpp).
