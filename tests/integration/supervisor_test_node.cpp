@@ -117,6 +117,32 @@ TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
   EXPECT_FALSE(r.accepted) << r.message;
   EXPECT_NE(r.message.find("horizontal acceleration"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("position.max_horizontal_accel"), std::string::npos) << r.message;
+  // The other limits along a trajectory, each named with the time it is first exceeded.
+  auto quinticBy = [&](double dx, double dz, double duration) {
+    kestrel_msgs::StartTrajectory::Request q;
+    q.type = "quintic";
+    q.waypoints.resize(2);
+    q.waypoints[0].x = g0.x(), q.waypoints[0].y = g0.y(), q.waypoints[0].z = g0.z();
+    q.waypoints[1].x = g0.x() + dx, q.waypoints[1].y = g0.y(), q.waypoints[1].z = g0.z() + dz;
+    q.duration = duration;
+    return q;
+  };
+  const struct {
+    double dx, dz, duration;
+    const char* limit;
+  } limits[] = {
+      {12.0, 0.0, 10.0, "geofence"},             // slow, but it ends outside the fence
+      {9.0, 0.0, 3.0, "supervisor.max_speed"},   // 5.6 m/s peak, 5.8 m/s^2
+      {0.0, 2.0, 1.0, "position.max_up_accel"},  // 11.5 m/s^2 up, 3.8 m/s
+      {0.0, -0.6, 0.5, "position.max_down_accel"},
+  };
+  for (const auto& l : limits) {
+    r = start(quinticBy(l.dx, l.dz, l.duration));
+    EXPECT_FALSE(r.accepted) << l.limit << ": " << r.message;
+    EXPECT_NE(r.message.find(l.limit), std::string::npos) << "expected the refusal to name " << l.limit << ": " << r.message;
+    if (std::string(l.limit) != "geofence")
+      EXPECT_NE(r.message.find("at t = "), std::string::npos) << "and when: " << r.message;
+  }
   // The go-to at z = 0 in flight.
   const auto low = client->goTo(g0.x(), g0.y(), 0.0);
   EXPECT_FALSE(low.accepted) << low.message;
