@@ -52,14 +52,21 @@ TEST(Failsafe, TheDocumentedActionThenTheHoverAgain) {
   const double before = p.loss_from_s - 1.0;
   ASSERT_LT(ros::Time::now().toSec(), before) << "the hover must be up before the loss";
   ASSERT_TRUE(client.waitFor([&] { return ros::Time::now().toSec() >= before; }, 30.0));
-  std::map<std::string, int64_t> updates_before;
-  for (const char* n : kNodes) updates_before[n] = diag.updates(n);
-  const int64_t trips_before = diag.value("esc", "watchdog_trips");
-  const int64_t losses_before = diag.value("attitude_controller", "setpoint_loss");
   const double t0 = ros::Time::now().toSec();
   const double end = p.loss_from_s + p.loss_s;
   ASSERT_TRUE(client.waitFor([&] { return ros::Time::now().toSec() >= end + 4.0; }, 60.0));
-  ASSERT_TRUE(client.waitSim(2.0)) << "for the diagnostics after the loss (1 Hz of wall time)";
+  // The counters below are the whole flight's, read from a diagnostics
+  // message of each node sent after this point (1 Hz of wall time, however
+  // fast lockstep runs).
+  std::map<std::string, int64_t> updates_after;
+  for (const char* n : kNodes) updates_after[n] = diag.updates(n);
+  const ros::WallTime wall_end = ros::WallTime::now() + ros::WallDuration(20.0);
+  auto all_fresh = [&] {
+    for (const char* n : kNodes)
+      if (diag.updates(n) <= updates_after[n]) return false;
+    return true;
+  };
+  while (!all_fresh() && ros::WallTime::now() < wall_end) ros::WallDuration(0.05).sleep();
 
   const auto samples = client.samplesSince(t0);
   ASSERT_GT(samples.size(), 100u) << "ground truth samples";
@@ -76,12 +83,14 @@ TEST(Failsafe, TheDocumentedActionThenTheHoverAgain) {
   EXPECT_TRUE(in_fence);
   EXPECT_LT(xy_max, 0.3) << "horizontal excursion from the hover point [m]";
   EXPECT_NEAR(z_final, 1.0, 0.05) << "height 4 s after the loss ended [m]: the hover is back";
-  for (const char* n : kNodes) EXPECT_GT(diag.updates(n), updates_before[n]) << n << " stopped publishing: not alive";
+  for (const char* n : kNodes)
+    EXPECT_GT(diag.updates(n), updates_after[n]) << n << " published no diagnostics after the loss: not alive";
   const int64_t want = std::lround(p.loss_s / 0.001);
   EXPECT_EQ(diag.value(p.receiver, "injected_loss_" + p.link), want)
       << p.receiver << " dropped this many '" << p.link << "' messages (loss_s / dt)";
-  const int64_t trips = diag.value("esc", "watchdog_trips") - trips_before;
-  const int64_t losses = diag.value("attitude_controller", "setpoint_loss") - losses_before;
+  // Over the whole flight (a lockstep hover trips neither on its own).
+  const int64_t trips = diag.value("esc", "watchdog_trips");
+  const int64_t losses = diag.value("attitude_controller", "setpoint_loss");
   if (p.expect == "esc_descend") {
     EXPECT_EQ(trips, 1) << "ESC watchdog trips";
     EXPECT_LT(z_at_end, 0.99) << "height at the end of the loss [m]: the descend failsafe lowers the thrust";
