@@ -42,13 +42,22 @@ CommandResult PositionLoop::resumeInFlight(const StateEstimate& x) {
 
 AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   const double t = static_cast<double>(tick) * dt_;
-  held_.stamp = t;
-  if (tick % decimation_ != 0) return held_;
+  // Between position ticks the held command is current; without a valid
+  // estimate (none yet, or the predictor's horizon past its limit) it is
+  // not: it keeps the stamp of when it was computed, so the attitude loop
+  // sees it age and flies its setpoint-loss descent (docs/safety.md).
+  if (tick % decimation_ != 0) {
+    if (have_estimate_) held_.stamp = t;
+    return held_;
+  }
   if (!x.valid) {
-    // No estimate yet: stay disarmed (an armed vehicle keeps its last command).
+    have_estimate_ = false;
+    // No estimate: disarmed stays disarmed; an armed vehicle keeps its last command, ageing.
     if (!supervisor_.armed()) held_ = AttitudeSetpoint{t, false, 0.0, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
     return held_;
   }
+  have_estimate_ = true;
+  held_.stamp = t;
   // The model-error estimate moves with every motion-capture innovation and
   // lags a changing disturbance: condition it before it reaches the thrust
   // command (disturbance_filter.hpp).

@@ -44,6 +44,7 @@ class PositionLoop {
   double dt_;
   int decimation_;
   AttitudeSetpoint held_;
+  bool have_estimate_{true};  // the last position tick had a valid estimate
   ThrustCommand last_cmd_;
   double reference_time_{0.0};
   DisturbanceFilter disturbance_;
