@@ -135,6 +135,10 @@ TEST_F(Supervisor, B_TrajectoryHoldAndRefusalsInFlight) {
       {9.0, 0.0, 3.0, "supervisor.max_speed"},   // 5.6 m/s peak, 5.8 m/s^2
       {0.0, 2.0, 1.0, "position.max_up_accel"},  // 11.5 m/s^2 up, 3.8 m/s
       {0.0, -0.6, 0.5, "position.max_down_accel"},
+      {1.153, -0.734, 1.1, "position.max_tilt"},  // 5.5 m/s^2 across while 3.5 down: 41 deg, every other limit kept
+      {0.05, 0.0, 0.3, "supervisor.max_body_rate"},  // 111 m/s^3 at the start: 11 rad/s; 3.2 m/s^2
+      // (the rotors' collective thrust cannot be the first limit with the
+      // shipped ones: max_up_accel binds first; FlightEnvelope.EachLimitIsCheckedAndNamed)
   };
   for (const auto& l : limits) {
     r = start(quinticBy(l.dx, l.dz, l.duration));
