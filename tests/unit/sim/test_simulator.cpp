@@ -91,20 +91,29 @@ TEST(Simulator, LiftsOffExactlyWhenThrustExceedsWeight) {
   // From rest: w(t) = w_t (1 - exp(-t / tau)) passes w_h at
   // t* = -tau ln(1 - w_h / w_t) = -0.02 ln(1 - 378.889 / 380.337) = 0.1121 s.
   const double t_star = -v.motor.time_constant_up * std::log(1.0 - w_h / w_t);
+  // The rotor speeds are integrated with the body, so the thrust crosses the
+  // weight during a tick: the vehicle stays on the ground through the tick
+  // in which it does (the ground holds it while thrust < weight), and is
+  // off the ground once thrust has exceeded weight for a whole tick.
   int liftoff_tick = -1;
+  double lift_before = 0.0;
   for (int i = 0; i < 400 && liftoff_tick < 0; ++i) {
     sim.step(all(cmd));
     const double lift = totalThrust(v, sim.rotorSpeeds());
     if (sim.onGround()) {
-      ASSERT_LE(lift, weight) << "still on the ground although thrust exceeds weight, tick " << sim.tick();
+      ASSERT_LE(lift_before, weight) << "still on the ground although thrust exceeded weight through tick "
+                                     << sim.tick();
       ASSERT_EQ(sim.state().position.z(), 0.0);
+      lift_before = lift;
     } else {
       ASSERT_GT(lift, weight) << "left the ground with thrust below weight, tick " << sim.tick();
       liftoff_tick = static_cast<int>(sim.tick());
     }
   }
   ASSERT_GT(liftoff_tick, 0) << "never lifted off";
-  EXPECT_NEAR(liftoff_tick * 1e-3, t_star, 1.5e-3) << "closed-form crossing of the hover speed";
+  // The first tick that starts after the closed-form crossing of the hover speed.
+  EXPECT_EQ(liftoff_tick, static_cast<int>(std::ceil(t_star / 1e-3)) + 1)
+      << "t* = " << t_star << " s: the first whole tick above the weight";
   EXPECT_GT(sim.state().position.z(), 0.0);
   EXPECT_GT(sim.state().velocity.z(), 0.0);
   for (int i = 0; i < 500; ++i) sim.step(all(cmd));
@@ -158,7 +167,8 @@ TEST(Simulator, RotorFollowsFirstOrderStep) {
   for (Eigen::Index r = 0; r < 4; ++r) {
     const double fraction = sim.rotorSpeeds()[r] / target;
     EXPECT_NEAR(fraction, 0.632, 0.01 * 0.632) << "rotor " << r + 1 << " after one time constant";
-    EXPECT_NEAR(fraction, 1.0 - std::exp(-1.0), 1e-12) << "exact discretisation";
+    // RK4 of the lag with the body: relative error (dt / tau)^5 / 120 per tick.
+    EXPECT_NEAR(fraction, 1.0 - std::exp(-1.0), 1e-7) << "the closed-form response";
   }
   for (int i = 0; i < 980; ++i) sim.step(all(100.0));  // 1 s = 50 tau
   for (Eigen::Index r = 0; r < 4; ++r) EXPECT_NEAR(sim.rotorSpeeds()[r], target, 1e-9) << "rotor " << r + 1;
@@ -362,12 +372,15 @@ TEST(Simulator, ElectromechanicalMotorsReportPowerCurrentAndVoltage) {
     sim.step(all(cmd));
     const kestrel::MotorOutput out = reference.advance(w, cmd, 1e-3);
     w = out.speed;
+    // The simulator integrates the motor in its RK4 stages with the body
+    // (one stage set per tick), the motor model alone with its own substeps:
+    // the same ODE, agreeing to the integrators' error.
     for (Eigen::Index r = 0; r < 4; ++r) {
-      ASSERT_EQ(sim.rotorSpeeds()[r], out.speed) << "tick " << i;
-      ASSERT_EQ(sim.rotorElectricalPower()[r], out.electrical_power) << "tick " << i;
-      ASSERT_EQ(sim.rotorCurrent()[r], out.current);
+      ASSERT_NEAR(sim.rotorSpeeds()[r], out.speed, 1e-9 * w_h) << "tick " << i;
+      ASSERT_NEAR(sim.rotorElectricalPower()[r], out.electrical_power, 1e-6) << "tick " << i;
+      ASSERT_NEAR(sim.rotorCurrent()[r], out.current, 1e-6);
       ASSERT_EQ(sim.rotorVoltage()[r], out.voltage);
-      ASSERT_EQ(sim.rotorSpeedDerivatives()[r], out.speed_derivative);
+      ASSERT_NEAR(sim.rotorSpeedDerivatives()[r], out.speed_derivative, 1e-5) << "tick " << i;
     }
     // Approaching the hover speed from below: the ground holds the vehicle.
     ASSERT_TRUE(sim.onGround()) << "tick " << i;
@@ -391,9 +404,11 @@ TEST(Simulator, ThrustsComeFromTheAerodynamics) {
   Simulator sim(v, o);
   const double w_h = v.hoverRotorSpeed();
   sim.step(Eigen::VectorXd::Constant(4, v.motor.commandForSpeed(w_h)), Eigen::Vector3d(0.0, 0.0, 2.0));
-  // Applied over the tick: the start-of-tick state (at rest, so v_c = -2 m/s)
-  // and the rotor speed the ideal motors reached.
-  const double thrust = rotor.at(sim.rotorSpeeds()[0], -2.0).thrust;
+  // Reported at the state the tick reached (it has started to climb, so the
+  // rotor's axial speed relative to the air is v_z - 2 m/s), at the rotor
+  // speed the ideal motors jumped to.
+  const double v_c = sim.state().velocity.z() - 2.0;
+  const double thrust = rotor.at(sim.rotorSpeeds()[0], v_c).thrust;
   for (Eigen::Index r = 0; r < 4; ++r) EXPECT_NEAR(sim.rotorThrusts()[r], thrust, 1e-12) << "rotor " << r + 1;
   const double extra = thrust - v.thrust_coefficient * w_h * w_h;
   EXPECT_GT(extra, 0.15) << "N per rotor";

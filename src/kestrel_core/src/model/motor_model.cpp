@@ -132,45 +132,77 @@ int MotorModel::substeps(double dt) const {
   return static_cast<int>(std::clamp(n, 2.0, 100000.0));
 }
 
-MotorOutput MotorModel::advance(double speed, double command, double dt, double extra_load) const {
-  MotorOutput o;
+double MotorModel::speedRate(double speed, double command, double extra_load) const {
   switch (p_.type) {
     case MotorType::kIdeal:
-      o.speed = p_.steadySpeed(command);
+      return 0.0;
+    case MotorType::kFirstOrder: {
+      const double target = p_.steadySpeed(command);
+      const double tau = target >= speed ? p_.time_constant_up : p_.time_constant_down;
+      return (target - speed) / tau;
+    }
+    case MotorType::kElectromechanical:
+      break;
+  }
+  return acceleration(speed, p_.voltage(command), extra_load);
+}
+
+int MotorModel::coupledSubsteps(double dt) const {
+  double rate = fastest_rate_;
+  if (p_.type == MotorType::kFirstOrder) rate = 1.0 / std::min(p_.time_constant_up, p_.time_constant_down);
+  const double n = std::ceil(rate * dt / 0.5);
+  return static_cast<int>(std::clamp(n, 1.0, 100000.0));
+}
+
+double MotorModel::clampSpeed(double speed) const {
+  if (p_.type == MotorType::kElectromechanical) return std::clamp(speed, 0.0, p_.electromechanical.speed_max);
+  return speed;
+}
+
+MotorOutput MotorModel::output(double speed0, double speed1, double command, double dt, double extra_load) const {
+  MotorOutput o;
+  o.speed = speed1;
+  o.speed_derivative = (speed1 - speed0) / dt;
+  if (p_.type == MotorType::kElectromechanical) {
+    const ElectromechanicalParams& e = p_.electromechanical;
+    o.voltage = p_.voltage(command);
+    o.current = (o.voltage - e.back_emf_constant * speed1) / e.resistance;
+    o.electrical_power = o.voltage * o.current;
+  } else {
+    o.electrical_power = (p_.load_torque_coefficient * speed1 * speed1 + extra_load) * speed1 +
+                         p_.rotor_inertia * (speed1 * speed1 - speed0 * speed0) / (2.0 * dt);
+  }
+  return o;
+}
+
+MotorOutput MotorModel::advance(double speed, double command, double dt, double extra_load) const {
+  double w = speed;
+  switch (p_.type) {
+    case MotorType::kIdeal:
+      w = p_.steadySpeed(command);
       break;
     case MotorType::kFirstOrder: {
       const double target = p_.steadySpeed(command);
       const double tau = target >= speed ? p_.time_constant_up : p_.time_constant_down;
-      o.speed = target + (speed - target) * std::exp(-dt / tau);
+      w = target + (speed - target) * std::exp(-dt / tau);
       break;
     }
     case MotorType::kElectromechanical: {
-      const ElectromechanicalParams& e = p_.electromechanical;
       const double v = p_.voltage(command);
       const int n = substeps(dt);
       const double h = dt / n;
-      double w = std::clamp(speed, 0.0, e.speed_max);
+      w = clampSpeed(speed);
       for (int k = 0; k < n; ++k) {
         const double k1 = acceleration(w, v, extra_load);
         const double k2 = acceleration(w + 0.5 * h * k1, v, extra_load);
         const double k3 = acceleration(w + 0.5 * h * k2, v, extra_load);
         const double k4 = acceleration(w + h * k3, v, extra_load);
-        w = std::clamp(w + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), 0.0, e.speed_max);
+        w = clampSpeed(w + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
       }
-      o.speed = w;
-      o.voltage = v;
-      o.current = (v - e.back_emf_constant * w) / e.resistance;
-      o.electrical_power = v * o.current;
       break;
     }
   }
-  o.speed_derivative = (o.speed - speed) / dt;
-  if (p_.type != MotorType::kElectromechanical) {
-    const double w1 = o.speed;
-    o.electrical_power =
-        (p_.load_torque_coefficient * w1 * w1 + extra_load) * w1 + p_.rotor_inertia * (w1 * w1 - speed * speed) / (2.0 * dt);
-  }
-  return o;
+  return output(speed, w, command, dt, extra_load);
 }
 
 }  // namespace kestrel

@@ -39,8 +39,12 @@ Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options
   rotor_power_.setZero(n);
   rotor_current_.setZero(n);
   rotor_voltage_.setZero(n);
-  stage_thrust_.setZero(n);
-  // Sized now, not on the first tick airborne (the first use).
+  commands_.setZero(n);
+  ideal_rate_.setZero(n);
+  // Sized now, not on the first tick (the first use).
+  for (Eigen::VectorXd* v : {&scratch_.w2, &scratch_.w3, &scratch_.w4, &scratch_.r1, &scratch_.r2, &scratch_.r3,
+                             &scratch_.r4, &scratch_.end_speeds})
+    v->setZero(n);
   stage_aero_.rotor_thrust.setZero(n);
   stage_aero_.ground_effect_gain.setOnes(n);
   stage_aero_.rotor_inflow_torque.setZero(n);
@@ -60,69 +64,111 @@ void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3
     throw std::invalid_argument("Simulator::step: " + std::to_string(motor_commands.size()) + " motor commands for " +
                                 std::to_string(rotor_speeds_.size()) + " rotors");
   const double dt = options_.dt;
+  commands_ = motor_commands;
+  wind_ = wind_world;
+  if (motor_.params().type == MotorType::kIdeal) {
+    for (Eigen::Index i = 0; i < commands_.size(); ++i)
+      ideal_rate_[i] = (motor_.params().steadySpeed(commands_[i]) - rotor_speeds_[i]) / dt;
+  }
+  Eigen::VectorXd& speeds = scratch_.end_speeds;
+  RigidBodyState next;
+  RigidBodyDerivative unused;
+  if (options_.constrained_rig) {
+    integrate(Motion::kRig, dt, next, speeds);
+  } else {
+    bool resting = false;
+    if (on_ground_) {
+      // Still on the ground: the rotors spin with the body held; it leaves
+      // the ground on the tick its thrust exceeds its weight.
+      integrate(Motion::kHeld, dt, next, speeds);
+      const BodyWrench w = stage(state_, speeds, Motion::kHeld, unused, scratch_.r1, stage_aero_);
+      resting = (state_.attitude * w.force_body).z() <= truth_.mass * truth_.gravity;
+    }
+    if (!resting) {
+      on_ground_ = false;
+      integrate(Motion::kFree, dt, next, speeds);
+      if (next.position.z() <= options_.ground_height) on_ground_ = true;
+    }
+  }
+  for (Eigen::Index i = 0; i < speeds.size(); ++i) rotor_accel_[i] = (speeds[i] - rotor_speeds_[i]) / dt;
+  state_ = next;
+  if (on_ground_) settleOnGround();
+  // Report at the state reached: thrusts, aerodynamics, wrench, IMU, power.
+  rotor_speeds_.swap(speeds);
+  const Eigen::VectorXd& previous = speeds;  // the start-of-tick speeds, after the swap
+  wrench_ = stage(state_, rotor_speeds_, Motion::kFree, unused, scratch_.r1, aero_);
   for (Eigen::Index i = 0; i < rotor_speeds_.size(); ++i) {
-    // The inflow torque of the previous tick's state loads the motor (one
-    // tick of lag; the motor's own time constant is tens of ms).
-    const MotorOutput o = motor_.advance(rotor_speeds_[i], motor_commands[i], dt, aero_.rotor_inflow_torque[i]);
-    rotor_speeds_[i] = o.speed;
-    rotor_accel_[i] = o.speed_derivative;
+    const MotorOutput o = motor_.output(previous[i], rotor_speeds_[i], commands_[i], dt, aero_.rotor_inflow_torque[i]);
     rotor_power_[i] = o.electrical_power;
     rotor_current_[i] = o.current;
     rotor_voltage_[i] = o.voltage;
   }
-  wind_ = wind_world;
-  // Rotor speeds are held at their end-of-tick value through the RK4 step
-  // (the motors' time constants, tens of ms, are far slower than the tick).
-  wrench_ = wrenchAt(state_, aero_);
-
-  if (options_.constrained_rig) {
-    state_ = integrate(dt);
-    state_.position = options_.initial_position;
-    state_.velocity.setZero();
+  ++tick_;
+  imu_.gyro = state_.angular_velocity;
+  if (on_ground_ || options_.constrained_rig) {
+    // At rest on the ground or on the rig: the support carries the weight.
+    imu_.specific_force = state_.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, truth_.gravity);
   } else {
-    const double weight = truth_.mass * truth_.gravity;
-    const double lift = (state_.attitude * wrench_.force_body).z();
-    if (on_ground_ && lift <= weight) {
-      settleOnGround();
-    } else {
-      on_ground_ = false;
-      state_ = integrate(dt);
-      if (state_.position.z() <= options_.ground_height) settleOnGround();
+    // An accelerometer measures all non-gravitational force per unit mass.
+    imu_.specific_force = wrench_.force_body / truth_.mass;
+  }
+}
+
+BodyWrench Simulator::stage(const RigidBodyState& s, const Eigen::VectorXd& w, Motion motion, RigidBodyDerivative& d,
+                            Eigen::VectorXd& w_dot, AeroOutput& aero) const {
+  computeAerodynamics(truth_.aero, truth_, s, w, wind_, options_.ground_height, aero);
+  if (motor_.params().type == MotorType::kIdeal) {
+    w_dot = ideal_rate_;
+  } else {
+    for (Eigen::Index i = 0; i < w.size(); ++i) w_dot[i] = motor_.speedRate(w[i], commands_[i], aero.rotor_inflow_torque[i]);
+  }
+  BodyWrench wrench = rotorWrench(truth_, aero.rotor_thrust, w, w_dot, &aero.rotor_inflow_torque);
+  wrench.force_body += aero.force_body;
+  wrench.torque_body += aero.torque_body;
+  d = body_.derivative(s, wrench);
+  if (motion != Motion::kFree) {
+    d.velocity.setZero();
+    d.acceleration.setZero();
+  }
+  if (motion == Motion::kHeld) {
+    d.attitude_rate.setZero();
+    d.angular_acceleration.setZero();
+  }
+  return wrench;
+}
+
+void Simulator::integrate(Motion motion, double dt, RigidBodyState& body, Eigen::VectorXd& speeds) {
+  Scratch& x = scratch_;
+  const bool ideal = motor_.params().type == MotorType::kIdeal;
+  body = state_;
+  speeds = rotor_speeds_;
+  if (ideal) speeds += dt * ideal_rate_;  // the command's speed, from the start of the tick
+  const int n = ideal ? 1 : motor_.coupledSubsteps(dt);
+  const double h = dt / n;
+  // The speeds of an RK4 stage, kept within the motor's limits.
+  const auto advanced = [&](Eigen::VectorXd& out, const Eigen::VectorXd& rate, double step) {
+    for (Eigen::Index i = 0; i < speeds.size(); ++i) out[i] = ideal ? speeds[i] : motor_.clampSpeed(speeds[i] + step * rate[i]);
+  };
+  RigidBodyDerivative k1, k2, k3, k4;
+  AeroOutput& aero = stage_aero_;
+  for (int sub = 0; sub < n; ++sub) {
+    stage(body, speeds, motion, k1, x.r1, aero);
+    advanced(x.w2, x.r1, 0.5 * h);
+    stage(RigidBody::advance(body, k1, 0.5 * h), x.w2, motion, k2, x.r2, aero);
+    advanced(x.w3, x.r2, 0.5 * h);
+    stage(RigidBody::advance(body, k2, 0.5 * h), x.w3, motion, k3, x.r3, aero);
+    advanced(x.w4, x.r3, h);
+    stage(RigidBody::advance(body, k3, h), x.w4, motion, k4, x.r4, aero);
+    body = RigidBody::finish(body, k1, k2, k3, k4, h);
+    if (!ideal) {
+      for (Eigen::Index i = 0; i < speeds.size(); ++i)
+        speeds[i] = motor_.clampSpeed(speeds[i] + h / 6.0 * (x.r1[i] + 2.0 * x.r2[i] + 2.0 * x.r3[i] + x.r4[i]));
     }
   }
-  ++tick_;
-  updateImu();
-}
-
-BodyWrench Simulator::wrenchAt(const RigidBodyState& s, AeroOutput& aero) const {
-  computeAerodynamics(truth_.aero, truth_, s, rotor_speeds_, wind_, options_.ground_height, aero);
-  BodyWrench w = rotorWrench(truth_, aero.rotor_thrust, rotor_speeds_, rotor_accel_, &aero.rotor_inflow_torque);
-  w.force_body += aero.force_body;
-  w.torque_body += aero.torque_body;
-  return w;
-}
-
-RigidBodyState Simulator::integrate(double dt) {
-  // Ground effect is the aerodynamic force that changes fast with the state
-  // (a stiff spring in height near the ground): it follows the RK4 stages,
-  // so an undamped hover over the ground does not gain energy. Drag and
-  // axial inflow, smooth in velocity, are held at their start-of-tick value
-  // through the step, like the rotor speeds.
-  if (!truth_.aero.ground_effect.enabled) return body_.step(state_, wrench_, dt);
-  return body_.step(state_, wrench_, [this](const RigidBodyState& x) { return groundEffectWrenchAt(x); }, dt);
-}
-
-BodyWrench Simulator::groundEffectWrenchAt(const RigidBodyState& x) const {
-  const Eigen::Matrix3d rot = x.attitude.toRotationMatrix();
-  for (Eigen::Index i = 0; i < stage_thrust_.size(); ++i) {
-    const Eigen::Vector3d& r = truth_.rotors[static_cast<size_t>(i)].position;
-    const double gain = groundEffectGain(truth_.aero.ground_effect, (x.position + rot * r).z() - options_.ground_height);
-    stage_thrust_[i] = aero_.rotor_thrust[i] * gain / aero_.ground_effect_gain[i];
+  if (motion != Motion::kFree) {
+    body.position = state_.position;
+    body.velocity = state_.velocity;
   }
-  BodyWrench w = rotorWrench(truth_, stage_thrust_, rotor_speeds_, rotor_accel_, &aero_.rotor_inflow_torque);
-  w.force_body += aero_.force_body;
-  w.torque_body += aero_.torque_body;
-  return w;
 }
 
 // Ground contact: the ground carries whatever the rotors do not, so a landed
@@ -135,20 +181,6 @@ void Simulator::settleOnGround() {
   const Eigen::Vector3d x_axis = state_.attitude * Eigen::Vector3d::UnitX();
   const double yaw = std::atan2(x_axis.y(), x_axis.x());
   state_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-}
-
-void Simulator::updateImu() {
-  imu_.gyro = state_.angular_velocity;
-  if (on_ground_ || options_.constrained_rig) {
-    // At rest on the ground or on the rig: the support carries the weight.
-    imu_.specific_force = state_.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, truth_.gravity);
-  } else if (!truth_.aero.anyEnabled()) {
-    // An accelerometer measures all non-gravitational force per unit mass.
-    imu_.specific_force = wrench_.force_body / truth_.mass;
-  } else {
-    // Same, with the aerodynamics of the state just reached.
-    imu_.specific_force = wrenchAt(state_, stage_aero_).force_body / truth_.mass;
-  }
 }
 
 }  // namespace kestrel

@@ -120,6 +120,20 @@ class MotorModel {
   // RK4 substeps the electromechanical type uses for a step of length dt.
   int substeps(double dt) const;
 
+  // The rotor's speed ODE under a constant command, for an integrator that
+  // carries the rotor speeds with the body (simulator.hpp): first_order
+  // (w* - w) / tau with tau by direction, electromechanical acceleration()
+  // at the command's voltage; ideal has no speed state (0).
+  double speedRate(double speed, double command, double extra_load = 0.0) const;
+  // Substeps such an integrator needs per step of length dt: the fastest
+  // linearised rate |lambda| times the substep at most 0.5 (at least 1).
+  int coupledSubsteps(double dt) const;
+  // Keeps a speed within the type's limits (electromechanical [0, speed_max]).
+  double clampSpeed(double speed) const;
+  // The step's report (voltage, current, power, mean w_dot) for a rotor that
+  // went from speed0 to speed1 under the command; extra_load at speed1.
+  MotorOutput output(double speed0, double speed1, double command, double dt, double extra_load = 0.0) const;
+
   const MotorParams& params() const { return p_; }
 
  private:

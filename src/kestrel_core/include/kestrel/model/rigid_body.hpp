@@ -55,13 +55,15 @@ class RigidBody {
   double mass() const { return mass_; }
   double gravity() const { return gravity_; }
 
- private:
+  // The RK4 pieces, public for an integrator that carries more state with
+  // the body in the same stages (the simulator's rotor speeds).
   // s + h d (quaternion not renormalised: intermediate RK4 stage).
   static RigidBodyState advance(const RigidBodyState& s, const RigidBodyDerivative& d, double h);
   // s + dt (k1 + 2 k2 + 2 k3 + k4) / 6, quaternion renormalised.
   static RigidBodyState finish(const RigidBodyState& s, const RigidBodyDerivative& k1, const RigidBodyDerivative& k2,
                                const RigidBodyDerivative& k3, const RigidBodyDerivative& k4, double dt);
 
+ private:
   double mass_;
   Eigen::Matrix3d inertia_;
   Eigen::Matrix3d inertia_inv_;

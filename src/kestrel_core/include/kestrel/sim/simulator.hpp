@@ -3,20 +3,26 @@
 // and the world air velocity (wind). It also produces the ideal IMU reading
 // (gyro and specific force) of the state it just reached.
 //
-// One tick k -> k+1:
-//  1. each motor advances over the tick under its command (motor_model.hpp);
-//     the rotor speeds are then held at their end-of-tick values,
-//  2. per-rotor thrusts and the extra aerodynamic force and torque from the
-//     state (aerodynamics.hpp): reported at the state of tick k, and
-//     re-evaluated at every RK4 stage when an effect is on,
-//  3. rotor wrench: thrusts, drag torques k_M w^2, rotor momentum J_r sum(spin w)
-//     (gyroscopic term) and the spin-up reaction -J_r sum(spin w_dot) with the
-//     tick's mean w_dot (rotor_forces.hpp), plus the aerodynamic force/torque,
-//  4. RK4 of the rigid body over the tick; then ground
-//     contact, or, in constrained-rig mode, the translation is reset.
-// The IMU reads the non-gravitational force per unit mass at the new state:
-// rotor thrusts and aerodynamic forces recomputed there (the ground or the
-// rig carries the rest while the vehicle rests on it / is mounted on it).
+// One tick k -> k+1, the commands (and the wind) held over the tick:
+//  the rigid body and the rotor speeds (first-order or electromechanical
+//  motor states, motor_model.hpp) are integrated together by classical RK4;
+//  at every stage the per-rotor thrusts and the aerodynamic force and torque
+//  (aerodynamics.hpp: drag, ground effect, axial inflow, whose torque also
+//  loads the motors) are evaluated at the stage's state and rotor speeds, and
+//  the rotor wrench (rotor_forces.hpp: thrusts, drag torques k_M w^2, rotor
+//  momentum J_r sum(spin w), spin-up reaction -J_r sum(spin w_dot) with the
+//  stage's w_dot) drives the body. So the step is fourth-order accurate with
+//  the motors and drag in the loop (tests/unit/sim/test_integrator_order.cpp).
+//  Substeps are taken when a motor is fast against the tick
+//  (MotorModel::coupledSubsteps; one for the shipped vehicles at 1 kHz).
+//  Ideal motors have no speed state: they jump to the command's speed at the
+//  start of the tick, the jump's reaction spread over the tick.
+// Ground contact: resting on the ground, the body is held while the rotors
+// spin up, until thrust exceeds its weight; in constrained-rig mode the
+// translation is held. What the accessors report (thrusts, aerodynamics,
+// wrench, IMU) is evaluated at the state the tick reached: the IMU reads the
+// non-gravitational force per unit mass there (the ground or the rig carries
+// the rest while the vehicle rests on it / is mounted on it).
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
@@ -70,20 +76,23 @@ class Simulator {
   const Eigen::VectorXd& rotorPower() const { return rotor_power_; }                 // same as rotorElectricalPower
   const Eigen::VectorXd& rotorCurrent() const { return rotor_current_; }             // [A]
   const Eigen::VectorXd& rotorVoltage() const { return rotor_voltage_; }             // [V]
-  const Eigen::VectorXd& rotorThrusts() const { return aero_.rotor_thrust; }         // applied over the last tick [N]
-  // Aerodynamics and total wrench applied over the last tick, and its wind.
+  const Eigen::VectorXd& rotorThrusts() const { return aero_.rotor_thrust; }         // at the end of the last tick [N]
+  // Aerodynamics and total wrench at the end of the last tick, and its wind.
   const AeroOutput& aerodynamics() const { return aero_; }
   const BodyWrench& wrench() const { return wrench_; }
   const Eigen::Vector3d& wind() const { return wind_; }
 
  private:
-  // Total wrench at state s with the current rotor speeds and wind; fills `aero`.
-  BodyWrench wrenchAt(const RigidBodyState& s, AeroOutput& aero) const;
-  // The tick's wrench with only the ground-effect gains re-evaluated at x.
-  BodyWrench groundEffectWrenchAt(const RigidBodyState& x) const;
-  RigidBodyState integrate(double dt);  // RK4 of the rigid body over one tick
+  // What holds the body during a step.
+  enum class Motion { kFree, kRig, kHeld };  // kRig: translation held; kHeld: resting on the ground
+  // RK4 stage: the body's derivative and the rotor speed rates at (s, w);
+  // fills `aero` and returns the wrench.
+  BodyWrench stage(const RigidBodyState& s, const Eigen::VectorXd& w, Motion motion, RigidBodyDerivative& d,
+                   Eigen::VectorXd& w_dot, AeroOutput& aero) const;
+  // Integrates body and rotor speeds from (state_, rotor_speeds_) over dt
+  // into (body, speeds).
+  void integrate(Motion motion, double dt, RigidBodyState& body, Eigen::VectorXd& speeds);
   void settleOnGround();
-  void updateImu();
 
   VehicleParams truth_;
   SimulatorOptions options_;
@@ -96,8 +105,12 @@ class Simulator {
   Eigen::VectorXd rotor_current_;
   Eigen::VectorXd rotor_voltage_;
   AeroOutput aero_;
-  mutable Eigen::VectorXd stage_thrust_;  // scratch: per-rotor thrust at RK4 stages
-  AeroOutput stage_aero_;  // scratch: aerodynamics of the end-of-tick state, for the IMU
+  AeroOutput stage_aero_;  // scratch: aerodynamics at RK4 stages
+  Eigen::VectorXd commands_;  // this tick's motor commands
+  Eigen::VectorXd ideal_rate_;  // ideal motors: the tick's mean w_dot (the jump spread over the tick)
+  struct Scratch {
+    Eigen::VectorXd w2, w3, w4, r1, r2, r3, r4, end_speeds;
+  } scratch_;
   BodyWrench wrench_;
   Eigen::Vector3d wind_{Eigen::Vector3d::Zero()};
   ImuReading imu_;
