@@ -24,6 +24,7 @@ position:                     # PD + gravity compensation (offboard)
   max_down_accel: 5.0
   max_tilt_deg: 35.0
   flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude ([multicopter_tutorial])
+  drag_feed_forward: true       # rotor drag along the plan (Faessler et al., RA-L 2018), with the vehicle's rotor_drag on
   # Disturbance observer: cancel the predictor's model-error estimate (its
   # alpha-beta-gamma acceleration state: wind, mass or thrust error),
   # low-passed with the time constant. On: hovering in a steady 3 m/s

@@ -26,6 +26,12 @@ position:                     # PD + gravity compensation (offboard)
   max_down_accel: 5.0
   max_tilt_deg: 35.0
   flatness_feed_forward: true   # body rate and angular acceleration of the planned attitude ([multicopter_tutorial])
+  drag_feed_forward: true       # rotor drag along the plan (Faessler et al., RA-L 2018), with the vehicle's rotor_drag on
+  # Disturbance observer (the predictor's model-error estimate cancelled,
+  # low-passed 50 ms): without it, in a (5, 5, 5) m/s wind the vehicle sat
+  # 8 cm low and never finished its takeoff step (circle_drag_wind.yaml).
+  disturbance_compensation: true
+  disturbance_time_constant: 0.05   # [s]
   integral_gain: [0.0, 0.0, 0.0]   # Ki [1/s^3]: 0 = PD
 esc:                          # per-rotor speed loop (1 kHz)
   mode: speed                 # open_loop (static map, as a stock ESC) | speed (PI on rotor speed)

@@ -29,3 +29,12 @@ motor:
   command_max: 65535.0
   time_constant_up: 0.015        # assumed
   time_constant_down: 0.015      # assumed
+# Secondary aerodynamics (aerodynamics.hpp), off unless a scenario switches
+# them on. Rotor drag: c_rd = 1.025e-6 N per (rad/s * m/s), a common
+# Crazyflie figure (issue 16); at hover 4 c_rd w_h = 9.5e-3 N/(m/s), a linear
+# drag of 0.34 /s on the 28 g vehicle. The other effects have no identified
+# figures for this vehicle.
+aerodynamics:
+  rotor_drag:
+    enabled: false
+    coefficient: 1.025e-6

@@ -45,7 +45,14 @@ void ComplementaryFilter::update(const Eigen::Vector3d& gyro, const Eigen::Vecto
   }
   Eigen::Vector3d w_mes = Eigen::Vector3d::Zero();
   const double norm = a.norm();
-  if (norm > 1e-6 && std::abs(norm / p_.gravity - 1.0) < p_.accel_gate) {
+  // A multirotor's accelerometer reads its thrust axis (plus drag), not
+  // gravity, whenever it accelerates: on a 1 m circle at 0.2 Hz (9 degrees
+  // of tilt, |a| / g = 1.013, inside any gate) it pulled the estimate 2.4
+  // mrad towards level and cost the Crazyflie 0.8 cm of tracking error. So
+  // while motion-capture attitudes arrive it is not used at all; it levels
+  // the filter before they do, and is the tilt reference of source imu.
+  const bool mocap_fresh = p_.source == AttitudeSource::kImuMocap && t - last_mocap_stamp_ <= p_.history_s;
+  if (!mocap_fresh && norm > 1e-6 && std::abs(norm / p_.gravity - 1.0) < p_.accel_gate) {
     const Eigen::Vector3d v_meas = a / norm;
     const Eigen::Vector3d v_est = q_.conjugate() * Eigen::Vector3d::UnitZ();
     w_mes = v_meas.cross(v_est);

@@ -1,5 +1,7 @@
 #include "kestrel/chain/chain_config.hpp"
 
+#include "kestrel/model/aerodynamics.hpp"
+
 namespace kestrel {
 
 FieldTable<ControllerConfig> ControllerConfig::positionFields() {
@@ -65,6 +67,10 @@ void ControllerConfig::derive(const VehicleParams& nominal, double dt) {
   predictor.dt = dt;
   predictor.mass = nominal.mass;
   predictor.gravity = nominal.gravity;
+  // The predictor replays the rotor drag the position law compensates, so
+  // its model error (the disturbance observer's estimate) is what neither
+  // knows and is not cancelled twice.
+  predictor.rotor_drag = position.drag_feed_forward ? rotorDragModel(nominal) : RotorDragModel{};
 }
 
 void ChainConfig::derive() {

@@ -8,6 +8,15 @@
 
 namespace kestrel {
 
+RotorDragModel rotorDragModel(const VehicleParams& vehicle) {
+  RotorDragModel m;
+  if (vehicle.aero.rotor_drag.enabled) m.coefficient = vehicle.aero.rotor_drag.coefficient;
+  m.thrust_coefficient = vehicle.thrust_coefficient;
+  m.rotors = static_cast<int>(vehicle.rotors.size());
+  m.mass = vehicle.mass;
+  return m;
+}
+
 RotorInflowParams inflowParams(const AxialInflowParams& p, double thrust_coefficient, double torque_coefficient) {
   RotorInflowParams r;
   r.thrust_coefficient = thrust_coefficient;

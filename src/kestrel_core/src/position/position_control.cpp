@@ -8,10 +8,10 @@
 namespace kestrel {
 
 std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double mass, double gravity, double min_thrust,
-                                             double max_thrust) {
+                                             double max_thrust, const RotorDragModel& drag) {
   if (p.law == PositionLawType::kLinearHover)
-    return std::make_unique<LinearHoverPositionController>(p, mass, gravity, min_thrust, max_thrust);
-  return std::make_unique<PdPositionController>(p, mass, gravity, min_thrust, max_thrust);
+    return std::make_unique<LinearHoverPositionController>(p, mass, gravity, min_thrust, max_thrust, drag);
+  return std::make_unique<PdPositionController>(p, mass, gravity, min_thrust, max_thrust, drag);
 }
 
 namespace {
@@ -21,14 +21,20 @@ Eigen::Vector3d derivativeGain(const PdPositionParams& p) { return 2.0 * p.dampi
 }  // namespace
 
 PdPositionCore::PdPositionCore(const PdPositionParams& p, double mass, double gravity, double min_thrust,
-                               double max_thrust)
+                               double max_thrust, const RotorDragModel& drag)
     : p_(p),
       mass_(mass),
       gravity_(gravity),
       min_thrust_(min_thrust),
       max_thrust_(max_thrust),
       kp_(proportionalGain(p)),
-      kd_(derivativeGain(p)) {}
+      kd_(derivativeGain(p)),
+      drag_(drag) {}
+
+double PdPositionCore::linearDrag(const Eigen::Vector3d& a) const {
+  if (!p_.drag_feed_forward) return 0.0;
+  return drag_.linearCoefficient(mass_ * (a + Eigen::Vector3d(0.0, 0.0, gravity_)).norm());
+}
 
 Eigen::Vector3d PdPositionCore::demand(const PositionEstimate& x, const PositionReference& ref) const {
   Eigen::Vector3d a = kp_.cwiseProduct(ref.position - x.position) + kd_.cwiseProduct(ref.velocity - x.velocity) +
@@ -46,6 +52,7 @@ void PdPositionCore::integrate(const Eigen::Vector3d& e, double dt, const bool h
 ThrustCommand LinearHoverPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
   const Eigen::Vector3d e = ref.position - x.position;
   Eigen::Vector3d a = demand(x, ref);
+  a += linearDrag(a) * ref.velocity;  // the rotor drag the plan's velocity meets
   a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
   // [mishra2017] eq. 3.4: small-angle roll and pitch for the horizontal command.
   const double s = std::sin(ref.yaw), c = std::cos(ref.yaw);
@@ -75,16 +82,19 @@ FieldTable<PdPositionParams> PdPositionParams::fields() {
       .vector("integral_gain", &P::integral_gain, between(0.0, 100.0), Need::kOptional)
       .vector("integral_limit", &P::integral_limit, between(0.0, 100.0), Need::kOptional)
       .flag("flatness_feed_forward", &P::flatness_feed_forward)
+      .flag("drag_feed_forward", &P::drag_feed_forward, Need::kOptional)
       .flag("disturbance_compensation", &P::disturbance_compensation)
       .nest("disturbance_", &P::disturbance, DisturbanceFilterParams::fields());
 }
 
 void PdPositionParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
-void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& w, Eigen::Vector3d& alpha) {
+void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& w, Eigen::Vector3d& alpha,
+                         double linear_drag) {
   const double h = 0.01;
   auto attitudeAt = [&](double dt) {
-    const Eigen::Vector3d a = ref.acceleration + ref.jerk * dt + 0.5 * ref.snap * dt * dt;
+    const Eigen::Vector3d v = ref.velocity + ref.acceleration * dt + 0.5 * ref.jerk * dt * dt;
+    const Eigen::Vector3d a = ref.acceleration + ref.jerk * dt + 0.5 * ref.snap * dt * dt + linear_drag * v;
     const double yaw = ref.yaw + ref.yaw_rate * dt + 0.5 * ref.yaw_acceleration * dt * dt;
     return attitudeFromThrustAndYaw(a + Eigen::Vector3d(0.0, 0.0, gravity), yaw);
   };
@@ -97,6 +107,10 @@ void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Ve
 ThrustCommand PdPositionController::update(const PositionEstimate& x, const PositionReference& ref, double dt) {
   const Eigen::Vector3d e = ref.position - x.position;
   Eigen::Vector3d a = demand(x, ref);
+  // Rotor drag: the thrust vector also carries the drag the plan's velocity
+  // meets (its component along the thrust axis is taken off below).
+  const double drag = linearDrag(a);
+  a += drag * ref.velocity;
   const Eigen::Vector3d unlimited = a;
   a.z() = std::clamp(a.z(), -std::min(p_.max_down_accel, gravity_ * 0.95), p_.max_up_accel);
   // Horizontal limit from the acceleration bound and from the tilt bound
@@ -133,9 +147,11 @@ ThrustCommand PdPositionController::update(const PositionEstimate& x, const Posi
       plan.acceleration -= x.external_acceleration;
       plan.jerk -= x.external_jerk;
     }
-    flatnessFeedForward(plan, gravity_, out.angular_velocity, out.angular_acceleration);
+    flatnessFeedForward(plan, gravity_, out.angular_velocity, out.angular_acceleration, drag);
   }
-  out.thrust = std::clamp(f.norm(), min_thrust_, max_thrust_);
+  // T = m (|a + g e3 + d v| - d z_B . v): the drag has no component along z_B.
+  const double along_axis = f.norm() > 0.0 ? mass_ * drag * f.normalized().dot(ref.velocity) : 0.0;
+  out.thrust = std::clamp(f.norm() - along_axis, min_thrust_, max_thrust_);
   out.attitude = attitudeFromThrustAndYaw(f, ref.yaw);
   return out;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "kestrel/common/so3.hpp"
+#include "kestrel/model/aerodynamics.hpp"
 
 namespace kestrel {
 
@@ -28,7 +29,8 @@ PositionLoop::PositionLoop(const VehicleParams& nominal, const PdPositionParams&
     : supervisor_(sup, lawLimits(nominal, law)),
       law_(makePositionLaw(law, nominal.mass, nominal.gravity,
                            nominal.minRotorThrust() * static_cast<double>(nominal.rotorCount()),
-                           nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount()))),
+                           nominal.maxRotorThrust() * static_cast<double>(nominal.rotorCount()),
+                           rotorDragModel(nominal))),
       dt_(dt),
       decimation_(decimation < 1 ? 1 : decimation),
       disturbance_(law.disturbance) {}

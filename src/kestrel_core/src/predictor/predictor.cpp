@@ -104,7 +104,9 @@ void Predictor::propagate(ModelState& s, double until, bool learn) const {
       response_.step(s.response, acting);
       a = q * measured->specific_force;
       if (learn) {
-        const Eigen::Vector3d modelled = q * Eigen::Vector3d(0.0, 0.0, s.response.thrust / p_.mass);
+        const Eigen::Vector3d z_body = q * Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d modelled = z_body * (s.response.thrust / p_.mass) +
+                                         p_.rotor_drag.acceleration(s.response.thrust, z_body, s.velocity);
         s.acceleration_bias += k_bias * (a - modelled - s.acceleration_bias);
       }
       const Eigen::Vector3d turn = measured->gyro * p_.dt;
@@ -114,6 +116,8 @@ void Predictor::propagate(ModelState& s, double until, bool learn) const {
       a.z() -= p_.gravity;
     } else {
       a = response_.step(s.response, acting);
+      if (p_.rotor_drag.active())
+        a += p_.rotor_drag.acceleration(s.response.thrust, s.response.attitude * Eigen::Vector3d::UnitZ(), s.velocity);
       a.z() -= p_.gravity;
       a += s.acceleration_bias;
     }

@@ -2,7 +2,9 @@
 // gyro-bias estimation ([multicopter_tutorial], after Mahony et al.):
 //   q_dot = 1/2 q (x) (gyro - b + k_P w_mes),  b_dot = -k_I w_mes,
 //   w_mes = v_meas x v_est (gravity direction from the accelerometer, trusted
-//           only while its norm is close to g)
+//           only while its norm is close to g, and only while no
+//           motion-capture attitude is fresh: in accelerating flight a
+//           multirotor's accelerometer reads its thrust axis, not gravity)
 //         + k_mocap / k_P * e_mocap   (source imu_mocap)
 // e_mocap is the rotation vector from the filter's own estimate at the
 // motion-capture sample's time stamp (kept in a short history, so the

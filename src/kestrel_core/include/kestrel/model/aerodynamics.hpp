@@ -23,6 +23,7 @@
 
 #include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
+#include "kestrel/common/rotor_drag_model.hpp"
 #include "kestrel/model/rigid_body.hpp"
 
 namespace kestrel {
@@ -79,6 +80,10 @@ struct AeroParams {
 // The rotor inflow model's constants for a vehicle with these static
 // coefficients.
 RotorInflowParams inflowParams(const AxialInflowParams& p, double thrust_coefficient, double torque_coefficient);
+
+// The controllers' linear model of this vehicle's rotor drag
+// (rotor_drag_model.hpp): its coefficient when (a) is on, none otherwise.
+RotorDragModel rotorDragModel(const VehicleParams& vehicle);
 
 // Cheeseman-Bennett gain at rotor-hub height h above the ground, capped.
 double groundEffectGain(const GroundEffectParams& p, double height);

@@ -11,6 +11,11 @@
 // and angular acceleration of the planned attitude R^p(t) (the attitude map
 // of the reference's acceleration and yaw, expanded to second order in time
 // with its jerk, snap and yaw derivatives) go to the attitude loop.
+// Rotor drag (drag_feed_forward; Faessler, Franchi, Scaramuzza, RA-L 2018,
+// rotor_drag_model.hpp): with m a = T z_B - m g e3 - m d (v - (z_B . v) z_B)
+// the thrust axis is z_B ~ a + g e3 + d v and the collective
+// T = m (|a + g e3 + d v| - d z_B . v), v the reference velocity; the planned
+// attitude and its rates carry the same term.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -21,6 +26,7 @@
 #include "kestrel/common/enum_names.hpp"
 #include "kestrel/position/disturbance_filter.hpp"
 #include "kestrel/common/param_check.hpp"
+#include "kestrel/common/rotor_drag_model.hpp"
 #include "kestrel/common/loop_messages.hpp"
 
 namespace kestrel {
@@ -44,6 +50,7 @@ struct PdPositionParams {
   Eigen::Vector3d integral_gain{Eigen::Vector3d::Zero()};   // Ki [1/s^3]; 0: PD
   Eigen::Vector3d integral_limit{0.5, 0.5, 0.5};            // |int e| <= [m s]
   bool flatness_feed_forward{false};                         // body rate / angular acceleration of the plan
+  bool drag_feed_forward{false};  // compensate the vehicle's rotor drag along the plan (needs its rotor_drag on)
   // Cancel the estimate's external acceleration (a disturbance observer:
   // the predictor learns it from the innovations of its replay model).
   bool disturbance_compensation{false};
@@ -63,8 +70,10 @@ struct ThrustCommand {
 // Body rate and angular acceleration of the attitude that the flat outputs
 // (acceleration, jerk, snap, yaw and its rates) call for (central
 // differences of the attitude map over +/- 10 ms of the Taylor expansion).
+// linear_drag: d of rotor_drag_model.hpp [1/s] (the thrust axis is then
+// along a + g e3 + d v); 0 without drag.
 void flatnessFeedForward(const PositionReference& ref, double gravity, Eigen::Vector3d& angular_velocity,
-                         Eigen::Vector3d& angular_acceleration);
+                         Eigen::Vector3d& angular_acceleration, double linear_drag = 0.0);
 
 // The position laws' interface: estimate and reference in, thrust command out.
 class PositionLaw {
@@ -84,8 +93,12 @@ class PdPositionCore : public PositionLaw {
   const Eigen::Vector3d& integral() const { return integral_; }
 
  protected:
-  PdPositionCore(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust);
+  PdPositionCore(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust,
+                 const RotorDragModel& drag);
   Eigen::Vector3d demand(const PositionEstimate& x, const PositionReference& ref) const;
+  // d of the rotor drag at the thrust that acceleration a calls for [1/s]
+  // (0 unless drag_feed_forward with a drag model).
+  double linearDrag(const Eigen::Vector3d& a) const;
   // Integral of the error on the axes with a gain, clamped to the limit,
   // except where `held` (anti-windup).
   void integrate(const Eigen::Vector3d& e, double dt, const bool held[3]);
@@ -98,12 +111,14 @@ class PdPositionCore : public PositionLaw {
   Eigen::Vector3d kp_;
   Eigen::Vector3d kd_;
   Eigen::Vector3d integral_{Eigen::Vector3d::Zero()};
+  RotorDragModel drag_;
 };
 
 class PdPositionController : public PdPositionCore {
  public:
-  PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust)
-      : PdPositionCore(p, mass, gravity, min_thrust, max_thrust) {}
+  PdPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust,
+                       const RotorDragModel& drag = {})
+      : PdPositionCore(p, mass, gravity, min_thrust, max_thrust, drag) {}
   ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
 };
 
@@ -113,12 +128,12 @@ class PdPositionController : public PdPositionCore {
 class LinearHoverPositionController : public PdPositionCore {
  public:
   LinearHoverPositionController(const PdPositionParams& p, double mass, double gravity, double min_thrust,
-                                double max_thrust)
-      : PdPositionCore(p, mass, gravity, min_thrust, max_thrust) {}
+                                double max_thrust, const RotorDragModel& drag = {})
+      : PdPositionCore(p, mass, gravity, min_thrust, max_thrust, drag) {}
   ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) override;
 };
 
 std::unique_ptr<PositionLaw> makePositionLaw(const PdPositionParams& p, double mass, double gravity, double min_thrust,
-                                             double max_thrust);
+                                             double max_thrust, const RotorDragModel& drag = {});
 
 }  // namespace kestrel

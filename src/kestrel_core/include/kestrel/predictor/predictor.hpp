@@ -8,7 +8,9 @@
 // vehicle's response (vehicle_response_model.hpp: first-order thrust lag,
 // first-order attitude lag towards the command advanced by its rate
 // feed-forward); translation is m a = R e3 T - m g e3 + m b (b the learnt
-// model error), with ground contact.
+// model error), with ground contact; with the position law's drag
+// feed-forward on, the replay carries the same rotor drag model
+// (rotor_drag_model.hpp), so the model error is what neither knows.
 // Noise model of the filter: constant-gain (alpha, beta, gamma) tracker on
 // position, i.e. white position noise and a random-walk acceleration
 // disturbance (the model error); attitude is taken from the measurement
@@ -38,6 +40,7 @@
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/ring_buffer.hpp"
 #include "kestrel/common/ring_deque.hpp"
+#include "kestrel/common/rotor_drag_model.hpp"
 #include "kestrel/predictor/vehicle_response_model.hpp"
 
 namespace kestrel {
@@ -66,6 +69,9 @@ struct PredictorParams {
   double mass{1.0};
   double gravity{9.81};
   double ground_height{0.0};
+  // Derived (ControllerConfig::derive): the rotor drag the position law
+  // compensates, none when it does not.
+  RotorDragModel rotor_drag;
   void validate(ParamCheck& check) const;
   static FieldTable<PredictorParams> fields();  // names, limits, units (field_table.hpp)
   VehicleResponseParams response() const {
