@@ -189,4 +189,36 @@ TEST(ComplementaryFilter, EstimatesRollPitchGyroBias) {
   EXPECT_NEAR((f.angularVelocity(bias)).head<2>().norm(), 0.0, 1e-5) << "corrected rates";
 }
 
+TEST(ComplementaryFilter, IgnoresTheAccelerometerWhileMotionCaptureAttitudesArrive) {
+  // A multirotor in a steady banked turn: 10 degrees of roll held, the
+  // accelerometer reading its thrust axis (0, 0, |a|) with |a| = g / cos(10 deg)
+  // (inside the gate). With motion-capture attitudes every 5 ms the filter
+  // must hold the true attitude; taking that reading for gravity would pull
+  // it towards level by k_p / (k_p + k_mocap) of the tilt (4.3 mrad with the
+  // shipped crazyflie2 gains).
+  kestrel::ComplementaryFilterParams p;
+  p.k_p = 0.05;
+  p.k_i = 0.026;
+  p.k_mocap = 2.0;
+  kestrel::ComplementaryFilter f(p);
+  const Quaterniond truth(AngleAxisd(10.0 * kDeg, Vector3d::UnitX()));
+  const Vector3d thrust_axis_reading(0.0, 0.0, 9.81 / std::cos(10.0 * kDeg));
+  ASSERT_LT(std::abs(thrust_axis_reading.norm() / 9.81 - 1.0), p.accel_gate) << "the reading passes the gate";
+  f.reset(truth);
+  const double dt = 1e-3;
+  for (int k = 0; k < 20000; ++k) {  // 20 s
+    const double t = k * dt;
+    if (k % 5 == 0) f.addAttitudeMeasurement(truth, t);
+    f.update(Vector3d::Zero(), thrust_axis_reading, dt, t);
+  }
+  EXPECT_LT(angleBetween(f.attitude(), truth), 1e-6) << "rad: the estimate moved off the motion-capture attitude";
+  // Without motion capture (source imu) the accelerometer is the only tilt
+  // reference and the same reading levels the estimate, as documented.
+  p.source = kestrel::AttitudeSource::kImu;
+  kestrel::ComplementaryFilter g(p);
+  g.reset(truth);
+  for (int k = 0; k < 20000; ++k) g.update(Vector3d::Zero(), thrust_axis_reading, dt, k * dt);
+  EXPECT_GT(angleBetween(g.attitude(), truth), 5.0 * kDeg) << "source imu takes the reading for gravity";
+}
+
 }  // namespace
