@@ -58,9 +58,15 @@ esc:                          # per-rotor speed loop (1 kHz)
 predictor:                    # latency compensation (offboard)
   thrust_time_constant: 0.03
   attitude_time_constant: 0.06
-  alpha: 0.6
-  beta: 0.3
-  gamma: 0.05                 # model-error (acceleration bias) gain: learns what the replay model gets wrong
+  # Filter gains from a noise model (core predictor/tracker_gains.hpp): the
+  # steady-state Kalman filter on position, velocity and the disturbance
+  # (model-error) acceleration at the motion capture's rate, for the
+  # position noise of the motion capture and a white jerk of the
+  # disturbance. At 200 Hz these give alpha 0.618, beta 0.292, gamma 0.069
+  # (the hand-tuned 0.6 / 0.3 / 0.05 they replace were close to them).
+  gains: kalman
+  measurement_sigma_m: 0.0005   # [m] motion-capture position noise (the noisy scenarios' figure)
+  disturbance_jerk_psd: 1000.0  # [m^2/s^5] how fast the disturbance may change (sqrt: 32 m/s^3 per sqrt(Hz))
   max_horizon_s: 0.5
 supervisor:
   takeoff_height: 1.0

@@ -20,7 +20,7 @@ add_executable(kestrel_batch src/batch_main.cpp)
 target_link_libraries(kestrel_batch kestrel_runner nlohmann_json::nlohmann_json)
 
 # The bench programs scripts/bench runs; they read the shipped config/.
-foreach(bench rig helix predictor esc)
+foreach(bench rig helix predictor esc flight_quality)
   add_executable(kestrel_${bench}_bench src/${bench}_bench_main.cpp)
   target_link_libraries(kestrel_${bench}_bench kestrel_runner nlohmann_json::nlohmann_json)
   target_compile_definitions(kestrel_${bench}_bench PRIVATE KESTREL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config")

@@ -200,7 +200,17 @@ kestrel::ControllerConfig loadControllers(const std::string& path, const kestrel
   } else if (c.esc_bank.mode == kestrel::EscMode::kThrust) {
     throw ConfigError(path + ": missing field 'esc.thrust_model' (needed by esc.mode thrust)");
   }
-  y.child("predictor").read(kestrel::PredictorParams::fields(), c.predictor);
+  const Section predictor = y.child("predictor");
+  predictor.read(kestrel::PredictorParams::fields(), c.predictor);
+  // The gains are either written or derived from the noise model, never both.
+  for (const char* gain : {"alpha", "beta", "gamma"}) {
+    const bool written = predictor.has(gain);
+    if (c.predictor.gains == kestrel::PredictorGains::kKalman && written)
+      predictor.fail(gain, "is derived with gains: kalman (from measurement_sigma_m and disturbance_jerk_psd); "
+                           "remove it, or set gains: manual");
+    if (c.predictor.gains == kestrel::PredictorGains::kManual && !written && std::string(gain) != "gamma")
+      predictor.fail(gain, "is required with gains: manual (or set gains: kalman)");
+  }
   y.child("supervisor").read(kestrel::SupervisorParams::fields(), c.supervisor);
   y.checkWith([&](kestrel::ParamCheck& k) { c.validate(k, dt); });
   return c;

@@ -1,6 +1,7 @@
 #include "kestrel/chain/chain_config.hpp"
 
 #include "kestrel/model/aerodynamics.hpp"
+#include "kestrel/predictor/tracker_gains.hpp"
 
 namespace kestrel {
 
@@ -76,6 +77,15 @@ void ControllerConfig::derive(const VehicleParams& nominal, double dt) {
 void ChainConfig::derive() {
   ControllerConfig::derive(nominal, sim.dt);
   predictor.uplink_delay_s = meanUplinkDelay();  // the predictor acts for the mean uplink delay
+  if (predictor.gains == PredictorGains::kKalman) {
+    // The filter's gains for the motion capture's interval and the stated
+    // noise figures (validated before: all > 0).
+    const TrackerGains g = steadyStateTrackerGains(1.0 / mocap.rate_hz, predictor.measurement_sigma_m,
+                                                   predictor.disturbance_jerk_psd);
+    predictor.alpha = g.alpha;
+    predictor.beta = g.beta;
+    predictor.gamma = g.gamma;
+  }
 }
 
 }  // namespace kestrel

@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "kestrel/common/enum_names.hpp"
 #include "kestrel/common/field_table.hpp"
 #include "kestrel/common/loop_messages.hpp"
 #include "kestrel/common/param_check.hpp"
@@ -44,6 +45,13 @@
 #include "kestrel/predictor/vehicle_response_model.hpp"
 
 namespace kestrel {
+
+// Where alpha, beta, gamma come from (predictor.gains): written in the
+// file (manual), or the steady-state Kalman filter of a noise model
+// (kalman: measurement_sigma_m, disturbance_jerk_psd; tracker_gains.hpp).
+enum class PredictorGains { kManual, kKalman };
+inline constexpr EnumNames<PredictorGains, 2> kPredictorGainsNames{
+    {{{PredictorGains::kManual, "manual"}, {PredictorGains::kKalman, "kalman"}}}};
 
 struct PredictorParams {
   double dt{0.001};                 // integration step [s]
@@ -57,6 +65,9 @@ struct PredictorParams {
   // replay model misses (mass or thrust-coefficient error, steady wind) is
   // learnt from the innovations and added to the prediction. 0: off.
   double gamma{0.0};
+  PredictorGains gains{PredictorGains::kManual};
+  double measurement_sigma_m{0.0005};   // kalman: the motion capture's position noise [m]
+  double disturbance_jerk_psd{1000.0};  // kalman: white jerk of the disturbance [m^2/s^5]
   double max_horizon_s{0.5};        // longest forward integration allowed
   // How many fused measurements a late one can still be slotted in
   // between (out-of-order arrival); older than that it is dropped.
