@@ -80,6 +80,13 @@ double groundEffectGain(const GroundEffectParams& p, double height) {
 void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, const RigidBodyState& state,
                          const Eigen::VectorXd& rotor_speeds, const Eigen::Vector3d& wind_world, double ground_height,
                          AeroOutput& out) {
+  const RotorInflowModel rotor(inflowParams(aero.axial_inflow, vehicle.thrust_coefficient, vehicle.torque_coefficient));
+  computeAerodynamics(aero, vehicle, rotor, state, rotor_speeds, wind_world, ground_height, out);
+}
+
+void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, const RotorInflowModel& rotor,
+                         const RigidBodyState& state, const Eigen::VectorXd& rotor_speeds,
+                         const Eigen::Vector3d& wind_world, double ground_height, AeroOutput& out) {
   const Eigen::Index n = static_cast<Eigen::Index>(vehicle.rotors.size());
   out.rotor_thrust.resize(n);
   out.ground_effect_gain.setOnes(n);
@@ -88,8 +95,6 @@ void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, c
   out.torque_body.setZero();
   const Eigen::Matrix3d rot = state.attitude.toRotationMatrix();  // body -> world
   const bool inflow = aero.axial_inflow.enabled;
-  const RotorInflowModel rotor(
-      inflowParams(aero.axial_inflow, vehicle.thrust_coefficient, vehicle.torque_coefficient));
   out.air_velocity_body = rot.transpose() * (state.velocity - wind_world);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector3d& r = vehicle.rotors[static_cast<size_t>(i)].position;

@@ -31,7 +31,8 @@ Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options
     : truth_(truth),
       options_(options),
       body_(truth.mass, truth.inertia(), truth.gravity),
-      motor_(truth.motorWithLoad()) {
+      motor_(truth.motorWithLoad()),
+      inflow_(inflowParams(truth.aero.axial_inflow, truth.thrust_coefficient, truth.torque_coefficient)) {
   truth_.syncMotorLoad();
   const Eigen::Index n = static_cast<Eigen::Index>(truth.rotors.size());
   rotor_speeds_.setZero(n);
@@ -53,7 +54,7 @@ Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options
                                        Eigen::AngleAxisd(options.initial_pitch, Eigen::Vector3d::UnitY()) *
                                        Eigen::AngleAxisd(options.initial_roll, Eigen::Vector3d::UnitX()));
   on_ground_ = !options.constrained_rig && options.initial_position.z() <= options.ground_height;
-  computeAerodynamics(truth_.aero, truth_, state_, rotor_speeds_, wind_, options_.ground_height, aero_);
+  computeAerodynamics(truth_.aero, truth_, inflow_, state_, rotor_speeds_, wind_, options_.ground_height, aero_);
   imu_.specific_force = state_.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, truth.gravity);
 }
 
@@ -116,7 +117,7 @@ void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3
 
 BodyWrench Simulator::stage(const RigidBodyState& s, const Eigen::VectorXd& w, Motion motion, RigidBodyDerivative& d,
                             Eigen::VectorXd& w_dot, AeroOutput& aero) const {
-  computeAerodynamics(truth_.aero, truth_, s, w, wind_, options_.ground_height, aero);
+  computeAerodynamics(truth_.aero, truth_, inflow_, s, w, wind_, options_.ground_height, aero);
   if (motor_.params().type == MotorType::kIdeal) {
     w_dot = ideal_rate_;
   } else {

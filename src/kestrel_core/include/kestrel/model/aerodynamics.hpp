@@ -30,6 +30,7 @@ namespace kestrel {
 
 struct VehicleParams;
 struct RotorInflowParams;
+class RotorInflowModel;
 
 struct RotorDragParams {
   bool enabled{false};
@@ -108,6 +109,12 @@ struct AeroOutput {
 void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, const RigidBodyState& state,
                          const Eigen::VectorXd& rotor_speeds, const Eigen::Vector3d& wind_world, double ground_height,
                          AeroOutput& out);
+// The same with the vehicle's rotor inflow model built once by the caller
+// (inflowParams of aero.axial_inflow and the vehicle's k_F, k_M): the
+// simulator evaluates the aerodynamics at every RK4 stage.
+void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, const RotorInflowModel& rotor,
+                         const RigidBodyState& state, const Eigen::VectorXd& rotor_speeds,
+                         const Eigen::Vector3d& wind_world, double ground_height, AeroOutput& out);
 AeroOutput computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, const RigidBodyState& state,
                                const Eigen::VectorXd& rotor_speeds, const Eigen::Vector3d& wind_world,
                                double ground_height);

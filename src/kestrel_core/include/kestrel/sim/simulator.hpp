@@ -30,6 +30,7 @@
 #include "kestrel/model/aerodynamics.hpp"
 #include "kestrel/model/motor_model.hpp"
 #include "kestrel/model/rigid_body.hpp"
+#include "kestrel/model/rotor_inflow.hpp"
 #include "kestrel/model/vehicle_params.hpp"
 #include "kestrel/common/field_table.hpp"
 #include "kestrel/common/loop_messages.hpp"
@@ -98,6 +99,7 @@ class Simulator {
   SimulatorOptions options_;
   RigidBody body_;
   MotorModel motor_;
+  RotorInflowModel inflow_;  // built once: the aerodynamics run at every RK4 stage
   RigidBodyState state_;
   Eigen::VectorXd rotor_speeds_;
   Eigen::VectorXd rotor_accel_;
