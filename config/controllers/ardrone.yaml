@@ -96,9 +96,9 @@ predictor:                    # latency compensation (offboard)
   # without most of that lag: the response model steers to the command
   # advanced by (0.06 - 0.013) omega_ff. The 13 ms left is the feed-forward
   # torque going through the rotors' 20 ms speed-loop response, partly
-  # corrected by the attitude PD. Identified with the latency estimator on
-  # the figure-eight at the shipped 15 ms (it reads 15 ms with this value),
-  # then checked at 0-100 ms (scripts/bench --only predictor).
+  # corrected by the attitude PD. Identified with the command-response
+  # latency estimator that the echo measurement replaced (issue 16), on the
+  # figure-eight at the shipped 15 ms, then checked at 0-100 ms.
   attitude_feedforward_lag: 0.013
   reorder_depth: 16           # late measurements slotted in up to 16 fusions back (80 ms at 200 Hz)
   # The onboard IMU as telemetry (latency.telemetry_delay_s late): integrated

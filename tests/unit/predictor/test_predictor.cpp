@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 #include <deque>
+#include <iterator>
 #include <tuple>
 #include <vector>
 
@@ -401,88 +402,154 @@ TEST(Predictor, GammaLearnsTheModelErrorWithoutItThePredictionLags) {
 
 }  // namespace
 
+#include "kestrel/common/delay_line.hpp"
+#include "kestrel/links/telemetry_delay.hpp"
 #include "kestrel/predictor/latency_estimator.hpp"
 
 namespace {
 
-// A vehicle that is the estimator's response model exactly (first-order
-// thrust and attitude lags, the attitude command advanced by its body-rate
-// feed-forward times the attitude time constant, horizontal R e3 T / m),
-// with the command acting
-// `uplink` after issue and its position measured `measurement` later,
-// sampled at 200 Hz with a 5 % thrust-scale error: the estimate is the sum.
-double estimatedLatency(double uplink, double measurement, double duration, bool& ok) {
-  kestrel::LatencyEstimatorParams p;
-  p.response.dt = kDt;
-  p.response.mass = 0.335;
-  kestrel::LatencyEstimator est(p);
-  const double k_t = 1.0 - std::exp(-kDt / p.response.thrust_time_constant),
-               k_a = 1.0 - std::exp(-kDt / p.response.attitude_time_constant);
-  std::deque<std::pair<double, Quaterniond>> uplinked;  // commands in flight
-  std::deque<std::tuple<double, double, Vector3d>> measured;  // positions in flight: arrival, stamp
-  double thrust = 0.335 * 9.81;
-  Quaterniond att = Quaterniond::Identity(), att_cmd = att;
-  Vector3d v = Vector3d::Zero(), x = Vector3d::Zero();
-  const long n = std::lround(duration / kDt);
-  for (long k = 0; k <= n; ++k) {
+// The links of the chain around the latency estimator, in ticks: the
+// position controller issues a setpoint at every tick k (stamp: its issue
+// time; with `restamp_every` > 1 the held command keeps the stamp of the
+// last position update, as without a valid estimate), the uplink delivers it
+// `uplink` ticks later (plus jitter), the vehicle echoes the stamp it flies
+// in its telemetry, `telemetry` ticks on its way down; the pose true at tick
+// j (sampled every 5 ticks) arrives `measurement` ticks later (plus its own
+// jitter, seeded). Returns the estimator after `ticks` ticks; `lose_echo_from`
+// >= 0 drops every echo from that tick on.
+struct Links {
+  int uplink{5};
+  int measurement{10};
+  int telemetry{10};
+  int restamp_every{1};
+  int uplink_jitter{0};
+  int measurement_jitter{0};
+  long lose_echo_from{-1};
+};
+
+kestrel::LatencyEstimator flown(const Links& l, long ticks, std::vector<double>* estimates = nullptr) {
+  kestrel::LatencyEstimator est(kestrel::LatencyEstimatorParams{kDt, 1.0});
+  kestrel::DelayLine<kestrel::AttitudeSetpoint> uplink(static_cast<size_t>(l.uplink), kestrel::AttitudeSetpoint{},
+                                                       static_cast<size_t>(l.uplink_jitter), 7);
+  kestrel::TelemetryDelay<kestrel::UplinkEcho> down(l.telemetry * kDt, kDt);
+  std::deque<std::pair<long, double>> mocap;  // arrival tick, stamp (kept in arrival order)
+  uint64_t seed = 12345;
+  auto draw = [&seed](int width) {  // uniform whole number in [0, width]
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return width > 0 ? static_cast<int>((seed >> 33) % static_cast<uint64_t>(width + 1)) : 0;
+  };
+  double stamp = 0.0;
+  for (long k = 0; k <= ticks; ++k) {
     const double t = k * kDt;
-    // Commanded tilt: two sines (roll and pitch), +/- 8 degrees.
-    auto commanded = [](double s) {
-      return Quaterniond(AngleAxisd(0.14 * std::sin(2.1 * s), Vector3d::UnitX()) *
-                         AngleAxisd(0.12 * std::sin(1.3 * s + 0.5), Vector3d::UnitY()));
-    };
-    const Quaterniond cmd = commanded(t);
-    // Its body rate (the flatness feed-forward a position law would send),
-    // by a central difference: omega = 2 vec(q^-1 dq/dt).
-    const double h = 1e-5;
-    const Vector3d w = (cmd.conjugate() * Quaterniond((commanded(t + h).coeffs() - commanded(t - h).coeffs()) / (2.0 * h)))
-                           .vec() * 2.0;
-    est.setCommand(0.335 * 9.81, cmd, w);
-    est.tick(t);
-    const Vector3d lead = w * p.response.attitude_time_constant;
-    uplinked.emplace_back(t + uplink, lead.norm() > 0.0 ? Quaterniond(cmd * AngleAxisd(lead.norm(), lead.normalized())) : cmd);
-    while (!uplinked.empty() && uplinked.front().first <= t + 1e-9) {
-      att_cmd = uplinked.front().second;
-      uplinked.pop_front();
+    // The sensor: a pose every 5 ticks, on its way.
+    if (k % 5 == 0) {
+      const long arrival = k + l.measurement + draw(l.measurement_jitter);
+      auto at = mocap.end();
+      while (at != mocap.begin() && std::prev(at)->first > arrival) --at;
+      mocap.insert(at, {arrival, t});
     }
-    att.coeffs() += k_a * (att_cmd.coeffs() - att.coeffs());
-    att.normalize();
-    thrust += k_t * (0.335 * 9.81 - thrust);
-    const Vector3d a = att * Vector3d(0.0, 0.0, 1.05 * thrust / 0.335);  // the model is 5 % off in scale
-    v.head<2>() += a.head<2>() * kDt;
-    x += v * kDt;
-    if (k % 5 == 0) measured.emplace_back(t + measurement, t, x);
-    while (!measured.empty() && std::get<0>(measured.front()) <= t + 1e-9) {
-      est.addMeasurement(t, std::get<1>(measured.front()), std::get<2>(measured.front()));
-      measured.pop_front();
+    // Predictor, tick k: the telemetry due, the measurements arriving.
+    down.deliver(k, [&est](const kestrel::UplinkEcho& e) { est.addEcho(e); });
+    while (!mocap.empty() && mocap.front().first <= k) {
+      est.addMeasurement(t, mocap.front().second);
+      mocap.pop_front();
     }
+    if (estimates) {
+      double d = std::nan("");
+      estimates->push_back(est.estimate(d) ? d : std::nan(""));
+    }
+    // Position loop, uplink, the vehicle's echo of what it flies.
+    if (k % l.restamp_every == 0) stamp = t;
+    kestrel::AttitudeSetpoint sp;
+    sp.stamp = stamp;
+    const kestrel::AttitudeSetpoint& held = uplink.push(sp);
+    if (l.lose_echo_from < 0 || k < l.lose_echo_from) down.send(k, kestrel::UplinkEcho{t, uplink.holdsArrival(), held.stamp});
   }
-  double d = -1.0;
-  ok = est.estimate(d);
-  return d;
+  return est;
 }
 
-TEST(LatencyEstimator, FindsTheTotalDelayOfTheCommandResponse) {
-  for (const auto& [uplink, meas] : {std::pair{0.005, 0.010}, std::pair{0.020, 0.030}, std::pair{0.040, 0.040},
-                                     std::pair{0.0, 0.0}, std::pair{0.050, 0.087}}) {
-    bool ok = false;
-    const double d = estimatedLatency(uplink, meas, 15.0, ok);
-    ASSERT_TRUE(ok) << "no estimate for " << (uplink + meas) * 1e3 << " ms";
-    EXPECT_NEAR(d, uplink + meas, 0.001) << "configured " << (uplink + meas) * 1e3 << " ms, estimated " << d * 1e3 << " ms";
+TEST(LatencyEstimator, ExactInLockstepWithFixedDelays) {
+  for (const auto& [up, meas] : {std::pair{5, 10}, std::pair{0, 0}, std::pair{25, 25}, std::pair{30, 30}, std::pair{1, 87}}) {
+    Links l;
+    l.uplink = up;
+    l.measurement = meas;
+    const kestrel::LatencyEstimator est = flown(l, 3000);
+    double d = 0.0, u = 0.0, m = 0.0;
+    ASSERT_TRUE(est.estimate(d)) << "no estimate at " << up << " + " << meas << " ms";
+    ASSERT_TRUE(est.uplinkDelay(u));
+    ASSERT_TRUE(est.measurementDelay(m));
+    EXPECT_NEAR(u, up * kDt, 1e-9) << "uplink: expected " << up << " ms, got " << u * 1e3 << " ms";
+    EXPECT_NEAR(m, meas * kDt, 1e-9) << "measurement: expected " << meas << " ms, got " << m * 1e3 << " ms";
+    EXPECT_NEAR(d, (up + meas) * kDt, 1e-9) << "total: expected " << up + meas << " ms, got " << d * 1e3 << " ms";
   }
 }
 
-TEST(LatencyEstimator, NoEstimateWithoutExcitation) {
-  kestrel::LatencyEstimatorParams p;
-  p.response.dt = kDt;
-  kestrel::LatencyEstimator est(p);
-  for (long k = 0; k <= 10000; ++k) {  // 10 s of hover: nothing to match
-    est.setCommand(9.81, Quaterniond::Identity());
-    est.tick(k * kDt);
-    if (k % 5 == 0) est.addMeasurement(k * kDt, k * kDt, Vector3d(0.0, 0.0, 1.0));
-  }
+TEST(LatencyEstimator, ExactWhenThePositionLoopRunsAt100HzAndItsHeldCommandAges) {
+  // Between position updates the vehicle flies a command up to 9 ticks
+  // older than the uplink delay: the window's minimum is the one flown the
+  // tick it arrived.
+  Links l;
+  l.uplink = 25;
+  l.measurement = 25;
+  l.restamp_every = 10;
+  std::vector<double> estimates;
+  const kestrel::LatencyEstimator est = flown(l, 5000, &estimates);
+  double u = 0.0;
+  ASSERT_TRUE(est.uplinkDelay(u));
+  EXPECT_NEAR(u, 0.025, 1e-9) << "expected 25 ms, got " << u * 1e3 << " ms";
+  // Exact at every tick once the first echo and pose are in.
+  for (size_t k = 100; k < estimates.size(); ++k)
+    ASSERT_NEAR(estimates[k], 0.050, 1e-9) << "tick " << k << ": expected 50 ms, got " << estimates[k] * 1e3 << " ms";
+}
+
+TEST(LatencyEstimator, NoneBeforeTheFirstEchoAndTheLastGoodValueWhenTheEchoIsLost) {
+  Links l;
+  l.uplink = 20;
+  l.measurement = 15;
+  l.telemetry = 10;
+  l.lose_echo_from = 2000;  // the telemetry goes silent at 2 s
+  std::vector<double> estimates;
+  const kestrel::LatencyEstimator est = flown(l, 6000, &estimates);
+  // Before the first setpoint arrived the vehicle echoes nothing valid (it
+  // flies the disarmed default nobody issued): no estimate, never a guess.
+  // The first valid echo is flown at tick 20 and comes down at tick 30.
+  for (size_t k = 0; k < 30; ++k) EXPECT_TRUE(std::isnan(estimates[k])) << "tick " << k << ": got " << estimates[k] * 1e3 << " ms";
+  for (size_t k = 30; k < estimates.size(); ++k)
+    ASSERT_NEAR(estimates[k], 0.035, 1e-9) << "tick " << k << ": expected the last good 35 ms, got " << estimates[k] * 1e3 << " ms";
   double d = 0.0;
-  EXPECT_FALSE(est.estimate(d)) << "estimated " << d * 1e3 << " ms from a hover";
+  EXPECT_TRUE(est.estimate(d));
+
+  // Echoes that cannot be: not valid, from the future, not finite.
+  kestrel::LatencyEstimator bad(kestrel::LatencyEstimatorParams{kDt, 1.0});
+  bad.addMeasurement(1.0, 0.99);
+  bad.addEcho({1.0, false, 0.5});
+  bad.addEcho({1.0, true, 1.5});
+  bad.addEcho({1.0, true, std::nan("")});
+  bad.addEcho({std::nan(""), true, 0.5});
+  EXPECT_FALSE(bad.estimate(d)) << "estimated " << d * 1e3 << " ms from echoes that cannot be";
+  bad.addEcho({1.001, true, 0.996});
+  ASSERT_TRUE(bad.estimate(d));
+  EXPECT_NEAR(d, 0.015, 1e-9) << "expected 5 + 10 ms, got " << d * 1e3 << " ms";
+}
+
+TEST(LatencyEstimator, MotionCaptureJitterIsAveragedUplinkJitterReadsItsFloor) {
+  // Motion-capture jitter: every sample arrives, the mean over the window
+  // is the mean delay (20 + 5 ms here) to a fraction of a millisecond.
+  Links l;
+  l.uplink = 20;
+  l.measurement = 20;
+  l.measurement_jitter = 10;
+  double m = 0.0, u = 0.0;
+  const kestrel::LatencyEstimator a = flown(l, 20000);
+  ASSERT_TRUE(a.measurementDelay(m));
+  EXPECT_NEAR(m, 0.025, 0.001) << "mean motion-capture delay: expected 25 ms, got " << m * 1e3 << " ms";
+  // Uplink jitter: the vehicle flies the newest setpoint that arrived, an
+  // overtaken one never; the minimum is the link's fixed part (20 ms), not
+  // the 25 ms mean transit (known_limitations.md).
+  l.uplink_jitter = 10;
+  const kestrel::LatencyEstimator b = flown(l, 20000);
+  ASSERT_TRUE(b.uplinkDelay(u));
+  EXPECT_NEAR(u, 0.020, 1e-9) << "uplink with 0-10 ms of jitter: expected its 20 ms floor, got " << u * 1e3 << " ms";
 }
 
 }  // namespace

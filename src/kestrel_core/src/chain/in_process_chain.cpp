@@ -11,6 +11,7 @@ InProcessChain::InProcessChain(const ChainConfig& c)
                 static_cast<int>(std::lround(1.0 / (c.position_rate_hz * c.sim.dt)))),
       uplink_(c.uplink_delay_s, c.uplink_jitter_s, c.uplink_jitter_seed, c.sim.dt),
       telemetry_(c.telemetry_delay_s, c.sim.dt),
+      echoes_(c.telemetry_delay_s, c.sim.dt),
       imu_telemetry_(c.predictor.imu_telemetry),
       attitude_(c.nominal, c.estimator, c.attitude, c.sim.dt, c.allocation),
       esc_(c.esc, c.esc_thrust, c.esc_bank, c.nominal.rotorCount(), c.sim.dt) {
@@ -49,12 +50,13 @@ void InProcessChain::step(ChainStageObserver* observer) {
     f = &world_.sense();
   }
   if (imu_telemetry_) {
-    StageScope s(observer, ChainStage::kImuTelemetry);
+    StageScope s(observer, ChainStage::kTelemetry);
     telemetry_.send(f->tick, ImuSample{f->t, f->imu.gyro, f->imu.specific_force});
     telemetry_.deliver(f->tick, [this](const ImuSample& sample) { predictor_.addImu(sample); });
   }
   {
     StageScope s(observer, ChainStage::kPredictor);
+    echoes_.deliver(f->tick, [this](const UplinkEcho& e) { predictor_.addEcho(e); });
     estimate_ = predictor_.update(f->t, f->mocap);
   }
   {
@@ -73,6 +75,11 @@ void InProcessChain::step(ChainStageObserver* observer) {
   {
     StageScope s(observer, ChainStage::kAttitude);
     thrusts_ = attitude_.update(f->imu, *arrived, f->t, &world_.sim().state());
+    thrusts_.echo = uplink_.echo(f->t);
+  }
+  {
+    StageScope s(observer, ChainStage::kTelemetry);
+    echoes_.send(f->tick, thrusts_.echo);
   }
   {
     StageScope s(observer, ChainStage::kEsc);

@@ -10,7 +10,7 @@ void PredictorLoop::addCommand(const AttitudeSetpoint& sp) {
   c.angular_velocity = sp.armed ? sp.angular_velocity : Eigen::Vector3d::Zero();
   // The position loop holds its command between updates (100 Hz) and it is
   // handed on every tick: a repeat of the last one changes nothing the
-  // replay or the estimator does (the earlier entry acts on), so it is not
+  // replay does (the earlier entry acts on), so it is not
   // stored again.
   if (has_last_ && c.thrust == last_command_.thrust && c.attitude.coeffs() == last_command_.attitude.coeffs() &&
       c.angular_velocity == last_command_.angular_velocity && c.stamp >= last_command_.stamp)
@@ -18,19 +18,17 @@ void PredictorLoop::addCommand(const AttitudeSetpoint& sp) {
   last_command_ = c;
   has_last_ = true;
   predictor_.addCommand(c);
-  latency_.setCommand(c.thrust, c.attitude, c.angular_velocity);
 }
 
 LatencyEstimatorParams PredictorLoop::latencyParams(const PredictorParams& p) {
   LatencyEstimatorParams l;
-  l.response = p.response();
+  l.dt = p.dt;
   return l;
 }
 
 StateEstimate PredictorLoop::update(double now, const std::optional<PoseMeasurement>& m) {
-  latency_.tick(now);
   if (m) {
-    latency_.addMeasurement(now, m->stamp, m->position);
+    latency_.addMeasurement(now, m->stamp);
     predictor_.addMeasurement(*m);
     if (!last_ || m->stamp > last_->stamp) last_ = m;
   }

@@ -12,7 +12,7 @@ namespace kestrel {
 
 enum class ChainStage {
   kSensors,       // the world's sensors sample the tick (IMU, motion capture and its delay, rotor feedback)
-  kImuTelemetry,  // the onboard IMU down to the predictor (predictor.imu_telemetry only)
+  kTelemetry,     // the vehicle's telemetry down to the predictor: the echo of the setpoint flown, the IMU (predictor.imu_telemetry)
   kPredictor,     // fuse and predict; take the issued command
   kPosition,      // position loop: supervisor, mission, position law
   kUplink,        // the setpoint through the uplink delay
@@ -22,7 +22,7 @@ enum class ChainStage {
 };
 inline constexpr size_t kChainStageCount = 8;
 inline constexpr EnumNames<ChainStage, kChainStageCount> kChainStageNames{{{{ChainStage::kSensors, "sensors"},
-                                                            {ChainStage::kImuTelemetry, "imu_telemetry"},
+                                                            {ChainStage::kTelemetry, "telemetry"},
                                                             {ChainStage::kPredictor, "predictor"},
                                                             {ChainStage::kPosition, "position"},
                                                             {ChainStage::kUplink, "uplink"},

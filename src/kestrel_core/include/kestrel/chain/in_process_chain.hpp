@@ -1,7 +1,10 @@
 // The whole hierarchy in one process, in the same tick order as the
 // lockstep multi-process chain:
 //   sim(k) -> predictor(k) -> position(k) -> uplink delay -> attitude(k)
-//   -> ESC(k) -> sim integrates k -> k+1.
+//   -> ESC(k) -> sim integrates k -> k+1;
+// the vehicle's telemetry (its echo of the setpoint flown at k, and with
+// predictor.imu_telemetry the IMU of k) reaches the predictor at
+// k + telemetry delay.
 // Used by tests and, later, by the batch runner.
 #pragma once
 #include <optional>
@@ -44,6 +47,7 @@ class InProcessChain {
   PositionLoop position_;
   UplinkDelay uplink_;
   TelemetryDelay<ImuSample> telemetry_;  // the onboard IMU on its way down (used when the predictor takes it)
+  TelemetryDelay<UplinkEcho> echoes_;     // the vehicle's echo of the setpoint it flew, on its way down
   bool imu_telemetry_;
   AttitudeLoop attitude_;
   EscBank esc_;

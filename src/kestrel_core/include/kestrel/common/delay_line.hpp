@@ -48,6 +48,10 @@ class DelayLine {
   }
   size_t delay() const { return delay_; }
   size_t jitter() const { return jitter_; }
+  // What the receiver holds (the initial value until the first arrival),
+  // and whether that is a value that arrived.
+  const T& held() const { return held_; }
+  bool holdsArrival() const { return held_sequence_ >= 0; }
   // Values that arrived after a newer one and were discarded.
   int64_t overtaken() const { return overtaken_; }
 

@@ -36,11 +36,24 @@ struct AttitudeSetpoint {
   Eigen::Quaterniond mocap_attitude{Eigen::Quaterniond::Identity()};
 };
 
-// Attitude controller -> ESCs.
+// The vehicle's echo of the uplink, in the telemetry it sends down: at
+// onboard time t it flew the attitude setpoint issued at `stamp`, so
+// t - stamp is that setpoint's age (the uplink delay when it has just
+// arrived). Not valid before any setpoint has arrived (the vehicle then
+// holds a disarmed default nobody issued). The predictor measures the
+// uplink delay from it (predictor/latency_estimator.hpp).
+struct UplinkEcho {
+  double t{0.0};  // when it was flown (the onboard tick's time) [s]
+  bool valid{false};
+  double stamp{0.0};  // the flown setpoint's issue time [s]
+};
+
+// Attitude controller -> ESCs (and, as telemetry, the echo to the predictor).
 struct RotorThrustSetpoint {
   bool armed{false};
   Eigen::VectorXd thrust;  // per rotor [N]
   Eigen::Vector4d unallocated{Eigen::Vector4d::Zero()};
+  UplinkEcho echo;  // the setpoint flown this tick (set by the caller of AttitudeLoop: UplinkDelay::echo)
 };
 
 // Predictor -> position controller.

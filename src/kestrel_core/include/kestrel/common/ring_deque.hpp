@@ -44,6 +44,7 @@ class RingDeque {
     head_ = slot(1);
     --size_;
   }
+  void pop_back() { --size_; }
 
  private:
   size_t slot(size_t i) const {

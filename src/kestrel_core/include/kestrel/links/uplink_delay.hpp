@@ -38,6 +38,11 @@ class UplinkDelay {
   // vehicle holds before the first arrival.
   const AttitudeSetpoint& hold() const { return none_; }
 
+  // The vehicle's echo of the setpoint it flies at time t (after this
+  // tick's push or hold): its issue stamp, valid once one has arrived
+  // (before that it flies the disarmed default, which nobody issued).
+  UplinkEcho echo(double t) const { return UplinkEcho{t, line_.holdsArrival(), line_.held().stamp}; }
+
   // The ticks between issue and push (the constructor's lag_ticks).
   size_t lagTicks() const { return lag_; }
   size_t delayTicks() const { return line_.delay() + lag_; }

@@ -1,43 +1,45 @@
-// Online estimate of the total loop latency (issue 7): the time from a
-// command leaving the position controller to the motion-capture measurement
-// of its effect arriving back (uplink delay + measurement delay).
+// The measured total loop latency (issue 16 item 5): the time from a command
+// leaving the position controller to the motion-capture measurement of its
+// effect arriving back, as the sum of the two delays, each read off time
+// stamps instead of fitted to the vehicle's response:
 //
-// Command-response matching: the issued commands (collective thrust,
-// attitude and its rate feed-forward) are passed through the predictor's
-// vehicle-response model (vehicle_response_model.hpp, no delay) to a modelled
-// horizontal acceleration, integrated to a modelled velocity v_c(t) kept at
-// every tick. Each measurement's velocity (difference of consecutive
-// positions, assigned to the midpoint of their arrival times) is compared
-// with v_c(t - d) for every candidate delay d on a grid. (Since the
-// measurements carry time stamps, the velocity is formed from the stamps and
-// placed at its midpoint plus the mean measurement delay read off them: the
-// estimate is the uplink delay from the command-response plus that mean.) Both are
-// high-passed (second order: a constant acceleration bias of the model, e.g.
-// a mass error, ramps the modelled velocity), and each candidate's cost is
-// the residual after the best gain, min_k sum |v_m - k v_c(t - d)|^2 =
-// S_mm - S_mc^2 / S_cc (sums with forgetting), so a thrust-scale error of
-// the model does not move the minimum. The estimate is the minimising d,
-// refined by a parabola through its neighbours. Only horizontal axes are
-// used: the vertical acceleration carries the thrust model's error.
-// A candidate curve without contrast (hover: nothing to match) reports no
-// estimate.
+//   uplink delay       the vehicle echoes, in the telemetry it sends down,
+//                      the issue stamp of the attitude setpoint it flies at
+//                      each onboard tick (UplinkEcho). An echo at onboard
+//                      time t_j of a setpoint issued at s_j gives
+//                      t_j - s_j >= the uplink delay, equal at the tick the
+//                      setpoint arrived; a command held between position
+//                      updates (or a late one standing in, realtime) is
+//                      older. The uplink delay is the minimum over the
+//                      window: exact to the tick once one setpoint in the
+//                      window was flown the tick it arrived (every one when
+//                      the position loop restamps its held command, one per
+//                      position update otherwise).
+//   measurement delay  each motion-capture sample carries the time its pose
+//                      was true and arrives at a known tick: arrival - stamp,
+//                      directly. Every sample arrives (the predictor slots a
+//                      late one in), so the mean over the window is the mean
+//                      delay the predictor fuses with, jitter included; a
+//                      minimum would read the jitter-free floor.
+//
+// Windows: the last window_s of each stream, up to its newest sample, so a
+// lost echo or motion-capture link leaves the last good figure standing;
+// before a stream's first sample (or a valid echo) there is no estimate.
+// An echo that is not valid (no setpoint has reached the vehicle yet) or
+// younger than zero is not used. Sized at construction: no allocation per
+// sample.
 #pragma once
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <vector>
+#include <cstddef>
 
+#include "kestrel/common/loop_messages.hpp"
 #include "kestrel/common/param_check.hpp"
-#include "kestrel/predictor/vehicle_response_model.hpp"
+#include "kestrel/common/ring_deque.hpp"
 
 namespace kestrel {
 
 struct LatencyEstimatorParams {
-  VehicleResponseParams response;     // the predictor's response model; its dt is the tick [s]
-  double max_delay_s{0.2};            // largest candidate [s]
-  double resolution_s{0.001};         // candidate spacing [s]
-  double highpass_time_constant_s{1.0};
-  double averaging_time_s{10.0};      // forgetting of the residual mean square [s]
-  double min_contrast{0.2};           // (mean - min) / mean of the curve needed to report
+  double dt{0.001};        // the tick [s]
+  double window_s{1.0};    // sliding window of both streams [s]
   void validate(ParamCheck& check) const;
 };
 
@@ -45,54 +47,30 @@ class LatencyEstimator {
  public:
   explicit LatencyEstimator(const LatencyEstimatorParams& p);
 
-  // The command the position controller holds from now on (issue time).
-  void setCommand(double thrust, const Eigen::Quaterniond& attitude,
-                  const Eigen::Vector3d& angular_velocity = Eigen::Vector3d::Zero());
-  // Advance the response model by one tick to time t.
-  void tick(double t);
+  // The vehicle's echo of one onboard tick, as the telemetry brings it (in
+  // the order of its ticks).
+  void addEcho(const UplinkEcho& e);
   // A pose measurement: when it arrived, and its time stamp (when the pose
-  // was true).
-  void addMeasurement(double arrival_time, double stamp, const Eigen::Vector3d& position);
+  // was true). Arrival times do not decrease.
+  void addMeasurement(double arrival_time, double stamp);
 
-  // Total latency [s]; false while there is no estimate (too little
-  // excitation or too few measurements).
+  // Total latency = uplink + measurement delay [s]; false while either is
+  // unknown.
   bool estimate(double& delay_s) const;
+  bool uplinkDelay(double& delay_s) const;       // min over the window [s]
+  bool measurementDelay(double& delay_s) const;  // mean over the window [s]
 
  private:
-  Eigen::Vector2d modelledVelocityAt(double t) const;
-
-  LatencyEstimatorParams p_;
-  int candidates_;
-  // Response model and its state.
-  VehicleResponseModel response_;
-  ResponseCommand command_;
-  ResponseState state_;
-  bool has_command_{false};
-  // Modelled horizontal velocity at every tick, high-passed (ring buffer).
-  std::vector<Eigen::Vector2d> velocity_;
-  size_t head_{0};
-  size_t filled_{0};
-  Eigen::Vector2d v_model_{Eigen::Vector2d::Zero()};
-  double t_{0.0};
-  // High-pass states (two first-order stages, 2 axes): the measurement's
-  // and the modelled velocity's; the sums of products per candidate.
-  struct HighPass {
-    Eigen::Vector2d in{Eigen::Vector2d::Zero()}, out1{Eigen::Vector2d::Zero()}, out2{Eigen::Vector2d::Zero()};
-    Eigen::Vector2d apply(const Eigen::Vector2d& x, double T, double tau);
+  struct Sample {
+    double t;      // flown (echo) or arrival (measurement) time [s]
+    double delay;  // [s]
   };
-  HighPass hp_meas_;
-  HighPass hp_model_;
-  double s_mm_{0.0};
-  std::vector<double> s_mc_, s_cc_;
-  mutable std::vector<double> cost_;  // filled by estimate()
-  double weight_{0.0};
-  bool have_last_{false};
-  double last_stamp_{0.0};
-  double measurement_delay_{0.0};  // mean arrival - stamp [s]
-  double last_arrival_{0.0};
-  long measurement_delay_count_{0};
-  Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};
-  int used_{0};
+  LatencyEstimatorParams p_;
+  // Echoes: a monotonic queue (delays increasing from the front), so the
+  // front is the window's minimum.
+  RingDeque<Sample> echo_min_;
+  // Measurements in the window, in arrival order.
+  RingDeque<Sample> measured_;
 };
 
 }  // namespace kestrel

@@ -1,7 +1,6 @@
 // What the vehicle does with a command from the position controller, as the
 // offboard side models it ([schoellig2021]: the predictor replays the issued
-// commands through it; the latency estimator matches its output against the
-// measured motion).
+// commands through it).
 //
 // Collective thrust follows the command with a first-order lag (rotor
 // response). Attitude follows with a first-order lag (the onboard attitude
