@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "kestrel_config/config.hpp"
 #include "kestrel_config/realtime.hpp"
 #include "kestrel_config/scenario.hpp"
+#include "kestrel/predictor/latency_estimator.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/tick_scheduler.hpp"
 #include "kestrel_nodes/udpm_socket.hpp"
@@ -96,7 +98,21 @@ bool attitudeSetpoint(const uint8_t* d, size_t n) {
   return link<kestrel_lcm::attitude_setpoint_t, kestrel::AttitudeSetpoint>(d, n);
 }
 bool rotorThrustSetpoint(const uint8_t* d, size_t n) {
-  return link<kestrel_lcm::rotor_thrust_setpoint_t, kestrel::RotorThrustSetpoint>(d, n);
+  if (!link<kestrel_lcm::rotor_thrust_setpoint_t, kestrel::RotorThrustSetpoint>(d, n)) return false;
+  // The predictor takes its echo (the vehicle's telemetry) into the latency
+  // estimator: whatever the door let through reads back finite or as none.
+  const LcmCodec codec(rotorsOf(d[0]));
+  kestrel_lcm::rotor_thrust_setpoint_t msg;
+  kestrel::RotorThrustSetpoint content;
+  if (!admitAndDecode(codec.shape<kestrel_lcm::rotor_thrust_setpoint_t>(), d + 1, static_cast<int>(n - 1), msg).ok() ||
+      !codec.decode(msg, content).ok())
+    return false;
+  kestrel::LatencyEstimator latency(kestrel::LatencyEstimatorParams{});
+  latency.addMeasurement(content.echo.t, content.echo.t);
+  latency.addEcho(content.echo);
+  double l = 0.0;
+  if (latency.estimate(l) && !(std::isfinite(l) && l >= 0.0)) __builtin_trap();  // a finding
+  return true;
 }
 bool motorCommand(const uint8_t* d, size_t n) { return link<kestrel_lcm::motor_command_t, MotorCommand>(d, n); }
 
@@ -197,6 +213,8 @@ std::vector<std::vector<uint8_t>> seeds(const std::string& name, const std::stri
       kestrel::RotorThrustSetpoint s;
       s.armed = true;
       s.thrust = Eigen::VectorXd::Constant(rotors, 1.0);
+      out.push_back(encoded<kestrel_lcm::rotor_thrust_setpoint_t>(s, sel));  // no setpoint arrived yet
+      s.echo = kestrel::UplinkEcho{0.012, true, 0.007};                      // flying the one of 7 ms
       out.push_back(encoded<kestrel_lcm::rotor_thrust_setpoint_t>(s, sel));
     } else if (name == "motor_command") {
       out.push_back(encoded<kestrel_lcm::motor_command_t>(

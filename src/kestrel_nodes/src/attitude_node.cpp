@@ -1,6 +1,8 @@
 // Onboard attitude controller: IMU in (1 kHz), attitude setpoint in over the
 // radio uplink (its latency modelled in ticks by kestrel::UplinkDelay),
-// per-rotor thrust setpoints out (kestrel::AttitudeLoop). The attitude law
+// per-rotor thrust setpoints out (kestrel::AttitudeLoop), with the echo of the
+// setpoint each tick flies (its issue stamp: the telemetry the predictor
+// measures the uplink delay from, kestrel::UplinkDelay::echo). The attitude law
 // is switchable in flight (attitude/set_law) and announced on attitude/law.
 //
 // Tick k pushes the setpoint issued at tick k - d (d: the uplink delay in
@@ -60,7 +62,8 @@ class AttitudeNode {
     ticks_.onResend([this] { out_.republish(); });
     countAllocations(ticks_, s);
     // The first message encoded at start-up, so the loop's encodes reuse its storage.
-    codec_.encode(TickStamp{}, kestrel::RotorThrustSetpoint{}, msg_);
+    out_value_.thrust.setZero(static_cast<Eigen::Index>(s.chain().nominal.rotorCount()));
+    codec_.encode(TickStamp{}, out_value_, msg_);
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
@@ -83,8 +86,9 @@ class AttitudeNode {
     const kestrel::AttitudeSetpoint& arrived =
         issued_yet ? uplink_.push(issued ? issued->value : none_) : uplink_.hold();
     if (issued && arrived.stamp > 0.0) recordAge(setpoints_.at(k - setpoints_.lag()) != nullptr, std::round((t - arrived.stamp) / dt_));
-    const kestrel::RotorThrustSetpoint& out = loop_.update(imu.reading, arrived, t, &imu.truth);
-    codec_.encode(ticks_.current(), out, msg_);
+    out_value_ = loop_.update(imu.reading, arrived, t, &imu.truth);  // (same length: no allocation)
+    out_value_.echo = uplink_.echo(t);  // telemetry: the stamp of the setpoint this tick flies
+    codec_.encode(ticks_.current(), out_value_, msg_);
     out_.publish(msg_);
     // Rare (a lost uplink), so said from the loop, once per loss.
     if (loop_.setpointLoss().activations() > setpoint_loss_.load(std::memory_order_relaxed)) {
@@ -166,6 +170,7 @@ class AttitudeNode {
   double dt_;
   int64_t first_tick_{-1};
   const kestrel::AttitudeSetpoint none_{};
+  kestrel::RotorThrustSetpoint out_value_;
   kestrel_lcm::rotor_thrust_setpoint_t msg_{};
   std::atomic<int> requested_, active_;
   ros::Publisher law_pub_;

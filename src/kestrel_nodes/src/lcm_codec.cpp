@@ -252,15 +252,33 @@ void LcmCodec::encode(const TickStamp& st, const kestrel::RotorThrustSetpoint& m
   o.n = static_cast<int32_t>(m.thrust.size());
   values(m.thrust, o.thrust);
   for (int i = 0; i < 4; ++i) o.unallocated[i] = m.unallocated[i];
+  o.echo_valid = m.echo.valid;
+  o.echo_stamp = m.echo.stamp;
 }
 
+namespace {
+// The echoed issue stamp: finite; when valid, a time of the flight (not
+// negative) and not after the tick that flies it (no setpoint is flown
+// before it was issued: the uplink delay measured from it would be negative).
+Decoded checkEcho(const kestrel_lcm::rotor_thrust_setpoint_t& m) {
+  if (!std::isfinite(m.echo_stamp)) return refused("echo_stamp", "not finite", Refusal::kNotFinite);
+  if (!m.echo_valid) return {};
+  if (m.echo_stamp < 0.0) return refused("echo_stamp", std::to_string(m.echo_stamp) + " s is negative", Refusal::kOutOfRange);
+  if (m.echo_stamp > m.t)
+    return refused("echo_stamp", std::to_string(m.echo_stamp) + " s is after the tick that flies it, t = " + std::to_string(m.t) + " s",
+                   Refusal::kOutOfRange);
+  return {};
+}
+}  // namespace
+
 Decoded LcmCodec::decode(const kestrel_lcm::rotor_thrust_setpoint_t& m, kestrel::RotorThrustSetpoint& out) const {
-  const Decoded d =
-      first({checkStamp(m), checkRotors("thrust", m.thrust, rotors_), checkFinite("unallocated", m.unallocated, 4)});
+  const Decoded d = first({checkStamp(m), checkRotors("thrust", m.thrust, rotors_),
+                           checkFinite("unallocated", m.unallocated, 4), checkEcho(m)});
   if (!d.ok()) return d;
   out.armed = m.armed;
   take(m.thrust, out.thrust);
   for (int i = 0; i < 4; ++i) out.unallocated[i] = m.unallocated[i];
+  out.echo = kestrel::UplinkEcho{m.t, m.echo_valid != 0, m.echo_stamp};
   return {};
 }
 

@@ -2,8 +2,11 @@
 // history of issued commands in (and, with predictor.imu_telemetry, the
 // onboard IMU through kestrel::TelemetryDelay), the state predicted to the
 // moment the next command acts on the vehicle out (kestrel::PredictorLoop).
+// The vehicle's telemetry brings, telemetry_delay_s late, the echo of the
+// setpoint it flew at each tick (rotor_thrust_setpoint's echo fields), from
+// which, with the motion-capture stamps, the latency is measured.
 // Draws the estimate, the delayed measurement and the prediction horizon
-// on ROS, publishes the latency estimate; compensation can be switched off
+// on ROS, publishes the measured latency; compensation can be switched off
 // in flight (predictor/set_compensation).
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -18,6 +21,7 @@
 #include <optional>
 
 #include "kestrel/common/so3.hpp"
+#include "kestrel/links/link_ticks.hpp"
 #include "kestrel/links/telemetry_delay.hpp"
 #include "kestrel/predictor/predictor_loop.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
@@ -41,6 +45,7 @@ struct RosSnapshot {
   kestrel::StateEstimate estimate;
   MocapMessage measurement, newest;
   double latency{0.0};  // NaN while there is no estimate
+  double uplink{0.0}, measurement_delay{0.0};  // its two parts (NaN while unknown)
 };
 
 class PredictorNode {
@@ -56,11 +61,17 @@ class PredictorNode {
         mocaps_(ticks_),
         // Tick k fuses mocap(k) after every command up to tick k-1 is known.
         commands_(ticks_, 1, [this](const TickMessage<kestrel::AttitudeSetpoint>& c) { loop_.addCommand(c.value); }),
+        // The echo of tick j is taken at tick j + telemetry delay, as the
+        // in-process chain's TelemetryDelay hands it on (a lost one is not
+        // waited for: failure injection drops it as dropped).
+        echoes_(ticks_, kestrel::linkTicks(s.chain().telemetry_delay_s, s.dt()),
+                [this](const TickMessage<kestrel::UplinkEcho>& e) { loop_.addEcho(e.value); }),
         viz_every_(static_cast<int>(0.02 / s.dt())) {  // 50 Hz
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("estimate/odometry", 10);
     meas_pub_ = nh.advertise<geometry_msgs::PoseStamped>("mocap/pose", 10);
-    // Online total-latency estimate [s] (command issue -> its measured
-    // effect), NaN while there is none; compare with the links' configuration.
+    // The measured total latency [s] (command issue -> the measurement of
+    // its effect arriving: uplink delay from the vehicle's echo plus the
+    // motion-capture delay), NaN while there is none.
     latency_pub_ = nh.advertise<std_msgs::Float64>("estimate/latency", 1);
     horizon_pub_ = nh.advertise<visualization_msgs::MarkerArray>("estimate/horizon_markers", 2);
     // Drained at the estimate's 50 Hz (the measurements come at 200 Hz of
@@ -70,6 +81,16 @@ class PredictorNode {
     compensation_srv_ = nh.advertiseService("predictor/set_compensation", &PredictorNode::onSetCompensation, this);
     receive<kestrel_lcm::mocap_t>(bus_, "mocap", codec_, mocaps_);
     receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, commands_);
+    // The vehicle's telemetry: the whole message is checked at the door
+    // (lcm_codec), its echo goes on.
+    echoes_.setName("rotor_thrust_setpoint");
+    receiveInto<kestrel_lcm::rotor_thrust_setpoint_t, kestrel::RotorThrustSetpoint>(
+        bus_, "rotor_thrust_setpoint", codec_,
+        [this](int64_t tick, double t, const kestrel::RotorThrustSetpoint& m, int64_t origin_ns) {
+          if (bus_.injectedLoss("rotor_thrust_setpoint", t)) echoes_.drop(tick, t, origin_ns);
+          else echoes_.put(tick, t, m.echo, origin_ns);
+        },
+        [this] { return echoes_.wakesNode(); });
     // The onboard IMU as telemetry: the sample of tick j is fed at tick
     // j + telemetry delay, in sim time, as the in-process chain does.
     if (s.chain().predictor.imu_telemetry) {
@@ -121,6 +142,8 @@ class PredictorNode {
     r.estimate = e;
     r.newest = newest_;
     r.latency = latency().value_or(std::nan(""));
+    if (!loop_.latency().uplinkDelay(r.uplink)) r.uplink = std::nan("");
+    if (!loop_.latency().measurementDelay(r.measurement_delay)) r.measurement_delay = std::nan("");
     to_ros_.push(r);
   }
 
@@ -141,7 +164,9 @@ class PredictorNode {
         odom_pub_.publish(toOdometry(r.t, frame, e.position, e.velocity, e.attitude, rate));
         tf_.sendTransform(toTransform(r.t, frame, e.position, e.attitude));
         if (r.newest && horizon_pub_.getNumSubscribers() > 0)
-          horizon_pub_.publish(horizonMarkers(r.t, *r.newest, e, std::isnan(r.latency) ? std::nullopt : std::optional<double>(r.latency)));
+          horizon_pub_.publish(horizonMarkers(r.t, *r.newest, e,
+                                              std::isnan(r.latency) ? std::nullopt
+                                                                    : std::optional<MeasuredLatency>(MeasuredLatency{r.latency, r.uplink, r.measurement_delay})));
       }
       if (r.send_latency) {
         std_msgs::Float64 l;
@@ -180,6 +205,7 @@ class PredictorNode {
   Trigger<MocapMessage> mocaps_;
   const MocapMessage no_sample_{};
   Stream<kestrel::AttitudeSetpoint> commands_;
+  Stream<kestrel::UplinkEcho> echoes_;
   std::atomic<int> compensate_request_{-1};
   MocapMessage newest_;  // the newest delayed measurement (by time stamp)
   kestrel::PredictorStatus last_status_{kestrel::PredictorStatus::kNoMeasurement};

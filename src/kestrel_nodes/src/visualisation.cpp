@@ -70,7 +70,7 @@ const nav_msgs::Path& Trail::add(double t, const Eigen::Vector3d& position, cons
 
 visualization_msgs::MarkerArray horizonMarkers(double t, const kestrel::PoseMeasurement& newest,
                                                const kestrel::StateEstimate& predicted,
-                                               std::optional<double> latency_s) {
+                                               std::optional<MeasuredLatency> latency) {
   Marker arrow;
   arrow.header.stamp = ros::Time(t);
   arrow.header.frame_id = "world";
@@ -91,9 +91,10 @@ visualization_msgs::MarkerArray horizonMarkers(double t, const kestrel::PoseMeas
   label.pose.position = arrow.points[1];
   label.pose.position.z += 0.15;
   label.scale.z = 0.06;
-  char text[96];
-  if (latency_s)
-    std::snprintf(text, sizeof(text), "horizon %.0f ms, latency est. %.1f ms", 1e3 * predicted.horizon, 1e3 * *latency_s);
+  char text[128];
+  if (latency)
+    std::snprintf(text, sizeof(text), "horizon %.0f ms, latency %.1f ms measured (uplink %.1f + mocap %.1f)",
+                  1e3 * predicted.horizon, 1e3 * latency->total_s, 1e3 * latency->uplink_s, 1e3 * latency->measurement_s);
   else
     std::snprintf(text, sizeof(text), "horizon %.0f ms", 1e3 * predicted.horizon);
   label.text = text;

@@ -134,10 +134,14 @@ TEST(LcmCodec, ImuMocapAndRotorMessagesRoundTripExactly) {
   th.armed = true;
   th.thrust = Eigen::Vector4d(0.8, 0.81, 0.82, 1.0 / 3.0);
   th.unallocated = Eigen::Vector4d(0.0, 0.01, -0.02, 0.03);
+  th.echo = kestrel::UplinkEcho{0.017, true, 0.017 - 1.0 / 300.0};
   ASSERT_TRUE((roundTrip<kestrel_lcm::rotor_thrust_setpoint_t>(c, th, th_out).ok()));
   EXPECT_EQ(th_out.armed, th.armed);
   EXPECT_EQ(th_out.thrust, th.thrust);
   EXPECT_EQ(th_out.unallocated, th.unallocated);
+  EXPECT_EQ(th_out.echo.valid, true);
+  EXPECT_EQ(th_out.echo.stamp, th.echo.stamp);
+  EXPECT_EQ(th_out.echo.t, 0.017) << "the echo was flown at the message's tick";
 
   kestrel_nodes::MotorCommand mc{Eigen::Vector4d(50, 60, 70, 80.5), Eigen::Vector4d(150, 160, 170, 180)}, mc_out;
   ASSERT_TRUE((roundTrip<kestrel_lcm::motor_command_t>(c, mc, mc_out).ok()));
@@ -294,6 +298,8 @@ TEST(LcmCodec, RefusesANonFiniteValueInAnyFieldNamingIt) {
   expectNonFiniteRefused<rotor_thrust_setpoint_t>(c, th, "thrust", [](rotor_thrust_setpoint_t& m, double v) { m.thrust[0] = v; });
   expectNonFiniteRefused<rotor_thrust_setpoint_t>(c, th, "unallocated",
                                                   [](rotor_thrust_setpoint_t& m, double v) { m.unallocated[3] = v; });
+  expectNonFiniteRefused<rotor_thrust_setpoint_t>(c, th, "echo_stamp",
+                                                  [](rotor_thrust_setpoint_t& m, double v) { m.echo_stamp = v; });
   using kestrel_lcm::attitude_setpoint_t;
   kestrel::AttitudeSetpoint sp;
   sp.mocap_valid = true;
@@ -359,6 +365,24 @@ TEST(LcmCodec, RefusesWhatNoSenderProducesNamingTheField) {
   EXPECT_EQ(c.decode(a, sp_out).field, "attitude") << "attitude + thrust mode flies the attitude: it must be a rotation";
   a.mode = 1;
   EXPECT_TRUE(c.decode(a, sp_out).ok()) << "thrust vector + yaw mode does not read it";
+
+  // The echo of the setpoint flown: not negative, not issued after the tick
+  // that flies it; not read while not valid.
+  kestrel::RotorThrustSetpoint th, th_out;
+  th.thrust = Eigen::Vector4d::Ones();
+  th.echo = kestrel::UplinkEcho{0.020, true, 0.015};
+  kestrel_lcm::rotor_thrust_setpoint_t r = encoded<kestrel_lcm::rotor_thrust_setpoint_t>(c, th, TickStamp{20, 0.020, 0, 0});
+  EXPECT_TRUE(c.decode(r, th_out).ok()) << c.decode(r, th_out).what();
+  r.echo_stamp = -0.001;
+  EXPECT_EQ(c.decode(r, th_out).field, "echo_stamp");
+  EXPECT_EQ(c.decode(r, th_out).reason, kestrel_nodes::Refusal::kOutOfRange);
+  r.echo_stamp = 0.021;
+  const Decoded late = c.decode(r, th_out);
+  EXPECT_EQ(late.field, "echo_stamp");
+  EXPECT_NE(late.what().find("after the tick that flies it"), std::string::npos) << late.what();
+  r.echo_valid = false;
+  EXPECT_TRUE(c.decode(r, th_out).ok()) << "an echo marked not valid is passed on as not valid";
+  EXPECT_FALSE(th_out.echo.valid);
 
   kestrel::StateEstimate e, e_out;
   kestrel_lcm::state_estimate_t s = encoded<kestrel_lcm::state_estimate_t>(c, e);

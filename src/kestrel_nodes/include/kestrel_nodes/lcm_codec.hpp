@@ -7,7 +7,8 @@
 // message at the door: it never reaches a loop). Refused: a per-rotor array
 // of another length than the vehicle's, any NaN or infinity, a negative
 // tick, time or origin stamp, a tick or time past kMaxTick / kMaxTime, a quaternion off unit norm by more than 1e-3
-// (where the message says it is valid), an unknown setpoint mode. Before
+// (where the message says it is valid), an unknown setpoint mode, an echoed
+// setpoint stamp after the tick that flies it. Before
 // that, the raw bytes must have the type's shape (WireShape).
 //
 // Values cross unchanged: in particular quaternions are not re-normalised

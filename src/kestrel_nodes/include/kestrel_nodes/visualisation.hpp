@@ -33,12 +33,20 @@ class Trail {
   Eigen::Vector3d last_{Eigen::Vector3d::Zero()};
 };
 
+// The predictor's measured latency [s]: the total and its parts, uplink
+// (from the vehicle's echo) and motion capture (from the samples' stamps).
+struct MeasuredLatency {
+  double total_s;
+  double uplink_s;
+  double measurement_s;
+};
+
 // The prediction horizon at time t: an arrow from the newest delayed
 // measurement to the predicted state, labelled "horizon N ms" and, when
-// there is one, "latency est. N ms".
+// there is one, "latency N ms measured (uplink N + mocap N)".
 visualization_msgs::MarkerArray horizonMarkers(double t, const kestrel::PoseMeasurement& newest,
                                                const kestrel::StateEstimate& predicted,
-                                               std::optional<double> latency_s);
+                                               std::optional<MeasuredLatency> latency);
 
 // The reference of a flight status: the goal (green sphere) and, above it,
 // the flight state and the mission's.
