@@ -13,6 +13,7 @@
 #include <kestrel_msgs/FlightStatus.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <kestrel_msgs/StartTrajectory.h>
+#include <std_msgs/Float64.h>
 #include <std_srvs/SetBool.h>
 
 #include <algorithm>
@@ -45,9 +46,16 @@ class Latency : public ::testing::Test {
   static ros::Subscriber status_sub;
   static std::mutex m;
   static std::vector<ReferenceSample> references;
+  static ros::Subscriber latency_sub;
+  static std::vector<std::pair<double, double>> latencies;  // sim time received, estimate/latency [s]
   static void SetUpTestSuite() {
     client = new FlightClient();
     status_sub = client->nh().subscribe("status", 1000, &Latency::onStatus);
+    latency_sub = client->nh().subscribe("estimate/latency", 1000, &Latency::onLatency);
+  }
+  static void onLatency(const std_msgs::Float64::ConstPtr& l) {
+    std::lock_guard<std::mutex> lock(m);
+    latencies.emplace_back(ros::Time::now().toSec(), l->data);
   }
   static void onStatus(const kestrel_msgs::FlightStatus::ConstPtr& s) {
     std::lock_guard<std::mutex> lock(m);
@@ -111,6 +119,8 @@ FlightClient* Latency::client = nullptr;
 ros::Subscriber Latency::status_sub;
 std::mutex Latency::m;
 std::vector<ReferenceSample> Latency::references;
+ros::Subscriber Latency::latency_sub;
+std::vector<std::pair<double, double>> Latency::latencies;
 
 TEST_F(Latency, A_WithThePredictorTheDemoLegsStayWithinFiveCentimetres) {
   ASSERT_TRUE(client->waitFor([] { return client->haveStatus(); }, 30.0)) << "no status from position_controller";
@@ -228,6 +238,37 @@ TEST_F(Latency, C_TheDelayedMeasurementAndTheHorizonAreDrawn) {
   EXPECT_GE(ms, 50.0) << label;
   EXPECT_LE(ms, 56.0) << label;
   std::cout << "horizon label: " << label << std::endl;
+  // The label shows the measured latency: 25 ms uplink + 25 ms motion capture.
+  const size_t lat = label.find("latency ");
+  ASSERT_NE(lat, std::string::npos) << label;
+  EXPECT_NEAR(std::stod(label.substr(lat + 8)), 50.0, 2.0) << label;
+  EXPECT_NE(label.find("measured"), std::string::npos) << label;
+}
+
+TEST_F(Latency, C2_TheMeasuredLatencyIsTheConfiguredTotalFrom5s) {
+  // estimate/latency (10 Hz of sim time) over the whole flight so far:
+  // within 2 ms of the configured 50 ms from 5 s on, never missing.
+  std::lock_guard<std::mutex> lock(m);
+  int judged = 0, missing = 0;
+  double worst = 0.0, worst_at = 0.0, worst_value = 0.0;
+  for (const auto& [t, l] : latencies) {
+    if (t < 5.0) continue;
+    ++judged;
+    if (!std::isfinite(l)) {
+      ++missing;
+      continue;
+    }
+    if (std::abs(l - 0.050) > worst) {
+      worst = std::abs(l - 0.050);
+      worst_at = t;
+      worst_value = l;
+    }
+  }
+  ASSERT_GT(judged, 50) << "estimate/latency samples from 5 s on";
+  EXPECT_EQ(missing, 0) << "estimate/latency NaN from 5 s on";
+  EXPECT_LT(worst, 0.002) << "expected 50 ms, got " << worst_value * 1e3 << " ms at t = " << worst_at << " s";
+  std::cout << "estimate/latency from 5 s on: " << judged << " samples, largest |estimate - 50 ms| " << worst * 1e3
+            << " ms" << std::endl;
 }
 
 TEST_F(Latency, D_Land) {

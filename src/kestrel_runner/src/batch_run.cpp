@@ -26,6 +26,9 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
+// The measured latency is judged from this far into the run [s].
+constexpr double kLatencyJudgedFromS = 5.0;
+
 
 }  // namespace
 
@@ -49,7 +52,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   BatchResult result;
   TickRecord rec;
   const double configured_latency = s.chain.meanTotalLatency();
-  double trajectory_start = -1.0, latency_error = 0.0, latency = std::nan("");
+  double latency_error = 0.0, latency = std::nan(""), latency_min = std::nan(""), latency_max = std::nan("");
   bool latency_judged = false;
   const auto t0 = Clock::now();
   while (chain.sim().tick() < last_tick) {
@@ -69,16 +72,20 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
     const bool flying_trajectory = chain.position().supervisor().trajectoryAt(t, planned);
     if (flying_trajectory) {
       tracking.add(t, dt, before.position, planned.position, kestrel::yawOf(before.attitude), planned.yaw);
-      if (trajectory_start < 0.0) trajectory_start = t;
     }
-    // The latency estimate, judged from 5 s into the trajectory to its end.
-    // (Sampled every 0.1 s, as the predictor node publishes it; the log
-    // holds the last sample.)
+    // The measured latency, judged from 5 s into the run to its end, on the
+    // ground and in flight alike. (Sampled every 0.1 s, as the predictor
+    // node publishes it; the log holds the last sample.)
     if (tick % 100 == 0) {
       if (!chain.predictor().latencyEstimate(latency)) latency = std::nan("");
-      if (flying_trajectory && t >= trajectory_start + 5.0) {
-        if (std::isfinite(latency)) latency_error = std::max(latency_error, std::abs(latency - configured_latency));
-        else ++result.latency_estimate_missing;
+      if (t >= kLatencyJudgedFromS) {
+        if (std::isfinite(latency)) {
+          latency_error = std::max(latency_error, std::abs(latency - configured_latency));
+          latency_min = std::isnan(latency_min) ? latency : std::min(latency_min, latency);
+          latency_max = std::isnan(latency_max) ? latency : std::max(latency_max, latency);
+        } else {
+          ++result.latency_estimate_missing;
+        }
         latency_judged = true;
       }
     }
@@ -109,6 +116,8 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   if (!chain.predictor().latencyEstimate(result.latency_estimate_s)) result.latency_estimate_s = std::nan("");
   result.latency_configured_s = configured_latency;
   result.latency_estimate_max_error_s = latency_judged ? latency_error : std::nan("");
+  result.latency_estimate_min_s = latency_min;
+  result.latency_estimate_max_s = latency_max;
   if (const kestrel::MissionSequencer* m = chain.position().mission()) {
     result.mission = m->status() == kestrel::MissionStatus::kCompleted ? "completed"
                      : m->status() == kestrel::MissionStatus::kFailed  ? "failed: " + m->message()
@@ -211,7 +220,9 @@ void writeMetricsJson(const std::string& path, const std::string& scenario, cons
                   {"estimate_s", finiteOrNull(r.latency_estimate_s)},
                   {"max_error_after_5s_s",
                    finiteOrNull(r.latency_estimate_missing > 0 ? std::nan("") : r.latency_estimate_max_error_s)},
-                  {"missing_after_5s", r.latency_estimate_missing}};
+                  {"missing_after_5s", r.latency_estimate_missing},
+                  {"min_after_5s_s", finiteOrNull(r.latency_estimate_min_s)},
+                  {"max_after_5s_s", finiteOrNull(r.latency_estimate_max_s)}};
   try {
     writeJsonFile(path, j);
   } catch (const std::runtime_error&) {

@@ -43,12 +43,11 @@ int main(int argc, char** argv) {
         row["max_" + with + "_m"] = finiteOrNull(diverged ? std::nan("") : r.tracking.max_axis.maxCoeff());
         if (compensate) {
           // The criterion: the largest error from 5 s into the
-          // trajectory to its end (sampled every 0.1 s; null if there was
-          // no estimate at some sample).
+          // run to its end (sampled every 0.1 s; null if there was no
+          // estimate at some sample).
           row["latency_estimate_error_ms"] =
               finiteOrNull(r.latency_estimate_missing > 0 ? std::nan("") : 1e3 * r.latency_estimate_max_error_s);
-          // And the estimate at the end of the run, after the braking at the
-          // trajectory's end (a transient the response model gets wrong).
+          // And the measured latency at the end of the run.
           row["latency_estimate_end_ms"] = finiteOrNull(1e3 * r.latency_estimate_s);
         }
       }

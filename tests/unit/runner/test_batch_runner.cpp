@@ -4,10 +4,13 @@
 // gives the same numbers every time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -178,8 +181,8 @@ TEST(Batch, PredictorKeepsFigureEightTrackingThroughLatency) {
   const double without40 = figureEightWithLatency(0.04, false, 0.0).tracking.rmse;
   EXPECT_LT(with60, 1.5 * zero) << "RMSE at 60 ms " << with60 << " m vs " << zero << " m at 0 ms";
   EXPECT_GT(without40, 3.0 * with40) << "at 40 ms: without " << without40 << " m, with " << with40 << " m";
-  // The online latency estimate: within 2 ms of the configured 60 ms at
-  // every 0.1 s sample from 5 s into the trajectory to its end.
+  // The measured latency: within 2 ms of the configured 60 ms at every
+  // 0.1 s sample from 5 s into the run to its end.
   EXPECT_EQ(run60.latency_estimate_missing, 0) << "samples without an estimate";
   EXPECT_LT(run60.latency_estimate_max_error_s, 0.002) << "largest |estimate - 60 ms| [s]";
 }
@@ -297,6 +300,43 @@ TEST(Batch, ShippedControllersHoldStationInASteadyCrosswind) {
   std::cout << "steady crosswind hover: mean error " << on.mean_error_m * 1e3 << " mm with the observer, "
             << off.mean_error_m * 1e3 << " mm without; thrust sd " << on.thrust_sd_n << " vs " << off.thrust_sd_n << " N"
             << std::endl;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
+  // Issue 16 item 5: the predictor's measured latency (the vehicle's echo of
+  // the setpoint it flies, plus the motion-capture samples' delay) within
+  // 2 ms of the configured total at every 0.1 s sample from 5 s into the
+  // run, in every shipped scenario (the demo's go-to steps included) and
+  // the latency rostest's. Where the uplink has jitter the vehicle flies
+  // the newest setpoint that arrived and the echo's minimum is the link's
+  // fixed part, not its mean transit (docs/known_limitations.md): there the
+  // figure expected is that floor plus the mean motion-capture delay.
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(kConfig + "/scenarios"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  files.push_back(kConfig + "/../tests/integration/scenarios/latency50.yaml");
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 10u);
+  for (const std::string& f : files) {
+    const kestrel_config::Scenario s = kestrel_config::loadScenario(f);
+    const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
+    const double expected =
+        s.chain.uplink_jitter_s > 0.0 ? s.chain.meanTotalLatency() - 0.5 * s.chain.uplink_jitter_s : s.chain.meanTotalLatency();
+    // The largest |estimate - expected| over the samples from 5 s on.
+    const double error =
+        std::max(std::abs(r.latency_estimate_min_s - expected), std::abs(r.latency_estimate_max_s - expected));
+    EXPECT_EQ(r.latency_estimate_missing, 0) << f << ": samples without an estimate from 5 s on";
+    EXPECT_LT(error, 0.002) << f << ": expected " << expected * 1e3 << " ms"
+                            << (s.chain.uplink_jitter_s > 0.0 ? " (uplink floor + mean mocap delay)" : "")
+                            << ", got " << r.latency_estimate_min_s * 1e3 << " to " << r.latency_estimate_max_s * 1e3
+                            << " ms from 5 s on";
+    if (s.chain.uplink_jitter_s == 0.0)
+      EXPECT_LT(r.latency_estimate_max_error_s, 0.002) << f << ": against the configured total";
+  }
 }
 
 }  // namespace

@@ -22,16 +22,19 @@ struct BatchResult {
   double sim_time{0.0};
   double wall_time{0.0};          // [s] of the run loop (logging included when on)
   std::string mission{"none"};    // none | completed | failed: ...
-  // The predictor's online latency estimate at the end of the run [s]
-  // (NaN: none, too little excitation) and the configured total it
-  // estimates (motion-capture delay + uplink delay).
+  // The predictor's measured latency at the end of the run [s] (NaN: none)
+  // and the configured total it measures (mean motion-capture delay + mean
+  // uplink delay, ChainConfig::meanTotalLatency).
   double latency_estimate_s{0.0};
   double latency_configured_s{0.0};
-  // Largest |estimate - configured| from 5 s into the trajectory to its end
+  // Largest |estimate - configured| from 5 s into the run to its end
   // (sampled every 0.1 s; NaN where there was no estimate) [s]; NaN when
-  // the run had no trajectory or no estimate in that span.
+  // the run was shorter than 5 s.
   double latency_estimate_max_error_s{0.0};
   int latency_estimate_missing{0};  // samples in that span without an estimate
+  // The smallest and largest estimate sampled in that span [s] (NaN: none).
+  double latency_estimate_min_s{0.0};
+  double latency_estimate_max_s{0.0};
 };
 
 BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o);
