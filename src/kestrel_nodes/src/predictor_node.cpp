@@ -48,6 +48,9 @@ struct RosSnapshot {
   double uplink{0.0}, measurement_delay{0.0};  // its two parts (NaN while unknown)
 };
 
+// The vehicle's telemetry that carries the echo of the setpoint it flies.
+constexpr const char* kEchoLink = "rotor_thrust_setpoint";
+
 class PredictorNode {
  public:
   PredictorNode(ros::NodeHandle& nh, ros::NodeHandle&, const NodeSetup& s)
@@ -83,11 +86,11 @@ class PredictorNode {
     receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, commands_);
     // The vehicle's telemetry: the whole message is checked at the door
     // (lcm_codec), its echo goes on.
-    echoes_.setName("rotor_thrust_setpoint");
+    echoes_.setName(kEchoLink);
     receiveInto<kestrel_lcm::rotor_thrust_setpoint_t, kestrel::RotorThrustSetpoint>(
-        bus_, "rotor_thrust_setpoint", codec_,
-        [this](int64_t tick, double t, const kestrel::RotorThrustSetpoint& m, int64_t origin_ns) {
-          if (bus_.injectedLoss("rotor_thrust_setpoint", t)) echoes_.drop(tick, t, origin_ns);
+        bus_, kEchoLink, codec_,
+        [this, link = std::string(kEchoLink)](int64_t tick, double t, const kestrel::RotorThrustSetpoint& m, int64_t origin_ns) {
+          if (bus_.injectedLoss(link, t)) echoes_.drop(tick, t, origin_ns);  // (the name made once: no allocation per message)
           else echoes_.put(tick, t, m.echo, origin_ns);
         },
         [this] { return echoes_.wakesNode(); });
