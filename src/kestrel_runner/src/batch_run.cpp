@@ -215,7 +215,7 @@ void writeMetricsJson(const std::string& path, const std::string& scenario, cons
                      {"rmse_m", finiteOrNull(k.rmse)},
                      {"recovery_time_s", k.recovery_time < 0.0 ? Json(nullptr) : finiteOrNull(k.recovery_time)},
                      {"max_error_axis_after_event_m", v3(k.max_axis_after_event)}};
-  // The predictor's latency estimate (null: none) against the configured total.
+  // The predictor's measured latency (null: none) against the configured total.
   j["latency"] = {{"configured_s", finiteOrNull(r.latency_configured_s)},
                   {"estimate_s", finiteOrNull(r.latency_estimate_s)},
                   {"max_error_after_5s_s",

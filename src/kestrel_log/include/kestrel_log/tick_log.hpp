@@ -27,7 +27,7 @@ struct TickRecord {
   Eigen::Vector3d estimate_position{Eigen::Vector3d::Zero()};
   Eigen::Vector3d estimate_velocity{Eigen::Vector3d::Zero()};
   Eigen::Vector3d estimate_external_acceleration{Eigen::Vector3d::Zero()};  // the predictor's model-error estimate
-  double latency_estimate{0.0};  // the predictor's online latency estimate [s], NaN while none
+  double latency_estimate{0.0};  // the predictor's measured latency [s] (latency_estimator.hpp), NaN while none
   Eigen::Vector3d reference_position{Eigen::Vector3d::Zero()};
   double reference_yaw{0.0};
   Eigen::VectorXd thrust_setpoints;
