@@ -532,7 +532,7 @@ TEST(LatencyEstimator, NoneBeforeTheFirstEchoAndTheLastGoodValueWhenTheEchoIsLos
   EXPECT_NEAR(d, 0.015, 1e-9) << "expected 5 + 10 ms, got " << d * 1e3 << " ms";
 }
 
-TEST(LatencyEstimator, MotionCaptureJitterIsAveragedUplinkJitterReadsItsFloor) {
+TEST(LatencyEstimator, MotionCaptureJitterIsAveragedUplinkJitterReadsTheSetpointsFlown) {
   // Motion-capture jitter: every sample arrives, the mean over the window
   // is the mean delay (20 + 5 ms here) to a fraction of a millisecond.
   Links l;
@@ -543,13 +543,34 @@ TEST(LatencyEstimator, MotionCaptureJitterIsAveragedUplinkJitterReadsItsFloor) {
   const kestrel::LatencyEstimator a = flown(l, 20000);
   ASSERT_TRUE(a.measurementDelay(m));
   EXPECT_NEAR(m, 0.025, 0.001) << "mean motion-capture delay: expected 25 ms, got " << m * 1e3 << " ms";
-  // Uplink jitter: the vehicle flies the newest setpoint that arrived, an
-  // overtaken one never; the minimum is the link's fixed part (20 ms), not
-  // the 25 ms mean transit (known_limitations.md).
+  // Uplink jitter: the vehicle flies the newest setpoint that arrived and
+  // never one a newer one overtook, so the setpoints that act are the
+  // faster ones: their mean transit, read here off the same link alone
+  // (first tick each is held), lies between the floor (20 ms) and the mean
+  // over every packet (25 ms).
   l.uplink_jitter = 10;
   const kestrel::LatencyEstimator b = flown(l, 20000);
   ASSERT_TRUE(b.uplinkDelay(u));
-  EXPECT_NEAR(u, 0.020, 1e-9) << "uplink with 0-10 ms of jitter: expected its 20 ms floor, got " << u * 1e3 << " ms";
+  kestrel::DelayLine<kestrel::AttitudeSetpoint> line(20, kestrel::AttitudeSetpoint{}, 10, 7);
+  double last = -1.0, sum = 0.0;
+  int n = 0;
+  for (long k = 0; k <= 20000; ++k) {
+    kestrel::AttitudeSetpoint sp;
+    sp.stamp = k * kDt;
+    const kestrel::AttitudeSetpoint& held = line.push(sp);
+    if (!line.holdsArrival() || held.stamp == last) continue;
+    last = held.stamp;
+    if (k >= 20000 - 1000 - 10) {  // first flown in the window the estimator saw (telemetry 10 ticks late)
+      sum += k * kDt - held.stamp;
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 0);
+  const double expected = sum / n;
+  EXPECT_GT(expected, 0.0205);
+  EXPECT_LT(expected, 0.0245);
+  EXPECT_NEAR(u, expected, 0.0005) << "uplink with 0-10 ms of jitter: expected the flown setpoints' "
+                                   << expected * 1e3 << " ms, got " << u * 1e3 << " ms";
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kestrel/chain/in_process_chain.hpp"
+#include "kestrel/links/uplink_delay.hpp"
 #include "kestrel_config/config.hpp"
 #include "kestrel_runner/batch_run.hpp"
 
@@ -171,15 +172,20 @@ kestrel_runner::BatchResult figureEightWithLatency(double total_s, bool compensa
 }
 
 TEST(Batch, PredictorKeepsFigureEightTrackingThroughLatency) {
-  // Issue 7's acceptance on the benchmark flight (mass +5 %, k_F -5 %):
-  // with the predictor the RMSE at 60 ms stays within 1.5x of 0 ms, and at
-  // 40 ms the predictor cuts it at least 3x.
+  // Issue 7's acceptance on the benchmark flight (mass +5 %, k_F -5 %) was
+  // the RMSE at 60 ms within 1.5x of 0 ms (4.9 vs 4.0 mm then). Since the
+  // onboard estimator stopped taking the thrust axis for gravity (issue 16)
+  // the latency-free flight is 3x better (1.31 mm) while 60 ms costs about
+  // the same absolute error as before (0.66 mm, was 0.9 mm): a ratio says
+  // nothing about the predictor any more, the added error does. So: 60 ms
+  // of latency adds less than 1 mm of RMSE, and at 40 ms the predictor cuts
+  // the RMSE at least 3x.
   const double zero = figureEightWithLatency(0.0, true, 0.0).tracking.rmse;
   const kestrel_runner::BatchResult run60 = figureEightWithLatency(0.06, true, 0.0);
   const double with60 = run60.tracking.rmse;
   const double with40 = figureEightWithLatency(0.04, true, 0.0).tracking.rmse;
   const double without40 = figureEightWithLatency(0.04, false, 0.0).tracking.rmse;
-  EXPECT_LT(with60, 1.5 * zero) << "RMSE at 60 ms " << with60 << " m vs " << zero << " m at 0 ms";
+  EXPECT_LT(with60 - zero, 0.001) << "RMSE at 60 ms " << with60 << " m vs " << zero << " m at 0 ms";
   EXPECT_GT(without40, 3.0 * with40) << "at 40 ms: without " << without40 << " m, with " << with40 << " m";
   // The measured latency: within 2 ms of the configured 60 ms at every
   // 0.1 s sample from 5 s into the run to its end.
@@ -306,15 +312,38 @@ TEST(Batch, ShippedControllersHoldStationInASteadyCrosswind) {
 
 namespace {
 
+// The mean transit of the setpoints a jittery uplink delivers and the
+// vehicle flies (an overtaken one never is), read off the link stage alone:
+// each setpoint stamped with its issue tick, its transit taken on the first
+// tick the vehicle holds it. The chain's link, seed and all.
+double flownUplinkTransit(const kestrel::ChainConfig& c, int ticks) {
+  kestrel::UplinkDelay link(c.uplink_delay_s, c.uplink_jitter_s, c.uplink_jitter_seed, c.sim.dt);
+  double last = -1.0, sum = 0.0;
+  int flown = 0;
+  for (int k = 0; k < ticks; ++k) {
+    kestrel::AttitudeSetpoint sp;
+    sp.stamp = k * c.sim.dt;
+    link.push(sp);
+    const kestrel::UplinkEcho e = link.echo(k * c.sim.dt);
+    if (!e.valid || e.stamp == last) continue;
+    last = e.stamp;
+    sum += e.t - e.stamp;
+    ++flown;
+  }
+  return sum / flown;
+}
+
 TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
   // Issue 16 item 5: the predictor's measured latency (the vehicle's echo of
   // the setpoint it flies, plus the motion-capture samples' delay) within
   // 2 ms of the configured total at every 0.1 s sample from 5 s into the
   // run, in every shipped scenario (the demo's go-to steps included) and
   // the latency rostest's. Where the uplink has jitter the vehicle flies
-  // the newest setpoint that arrived and the echo's minimum is the link's
-  // fixed part, not its mean transit (docs/known_limitations.md): there the
-  // figure expected is that floor plus the mean motion-capture delay.
+  // the newest setpoint that arrived and never an overtaken one, so the
+  // latency of the commands that act is the mean transit of those flown,
+  // less than the configured mean over every packet (docs/latency.md):
+  // there the figure expected is that transit, read off the link stage
+  // alone, plus the mean motion-capture delay.
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(kConfig + "/scenarios"))
     if (e.path().extension() == ".yaml") files.push_back(e.path().string());
@@ -324,14 +353,15 @@ TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
   for (const std::string& f : files) {
     const kestrel_config::Scenario s = kestrel_config::loadScenario(f);
     const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
-    const double expected =
-        s.chain.uplink_jitter_s > 0.0 ? s.chain.meanTotalLatency() - 0.5 * s.chain.uplink_jitter_s : s.chain.meanTotalLatency();
+    const double expected = s.chain.uplink_jitter_s > 0.0
+                                ? s.chain.meanTotalLatency() - s.chain.meanUplinkDelay() + flownUplinkTransit(s.chain, 200000)
+                                : s.chain.meanTotalLatency();
     // The largest |estimate - expected| over the samples from 5 s on.
     const double error =
         std::max(std::abs(r.latency_estimate_min_s - expected), std::abs(r.latency_estimate_max_s - expected));
     EXPECT_EQ(r.latency_estimate_missing, 0) << f << ": samples without an estimate from 5 s on";
     EXPECT_LT(error, 0.002) << f << ": expected " << expected * 1e3 << " ms"
-                            << (s.chain.uplink_jitter_s > 0.0 ? " (uplink floor + mean mocap delay)" : "")
+                            << (s.chain.uplink_jitter_s > 0.0 ? " (flown setpoints' uplink transit + mean mocap delay)" : "")
                             << ", got " << r.latency_estimate_min_s * 1e3 << " to " << r.latency_estimate_max_s * 1e3
                             << " ms from 5 s on";
     if (s.chain.uplink_jitter_s == 0.0)

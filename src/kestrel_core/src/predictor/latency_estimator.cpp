@@ -18,18 +18,19 @@ size_t windowCapacity(const LatencyEstimatorParams& p) {
 }  // namespace
 
 LatencyEstimator::LatencyEstimator(const LatencyEstimatorParams& p)
-    : p_(p), echo_min_(windowCapacity(p)), measured_(windowCapacity(p)) {}
+    : p_(p), flown_(windowCapacity(p)), measured_(windowCapacity(p)) {}
 
 void LatencyEstimator::addEcho(const UplinkEcho& e) {
   if (!e.valid || !std::isfinite(e.t) || !std::isfinite(e.stamp)) return;
   const double age = e.t - e.stamp;
   if (age < -1e-9) return;  // a setpoint flown before it was issued: not an echo of this clock
-  if (!echo_min_.empty() && e.t < echo_min_.back().t) return;  // out of order: not ours to reorder
+  if (!flown_.empty() && e.t < flown_.back().t) return;  // out of order: not ours to reorder
+  if (e.stamp == last_echo_stamp_) return;  // still flying the same setpoint: counted at its arrival
+  last_echo_stamp_ = e.stamp;
   // (A tenth of a tick of slack against rounding of the times.)
   const double from = e.t - p_.window_s + 0.1 * p_.dt;
-  while (!echo_min_.empty() && echo_min_.back().delay >= age) echo_min_.pop_back();
-  echo_min_.push_back({e.t, age < 0.0 ? 0.0 : age});
-  while (echo_min_.front().t < from) echo_min_.pop_front();
+  flown_.push_back({e.t, age < 0.0 ? 0.0 : age});
+  while (flown_.front().t < from) flown_.pop_front();
 }
 
 void LatencyEstimator::addMeasurement(double arrival_time, double stamp) {
@@ -41,19 +42,25 @@ void LatencyEstimator::addMeasurement(double arrival_time, double stamp) {
   while (measured_.front().t < from) measured_.pop_front();
 }
 
+namespace {
+// Mean delay of a window's samples, summed afresh (a few hundred to a
+// thousand): a running sum would drift by rounding over a long flight.
+double meanDelay(const RingDeque<LatencyEstimator::Sample>& window) {
+  double sum = 0.0;
+  for (size_t i = 0; i < window.size(); ++i) sum += window[i].delay;
+  return sum / static_cast<double>(window.size());
+}
+}  // namespace
+
 bool LatencyEstimator::uplinkDelay(double& delay_s) const {
-  if (echo_min_.empty()) return false;
-  delay_s = echo_min_.front().delay;
+  if (flown_.empty()) return false;
+  delay_s = meanDelay(flown_);
   return true;
 }
 
 bool LatencyEstimator::measurementDelay(double& delay_s) const {
   if (measured_.empty()) return false;
-  // Summed afresh (a window's samples, a few hundred): a running sum would
-  // drift by rounding over a long flight.
-  double sum = 0.0;
-  for (size_t i = 0; i < measured_.size(); ++i) sum += measured_[i].delay;
-  delay_s = sum / static_cast<double>(measured_.size());
+  delay_s = meanDelay(measured_);
   return true;
 }
 

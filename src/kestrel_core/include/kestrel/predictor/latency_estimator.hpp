@@ -5,16 +5,18 @@
 //
 //   uplink delay       the vehicle echoes, in the telemetry it sends down,
 //                      the issue stamp of the attitude setpoint it flies at
-//                      each onboard tick (UplinkEcho). An echo at onboard
-//                      time t_j of a setpoint issued at s_j gives
-//                      t_j - s_j >= the uplink delay, equal at the tick the
-//                      setpoint arrived; a command held between position
-//                      updates (or a late one standing in, realtime) is
-//                      older. The uplink delay is the minimum over the
-//                      window: exact to the tick once one setpoint in the
-//                      window was flown the tick it arrived (every one when
-//                      the position loop restamps its held command, one per
-//                      position update otherwise).
+//                      each onboard tick (UplinkEcho). The first tick that
+//                      flies a setpoint (its stamp not seen before) is the
+//                      tick it arrived: there t_j - s_j is that setpoint's
+//                      transit. The uplink delay is the mean transit of the
+//                      setpoints flown in the window. A command held between
+//                      position updates ages but is counted once, at its
+//                      arrival. On a jittery link a setpoint overtaken by a
+//                      newer one is never flown (the vehicle discards it), so
+//                      this is the delay of the commands that act, shorter
+//                      than the mean over all packets: uniform 0-10 ms jitter
+//                      on a 20 ms link reads 22.85 ms, not 25 ms
+//                      (docs/latency.md).
 //   measurement delay  each motion-capture sample carries the time its pose
 //                      was true and arrives at a known tick: arrival - stamp,
 //                      directly. Every sample arrives (the predictor slots a
@@ -29,6 +31,7 @@
 // younger than zero is not used. Sized at construction: no allocation per
 // sample.
 #pragma once
+#include <cmath>
 #include <cstddef>
 
 #include "kestrel/common/loop_messages.hpp"
@@ -57,18 +60,19 @@ class LatencyEstimator {
   // Total latency = uplink + measurement delay [s]; false while either is
   // unknown.
   bool estimate(double& delay_s) const;
-  bool uplinkDelay(double& delay_s) const;       // min over the window [s]
+  bool uplinkDelay(double& delay_s) const;       // mean transit of the setpoints flown in the window [s]
   bool measurementDelay(double& delay_s) const;  // mean over the window [s]
 
- private:
   struct Sample {
     double t;      // flown (echo) or arrival (measurement) time [s]
     double delay;  // [s]
   };
+
+ private:
   LatencyEstimatorParams p_;
-  // Echoes: a monotonic queue (delays increasing from the front), so the
-  // front is the window's minimum.
-  RingDeque<Sample> echo_min_;
+  // Setpoints flown in the window: the tick each was first flown, its transit.
+  RingDeque<Sample> flown_;
+  double last_echo_stamp_{std::nan("")};  // the newest setpoint seen flying
   // Measurements in the window, in arrival order.
   RingDeque<Sample> measured_;
 };
