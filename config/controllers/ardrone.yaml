@@ -6,13 +6,19 @@ estimator:                    # onboard complementary filter on SO(3) with gyro-
   k_mocap: 2.0                # motion-capture attitude correction [rad/s] (forwarded over the uplink)
   accel_gate: 0.15            # use the accelerometer only when | |a|/g - 1 | < gate
 attitude:                     # onboard attitude loop (1 kHz): `law` flies, every law keeps its gains
-  law: quaternion_pd          # quaternion_pd | euler_pid | backstepping | sliding_mode | geometric | reduced_attitude
+  law: quaternion_pd          # quaternion_pd | euler_pid | backstepping | sliding_mode | geometric | reduced_attitude | indi
   quaternion_pd: {natural_frequency: [18.0, 18.0, 6.0], damping: [0.8, 0.8, 0.9], max_rate: [6.0, 6.0, 3.0]}   # rad/s, -, rad/s
   euler_pid: {kp: [0.4, 0.4, 0.115], ki: [0.05, 0.05, 0.02], kd: [0.045, 0.045, 0.035], integral_limit: [0.1, 0.1, 0.1]}   # flight gains; [ardrone_backstepping] table 2's (rig) are in config/scenarios/ardrone_rig.yaml
   backstepping: {c_angle: [14, 14, 5], c_rate: [14, 14, 5]}   # k1 k3 k5 / k2 k4 k6 [1/s]: flight gains (s^2 + (c1+c2) s + c1 c2 + 1: 14 rad/s, critically damped); the seed's table 3 in ardrone_rig.yaml
   sliding_mode: {lambda: [8, 8, 4], gain: [30, 30, 10], boundary_layer: [0.5, 0.5, 0.5]}   # [1/s], [rad/s^2], [rad/s] (0 = sign)
   geometric: {natural_frequency: [16, 16, 6], damping: [0.9, 0.9, 0.9]}
   reduced_attitude: {tilt_time_constant: 0.12, yaw_time_constant: 0.4, rate_time_constant: [0.03, 0.03, 0.06], max_rate: [6.0, 6.0, 3.0]}   # [s]
+  # Incremental NDI ([smeur2016], torque form): nu from the PD (quaternion_pd's shape), the increment J (nu - w_dot_f) on the
+  # achieved torque tau_f; both through one second-order low-pass (filter_frequency [rad/s], filter_damping). actuator:
+  # rotor_speed (measured, k_F w^2 through the mixer) | model (commanded thrusts through a first-order actuator_time_constant [s] lag).
+  # thrust_increment ([tal2021], onboard): off | collective (accelerometer along body z) | vector (thrust_vector_yaw mode).
+  indi: {natural_frequency: [18.0, 18.0, 6.0], damping: [0.8, 0.8, 0.9], max_rate: [6.0, 6.0, 3.0], filter_frequency: 50.0, filter_damping: 0.7,
+         actuator: rotor_speed, actuator_time_constant: 0.02, thrust_increment: off}
 position:                     # PD + gravity compensation (offboard)
   rate_hz: 100.0
   law: nonlinear               # nonlinear (thrust vector, [me425_hw2]/[multicopter_tutorial]) | linear_hover ([schoellig2021]/[mishra2017] small-angle PD)

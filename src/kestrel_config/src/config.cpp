@@ -106,7 +106,7 @@ std::shared_ptr<const kestrel::Trajectory> readTrajectory(const Section& s) {
 
 void readAttitudeGains(const Section& att, bool all, kestrel::AttitudeLawParams& a) {
   std::vector<std::string> known = {"quaternion_pd", "euler_pid", "backstepping", "sliding_mode", "geometric",
-                                    "reduced_attitude", "setpoint_loss"};
+                                    "reduced_attitude", "indi", "setpoint_loss"};
   if (all) known.insert(known.begin(), "law");  // the controllers file's attitude block also says which flies
   att.onlyKeys(known);
   auto block = [&](const char* key, const auto& table, auto& params) {
@@ -119,6 +119,7 @@ void readAttitudeGains(const Section& att, bool all, kestrel::AttitudeLawParams&
   block("sliding_mode", kestrel::SlidingModeParams::fields(), a.sliding_mode);
   block("geometric", kestrel::GeometricParams::fields(), a.geometric);
   block("reduced_attitude", kestrel::ReducedAttitudeParams::fields(), a.reduced_attitude);
+  block("indi", kestrel::IndiParams::fields(), a.indi);
   if (att.has("setpoint_loss")) att.child("setpoint_loss").read(kestrel::SetpointLossParams::fields(), a.setpoint_loss, true);
 }
 

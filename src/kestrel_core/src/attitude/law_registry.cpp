@@ -4,15 +4,16 @@ namespace kestrel {
 
 void AttitudeLawParams::validate(ParamCheck& check) const {
   ParamCheck q("quaternion_pd"), e("euler_pid"), b("backstepping"), s("sliding_mode"), g("geometric"),
-      r("reduced_attitude"), l("setpoint_loss");
+      r("reduced_attitude"), n("indi"), l("setpoint_loss");
   quaternion_pd.validate(q);
   euler_pid.validate(e);
   backstepping.validate(b);
   sliding_mode.validate(s);
   geometric.validate(g);
   reduced_attitude.validate(r);
+  indi.validate(n);
   setpoint_loss.validate(l);
-  for (const ParamCheck* c : {&q, &e, &b, &s, &g, &r, &l}) check.merge(*c);
+  for (const ParamCheck* c : {&q, &e, &b, &s, &g, &r, &n, &l}) check.merge(*c);
 }
 
 std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const AttitudeLawParams& p,
@@ -30,6 +31,8 @@ std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const Attitud
       return std::make_unique<GeometricLaw>(p.geometric, inertia);
     case AttitudeLawType::kReducedAttitude:
       return std::make_unique<ReducedAttitudeLaw>(p.reduced_attitude, inertia);
+    case AttitudeLawType::kIndi:
+      return std::make_unique<IndiLaw>(p.indi, inertia);
   }
   return nullptr;
 }

@@ -24,9 +24,9 @@ struct AttitudeReference {
   Eigen::Vector3d angular_acceleration{Eigen::Vector3d::Zero()};  // feed-forward, desired body frame [rad/s^2]
 };
 
-enum class AttitudeLawType { kQuaternionPd, kEulerPid, kBackstepping, kSlidingMode, kGeometric, kReducedAttitude };
-// "quaternion_pd", "euler_pid", "backstepping", "sliding_mode", "geometric", "reduced_attitude".
-inline constexpr EnumNames<AttitudeLawType, 6> kAttitudeLawNames{{{{AttitudeLawType::kQuaternionPd, "quaternion_pd"}, {AttitudeLawType::kEulerPid, "euler_pid"}, {AttitudeLawType::kBackstepping, "backstepping"}, {AttitudeLawType::kSlidingMode, "sliding_mode"}, {AttitudeLawType::kGeometric, "geometric"}, {AttitudeLawType::kReducedAttitude, "reduced_attitude"}}}};
+enum class AttitudeLawType { kQuaternionPd, kEulerPid, kBackstepping, kSlidingMode, kGeometric, kReducedAttitude, kIndi };
+// "quaternion_pd", "euler_pid", "backstepping", "sliding_mode", "geometric", "reduced_attitude", "indi".
+inline constexpr EnumNames<AttitudeLawType, 7> kAttitudeLawNames{{{{AttitudeLawType::kQuaternionPd, "quaternion_pd"}, {AttitudeLawType::kEulerPid, "euler_pid"}, {AttitudeLawType::kBackstepping, "backstepping"}, {AttitudeLawType::kSlidingMode, "sliding_mode"}, {AttitudeLawType::kGeometric, "geometric"}, {AttitudeLawType::kReducedAttitude, "reduced_attitude"}, {AttitudeLawType::kIndi, "indi"}}}};
 inline const char* toString(AttitudeLawType t) { return kAttitudeLawNames.toString(t); }
 inline bool parseAttitudeLaw(const std::string& name, AttitudeLawType& t) { return kAttitudeLawNames.parse(name, t); }
 inline std::string attitudeLawNames() { return kAttitudeLawNames.list(); }
@@ -53,10 +53,25 @@ class AttitudeLaw {
                            const Eigen::Vector3d& unallocated = Eigen::Vector3d::Zero());
   // Clears integrators and filters (a law taking over in flight starts clean).
   virtual void reset() {}
+  // The body torque the rotors produce now [N m] (measured rotor speeds or an
+  // actuator model, attitude_loop.hpp), for the next update only: read by
+  // the incremental law (indi), ignored by the others. A non-finite value
+  // makes that update refuse its inputs (for a law that reads it).
+  void setAchievedTorque(const Eigen::Vector3d& torque) {
+    achieved_ = torque;
+    achieved_given_ = true;
+  }
+  virtual bool usesAchievedTorque() const { return false; }
 
  protected:
+  // The achieved torque given for this update, or nullptr.
+  const Eigen::Vector3d* achievedTorque() const { return achieved_given_ ? &achieved_ : nullptr; }
   virtual Eigen::Vector3d compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, const AttitudeReference& ref,
                                   double dt, const Eigen::Vector3d& unallocated) = 0;
+
+ private:
+  Eigen::Vector3d achieved_{Eigen::Vector3d::Zero()};
+  bool achieved_given_{false};
 };
 
 }  // namespace kestrel

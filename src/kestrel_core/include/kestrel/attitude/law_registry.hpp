@@ -6,6 +6,7 @@
 #include "kestrel/attitude/laws/backstepping_law.hpp"
 #include "kestrel/attitude/laws/euler_pid_law.hpp"
 #include "kestrel/attitude/laws/geometric_law.hpp"
+#include "kestrel/attitude/laws/indi_law.hpp"
 #include "kestrel/attitude/laws/quaternion_pd_law.hpp"
 #include "kestrel/attitude/laws/reduced_attitude_law.hpp"
 #include "kestrel/attitude/laws/sliding_mode_law.hpp"
@@ -21,6 +22,7 @@ struct AttitudeLawParams {
   SlidingModeParams sliding_mode;
   GeometricParams geometric;
   ReducedAttitudeParams reduced_attitude;
+  IndiParams indi;
   // What the loop flies when its setpoints stop, whichever law flies (setpoint_loss.hpp).
   SetpointLossParams setpoint_loss;
   void validate(ParamCheck& check) const;  // every law's gains, whichever flies, and setpoint_loss
