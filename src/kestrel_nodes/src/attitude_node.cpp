@@ -10,6 +10,11 @@
 // when IMU k is computed is late: the newest earlier one stands in, and it
 // is counted (late_attitude_setpoint); the age of the setpoint each tick
 // flies is measured (setpoint_age_ticks).
+//
+// The rotor feedback of tick k (the ESCs' measured rotor speeds, on the
+// simulator's rotor_feedback channel, as the ESC node reads them) goes to the
+// loop for the incremental law's achieved torque (indi.actuator
+// rotor_speed), as the in-process chain hands it over.
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
@@ -45,6 +50,7 @@ class AttitudeNode {
         ticks_(s.lockstep(), s.dt()),
         imus_(ticks_),
         setpoints_(ticks_, static_cast<int64_t>(uplink_.lagTicks())),
+        feedback_(ticks_),
         setpoint_age_(ticks_.timing().histogram("setpoint_age_ticks", 1.0, 4000)),
         uplink_silent_ticks_(ticks_.timing().counter("uplink_silent_ticks")),
         setpoint_loss_(ticks_.timing().counter("setpoint_loss")),
@@ -57,6 +63,7 @@ class AttitudeNode {
     // Tick k: the IMU sample of tick k and the attitude setpoint of tick k - d.
     receive<kestrel_lcm::imu_t>(bus_, "imu", codec_, imus_);
     receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, setpoints_);
+    receive<kestrel_lcm::rotor_feedback_t>(bus_, "rotor_feedback", codec_, feedback_);
     ticks_.onResend([this] { out_.republish(); });
     countAllocations(ticks_, s);
     // The first message encoded at start-up, so the loop's encodes reuse its storage.
@@ -83,7 +90,10 @@ class AttitudeNode {
     const kestrel::AttitudeSetpoint& arrived =
         issued_yet ? uplink_.push(issued ? issued->value : none_) : uplink_.hold();
     if (issued && arrived.stamp > 0.0) recordAge(setpoints_.at(k - setpoints_.lag()) != nullptr, std::round((t - arrived.stamp) / dt_));
-    const kestrel::RotorThrustSetpoint& out = loop_.update(imu.reading, arrived, t, &imu.truth);
+    // (Missing, which only failure injection or realtime lateness does: the newest before, or the model.)
+    const TickMessage<RotorFeedback>* fb = feedback_.forTick(k);
+    const kestrel::RotorThrustSetpoint& out =
+        loop_.update(imu.reading, arrived, t, &imu.truth, fb ? &fb->value.speed : nullptr);
     codec_.encode(ticks_.current(), out, msg_);
     out_.publish(msg_);
     // Rare (a lost uplink), so said from the loop, once per loss.
@@ -157,6 +167,7 @@ class AttitudeNode {
   TickScheduler ticks_;
   Trigger<ImuMessage> imus_;
   Join<kestrel::AttitudeSetpoint> setpoints_;
+  Join<RotorFeedback> feedback_;  // tick k's measured rotor speeds
   Histogram& setpoint_age_;  // ticks from issue to the tick that flies it
   std::atomic<int64_t>& uplink_silent_ticks_;
   std::atomic<int64_t>& setpoint_loss_;  // times the loop flew its setpoint-loss fallback

@@ -72,7 +72,7 @@ void InProcessChain::step(ChainStageObserver* observer) {
   }
   {
     StageScope s(observer, ChainStage::kAttitude);
-    thrusts_ = attitude_.update(f->imu, *arrived, f->t, &world_.sim().state());
+    thrusts_ = attitude_.update(f->imu, *arrived, f->t, &world_.sim().state(), &f->rotor_speed);
   }
   {
     StageScope s(observer, ChainStage::kEsc);
