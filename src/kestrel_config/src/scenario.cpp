@@ -44,6 +44,9 @@ kestrel::FieldTable<Scenario> scenarioFields() {
                                        kestrel::kAllocationModeNames, Need::kOptional)
       .choice<kestrel::PositionLawType>("position_law", [](S& s) -> kestrel::PositionLawType& { return s.chain.position.law; },
                                         kestrel::kPositionLawNames, Need::kOptional)
+      .choice<kestrel::AttitudeSetpointMode>("setpoint_mode",
+                                             [](S& s) -> kestrel::AttitudeSetpointMode& { return s.chain.setpoint_mode; },
+                                             kestrel::kAttitudeSetpointModeNames, Need::kOptional)
       .choice<kestrel::EscMode>("esc_mode", [](S& s) -> kestrel::EscMode& { return s.chain.esc_bank.mode; },
                                 kestrel::kEscModeNames, Need::kOptional);
 }
