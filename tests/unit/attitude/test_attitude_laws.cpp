@@ -254,6 +254,117 @@ TEST(ReducedAttitudeLaw, NearHoverItIsSchoellig2021sKinematicInversion) {
   EXPECT_NEAR(law.rateSetpoint().y(), (r(1, 1) * r13 - r(0, 1) * r23) / r(2, 2), 1e-12);
 }
 
+TEST(IndiLaw, TheIncrementCancelsAnUnknownConstantTorqueExactly) {
+  // An unknown torque d holds the vehicle against actuators that produce
+  // u0 = -d (at rest, constant rate): with the filters settled, the next
+  // command is J nu - d, so that J w_dot = tau + d = J nu exactly, nu being
+  // the PD's demand (quaternion_pd's torque at zero rate: J nu).
+  const kestrel::ChainConfig c = ardrone();
+  kestrel::IndiLaw law(c.attitude.indi, c.nominal.inertia());
+  const Vector3d d(0.013, -0.021, 0.004);  // [N m]
+  kestrel::AttitudeReference level;
+  for (int i = 0; i < 3000; ++i) {
+    law.setAchievedTorque(-d);  // a perfect actuator model: what the rotors produce
+    ASSERT_TRUE(law.update(Quaterniond::Identity(), Vector3d::Zero(), level, 1e-3).ok);
+  }
+  EXPECT_NEAR(law.angularAcceleration().norm(), 0.0, 1e-12);
+  kestrel::AttitudeReference ref;
+  ref.attitude = kestrel::quaternionFromEuler(Vector3d(2.0 * kDeg, -1.0 * kDeg, 3.0 * kDeg));
+  ref.angular_acceleration = Vector3d(0.5, -0.2, 0.1);
+  law.setAchievedTorque(-d);
+  const Vector3d tau = law.update(Quaterniond::Identity(), Vector3d::Zero(), ref, 1e-3).torque;
+  kestrel::QuaternionPdParams pd;
+  pd.natural_frequency = c.attitude.indi.natural_frequency;
+  pd.damping = c.attitude.indi.damping;
+  pd.max_rate = c.attitude.indi.max_rate;
+  kestrel::QuaternionPdLaw reference(pd, c.nominal.inertia());
+  const Vector3d j_nu = reference.update(Quaterniond::Identity(), Vector3d::Zero(), ref, 1e-3).torque;
+  EXPECT_LT((tau + d - j_nu).norm(), 1e-12 * j_nu.norm()) << "tau + d = " << (tau + d).transpose()
+                                                           << ", J nu = " << j_nu.transpose();
+  // The body then accelerates as nu asks, the unknown torque included.
+  const kestrel::RigidBody body(c.nominal.mass, c.nominal.inertia(), c.nominal.gravity);
+  kestrel::RigidBodyState s;
+  kestrel::BodyWrench w;
+  w.torque_body = tau + d;
+  const kestrel::RigidBodyState next = body.step(s, w, 1e-6);
+  EXPECT_LT((c.nominal.inertia() * next.angular_velocity / 1e-6 - j_nu).norm(), 1e-6 * j_nu.norm());
+}
+
+TEST(IndiLaw, RejectsATorqueStepFasterThanQuaternionPd) {
+  // The rigid body hovering level; at 0.2 s an unknown 0.02 N m roll and
+  // -0.01 N m pitch torque (a c.g. shift, a damaged propeller) steps in. The
+  // rotors follow the command through a 20 ms lag (the ESC speed loop), and
+  // INDI reads the produced torque (as from the rotor speeds). quaternion_pd
+  // holds a steady error d / (J wn^2) (about 2 degrees); INDI returns to the
+  // reference, with a smaller peak.
+  const kestrel::ChainConfig c = ardrone();
+  const kestrel::RigidBody body(c.nominal.mass, c.nominal.inertia(), c.nominal.gravity);
+  const Vector3d d(0.02, -0.01, 0.0);
+  auto fly = [&](AttitudeLawType type, double& peak, double& at_end) {
+    auto law = kestrel::makeAttitudeLaw(type, c.attitude, c.nominal.inertia());
+    kestrel::RigidBodyState s;
+    Vector3d produced = Vector3d::Zero();
+    const double alpha = 1.0 - std::exp(-1e-3 / 0.02);
+    kestrel::AttitudeReference level;
+    peak = 0.0;
+    for (int i = 0; i < 1500; ++i) {
+      law->setAchievedTorque(produced);
+      const kestrel::AttitudeLawOutput u = law->update(s.attitude, s.angular_velocity, level, 1e-3);
+      EXPECT_TRUE(u.ok);
+      produced += alpha * (u.torque - produced);
+      kestrel::BodyWrench w;
+      w.torque_body = produced + (i >= 200 ? d : Vector3d::Zero());
+      s = body.step(s, w, 1e-3);
+      peak = std::max(peak, angleBetween(s.attitude, level.attitude));
+    }
+    at_end = angleBetween(s.attitude, level.attitude);
+  };
+  double pd_peak = 0.0, pd_end = 0.0, indi_peak = 0.0, indi_end = 0.0;
+  fly(AttitudeLawType::kQuaternionPd, pd_peak, pd_end);
+  fly(AttitudeLawType::kIndi, indi_peak, indi_end);
+  std::printf("torque step: quaternion_pd peak %.3f deg, after 1.3 s %.3f deg; indi peak %.3f deg, after 1.3 s %.4f deg\n",
+              pd_peak / kDeg, pd_end / kDeg, indi_peak / kDeg, indi_end / kDeg);
+  EXPECT_GT(pd_end, 1.0 * kDeg) << "quaternion_pd has no integral: a steady error";
+  EXPECT_LT(indi_end, 0.02 * pd_end) << "INDI cancels the torque";
+  EXPECT_LT(indi_peak, 0.5 * pd_peak);
+}
+
+TEST(IndiLaw, RefusesANonFiniteAchievedTorqueAndRecovers) {
+  const kestrel::ChainConfig c = ardrone();
+  kestrel::IndiLaw law(c.attitude.indi, c.nominal.inertia());
+  kestrel::AttitudeReference ref;
+  ref.attitude = Quaterniond(AngleAxisd(1.0 * kDeg, Vector3d::UnitX()));
+  law.setAchievedTorque(Vector3d(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0));
+  const kestrel::AttitudeLawOutput bad = law.update(Quaterniond::Identity(), Vector3d::Zero(), ref, 1e-3);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_EQ(bad.torque.norm(), 0.0);
+  law.setAchievedTorque(Vector3d::Zero());
+  const kestrel::AttitudeLawOutput good = law.update(Quaterniond::Identity(), Vector3d::Zero(), ref, 1e-3);
+  EXPECT_TRUE(good.ok);
+  EXPECT_GT(good.torque.x(), 0.0);
+  EXPECT_TRUE(good.torque.allFinite());
+  // The others ignore it.
+  auto pd = kestrel::makeAttitudeLaw(AttitudeLawType::kQuaternionPd, c.attitude, c.nominal.inertia());
+  pd->setAchievedTorque(Vector3d::Constant(std::numeric_limits<double>::infinity()));
+  EXPECT_TRUE(pd->update(Quaterniond::Identity(), Vector3d::Zero(), ref, 1e-3).ok);
+}
+
+TEST(IndiLaw, FilterIsTheExactSecondOrderStepResponse) {
+  // wf = 50 rad/s, zeta = 0.7: the unit step response of the continuous
+  // filter, sampled at 1 ms (zero-order hold is exact for a held step).
+  kestrel::SecondOrderLowPass3 f(50.0, 0.7);
+  f.reset(Vector3d::Zero());
+  const double wn = 50.0, z = 0.7, wd = wn * std::sqrt(1.0 - z * z);
+  for (int k = 1; k <= 200; ++k) {
+    f.update(Vector3d::Ones(), 1e-3);
+    const double t = 1e-3 * k;
+    const double x = 1.0 - std::exp(-z * wn * t) * (std::cos(wd * t) + z * wn / wd * std::sin(wd * t));
+    const double v = std::exp(-z * wn * t) * (wn * wn / wd) * std::sin(wd * t);
+    ASSERT_NEAR(f.value().x(), x, 1e-12) << "t = " << t;
+    ASSERT_NEAR(f.rate().y(), v, 1e-9) << "t = " << t;
+  }
+}
+
 TEST(EulerAngles, KinematicsRoundTrip) {
   Lcg rng{5};
   for (int i = 0; i < 50; ++i) {
