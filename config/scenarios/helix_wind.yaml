@@ -26,7 +26,7 @@ scenario:
   # Rotor-drag feed-forward off here: in the seed's 5 m/s wind it left a
   # steady 2-3 cm offset after the step (RMSE 3.3 cm against 2.0 cm without;
   # the feed-forward models drag on the ground velocity, the vehicle meets it
-  # on the air velocity; open, docs/flight_quality.md). The observer alone
+  # on the air velocity; open, docs/position.md). The observer alone
   # carries the drag, as before.
   position: {max_tilt_deg: 60.0, max_horizontal_accel: 17.0, disturbance_compensation: true, disturbance_time_constant: 0.02,
              disturbance_rate_time_constant: 0.3, disturbance_lead_s: 0.065, integral_gain: [0.0, 0.0, 0.0], drag_feed_forward: false}

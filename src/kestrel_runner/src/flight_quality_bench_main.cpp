@@ -8,7 +8,9 @@
 //    as shipped and, side by side, with the rotor-drag feed-forward off and
 //    with both it and the disturbance observer off (what shipped before);
 //  - latency: the predictor's latency figure against the configured total
-//    from 5 s into every listed scenario.
+//    from 5 s into every listed scenario;
+//  - indi: the indi attitude law against the shipped one on the seed's wind
+//    step (helix_wind, helix_wind_imu) and in 3 m/s turbulence.
 //   kestrel_flight_quality_bench --json OUT
 #include <cmath>
 #include <functional>
@@ -116,6 +118,28 @@ int main(int argc, char** argv) {
                                                 ? Json(nullptr)
                                                 : Json(1e3 * latency["demo"]["max_error_after_5s_s"].get<double>());
     out["max_latency_estimate_error_ms"] = all ? Json(1e3 * max_error) : Json(nullptr);
+    // INDI against the shipped attitude law (quaternion_pd) on the seed's
+    // wind step (peak per axis after it, time back within 1 cm) and in 3 m/s
+    // turbulence (largest error per axis over the armed flight).
+    Json indi;
+    const auto with_indi = [](kestrel::ChainConfig& c) { c.attitude.law = kestrel::AttitudeLawType::kIndi; };
+    for (const std::string name : {"helix_wind", "helix_wind_imu", "hover_turbulence_3ms"}) {
+      const std::string path = config + "/scenarios/" + name + ".yaml";
+      for (const auto& [law, change] :
+           std::vector<std::pair<std::string, std::function<void(kestrel::ChainConfig&)>>>{{"shipped", nullptr},
+                                                                                           {"indi", with_indi}}) {
+        const kestrel_runner::BatchResult r = fly(path, change);
+        Json row;
+        row["mission"] = r.mission;
+        const bool step = r.tracking.duration > 0.0 && name != "hover_turbulence_3ms";
+        const Eigen::Vector3d peak = step ? r.tracking.max_axis_after_event : r.metrics.max_axis;
+        row["peak_error_axis_m"] = {peak.x(), peak.y(), peak.z()};
+        row["recovery_1cm_s"] = step && r.tracking.recovery_time >= 0.0 ? Json(r.tracking.recovery_time) : Json(nullptr);
+        row["rmse_m"] = step ? r.tracking.rmse : r.metrics.rmse;
+        indi[name][law] = row;
+      }
+    }
+    out["indi"] = indi;
     kestrel_runner::writeJsonFile(json, out);
   } catch (const std::exception& e) {
     std::cerr << "kestrel_flight_quality_bench: " << e.what() << "\n";
