@@ -17,14 +17,21 @@ scenario:
   # predictor's model-error estimate cancelled, controllers file) and an
   # envelope for the seed's wind: holding station against 5, 5, 5 m/s takes
   # 47-57 degrees of tilt with this vehicle's drag (helix_wind.yaml).
-  # The observer's estimate is led by its own lag (beta T / gamma = 30 ms,
-  # low-pass 20 ms, motion capture 10 ms, uplink 5 ms: 65 ms): around the
-  # helix the drag changes with the vehicle's velocity, and the lagging
-  # estimate left 2 cm of error. The observer replaces the integral: both
-  # remove a steady error, and together the integral winds up in the wind
-  # step and unwinds for 10 s.
+  # The observer's estimate is extrapolated along its rate by the lag of the
+  # chain behind it (disturbance_lead_s; 65 ms with the shipped attitude
+  # loop, 20 ms with the faster one below): around the helix the drag changes
+  # with the vehicle's velocity, and a lagging estimate left 2 cm of error.
+  # The observer replaces the integral: both remove a steady error, and
+  # together the integral winds up in the wind step and unwinds for 10 s.
+  # The best law's attitude loop for the seed's wind (issue 16): re-tilting
+  # by about 50 degrees is what the step's peak is made of, and quaternion_pd's
+  # shipped 6 rad/s rate limit and 18 rad/s bandwidth set its pace. With 12
+  # rad/s and 25 rad/s the peak fell from 12.3 / 9.7 / 11.8 cm to under 9 cm
+  # per axis; the observer's lead then needs only the faster loop's lag
+  # (20 ms) and its rate low-pass 0.15 s.
+  attitude_gains: {quaternion_pd: {natural_frequency: [25.0, 25.0, 6.0], damping: [0.8, 0.8, 0.9], max_rate: [12.0, 12.0, 3.0]}}
   position: {max_tilt_deg: 60.0, max_horizontal_accel: 17.0, disturbance_compensation: true, disturbance_time_constant: 0.02,
-             disturbance_rate_time_constant: 0.3, disturbance_lead_s: 0.065, integral_gain: [0.0, 0.0, 0.0]}
+             disturbance_rate_time_constant: 0.15, disturbance_lead_s: 0.02, integral_gain: [0.0, 0.0, 0.0]}
 mission:
   start_delay_s: 0.5
   steps:

@@ -152,6 +152,13 @@ TEST(Batch, DisturbanceObserverHoldsTheHelixInTheSeedsWind) {
   // axis) within 3 s of the step, and staying there to the helix's end.
   EXPECT_GE(with.tracking.recovery_time, 0.0) << "expected the vehicle back within 1 cm after the step";
   EXPECT_LT(with.tracking.recovery_time, 3.0) << "seconds from the wind step to the last excursion beyond 1 cm";
+  // Issue 16: the best law (the scenario's faster attitude loop and
+  // disturbance state) peaks at most 9 cm per axis after the step and is
+  // back within 1 cm in under 2 s (was 12.3 / 9.7 / 11.8 cm, 2.0 s).
+  for (int axis = 0; axis < 3; ++axis)
+    EXPECT_LE(with.tracking.max_axis_after_event[axis], 0.09)
+        << "axis " << "xyz"[axis] << ": peak after the step " << with.tracking.max_axis_after_event[axis] << " m";
+  EXPECT_LT(with.tracking.recovery_time, 2.0) << "seconds from the wind step back within 1 cm";
   EXPECT_GT(without.tracking.max_axis.head<2>().maxCoeff(), 0.5) << "without it the drag pushes the vehicle off [m]";
   EXPECT_GT(without.tracking.rmse, 10.0 * with.tracking.rmse);
 }
