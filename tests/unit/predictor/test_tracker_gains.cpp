@@ -18,13 +18,10 @@ using kestrel::TrackerGains;
 // Mean squared position error after each update of an alpha-beta-gamma
 // filter (the predictor's update form) on n samples of the model.
 double filterMse(const TrackerGains& g, double T, double sigma, double q, int n) {
-  Eigen::Matrix3d F;
-  F << 1.0, T, 0.5 * T * T, 0.0, 1.0, T, 0.0, 0.0, 1.0;
-  Eigen::Matrix3d Q;
-  const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
-  Q << T5 / 20.0, T4 / 8.0, T3 / 6.0, T4 / 8.0, T3 / 3.0, T2 / 2.0, T3 / 6.0, T2 / 2.0, T;
-  Q *= q;
-  const Eigen::Matrix3d L = Q.llt().matrixL();
+  const kestrel::TrackerModel model = kestrel::whiteJerkModel(T, q);
+  const Eigen::Matrix3d& F = model.transition;
+  const Eigen::Matrix3d L = model.process_noise.llt().matrixL();
+  const double T2 = T * T;
   kestrel::GaussianSource rng(7);
   Eigen::Vector3d x = Eigen::Vector3d::Zero(), est = Eigen::Vector3d::Zero();
   double sum = 0.0;

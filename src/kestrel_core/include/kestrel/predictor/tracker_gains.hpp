@@ -14,6 +14,7 @@
 // lambda = sqrt(q T^5) / sigma, sets all three: a noisier sensor or a
 // steadier disturbance gives smaller gains.
 #pragma once
+#include <Eigen/Core>
 
 namespace kestrel {
 
@@ -22,6 +23,13 @@ struct TrackerGains {
   double beta{0.0};
   double gamma{0.0};
 };
+
+// The model's F and Q for interval T [s] and jerk spectral density q.
+struct TrackerModel {
+  Eigen::Matrix3d transition;
+  Eigen::Matrix3d process_noise;
+};
+TrackerModel whiteJerkModel(double interval_s, double jerk_psd);
 
 // interval_s: T [s]; position_sigma_m: sigma [m]; jerk_psd: q [m^2/s^5].
 // All > 0 (std::invalid_argument otherwise).
