@@ -371,8 +371,9 @@ TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
                             << (s.chain.uplink_jitter_s > 0.0 ? " (flown setpoints' uplink transit + mean mocap delay)" : "")
                             << ", got " << r.latency_estimate_min_s * 1e3 << " to " << r.latency_estimate_max_s * 1e3
                             << " ms from 5 s on";
-    if (s.chain.uplink_jitter_s == 0.0)
+    if (s.chain.uplink_jitter_s == 0.0) {
       EXPECT_LT(r.latency_estimate_max_error_s, 0.002) << f << ": against the configured total";
+    }
   }
 }
 
