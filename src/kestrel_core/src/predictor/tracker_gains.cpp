@@ -36,7 +36,7 @@ TrackerGains steadyStateTrackerGains(double T, double sigma, double q) {
     P = updated;
     if (converged && i > 10) break;
   }
-  return {K[0], K[1] * T, K[2] * T * T};
+  return {K[0], K[1] * T, K[2] * (T * T)};
 }
 
 }  // namespace kestrel

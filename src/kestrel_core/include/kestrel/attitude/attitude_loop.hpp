@@ -24,6 +24,7 @@
 #include "kestrel/common/loop_messages.hpp"
 #include "kestrel/attitude/mixer.hpp"
 #include "kestrel/attitude/setpoint_loss.hpp"
+#include "kestrel/common/second_order_low_pass.hpp"
 
 namespace kestrel {
 

@@ -1,6 +1,6 @@
 #include "kestrel/attitude/laws/indi_law.hpp"
 
-#include "kestrel/common/so3.hpp"
+#include "kestrel/attitude/laws/quaternion_pd_law.hpp"
 
 namespace kestrel {
 
@@ -22,35 +22,6 @@ FieldTable<IndiParams> IndiParams::fields() {
 
 void IndiParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
-void SecondOrderLowPass3::reset(const Eigen::Vector3d& value) {
-  x_ = value;
-  v_.setZero();
-}
-
-// Phi = exp(A dt), Gamma = A^-1 (Phi - I) B for A = [0 1; -wf^2 -2 zeta wf],
-// B = [0; wf^2]: a Taylor series of exp (|A dt| < 1 within the limits, 24
-// terms reach machine precision), A invertible (det = wf^2 > 0).
-void SecondOrderLowPass3::discretise(double dt) {
-  Eigen::Matrix2d a;
-  a << 0.0, 1.0, -wf_ * wf_, -2.0 * zeta_ * wf_;
-  const Eigen::Matrix2d ad = a * dt;
-  Eigen::Matrix2d term = Eigen::Matrix2d::Identity(), sum = Eigen::Matrix2d::Identity();
-  for (int k = 1; k < 24; ++k) {
-    term = (term * ad) / static_cast<double>(k);
-    sum += term;
-  }
-  phi_ = sum;
-  gamma_ = a.inverse() * (phi_ - Eigen::Matrix2d::Identity()) * Eigen::Vector2d(0.0, wf_ * wf_);
-  dt_ = dt;
-}
-
-void SecondOrderLowPass3::update(const Eigen::Vector3d& u, double dt) {
-  if (dt != dt_) discretise(dt);
-  const Eigen::Vector3d x = phi_(0, 0) * x_ + phi_(0, 1) * v_ + gamma_(0) * u;
-  v_ = phi_(1, 0) * x_ + phi_(1, 1) * v_ + gamma_(1) * u;
-  x_ = x;
-}
-
 IndiLaw::IndiLaw(const IndiParams& p, const Eigen::Matrix3d& inertia)
     : p_(p),
       inertia_(inertia),
@@ -71,10 +42,7 @@ Eigen::Vector3d IndiLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vecto
   }
   rate_filter_.update(w, dt);
   torque_filter_.update(achieved, dt);
-  const Eigen::Vector3d e = attitudeError(q, ref.attitude);
-  const Eigen::Vector3d rate_ref =
-      (kp_.cwiseQuotient(kd_).cwiseProduct(e) + ref.angular_velocity).cwiseMax(-p_.max_rate).cwiseMin(p_.max_rate);
-  const Eigen::Vector3d nu = kd_.cwiseProduct(rate_ref - w) + ref.angular_acceleration;
+  const Eigen::Vector3d nu = rateLimitedPdAcceleration(kp_, kd_, p_.max_rate, q, w, ref);
   last_ = torque_filter_.value() + inertia_ * (nu - rate_filter_.rate());
   return last_;
 }

@@ -20,12 +20,18 @@ QuaternionPdLaw::QuaternionPdLaw(const QuaternionPdParams& p, const Eigen::Matri
   kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
 }
 
-Eigen::Vector3d QuaternionPdLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
-                                         const AttitudeReference& ref, double, const Eigen::Vector3d&) {
+Eigen::Vector3d rateLimitedPdAcceleration(const Eigen::Vector3d& kp, const Eigen::Vector3d& kd,
+                                          const Eigen::Vector3d& max_rate, const Eigen::Quaterniond& q,
+                                          const Eigen::Vector3d& w, const AttitudeReference& ref) {
   const Eigen::Vector3d e = attitudeError(q, ref.attitude);
   const Eigen::Vector3d rate_ref =
-      (kp_.cwiseQuotient(kd_).cwiseProduct(e) + ref.angular_velocity).cwiseMax(-p_.max_rate).cwiseMin(p_.max_rate);
-  const Eigen::Vector3d alpha = kd_.cwiseProduct(rate_ref - w) + ref.angular_acceleration;
+      (kp.cwiseQuotient(kd).cwiseProduct(e) + ref.angular_velocity).cwiseMax(-max_rate).cwiseMin(max_rate);
+  return kd.cwiseProduct(rate_ref - w) + ref.angular_acceleration;
+}
+
+Eigen::Vector3d QuaternionPdLaw::compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w,
+                                         const AttitudeReference& ref, double, const Eigen::Vector3d&) {
+  const Eigen::Vector3d alpha = rateLimitedPdAcceleration(kp_, kd_, p_.max_rate, q, w, ref);
   return inertia_ * alpha + w.cross(inertia_ * w);
 }
 

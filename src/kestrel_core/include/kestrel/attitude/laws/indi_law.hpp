@@ -17,6 +17,7 @@
 // law takes its own last output as produced (a perfect, instant actuator).
 #pragma once
 #include "kestrel/attitude/attitude_law.hpp"
+#include "kestrel/common/second_order_low_pass.hpp"
 #include "kestrel/common/field_table.hpp"
 
 namespace kestrel {
@@ -50,26 +51,6 @@ struct IndiParams {
   IndiThrustIncrement thrust_increment{IndiThrustIncrement::kOff};
   void validate(ParamCheck& check) const;         // through fields()
   static FieldTable<IndiParams> fields();         // names, limits, units (field_table.hpp)
-};
-
-// x'' = wf^2 (u - x) - 2 zeta wf x' per component, discretised exactly for a
-// held input (zero-order hold, the transition computed once per dt):
-// value() is the low-passed input, rate() its derivative.
-class SecondOrderLowPass3 {
- public:
-  SecondOrderLowPass3(double frequency, double damping) : wf_(frequency), zeta_(damping) {}
-  void reset(const Eigen::Vector3d& value);
-  void update(const Eigen::Vector3d& input, double dt);
-  const Eigen::Vector3d& value() const { return x_; }
-  const Eigen::Vector3d& rate() const { return v_; }
-
- private:
-  void discretise(double dt);
-  double wf_, zeta_;
-  double dt_{0.0};
-  Eigen::Matrix2d phi_{Eigen::Matrix2d::Identity()};
-  Eigen::Vector2d gamma_{Eigen::Vector2d::Zero()};
-  Eigen::Vector3d x_{Eigen::Vector3d::Zero()}, v_{Eigen::Vector3d::Zero()};
 };
 
 class IndiLaw : public AttitudeLaw {

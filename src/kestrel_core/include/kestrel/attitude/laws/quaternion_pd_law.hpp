@@ -19,6 +19,12 @@ struct QuaternionPdParams {
   static FieldTable<QuaternionPdParams> fields();  // names, limits, units (field_table.hpp)
 };
 
+// The angular acceleration this shape asks for (also the demand nu of the
+// incremental law, indi_law.hpp): Kd (clamp(Kp / Kd e_R + w_d, max_rate) - w) + w_dot_d.
+Eigen::Vector3d rateLimitedPdAcceleration(const Eigen::Vector3d& kp, const Eigen::Vector3d& kd,
+                                          const Eigen::Vector3d& max_rate, const Eigen::Quaterniond& q,
+                                          const Eigen::Vector3d& w, const AttitudeReference& ref);
+
 class QuaternionPdLaw : public AttitudeLaw {
  public:
   QuaternionPdLaw(const QuaternionPdParams& p, const Eigen::Matrix3d& inertia);
