@@ -53,10 +53,10 @@ class EscNode {
         setpoints_(ticks_),
         feedback_(ticks_),
         telemetry_every_(static_cast<int>(0.02 / s.dt())),  // 50 Hz
-        telemetry_(64, sizedFor(rotors_)),
+        telemetry_(kHandoffCapacity, sizedFor(rotors_)),
         telemetry_snapshot_(sizedFor(rotors_)),
         telemetry_drawn_(sizedFor(rotors_)) {
-    telemetry_pub_ = nh.advertise<kestrel_msgs::EscTelemetry>("esc/telemetry", 10);
+    telemetry_pub_ = nh.advertise<kestrel_msgs::EscTelemetry>("esc/telemetry", kHandoffCapacity);
     status_pub_ = nh.advertise<std_msgs::String>("esc/status", 1, true);
     telemetry_timer_ = nh.createWallTimer(ros::WallDuration(handoffDrainPeriod(s.lockstep(), telemetry_every_ * s.dt())),
                                           [this](const ros::WallTimerEvent&) { publishTelemetry(); });

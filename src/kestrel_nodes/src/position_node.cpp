@@ -54,7 +54,7 @@ class PositionNode {
     }
     pnh.param("result_file", result_file_, std::string());
     pnh.param("exit_when_mission_ends", exit_when_mission_ends_, false);
-    status_pub_ = nh.advertise<kestrel_msgs::FlightStatus>("status", 10, true);
+    status_pub_ = nh.advertise<kestrel_msgs::FlightStatus>("status", kHandoffCapacity, true);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("reference_markers", 2, true);
     // The commands that make the vehicle safe are served by a thread of
     // their own: a slow request on the main callback thread (a long
@@ -318,7 +318,7 @@ class PositionNode {
   std::vector<ros::ServiceServer> services_;
   ros::Subscriber goal_sub_;
   int status_every_{100};
-  LoopHandoff<StatusSnapshot> to_ros_{64, StatusSnapshot{}};
+  LoopHandoff<StatusSnapshot> to_ros_{kHandoffCapacity, StatusSnapshot{}};
   ros::WallTimer status_timer_;
   std::string last_message_;
   std::string result_file_;

@@ -70,8 +70,8 @@ class PredictorNode {
         echoes_(ticks_, kestrel::linkTicks(s.chain().telemetry_delay_s, s.dt()),
                 [this](const TickMessage<kestrel::UplinkEcho>& e) { loop_.addEcho(e.value); }),
         viz_every_(static_cast<int>(0.02 / s.dt())) {  // 50 Hz
-    odom_pub_ = nh.advertise<nav_msgs::Odometry>("estimate/odometry", 10);
-    meas_pub_ = nh.advertise<geometry_msgs::PoseStamped>("mocap/pose", 10);
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("estimate/odometry", kHandoffCapacity);
+    meas_pub_ = nh.advertise<geometry_msgs::PoseStamped>("mocap/pose", kHandoffCapacity);
     // The measured total latency [s] (command issue -> the measurement of
     // its effect arriving: uplink delay from the vehicle's echo plus the
     // motion-capture delay), NaN while there is none.
@@ -213,7 +213,7 @@ class PredictorNode {
   MocapMessage newest_;  // the newest delayed measurement (by time stamp)
   kestrel::PredictorStatus last_status_{kestrel::PredictorStatus::kNoMeasurement};
   int viz_every_;
-  LoopHandoff<RosSnapshot> to_ros_{64, RosSnapshot{}};
+  LoopHandoff<RosSnapshot> to_ros_{kHandoffCapacity, RosSnapshot{}};
   RosSnapshot snapshot_, drawn_;
   double last_odometry_t_{-1.0};  // ROS thread: the previous estimate/odometry's time and attitude
   Eigen::Quaterniond last_odometry_attitude_{Eigen::Quaterniond::Identity()};

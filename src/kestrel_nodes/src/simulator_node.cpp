@@ -70,7 +70,7 @@ class SimulatorNode {
         ticks_(s.lockstep(), s.dt()),
         command_(ticks_),
         period_ns_(static_cast<int64_t>(std::llround(s.dt() * 1e9))),
-        viz_(64, VizSnapshot{0.0, sim_.state(), sim_.rotorSpeeds()}),
+        viz_(kHandoffCapacity, VizSnapshot{0.0, sim_.state(), sim_.rotorSpeeds()}),
         tick_lateness_(ticks_.timing().histogram("period_jitter_us", 1.0, 20000)),
         imu_to_motor_(ticks_.timing().histogram("imu_to_motor_us", 1.0, 20000)),
         imu_to_motor_loop_(ticks_.timing().histogram("imu_to_motor_loop_us", 1.0, 20000)),
@@ -130,10 +130,10 @@ class SimulatorNode {
     feedback_.speed = stopped_;
     feedback_.power = stopped_;
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    odom_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odometry", 10);
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odometry", kHandoffCapacity);
     path_pub_ = nh.advertise<nav_msgs::Path>("path", 2);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 2, true);
-    rotor_pub_ = nh.advertise<std_msgs::Float64MultiArray>("rotor_speeds", 10);
+    rotor_pub_ = nh.advertise<std_msgs::Float64MultiArray>("rotor_speeds", kHandoffCapacity);
     // /clock at a wall-clock rate and the viz at its sim-time rate, both
     // from the ROS thread: the loop only stores the time and hands snapshots
     // over (loop_handoff.hpp: drained once a viz period in realtime).

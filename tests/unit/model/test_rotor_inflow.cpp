@@ -65,6 +65,28 @@ TEST(RotorInflow, UpdraftRaisesThrustAndPowerClimbLowersThem) {
   EXPECT_NEAR(m.at(378.89, -4.0).thrust / m.at(378.89, 0.0).thrust, 1.3245, 0.001);
 }
 
+TEST(RotorInflow, PowerSlopeIsTheDerivativeOfThePower) {
+  // The closed-form dP/dv_c against a central difference of the power
+  // (error h^2 P''' / 6: below 1e-7 W per m/s at h = 1e-3 m/s).
+  const kestrel::RotorInflowModel m(ardroneRotor());
+  for (const double w : {150.0, 378.89, 480.0}) {
+    for (const double vc : {-6.0, -2.0, -0.3, 0.0, 0.4, 2.0, 5.0}) {
+      double slope = 1.0;
+      const kestrel::RotorAxialFlow f = m.at(w, vc, slope);
+      const kestrel::RotorAxialFlow plain = m.at(w, vc);
+      EXPECT_EQ(f.power, plain.power) << "the slope changes nothing else, w " << w << " v_c " << vc;
+      EXPECT_EQ(f.thrust, plain.thrust);
+      const double h = 1e-3;
+      const double numeric = (m.at(w, vc + h).power - m.at(w, vc - h).power) / (2.0 * h);
+      EXPECT_NEAR(slope, numeric, 1e-7) << "dP/dv_c at w " << w << " rad/s, v_c " << vc << " m/s";
+      if (f.thrust > 0.0) EXPECT_LT(slope, 0.0) << "power falls as the rotor climbs, w " << w << " v_c " << vc;
+    }
+  }
+  double slope = 1.0;
+  EXPECT_EQ(m.at(150.0, 40.0, slope).thrust, 0.0) << "climbing faster than the blades push";
+  EXPECT_EQ(slope, 0.0) << "no thrust: the power is the profile power alone, flat in v_c";
+}
+
 TEST(RotorInflow, InversesRecoverSpeedAndAxialVelocity) {
   const kestrel::RotorInflowModel m(ardroneRotor());
   for (const double w : {150.0, 300.0, 378.89, 470.0}) {

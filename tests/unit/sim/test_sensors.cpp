@@ -3,6 +3,7 @@
 // position/attitude noise through the delay line, rotor feedback noise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -56,15 +57,47 @@ TEST(Random, StreamIsFixedAcrossMachines) {
     EXPECT_EQ(got, u[i]) << "xoshiro256** output " << i << ": got " << std::hex << got << ", expected " << u[i];
   }
   r.reseed(42);
-  const double g[6] = {-0.7262191382447857, -0.21119691823195985, 0.2216227015035933,
-                       0.5227716877560146,  0.46417731016247366,  0.7409788916865562};
+  const double g[6] = {-1.859871514548262, -0.08782921926608306, 0.7223823698546106,
+                       1.70398180390361,   1.0139326901173653,   0.8867275604037972};
   for (int i = 0; i < 6; ++i) {
     const double got = r.gaussian();
     EXPECT_DOUBLE_EQ(got, g[i]) << "normal " << i;
   }
   GaussianSource r2(12345);
   for (int i = 0; i < 999; ++i) r2.gaussian();
-  EXPECT_DOUBLE_EQ(r2.gaussian(), -0.9445770695461577) << "normal 1000 of seed 12345";
+  EXPECT_DOUBLE_EQ(r2.gaussian(), -0.4862374284735396) << "normal 1000 of seed 12345";
+}
+
+TEST(Random, NormalHistogramAndTailsMatchTheGaussian) {
+  // The ziggurat's three paths (rectangles, wedges, the tail beyond
+  // R = 3.4426) together: counts in 0.25-wide bins over [-4.5, 4.5] plus the
+  // two tails against the normal CDF, Pearson chi-square with 37 degrees of
+  // freedom (below 80: p < 1e-4 for a correct sampler), and the share beyond
+  // +-R alone (5.8e-4 of the draws).
+  GaussianSource r(2024);
+  const int n = 2000000;
+  const double lo = -4.5, width = 0.25;
+  const int bins = 36;
+  std::vector<double> count(bins + 2, 0.0);
+  double beyond_r = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.gaussian();
+    ASSERT_TRUE(std::isfinite(x));
+    if (std::abs(x) > 3.442619855899) beyond_r += 1.0;
+    const int b = x < lo ? 0 : x >= -lo ? bins + 1 : 1 + static_cast<int>((x - lo) / width);
+    count[static_cast<size_t>(std::min(b, bins))] += 1.0;
+  }
+  const auto cdf = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
+  double chi2 = 0.0;
+  for (int b = 0; b < bins + 2; ++b) {
+    const double a = b == 0 ? -INFINITY : lo + (b - 1) * width;
+    const double c = b == bins + 1 ? INFINITY : lo + b * width;
+    const double expected = n * (cdf(c) - cdf(a));
+    chi2 += (count[static_cast<size_t>(b)] - expected) * (count[static_cast<size_t>(b)] - expected) / expected;
+  }
+  EXPECT_LT(chi2, 80.0) << "Pearson chi-square over " << bins + 2 << " bins";
+  const double p_tail = 2.0 * (1.0 - cdf(3.442619855899));
+  EXPECT_NEAR(beyond_r, n * p_tail, 5.0 * std::sqrt(n * p_tail)) << "draws beyond the ziggurat's tail start R";
 }
 
 TEST(Random, UniformAndNormalMoments) {

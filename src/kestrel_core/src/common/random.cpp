@@ -18,8 +18,6 @@ uint64_t splitMix64(uint64_t& state) {
 void GaussianSource::reseed(uint64_t seed) {
   uint64_t sm = seed;
   for (uint64_t& w : s_) w = splitMix64(sm);  // never all zero: SplitMix64 is a bijection of distinct states
-  spare_ = 0.0;
-  has_spare_ = false;
 }
 
 uint64_t GaussianSource::nextU64() {
@@ -36,22 +34,66 @@ uint64_t GaussianSource::nextU64() {
 
 double GaussianSource::uniform() { return static_cast<double>(nextU64() >> 11) * 0x1.0p-53; }
 
-double GaussianSource::gaussian() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
+namespace {
+
+// The 128 layers of Doornik's ziggurat (ZIGNOR, "An improved ziggurat method
+// to generate normal random samples", 2005): x_0 = V / f(R) (the base strip
+// with the tail), x_1 = R, each x_i the edge of a layer of area V under
+// f(x) = exp(-x^2 / 2), x_128 = 0; ratio_i = x_{i+1} / x_i. Immutable after
+// its one construction (a function-local static: built once, thread-safe).
+struct Ziggurat {
+  static constexpr int kLayers = 128;
+  static constexpr double kR = 3.442619855899;           // start of the tail
+  static constexpr double kV = 9.91256303526217e-3;      // area of each layer
+  double x[kLayers + 1];
+  double ratio[kLayers];
+  Ziggurat() {
+    double f = std::exp(-0.5 * kR * kR);
+    x[0] = kV / f;
+    x[1] = kR;
+    x[kLayers] = 0.0;
+    for (int i = 2; i < kLayers; ++i) {
+      x[i] = std::sqrt(-2.0 * std::log(kV / x[i - 1] + f));
+      f = std::exp(-0.5 * x[i] * x[i]);
+    }
+    for (int i = 0; i < kLayers; ++i) ratio[i] = x[i + 1] / x[i];
   }
-  double u, v, s;
-  do {
-    u = 2.0 * uniform() - 1.0;
-    v = 2.0 * uniform() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
-  const double m = std::sqrt(-2.0 * std::log(s) / s);
-  spare_ = v * m;
-  has_spare_ = true;
-  return u * m;
+};
+
+const Ziggurat& ziggurat() {
+  static const Ziggurat table;
+  return table;
 }
+
+}  // namespace
+
+double GaussianSource::gaussian() {
+  const Ziggurat& z = ziggurat();
+  for (;;) {
+    // One draw gives both the layer (its low 7 bits) and the uniform on
+    // [-1, 1) (its top 53 bits): disjoint bits, so the two are independent.
+    const uint64_t r = nextU64();
+    const int i = static_cast<int>(r & 0x7F);
+    const double u = 2.0 * (static_cast<double>(r >> 11) * 0x1.0p-53) - 1.0;
+    if (std::abs(u) < z.ratio[i]) return u * z.x[i];  // inside the layer's rectangle: 99.3 % of draws
+    if (i == 0) {
+      // The tail beyond R (Marsaglia 1964).
+      double t, y;
+      do {
+        t = std::log(uniformOpen()) / Ziggurat::kR;
+        y = std::log(uniformOpen());
+      } while (-2.0 * y < t * t);
+      return u < 0.0 ? t - Ziggurat::kR : Ziggurat::kR - t;
+    }
+    // The wedge between the rectangle and the curve: accept under f.
+    const double x = u * z.x[i];
+    const double f0 = std::exp(-0.5 * (z.x[i] * z.x[i] - x * x));
+    const double f1 = std::exp(-0.5 * (z.x[i + 1] * z.x[i + 1] - x * x));
+    if (f1 + uniform() * (f0 - f1) < 1.0) return x;
+  }
+}
+
+double GaussianSource::uniformOpen() { return (static_cast<double>(nextU64() >> 11) + 0.5) * 0x1.0p-53; }
 
 Eigen::Vector3d GaussianSource::gaussian3() {
   const double x = gaussian();

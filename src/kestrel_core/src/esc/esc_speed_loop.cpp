@@ -54,13 +54,14 @@ EscOutput EscSpeedLoop::updateSpeed(double speed_setpoint, double measured_speed
   // through the desired first-order response (time_constant_up/down).
   const double static_ff = (out.speed_setpoint - map.speed_at_zero_command) / map.speed_per_command;
   const double target = map.speed_per_command * std::clamp(static_ff, lo, hi) + map.speed_at_zero_command;
-  const double tau = target >= reference_ ? map.time_constant_up : map.time_constant_down;
-  const double next = target + (reference_ - target) * std::exp(-dt / tau);
+  const bool up = target >= reference_;
+  const double tau = up ? map.time_constant_up : map.time_constant_down;
+  const double next = target + (reference_ - target) * (up ? reference_decay_up_ : reference_decay_down_)(-dt / tau);
   // Feed-forward by plant inversion: the static speed towards which the
   // identified first-order motor (motor_time_constant) goes from the
   // reference's speed now to its speed at the next tick. With the motor as
   // fast as the reference model this is the setpoint itself.
-  const double a = std::exp(-dt / p_.motor_time_constant);
+  const double a = motor_decay_(-dt / p_.motor_time_constant);
   const double w_star = (next - reference_ * a) / (1.0 - a);
   // A setpoint outside the reachable range keeps its excess, so the command
   // stays pinned at the limit (idle for zero thrust, full for too much).

@@ -55,10 +55,15 @@ RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical
   const double w = std::max(speed, 0.0);
   const EscPowerModelParams& m = p_.motor;
   const bool usable = w >= p_.min_speed && voltage >= p_.min_voltage && std::isfinite(electrical_power);
+  RotorAxialFlow model;  // the rotor at (w, v_c_hat) as the estimate ends the tick
   if (usable) {
     const double current = electrical_power / voltage;
     const double shaft = electrical_power - current * current * m.resistance - m.friction * w * w;
-    const double raw = shaft - rotor_.at(w, axial_velocity_).power;  // still holds J_r w w_dot
+    // The model at the estimate, and dP/dv_c there (negative: power falls
+    // as the rotor climbs).
+    double slope = 0.0;
+    model = rotor_.at(w, axial_velocity_, slope);
+    const double raw = shaft - model.power;  // still holds J_r w w_dot
     const double energy = 0.5 * m.rotor_inertia * w * w;
     if (!started_) {
       // (Re)start: the filters begin at rest (no residual, no acceleration)
@@ -69,7 +74,7 @@ RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical
       warmup_left_ = 5.0 * p_.filter_time_constant;
       started_ = true;
     }
-    const double g = 1.0 - std::exp(-dt / p_.filter_time_constant);
+    const double g = 1.0 - filter_decay_(-dt / p_.filter_time_constant);
     residual1_ += g * (raw - residual1_);
     residual2_ += g * (residual1_ - residual2_);
     const double e2_prev = energy2_, e2_prev2 = energy2_prev_;
@@ -81,9 +86,6 @@ RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical
     // commutes with differencing and the first-order one lags half a tick.
     const double accel_power = (3.0 * energy2_ - 4.0 * e2_prev + e2_prev2) / (2.0 * dt);
     residual_ = residual2_ - accel_power;
-    // dP/dv_c at the estimate (negative: power falls as the rotor climbs).
-    const double h = 0.01;
-    const double slope = (rotor_.at(w, axial_velocity_ + h).power - rotor_.at(w, axial_velocity_ - h).power) / (2.0 * h);
     // While the rotor accelerates hard the residual is a small difference of
     // large terms (J_r w w_dot reaches 10 W in a thrust step against the
     // 0.1 W per m/s that v_c changes the power by): v_c_hat is held then.
@@ -91,16 +93,18 @@ RotorThrustEstimate RotorThrustEstimator::update(double speed, double electrical
     if (slope < 0.0 && warmup_left_ <= 0.0 && std::abs(accel_power) <= p_.acceleration_gate) {
       axial_velocity_ += dt / p_.observer_time_constant * residual_ / slope;
       axial_velocity_ = std::clamp(axial_velocity_, -p_.axial_velocity_limit, p_.axial_velocity_limit);
+      model = rotor_.at(w, axial_velocity_);  // the thrust at the moved estimate
     }
   } else {
     // Stopped, idling or no voltage: nothing to learn the inflow from; the
     // filters restart from the next usable reading, v_c_hat is held.
     started_ = false;
+    model = rotor_.at(w, axial_velocity_);
   }
   RotorThrustEstimate e;
   e.axial_velocity = axial_velocity_;
   e.power_residual = residual_;
-  e.thrust = rotor_.at(w, axial_velocity_).thrust;
+  e.thrust = model.thrust;
   return e;
 }
 

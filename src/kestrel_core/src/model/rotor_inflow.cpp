@@ -35,6 +35,11 @@ RotorInflowModel::RotorInflowModel(const RotorInflowParams& p)
 }
 
 RotorAxialFlow RotorInflowModel::at(double speed, double axial_velocity) const {
+  double unused;
+  return at(speed, axial_velocity, unused);
+}
+
+RotorAxialFlow RotorInflowModel::at(double speed, double axial_velocity, double& power_slope) const {
   RotorAxialFlow f;
   const double w = std::max(speed, 0.0);
   const double vc = axial_velocity;
@@ -49,8 +54,15 @@ RotorAxialFlow RotorInflowModel::at(double speed, double axial_velocity) const {
     // Climbing faster than the blades can push: no thrust, no induced flow.
     f.thrust = 0.0;
     f.induced_velocity = 0.0;
+    power_slope = 0.0;
   } else {
     f.induced_velocity = u - vc;
+    // d/dv_c of the quadratic: (4 rho A u + b) du = 2 rho A u dv_c, and
+    // 4 rho A u + b is the root's discriminant term.
+    const double du = 2.0 * rho_a_ * u / disc;
+    const double dthrust = -p_.blade_lift_constant * w * du;
+    power_slope = dthrust * (p_.induced_power_factor * f.induced_velocity + vc) +
+                  f.thrust * (p_.induced_power_factor * (du - 1.0) + 1.0);
   }
   f.power = kp_ * w * w * w + f.thrust * (p_.induced_power_factor * f.induced_velocity + vc);
   f.torque = w > 0.0 ? f.power / w : 0.0;

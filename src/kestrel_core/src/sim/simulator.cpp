@@ -73,7 +73,6 @@ void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3
   }
   Eigen::VectorXd& speeds = scratch_.end_speeds;
   RigidBodyState next;
-  RigidBodyDerivative unused;
   if (options_.constrained_rig) {
     integrate(Motion::kRig, dt, next, speeds);
   } else {
@@ -82,7 +81,7 @@ void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3
       // Still on the ground: the rotors spin with the body held; it leaves
       // the ground on the tick its thrust exceeds its weight.
       integrate(Motion::kHeld, dt, next, speeds);
-      const BodyWrench w = stage(state_, speeds, Motion::kHeld, unused, scratch_.r1, stage_aero_);
+      const BodyWrench w = stage(state_, speeds, Motion::kHeld, nullptr, scratch_.r1, stage_aero_);
       resting = (state_.attitude * w.force_body).z() <= truth_.mass * truth_.gravity;
     }
     if (!resting) {
@@ -97,7 +96,7 @@ void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3
   // Report at the state reached: thrusts, aerodynamics, wrench, IMU, power.
   rotor_speeds_.swap(speeds);
   const Eigen::VectorXd& previous = speeds;  // the start-of-tick speeds, after the swap
-  wrench_ = stage(state_, rotor_speeds_, Motion::kFree, unused, scratch_.r1, aero_);
+  wrench_ = stage(state_, rotor_speeds_, Motion::kFree, nullptr, scratch_.r1, aero_);
   for (Eigen::Index i = 0; i < rotor_speeds_.size(); ++i) {
     const MotorOutput o = motor_.output(previous[i], rotor_speeds_[i], commands_[i], dt, aero_.rotor_inflow_torque[i]);
     rotor_power_[i] = o.electrical_power;
@@ -115,7 +114,7 @@ void Simulator::step(const Eigen::VectorXd& motor_commands, const Eigen::Vector3
   }
 }
 
-BodyWrench Simulator::stage(const RigidBodyState& s, const Eigen::VectorXd& w, Motion motion, RigidBodyDerivative& d,
+BodyWrench Simulator::stage(const RigidBodyState& s, const Eigen::VectorXd& w, Motion motion, RigidBodyDerivative* d,
                             Eigen::VectorXd& w_dot, AeroOutput& aero) const {
   computeAerodynamics(truth_.aero, truth_, inflow_, s, w, wind_, options_.ground_height, aero);
   if (motor_.params().type == MotorType::kIdeal) {
@@ -126,14 +125,15 @@ BodyWrench Simulator::stage(const RigidBodyState& s, const Eigen::VectorXd& w, M
   BodyWrench wrench = rotorWrench(truth_, aero.rotor_thrust, w, w_dot, &aero.rotor_inflow_torque);
   wrench.force_body += aero.force_body;
   wrench.torque_body += aero.torque_body;
-  d = body_.derivative(s, wrench);
+  if (!d) return wrench;  // a report: the wrench alone
+  *d = body_.derivative(s, wrench);
   if (motion != Motion::kFree) {
-    d.velocity.setZero();
-    d.acceleration.setZero();
+    d->velocity.setZero();
+    d->acceleration.setZero();
   }
   if (motion == Motion::kHeld) {
-    d.attitude_rate.setZero();
-    d.angular_acceleration.setZero();
+    d->attitude_rate.setZero();
+    d->angular_acceleration.setZero();
   }
   return wrench;
 }
@@ -153,13 +153,13 @@ void Simulator::integrate(Motion motion, double dt, RigidBodyState& body, Eigen:
   RigidBodyDerivative k1, k2, k3, k4;
   AeroOutput& aero = stage_aero_;
   for (int sub = 0; sub < n; ++sub) {
-    stage(body, speeds, motion, k1, x.r1, aero);
+    stage(body, speeds, motion, &k1, x.r1, aero);
     advanced(x.w2, x.r1, 0.5 * h);
-    stage(RigidBody::advance(body, k1, 0.5 * h), x.w2, motion, k2, x.r2, aero);
+    stage(RigidBody::advance(body, k1, 0.5 * h), x.w2, motion, &k2, x.r2, aero);
     advanced(x.w3, x.r2, 0.5 * h);
-    stage(RigidBody::advance(body, k2, 0.5 * h), x.w3, motion, k3, x.r3, aero);
+    stage(RigidBody::advance(body, k2, 0.5 * h), x.w3, motion, &k3, x.r3, aero);
     advanced(x.w4, x.r3, h);
-    stage(RigidBody::advance(body, k3, h), x.w4, motion, k4, x.r4, aero);
+    stage(RigidBody::advance(body, k3, h), x.w4, motion, &k4, x.r4, aero);
     body = RigidBody::finish(body, k1, k2, k3, k4, h);
     if (!ideal) {
       for (Eigen::Index i = 0; i < speeds.size(); ++i)

@@ -14,6 +14,12 @@
 
 namespace kestrel_nodes {
 
+// Snapshots a node's handoff holds. A drain publishes up to this many
+// messages at once (after the ROS thread was held up), so the publishers it
+// feeds are advertised with a queue this long: roscpp drops whatever exceeds
+// a publisher's queue, and a test or a recording would lose those samples.
+constexpr size_t kHandoffCapacity = 64;
+
 template <typename T>
 class LoopHandoff {
  public:

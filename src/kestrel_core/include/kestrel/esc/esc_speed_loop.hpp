@@ -12,6 +12,7 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "kestrel/common/cached_exp.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/model/vehicle_params.hpp"
 
@@ -59,6 +60,7 @@ class EscSpeedLoop {
   double integral_{0.0};
   double reference_{0.0};  // speed the reference model expects at this tick [rad/s]
   bool have_reference_{false};
+  CachedExp reference_decay_up_, reference_decay_down_, motor_decay_;  // per-tick exp(-dt / tau)
 };
 
 }  // namespace kestrel

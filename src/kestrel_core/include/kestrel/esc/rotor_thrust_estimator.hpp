@@ -22,6 +22,7 @@
 // reaches 10 W in a thrust step against ~0.1 W per m/s of v_c, the observer
 // holds v_c_hat while the filtered acceleration power is above a gate.
 #pragma once
+#include "kestrel/common/cached_exp.hpp"
 #include "kestrel/common/field_table.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/model/rotor_inflow.hpp"
@@ -82,6 +83,7 @@ class RotorThrustEstimator {
   double axial_velocity_{0.0};
   double residual_{0.0};
   double warmup_left_{0.0};  // [s] until the observer may move after a (re)start
+  CachedExp filter_decay_;   // exp(-dt / filter_time_constant), per tick
 };
 
 }  // namespace kestrel

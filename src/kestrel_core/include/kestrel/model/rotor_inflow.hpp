@@ -59,6 +59,10 @@ class RotorInflowModel {
   // Thrust, induced velocity and power at rotor speed w >= 0 [rad/s] and
   // axial velocity relative to the air v_c [m/s].
   RotorAxialFlow at(double speed, double axial_velocity) const;
+  // The same, and dP/dv_c at fixed w [W per m/s] (<= 0: the power falls as
+  // the rotor climbs), differentiated in closed form through the induced-
+  // velocity root (what the ESC's inflow observer divides its residual by).
+  RotorAxialFlow at(double speed, double axial_velocity, double& power_slope) const;
   // Rotor speed that gives `thrust` at axial velocity v_c (closed form).
   double speedForThrust(double thrust, double axial_velocity) const;
   // Axial velocity in [-limit, limit] at which the rotor at speed w draws

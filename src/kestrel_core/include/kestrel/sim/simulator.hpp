@@ -86,9 +86,9 @@ class Simulator {
  private:
   // What holds the body during a step.
   enum class Motion { kFree, kRig, kHeld };  // kRig: translation held; kHeld: resting on the ground
-  // RK4 stage: the body's derivative and the rotor speed rates at (s, w);
-  // fills `aero` and returns the wrench.
-  BodyWrench stage(const RigidBodyState& s, const Eigen::VectorXd& w, Motion motion, RigidBodyDerivative& d,
+  // RK4 stage: the body's derivative (into *d; none for a report, d null)
+  // and the rotor speed rates at (s, w); fills `aero` and returns the wrench.
+  BodyWrench stage(const RigidBodyState& s, const Eigen::VectorXd& w, Motion motion, RigidBodyDerivative* d,
                    Eigen::VectorXd& w_dot, AeroOutput& aero) const;
   // Integrates body and rotor speeds from (state_, rotor_speeds_) over dt
   // into (body, speeds).
