@@ -52,6 +52,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   BatchResult result;
   TickRecord rec;
   const double configured_latency = s.chain.meanTotalLatency();
+  const double delivered_latency = s.chain.deliveredTotalLatency();
   double latency_error = 0.0, latency = std::nan(""), latency_min = std::nan(""), latency_max = std::nan("");
   bool latency_judged = false;
   const auto t0 = Clock::now();
@@ -80,7 +81,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
       if (!chain.predictor().latencyEstimate(latency)) latency = std::nan("");
       if (t >= kLatencyJudgedFromS) {
         if (std::isfinite(latency)) {
-          latency_error = std::max(latency_error, std::abs(latency - configured_latency));
+          latency_error = std::max(latency_error, std::abs(latency - delivered_latency));
           latency_min = std::isnan(latency_min) ? latency : std::min(latency_min, latency);
           latency_max = std::isnan(latency_max) ? latency : std::max(latency_max, latency);
         } else {
@@ -115,6 +116,7 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   result.tracking = tracking.summary();
   if (!chain.predictor().latencyEstimate(result.latency_estimate_s)) result.latency_estimate_s = std::nan("");
   result.latency_configured_s = configured_latency;
+  result.latency_delivered_s = delivered_latency;
   result.latency_estimate_max_error_s = latency_judged ? latency_error : std::nan("");
   result.latency_estimate_min_s = latency_min;
   result.latency_estimate_max_s = latency_max;
@@ -215,8 +217,9 @@ void writeMetricsJson(const std::string& path, const std::string& scenario, cons
                      {"rmse_m", finiteOrNull(k.rmse)},
                      {"recovery_time_s", k.recovery_time < 0.0 ? Json(nullptr) : finiteOrNull(k.recovery_time)},
                      {"max_error_axis_after_event_m", v3(k.max_axis_after_event)}};
-  // The predictor's measured latency (null: none) against the configured total.
+  // The predictor's measured latency (null: none) against the delivered total.
   j["latency"] = {{"configured_s", finiteOrNull(r.latency_configured_s)},
+                  {"delivered_s", finiteOrNull(r.latency_delivered_s)},
                   {"estimate_s", finiteOrNull(r.latency_estimate_s)},
                   {"max_error_after_5s_s",
                    finiteOrNull(r.latency_estimate_missing > 0 ? std::nan("") : r.latency_estimate_max_error_s)},

@@ -7,8 +7,9 @@
 //    (circle_drag.yaml) and in a (5, 5, 5) m/s wind (circle_drag_wind.yaml),
 //    as shipped and, side by side, with the rotor-drag feed-forward off and
 //    with both it and the disturbance observer off (what shipped before);
-//  - latency: the predictor's latency figure against the configured total
-//    from 5 s into every listed scenario;
+//  - latency: the predictor's latency figure against the delivered total
+//    (the configured one without uplink jitter) from 5 s into every listed
+//    scenario;
 //  - indi: the indi attitude law against the shipped one on the seed's wind
 //    step (helix_wind, helix_wind_imu) and in 3 m/s turbulence.
 //   kestrel_flight_quality_bench --json OUT
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
     out["circle_drag_wind_rmse_m"] = circle["circle_drag_wind"]["shipped"]["rmse_m"];
     out["circle_drag_wind_takeoff_completed"] = circle["circle_drag_wind"]["shipped"]["mission"] == "completed";
 
-    // The predictor's latency figure against the configured total.
+    // The predictor's latency figure against the delivered total (configured and delivered side by side).
     Json latency;
     double max_error = 0.0;
     bool all = true;
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
                                    "figure_eight_jitter", "waypoints"}) {
       const kestrel_runner::BatchResult r = fly(config + "/scenarios/" + name + ".yaml", nullptr);
       latency[name]["configured_s"] = r.latency_configured_s;
+      latency[name]["delivered_s"] = r.latency_delivered_s;
       latency[name]["max_error_after_5s_s"] = finiteOrNull(r.latency_estimate_max_error_s);
       latency[name]["missing_after_5s"] = r.latency_estimate_missing;
       if (std::isfinite(r.latency_estimate_max_error_s)) max_error = std::max(max_error, r.latency_estimate_max_error_s);

@@ -319,27 +319,6 @@ TEST(Batch, ShippedControllersHoldStationInASteadyCrosswind) {
 
 namespace {
 
-// The mean transit of the setpoints a jittery uplink delivers and the
-// vehicle flies (an overtaken one never is), read off the link stage alone:
-// each setpoint stamped with its issue tick, its transit taken on the first
-// tick the vehicle holds it. The chain's link, seed and all.
-double flownUplinkTransit(const kestrel::ChainConfig& c, int ticks) {
-  kestrel::UplinkDelay link(c.uplink_delay_s, c.uplink_jitter_s, c.uplink_jitter_seed, c.sim.dt);
-  double last = -1.0, sum = 0.0;
-  int flown = 0;
-  for (int k = 0; k < ticks; ++k) {
-    kestrel::AttitudeSetpoint sp;
-    sp.stamp = k * c.sim.dt;
-    link.push(sp);
-    const kestrel::UplinkEcho e = link.echo(k * c.sim.dt);
-    if (!e.valid || e.stamp == last) continue;
-    last = e.stamp;
-    sum += e.t - e.stamp;
-    ++flown;
-  }
-  return sum / flown;
-}
-
 TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
   // Issue 16 item 5: the predictor's measured latency (the vehicle's echo of
   // the setpoint it flies, plus the motion-capture samples' delay) within
@@ -349,8 +328,9 @@ TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
   // the newest setpoint that arrived and never an overtaken one, so the
   // latency of the commands that act is the mean transit of those flown,
   // less than the configured mean over every packet (docs/latency.md):
-  // there the figure expected is that transit, read off the link stage
-  // alone, plus the mean motion-capture delay.
+  // there the figure expected is that transit, read off a copy of the link
+  // stage alone (ChainConfig::deliveredTotalLatency), plus the mean
+  // motion-capture delay.
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(kConfig + "/scenarios"))
     if (e.path().extension() == ".yaml") files.push_back(e.path().string());
@@ -360,9 +340,9 @@ TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
   for (const std::string& f : files) {
     const kestrel_config::Scenario s = kestrel_config::loadScenario(f);
     const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
-    const double expected = s.chain.uplink_jitter_s > 0.0
-                                ? s.chain.meanTotalLatency() - s.chain.meanUplinkDelay() + flownUplinkTransit(s.chain, 200000)
-                                : s.chain.meanTotalLatency();
+    const double expected = s.chain.deliveredTotalLatency();
+    EXPECT_EQ(r.latency_delivered_s, expected) << f;
+    if (s.chain.uplink_jitter_s == 0.0) EXPECT_EQ(expected, s.chain.meanTotalLatency()) << f << ": no jitter, nothing overtaken";
     // The largest |estimate - expected| over the samples from 5 s on.
     const double error =
         std::max(std::abs(r.latency_estimate_min_s - expected), std::abs(r.latency_estimate_max_s - expected));
@@ -371,9 +351,7 @@ TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
                             << (s.chain.uplink_jitter_s > 0.0 ? " (flown setpoints' uplink transit + mean mocap delay)" : "")
                             << ", got " << r.latency_estimate_min_s * 1e3 << " to " << r.latency_estimate_max_s * 1e3
                             << " ms from 5 s on";
-    if (s.chain.uplink_jitter_s == 0.0) {
-      EXPECT_LT(r.latency_estimate_max_error_s, 0.002) << f << ": against the configured total";
-    }
+    EXPECT_LT(r.latency_estimate_max_error_s, 0.002) << f << ": the runner's own figure, against the delivered total";
   }
 }
 

@@ -40,7 +40,10 @@ void AttitudeLoop::reckonAchieved(const Eigen::VectorXd* speeds) {
     if (measured && law_->usesAchievedTorque()) ++actuator_model_ticks_;
     produced_ = modelled_;
   }
-  achieved_.noalias() = torque_map_ * produced_;
+  // Column by column (what Eigen's general kernel sums too, without its
+  // dispatch, which cost more than the product at this size).
+  achieved_.setZero();
+  for (Eigen::Index i = 0; i < produced_.size(); ++i) achieved_ += torque_map_.col(i) * produced_[i];
 }
 
 void AttitudeLoop::setLaw(AttitudeLawType type) {

@@ -41,6 +41,11 @@ Mixer::Mixer(const VehicleParams& p, double min_rotor_thrust, double max_rotor_t
   torque_part_.setZero(n);
 }
 
+void Mixer::achieved(AllocationResult& r) const {
+  r.achieved.setZero();
+  for (Eigen::Index i = 0; i < A_.cols(); ++i) r.achieved += A_.col(i) * r.rotor_thrusts[i];
+}
+
 AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
   AllocationResult r;
   allocate(u, r);
@@ -50,11 +55,15 @@ AllocationResult Mixer::allocate(const Eigen::Vector4d& u) const {
 void Mixer::allocate(const Eigen::Vector4d& u, AllocationResult& r) const {
   const Eigen::Index n = A_.cols();
   // Fast path, the common case: the exact allocation fits the limits.
+  // The two products written out: a 4-wide product through Eigen's general
+  // (dynamic-size) matrix-vector kernel cost more than the allocation
+  // itself at 1 kHz; these sum in the kernel's order (column by column).
   r.rotor_thrusts.resize(n);
-  r.rotor_thrusts.noalias() = A_pinv_ * u;
+  for (Eigen::Index i = 0; i < n; ++i)
+    r.rotor_thrusts[i] = A_pinv_(i, 0) * u[0] + A_pinv_(i, 1) * u[1] + A_pinv_(i, 2) * u[2] + A_pinv_(i, 3) * u[3];
   r.saturated = false;
   if (r.rotor_thrusts.minCoeff() >= lo_ && r.rotor_thrusts.maxCoeff() <= hi_) {
-    r.achieved.noalias() = A_ * r.rotor_thrusts;
+    achieved(r);
     r.unallocated = u - r.achieved;
     return;
   }
@@ -129,7 +138,7 @@ void Mixer::allocate(const Eigen::Vector4d& u, AllocationResult& r) const {
   const double s = s_lo <= s_hi ? std::clamp(u[3], s_lo, s_hi) : 0.0;
 
   r.rotor_thrusts = (base + f * c + s * yaw).cwiseMax(lo_).cwiseMin(hi_);
-  r.achieved.noalias() = A_ * r.rotor_thrusts;
+  achieved(r);
   r.unallocated = u - r.achieved;
   r.saturated = r.unallocated.cwiseAbs().maxCoeff() > 1e-9;
 }

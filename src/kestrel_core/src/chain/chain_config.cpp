@@ -1,5 +1,6 @@
 #include "kestrel/chain/chain_config.hpp"
 
+#include "kestrel/links/uplink_delay.hpp"
 #include "kestrel/model/aerodynamics.hpp"
 #include "kestrel/predictor/tracker_gains.hpp"
 
@@ -72,6 +73,13 @@ void ControllerConfig::derive(const VehicleParams& nominal, double dt) {
   // its model error (the disturbance observer's estimate) is what neither
   // knows and is not cancelled twice.
   predictor.rotor_drag = position.drag_feed_forward ? rotorDragModel(nominal) : RotorDragModel{};
+}
+
+double ChainConfig::deliveredTotalLatency() const {
+  if (uplink_jitter_s <= 0.0) return meanTotalLatency();
+  // 200 s of setpoints: the mean to well under 0.1 ms.
+  return mocap.delay_s + 0.5 * mocap.delay_jitter_s +
+         meanFlownTransit(uplink_delay_s, uplink_jitter_s, uplink_jitter_seed, sim.dt, 200000);
 }
 
 void ChainConfig::derive() {

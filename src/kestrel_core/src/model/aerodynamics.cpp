@@ -117,10 +117,12 @@ void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, c
     }
     out.rotor_thrust[i] = thrust;
     if (aero.rotor_drag.enabled) {
-      const Eigen::Vector3d f(-aero.rotor_drag.coefficient * w * v_hub.x(), -aero.rotor_drag.coefficient * w * v_hub.y(),
-                              0.0);
-      out.force_body += f;
-      out.torque_body += r.cross(f);
+      // In the rotor plane, (f_x, f_y, 0) at r: moment (-r_z f_y, r_z f_x, r_x f_y - r_y f_x).
+      const double fx = -aero.rotor_drag.coefficient * w * v_hub.x();
+      const double fy = -aero.rotor_drag.coefficient * w * v_hub.y();
+      out.force_body.x() += fx;
+      out.force_body.y() += fy;
+      out.torque_body += Eigen::Vector3d(-r.z() * fy, r.z() * fx, r.x() * fy - r.y() * fx);
     }
   }
   if (aero.body_drag.enabled) {

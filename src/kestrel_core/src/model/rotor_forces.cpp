@@ -11,9 +11,11 @@ BodyWrench rotorWrench(const VehicleParams& p, const Eigen::VectorXd& thrusts, c
     const RotorGeometry& r = p.rotors[i];
     const Eigen::Index k = static_cast<Eigen::Index>(i);
     const double wi = speeds[k];
-    const Eigen::Vector3d f(0.0, 0.0, thrusts[k]);
-    w.force_body += f;
-    w.torque_body += r.position.cross(f);
+    // The thrust (0, 0, T) at r: force T z, moment r x T z = (r_y T, -r_x T, 0).
+    const double t = thrusts[k];
+    w.force_body.z() += t;
+    w.torque_body.x() += r.position.y() * t;
+    w.torque_body.y() -= r.position.x() * t;
     // Air drag on a rotor spinning about +z (spin = +1) pushes the body about -z.
     w.torque_body.z() -= r.spin * p.torque_coefficient * wi * wi;
     if (extra_drag_torque) w.torque_body.z() -= r.spin * (*extra_drag_torque)[k];

@@ -22,12 +22,16 @@ struct BatchResult {
   double sim_time{0.0};
   double wall_time{0.0};          // [s] of the run loop (logging included when on)
   std::string mission{"none"};    // none | completed | failed: ...
-  // The predictor's measured latency at the end of the run [s] (NaN: none)
-  // and the configured total it measures (mean motion-capture delay + mean
-  // uplink delay, ChainConfig::meanTotalLatency).
+  // The predictor's measured latency at the end of the run [s] (NaN: none),
+  // the configured total (mean motion-capture delay + mean uplink delay,
+  // ChainConfig::meanTotalLatency) and the total the commands flown are
+  // delivered with (ChainConfig::deliveredTotalLatency: the same without
+  // uplink jitter; with it, less, since an overtaken setpoint is never
+  // flown). The measurement is judged against the delivered figure.
   double latency_estimate_s{0.0};
   double latency_configured_s{0.0};
-  // Largest |estimate - configured| from 5 s into the run to its end
+  double latency_delivered_s{0.0};
+  // Largest |estimate - delivered| from 5 s into the run to its end
   // (sampled every 0.1 s; NaN where there was no estimate) [s]; NaN when
   // the run was shorter than 5 s.
   double latency_estimate_max_error_s{0.0};

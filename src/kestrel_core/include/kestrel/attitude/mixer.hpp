@@ -50,6 +50,8 @@ class Mixer {
   const Eigen::MatrixXd& inverse() const { return A_pinv_; }
 
  private:
+  void achieved(AllocationResult& r) const;  // r.achieved = A r.rotor_thrusts
+
   Eigen::MatrixXd A_;       // 4 x N
   Eigen::MatrixXd A_pinv_;  // N x 4
   Eigen::VectorXd c_;       // A_pinv_ column 0: unit collective, torque-free

@@ -52,6 +52,11 @@ struct ChainConfig : WorldConfig, LinkDelays, ControllerConfig {
   // Mean delays of the jittery links (uniform jitter adds half its width) [s].
   double meanUplinkDelay() const { return uplink_delay_s + 0.5 * uplink_jitter_s; }
   double meanTotalLatency() const { return mocap.delay_s + 0.5 * mocap.delay_jitter_s + meanUplinkDelay(); }
+  // The latency the vehicle's commands act with: the mean motion-capture
+  // delay plus the mean transit of the setpoints flown (meanFlownTransit:
+  // with uplink jitter, below meanUplinkDelay, since an overtaken setpoint
+  // is never flown). What the predictor's measured figure should read.
+  double deliveredTotalLatency() const;
   // Sets what follows from the parts (call after changing any of them).
   void derive();
   // The latency block (links file or scenario): the motion-capture timing

@@ -24,6 +24,14 @@
 
 namespace kestrel {
 
+// The mean transit [s] of the setpoints that such a link delivers and the
+// vehicle flies, over `ticks` ticks of one setpoint per tick: each taken on
+// the first tick the vehicle holds it. With jitter an overtaken setpoint is
+// never flown, so this is less than delay_s + jitter_s / 2, the mean over
+// every packet; without jitter it is delay_s (whole ticks). A link of its
+// own (same seed), so the chain's is untouched.
+double meanFlownTransit(double delay_s, double jitter_s, uint64_t jitter_seed, double dt, int ticks);
+
 class UplinkDelay {
  public:
   // delay_s, jitter_s: the configured latency and its jitter width [s]
