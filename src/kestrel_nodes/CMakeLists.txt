@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(kestrel_nodes CXX)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2_ros diagnostic_msgs
+  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs tf2_ros diagnostic_msgs
   kestrel_core kestrel_config kestrel_log kestrel_lcm kestrel_msgs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED lcm)
@@ -15,7 +15,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES kestrel_node_common kestrel_alloc_counter
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs visualization_msgs kestrel_core kestrel_config kestrel_lcm
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs kestrel_core kestrel_config kestrel_lcm
                  kestrel_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})

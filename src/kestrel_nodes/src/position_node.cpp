@@ -1,10 +1,23 @@
 // Position controller and flight supervisor: predicted state in, collective
 // thrust and attitude setpoint out (over the uplink). Owns the ROS
 // supervisory interface: takeoff / land / land_now / emergency_stop (std_srvs/Trigger),
-// goto (kestrel_msgs/GoTo) and the goal topic (geometry_msgs/PoseStamped),
-// status (kestrel_msgs/FlightStatus) and reference markers for rviz.
-// Flies the scenario's mission when it has one, and writes its result.
+// takeoff_to (kestrel_msgs/Takeoff), goto (kestrel_msgs/GoTo), the goal and
+// command/pose topics (geometry_msgs/PoseStamped), command/trajectory
+// (trajectory_msgs/MultiDOFJointTrajectory), cmd_vel (geometry_msgs/Twist),
+// rviz's 2D Nav Goal (move_base_simple/goal), the fly action
+// (kestrel_msgs/Fly), status (kestrel_msgs/FlightStatus) and reference
+// markers for rviz. Flies the scenario's mission when it has one, and writes
+// its result.
+//
+// Threads: the 1 kHz loop (main thread) only ticks the position loop and
+// pushes status snapshots into a LoopHandoff ring. Commands come on the ROS
+// callback thread (services, topics, the action's goal and cancel) and take
+// the short commands' lock around the supervisor call only (a trajectory's
+// envelope check runs before it); the action's feedback and result are
+// made from the snapshots the ROS thread drains, never on the loop.
+#include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -15,11 +28,16 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "kestrel/common/so3.hpp"
 #include "kestrel/position/position_loop.hpp"
+#include "kestrel/trajectory/hermite_trajectory.hpp"
+#include "kestrel/trajectory/polynomial_trajectories.hpp"
 #include "kestrel_msgs/FlightStatus.h"
+#include "kestrel_msgs/FlyAction.h"
 #include "kestrel_msgs/GoTo.h"
+#include "kestrel_msgs/Takeoff.h"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/loop_handoff.hpp"
@@ -28,6 +46,7 @@
 #include "kestrel_nodes/receive.hpp"
 #include "kestrel_nodes/ros_callback_thread.hpp"
 #include "kestrel_nodes/ros_convert.hpp"
+#include "kestrel_nodes/ros_inputs.hpp"
 #include "kestrel_nodes/tick_scheduler.hpp"
 #include "kestrel_nodes/trajectory_request.hpp"
 #include "kestrel_nodes/visualisation.hpp"
@@ -67,11 +86,22 @@ class PositionNode {
     services_.push_back(safety.advertiseService("hold", &PositionNode::onHold, this));
     safety_thread_ = std::make_unique<RosCallbackThread>(s.callbacks, &safety_queue_);
     services_.push_back(nh.advertiseService("takeoff", &PositionNode::onTakeoff, this));
+    services_.push_back(nh.advertiseService("takeoff_to", &PositionNode::onTakeoffTo, this));
     services_.push_back(nh.advertiseService("goto", &PositionNode::onGoTo, this));
     services_.push_back(nh.advertiseService("arm", &PositionNode::onArm, this));
     services_.push_back(nh.advertiseService("disarm", &PositionNode::onDisarm, this));
     services_.push_back(nh.advertiseService("start_trajectory", &PositionNode::onStartTrajectory, this));
     goal_sub_ = nh.subscribe("goal", 10, &PositionNode::onGoal, this);
+    subs_.push_back(nh.subscribe("command/pose", 10, &PositionNode::onCommandPose, this));
+    subs_.push_back(nh.subscribe("command/trajectory", 10, &PositionNode::onCommandTrajectory, this));
+    subs_.push_back(nh.subscribe("cmd_vel", 10, &PositionNode::onCmdVel, this));
+    subs_.push_back(nh.subscribe("move_base_simple/goal", 10, &PositionNode::onNavGoal, this));
+    // The fly action: goal and cancel callbacks on the ROS callback thread
+    // (no execute thread); feedback and the result from the status snapshots.
+    fly_server_ = std::make_unique<FlyServer>(nh, "fly", false);
+    fly_server_->registerGoalCallback([this] { onFlyGoal(); });
+    fly_server_->registerPreemptCallback([this] { onFlyPreempt(); });
+    fly_server_->start();
     // Tick k: the state estimate of tick k.
     receive<kestrel_lcm::state_estimate_t>(bus_, "state_estimate", codec_, estimates_);
     ticks_.onResend([this] { out_.republish(); });
@@ -82,7 +112,11 @@ class PositionNode {
     // drained every 20 ms in realtime (at most 20 ms after its tick).
     status_timer_ = nh.createWallTimer(ros::WallDuration(handoffDrainPeriod(s.lockstep(), 0.02)), [this](const ros::WallTimerEvent&) {
       StatusSnapshot snap;
-      while (to_ros_.pop(snap)) publishStatus(snap);
+      while (to_ros_.pop(snap)) {
+        last_position_ = snap.position;
+        publishStatus(snap);
+        updateFly(snap);
+      }
     });
   }
 
@@ -166,6 +200,10 @@ class PositionNode {
     Eigen::Vector3d goal{Eigen::Vector3d::Zero()}, reference{Eigen::Vector3d::Zero()},
         position{Eigen::Vector3d::Zero()};
     double goal_yaw{0.0}, reference_time{0.0}, t{0.0};
+    bool velocity_mode{false};
+    const kestrel::Trajectory* trajectory{nullptr};  // identity only (never dereferenced on the ROS side)
+    double trajectory_start{-1.0};
+    uint64_t commands{0};  // commands accepted up to this tick
     int64_t envelope_events{0};
     kestrel::CommandMessage envelope_event;
   };
@@ -185,6 +223,10 @@ class PositionNode {
     n.position = position;
     n.envelope_events = sup.envelopeEvents();
     n.envelope_event = sup.lastEnvelopeEvent();
+    n.velocity_mode = sup.velocityMode();
+    n.trajectory = sup.trajectory();
+    n.trajectory_start = sup.trajectoryStart();
+    n.commands = commands_;
     return n;
   }
 
@@ -211,23 +253,51 @@ class PositionNode {
     s.header.stamp = ros::Time(n.t);
     s.position = toPoint(n.position);
     s.header.frame_id = "world";
+    s.velocity_mode = n.velocity_mode;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      s.refused = refused_;
+    }
     status_pub_.publish(s);
     markers_pub_.publish(referenceMarkers(s));
   }
 
+  // A command's answer (mutex_ held): counted (accepted: commands_,
+  // refused: refused_), logged, the status message.
   template <typename Flag>
   bool answer(const kestrel::CommandResult& r, Flag& success, std::string& message) {
     success = r.accepted;
     message = r.message;
     last_message_ = r.message;
-    if (r.accepted) ROS_INFO("%s", r.message.c_str());
-    else ROS_WARN("%s", r.message.c_str());
+    if (r.accepted) {
+      ++commands_;
+      ROS_INFO("%s", r.message.c_str());
+    } else {
+      ++refused_;
+      ROS_WARN("%s", r.message.c_str());
+    }
     return true;
+  }
+  void answer(const kestrel::CommandResult& r) {
+    uint8_t ok;
+    std::string text;
+    answer(r, ok, text);
+  }
+  // An input refused before it reaches the supervisor (mutex_ not held).
+  void refuseInput(const std::string& why) {
+    ROS_WARN("%s", why.c_str());
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++refused_;
+    last_message_ = why;
   }
 
   bool onTakeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     return answer(loop_.supervisor().takeoff(0.0), res.success, res.message);
+  }
+  bool onTakeoffTo(kestrel_msgs::Takeoff::Request& req, kestrel_msgs::Takeoff::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return answer(loop_.supervisor().takeoffTo(req.height, req.duration), res.success, res.message);
   }
   bool onLand(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -277,18 +347,222 @@ class PositionNode {
     else if (std::isfinite(q.norm()) && !(q.norm() > 1e-6))
       refused = "goal refused: orientation is a zero quaternion, not a rotation; goal unchanged";
     if (!refused.empty()) {
-      ROS_WARN("%s", refused.c_str());
-      std::lock_guard<std::mutex> lock(mutex_);
-      last_message_ = refused;
+      refuseInput(refused);
       return;
     }
     const double yaw = kestrel::yawOf(q.normalized());
-    uint8_t ok;
-    std::string text;
     std::lock_guard<std::mutex> lock(mutex_);
     answer(loop_.supervisor().goTo(Eigen::Vector3d(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z),
-                                   std::isfinite(q.norm()) ? yaw : NAN),
-           ok, text);
+                                   std::isfinite(q.norm()) ? yaw : NAN));
+  }
+
+  // command/pose: a go-to, frame 'world', yaw from a unit quaternion.
+  void onCommandPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+    kestrel::ParamCheck chk;
+    double yaw = 0.0;
+    checkFrame(msg->header.frame_id, chk);
+    yawOfUnit(msg->pose.orientation, "pose.orientation", yaw, chk);
+    if (!chk.ok()) return refuseInput("command/pose refused: " + chk.summary() + "; goal unchanged");
+    const auto& p = msg->pose.position;
+    std::lock_guard<std::mutex> lock(mutex_);
+    answer(loop_.supervisor().goTo(Eigen::Vector3d(p.x, p.y, p.z), yaw));
+  }
+
+  // rviz's 2D Nav Goal: x, y and the arrow's heading; the height stays the
+  // current goal's (the tool puts the arrow on the ground, z = 0).
+  void onNavGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+    kestrel::ParamCheck chk;
+    double yaw = 0.0;
+    checkFrame(msg->header.frame_id, chk);
+    yawOfUnit(msg->pose.orientation, "pose.orientation", yaw, chk);
+    if (!chk.ok()) return refuseInput("move_base_simple/goal refused: " + chk.summary() + "; goal unchanged");
+    std::lock_guard<std::mutex> lock(mutex_);
+    answer(loop_.supervisor().goToAtGoalHeight(msg->pose.position.x, msg->pose.position.y, yaw));
+  }
+
+  // cmd_vel: velocity mode (frame supervisor.cmd_vel_frame); accepted
+  // commands are not logged one by one (they come at 10-50 Hz), refusals
+  // at most once a second (all of them counted).
+  void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+    const Eigen::Vector3d v(msg->linear.x, msg->linear.y, msg->linear.z);
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool was = loop_.supervisor().velocityMode();
+    const kestrel::CommandResult r = loop_.supervisor().velocity(v, msg->angular.z);
+    if (!r.accepted) {
+      ++refused_;
+      last_message_ = r.message.c_str();
+      ROS_WARN_THROTTLE(1.0, "%s", r.message.c_str());
+      return;
+    }
+    ++commands_;
+    if (!was || last_message_ != r.message.c_str()) {
+      last_message_ = r.message.c_str();
+      ROS_INFO("%s", r.message.c_str());
+    }
+  }
+
+  // A point list or a go-to as a plan the supervisor checks and follows
+  // (null with `error` when refused at the door). The plan starts where the
+  // supervisor's plan is now (planStart, read under the lock).
+  std::shared_ptr<const kestrel::Trajectory> planThroughPoints(const trajectory_msgs::MultiDOFJointTrajectory& msg,
+                                                               const char* what, std::string& error,
+                                                               std::optional<kestrel::TimedPoint>& single) {
+    kestrel::ParamCheck chk;
+    std::vector<kestrel::TimedPoint> points;
+    if (!timedPointsFrom(msg, points, chk)) {
+      error = std::string(what) + " refused: " + chk.summary() + "; goal unchanged";
+      return nullptr;
+    }
+    if (points.size() == 1 && points[0].time == 0.0) {  // a single point at once: go there
+      single = points[0];
+      return nullptr;
+    }
+    kestrel::TimedPoint start;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      start = loop_.supervisor().planStart();
+    }
+    auto plan = kestrel::planThrough(start, points, chk);
+    if (!plan) error = std::string(what) + " refused: " + chk.summary() + "; goal unchanged";
+    return plan;
+  }
+  std::shared_ptr<const kestrel::Trajectory> planGoTo(const Eigen::Vector3d& target, double yaw, std::string& error) {
+    const kestrel::CommandResult ok = loop_.supervisor().checkTarget(target, yaw);  // constant limits only
+    if (!ok.accepted) {
+      error = std::string("fly ") + ok.message.c_str();
+      return nullptr;
+    }
+    kestrel::TimedPoint start;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      start = loop_.supervisor().planStart();
+    }
+    const kestrel::SupervisorParams& p = setup_.chain().supervisor;
+    const double T = kestrel::smoothGoTo(start.position, start.yaw, target, yaw, p.fly_speed, p.fly_accel).duration();
+    kestrel::TrajectoryEnd a, b;
+    a.position = start.position;
+    a.velocity = start.velocity;
+    a.acceleration = start.acceleration;
+    a.yaw = start.yaw;
+    b.position = target;
+    b.yaw = yaw;
+    return std::make_shared<kestrel::QuinticTrajectory>(a, b, T);
+  }
+  // The envelope check before the lock (it samples the whole plan), then the supervisor.
+  // seq: commands_ once it was accepted.
+  kestrel::CommandResult follow(const std::shared_ptr<const kestrel::Trajectory>& plan, uint64_t* seq = nullptr) {
+    const kestrel::EnvelopeCheck verdict = loop_.supervisor().check(*plan);
+    std::lock_guard<std::mutex> lock(mutex_);
+    kestrel::CommandResult r = loop_.supervisor().followTrajectory(plan, verdict);
+    answer(r);
+    if (seq) *seq = commands_;
+    return r;
+  }
+
+  // command/trajectory: flown through its points (HermiteTrajectory).
+  void onCommandTrajectory(const trajectory_msgs::MultiDOFJointTrajectory::ConstPtr& msg) {
+    std::string error;
+    std::optional<kestrel::TimedPoint> single;
+    const auto plan = planThroughPoints(*msg, "command/trajectory", error, single);
+    if (single) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      answer(loop_.supervisor().goTo(single->position, single->yaw));
+      return;
+    }
+    if (!plan) return refuseInput(error);
+    follow(plan);
+  }
+
+  // The fly action. Goal: planned and handed to the supervisor as any
+  // command; from then on updateFly() follows it in the status snapshots.
+  using FlyServer = actionlib::SimpleActionServer<kestrel_msgs::FlyAction>;
+  void flyEnd(bool success, double error, const std::string& message, bool preempted = false) {
+    kestrel_msgs::FlyResult r;
+    r.success = success;
+    r.final_error = error;
+    r.message = message;
+    if (success) {
+      ROS_INFO("fly: %s", message.c_str());
+      fly_server_->setSucceeded(r, message);
+    } else if (preempted) {
+      ROS_INFO("fly: %s", message.c_str());
+      fly_server_->setPreempted(r, message);
+    } else {
+      ROS_WARN("fly: %s", message.c_str());
+      fly_server_->setAborted(r, message);
+    }
+    fly_plan_.reset();
+  }
+  void onFlyGoal() {
+    const auto goal = fly_server_->acceptNewGoal();
+    fly_plan_.reset();
+    if (!goal) return;
+    std::string error;
+    std::shared_ptr<const kestrel::Trajectory> plan;
+    if (goal->type == kestrel_msgs::FlyGoal::GOTO) {
+      plan = planGoTo(Eigen::Vector3d(goal->position.x, goal->position.y, goal->position.z), goal->yaw, error);
+    } else if (goal->type == kestrel_msgs::FlyGoal::TRAJECTORY) {
+      std::optional<kestrel::TimedPoint> single;
+      plan = planThroughPoints(goal->trajectory, "fly trajectory", error, single);
+      if (single) plan = planGoTo(single->position, single->yaw, error);
+    } else {
+      error = "fly refused: type " + std::to_string(goal->type) + " is not known (GOTO 0 or TRAJECTORY 1)";
+    }
+    if (!plan) {
+      refuseInput(error);
+      return flyEnd(false, NAN, error);
+    }
+    const kestrel::CommandResult r = follow(plan, &fly_commands_);
+    if (!r.accepted) return flyEnd(false, NAN, std::string("fly ") + r.message.c_str());
+    fly_plan_ = plan;
+    fly_end_ = plan->at(plan->duration()).position;
+    fly_ended_at_ = -1.0;
+  }
+  void onFlyPreempt() {
+    if (fly_server_->isNewGoalAvailable()) return;  // the new goal takes over (onFlyGoal)
+    kestrel::CommandResult r;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      r = loop_.supervisor().hold();
+      answer(r);
+    }
+    flyEnd(false, (last_position_ - fly_end_).norm(), std::string("cancelled: ") + r.message.c_str(), true);
+  }
+  // One status snapshot: feedback while the plan runs, the result once it
+  // has ended (at the end point: succeeded) or something else took over.
+  void updateFly(const StatusSnapshot& n) {
+    if (!fly_plan_ || !fly_server_->isActive() || n.commands < fly_commands_) return;  // none, or before it
+    const double dist = (n.position - fly_end_).norm();
+    if (n.commands > fly_commands_) return flyEnd(false, dist, "aborted: another command took over");
+    if (n.state != kestrel::FlightState::kFlying)
+      return flyEnd(false, dist, std::string("aborted: the vehicle is ") + kestrel::toString(n.state));
+    kestrel_msgs::FlyFeedback fb;
+    fb.tracking_error = (n.position - n.reference).norm();
+    fb.distance_to_go = dist;
+    const double T = fly_plan_->duration();
+    if (n.trajectory == fly_plan_.get()) {
+      const double tau = n.trajectory_start < 0.0 ? 0.0 : std::clamp(n.reference_time - n.trajectory_start, 0.0, T);
+      fb.progress = T > 0.0 ? tau / T : 1.0;
+      fb.time_left = T - tau;
+      fly_server_->publishFeedback(fb);
+      return;
+    }
+    // Ended: the supervisor holds the plan's end point, unless its monitor took over.
+    if (n.trajectory || n.velocity_mode || (n.goal - fly_end_).norm() > 1e-9)
+      return flyEnd(false, dist, "aborted: the envelope monitor took over (" + std::string(n.envelope_event.c_str()) + ")");
+    if (fly_ended_at_ < 0.0) fly_ended_at_ = n.t;
+    fb.progress = 1.0;
+    fb.time_left = 0.0;
+    fly_server_->publishFeedback(fb);
+    if (n.at_goal)
+      return flyEnd(true, dist, kestrel::CommandMessage::format("at the end point, %.3f m from it", dist).c_str());
+    const double timeout = setup_.chain().supervisor.fly_settle_timeout;
+    if (n.t - fly_ended_at_ > timeout)
+      flyEnd(false, dist,
+             kestrel::CommandMessage::format("aborted: %.3f m from the end point %g s after the plan ended "
+                                    "(supervisor.fly_settle_timeout)",
+                                    dist, timeout)
+                 .c_str());
   }
 
   const NodeSetup& setup_;
@@ -317,6 +591,16 @@ class PositionNode {
   ros::CallbackQueue safety_queue_;  // before the services that use it
   std::vector<ros::ServiceServer> services_;
   ros::Subscriber goal_sub_;
+  std::vector<ros::Subscriber> subs_;
+  uint64_t commands_{0};  // accepted commands (mutex_)
+  uint32_t refused_{0};   // refused commands and inputs (mutex_)
+  // The fly action (ROS callback thread only).
+  std::unique_ptr<FlyServer> fly_server_;
+  std::shared_ptr<const kestrel::Trajectory> fly_plan_;  // null: no goal running
+  Eigen::Vector3d fly_end_{Eigen::Vector3d::Zero()};
+  uint64_t fly_commands_{0};  // commands_ once its plan was accepted
+  double fly_ended_at_{-1.0};
+  Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};  // of the last snapshot (ROS thread)
   int status_every_{100};
   LoopHandoff<StatusSnapshot> to_ros_{64, StatusSnapshot{}};
   ros::WallTimer status_timer_;

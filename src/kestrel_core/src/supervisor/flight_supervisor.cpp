@@ -42,6 +42,12 @@ FieldTable<SupervisorParams> SupervisorParams::fields() {
       .number("fast_descent_until", &P::fast_descent_until, between(0.0, 10.0), Need::kOptional)
       .number("monitor_max_tilt", &P::monitor_max_tilt, between(0.1, 3.0), Need::kOptional)
       .number("monitor_time", &P::monitor_time, between(0.0, 10.0), Need::kOptional)
+      .choice("cmd_vel_frame", &P::cmd_vel_frame, kVelocityFrameNames, Need::kOptional)
+      .number("cmd_vel_timeout", &P::cmd_vel_timeout, between(0.02, 10.0), Need::kOptional)
+      .number("cmd_vel_accel", &P::cmd_vel_accel, between(0.1, 20.0), Need::kOptional)
+      .number("fly_speed", &P::fly_speed, between(0.05, 10.0), Need::kOptional)
+      .number("fly_accel", &P::fly_accel, between(0.05, 10.0), Need::kOptional)
+      .number("fly_settle_timeout", &P::fly_settle_timeout, between(0.1, 600.0), Need::kOptional)
       .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);
 }
 
@@ -70,21 +76,59 @@ bool FlightSupervisor::inFence(const Eigen::Vector3d& p) const {
 
 CommandResult FlightSupervisor::takeoff(double height) {
   if (!std::isfinite(height)) return refuse("takeoff refused: height must be finite");
+  return startTakeoff(height > 0.0 ? height : p_.takeoff_height, 0.0);
+}
+
+CommandResult FlightSupervisor::takeoffTo(double height, double duration) {
+  if (!std::isfinite(height) || !(height > 0.0))
+    return refuse(CommandMessage::format("takeoff refused: height must be a finite number > 0 m (got %g)", height).c_str());
+  if (!std::isfinite(duration) || duration < 0.0 || duration > kMaxTakeoffDuration)
+    return refuse(CommandMessage::format("takeoff refused: duration must be in [0, %g] s (0: at supervisor.climb_rate; got %g)",
+                                         kMaxTakeoffDuration, duration)
+                      .c_str());
+  return startTakeoff(height, duration);
+}
+
+CommandResult FlightSupervisor::startTakeoff(double h, double duration) {
   if (state_ != FlightState::kLanded && state_ != FlightState::kEmergency && state_ != FlightState::kArmed)
     return refuse(std::string("takeoff refused: vehicle is ") + toString(state_) + ", not landed");
   if (state_ == FlightState::kEmergency && !atRestOnGround())
     return refuse("takeoff refused: after an emergency stop the vehicle must first be at rest on the ground");
-  const double h = height > 0.0 ? height : p_.takeoff_height;
   if (h < p_.min_flight_height)
     return refuse(CommandMessage::format("takeoff refused: height %g m is below supervisor.min_flight_height %g m",
                                          h, p_.min_flight_height)
                       .c_str());
   Eigen::Vector3d target = last_.position;
   target.z() = p_.ground_height + h;
-  if (!inFence(target)) return refuse("takeoff refused: target height outside the geofence");
+  if (!inFence(target))
+    return refuse(CommandMessage::format("takeoff refused: target height z %g m outside the geofence "
+                                         "(supervisor.fence_min/max z [%g, %g] m, x/y [%g, %g] / [%g, %g] m)",
+                                         target.z(), p_.fence_min.z(), p_.fence_max.z(), p_.fence_min.x(),
+                                         p_.fence_max.x(), p_.fence_min.y(), p_.fence_max.y())
+                      .c_str());
+  double cruise = p_.climb_rate;
+  if (duration > 0.0) {
+    // Trapezoid at climb_accel over distance d lasting T: d / v + v / a = T,
+    // v = (a T - sqrt(a^2 T^2 - 4 a d)) / 2; real for T >= 2 sqrt(d / a).
+    const double a = p_.climb_accel;
+    const double d = std::max(0.0, target.z() - std::max(last_.position.z(), p_.ground_height));
+    const double fastest = 2.0 * std::sqrt(d / a);
+    if (duration < fastest)
+      return refuse(CommandMessage::format("takeoff refused: duration %g s is shorter than %.3g s, the fastest climb of "
+                                           "%.3g m at supervisor.climb_accel %g m/s^2",
+                                           duration, fastest, d, a)
+                        .c_str());
+    cruise = d > 0.0 ? 0.5 * (a * duration - std::sqrt(std::max(0.0, a * a * duration * duration - 4.0 * a * d))) : p_.climb_rate;
+    if (cruise > p_.max_speed)
+      return refuse(CommandMessage::format("takeoff refused: a %g s climb needs %.3g m/s, past supervisor.max_speed %g m/s",
+                                           duration, cruise, p_.max_speed)
+                        .c_str());
+  }
   pending_takeoff_ = true;
+  climb_limit_ = cruise;
   goal_ = target;
   goal_yaw_ = yawOf(last_.attitude);
+  if (duration > 0.0) return {true, CommandMessage::format("taking off to %g m in %g s (%.3g m/s)", h, duration, cruise)};
   return {true, CommandMessage::format("taking off to %g m", h)};
 }
 
@@ -95,6 +139,7 @@ CommandResult FlightSupervisor::land() {
   fast_descent_ = false;
   trajectory_.reset();
   pending_trajectory_ = false;
+  endVelocity();
   return {true, "landing"};
 }
 
@@ -105,17 +150,18 @@ CommandResult FlightSupervisor::landNow() {
   fast_descent_ = true;
   trajectory_.reset();
   pending_trajectory_ = false;
+  endVelocity();
   return {true, CommandMessage::format("landing now: %g m/s down to %g m above the ground, then %g m/s",
                                        p_.fast_descent_rate, p_.fast_descent_until, p_.descent_rate)};
 }
 
-CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) {
+CommandResult FlightSupervisor::checkTarget(const Eigen::Vector3d& target, double yaw) const {
   if (!target.allFinite() || !std::isfinite(yaw))
     return refuse("goto refused: target and yaw must be finite numbers; goal unchanged");
   if (!inFence(target)) {
     std::ostringstream os;
     os << "goto refused: target (" << target.transpose() << ") outside the geofence [" << p_.fence_min.transpose()
-       << "] .. [" << p_.fence_max.transpose() << "]; goal unchanged";
+       << "] .. [" << p_.fence_max.transpose() << "] (supervisor.fence_min/max); goal unchanged";
     return refuse(os.str());
   }
   if (target.z() < envelope_.min_height)
@@ -124,6 +170,12 @@ CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) 
                                          "goal unchanged",
                                          target.z(), envelope_.min_height, p_.min_flight_height)
                       .c_str());
+  return {true, "target accepted"};
+}
+
+CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) {
+  CommandResult r = checkTarget(target, yaw);
+  if (!r.accepted) return r;
   if (state_ != FlightState::kFlying)
     return refuse(std::string("goto refused: vehicle is ") + toString(state_) + ", goto needs flying");
   goal_ = target;
@@ -131,7 +183,34 @@ CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) 
   at_goal_ = false;
   trajectory_.reset();  // a go-to takes over from a trajectory
   pending_trajectory_ = false;
+  endVelocity();
   return {true, "goal accepted"};
+}
+
+CommandResult FlightSupervisor::goToAtGoalHeight(double x, double y, double yaw) {
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("goto refused: vehicle is ") + toString(state_) + ", goto needs flying");
+  return goTo(Eigen::Vector3d(x, y, goal_.z()), yaw);
+}
+
+CommandResult FlightSupervisor::velocity(const Eigen::Vector3d& linear, double yaw_rate) {
+  if (!linear.allFinite())
+    return refuse("cmd_vel refused: linear must be finite numbers; goal unchanged");
+  if (!std::isfinite(yaw_rate)) return refuse("cmd_vel refused: angular.z must be a finite number; goal unchanged");
+  if (state_ != FlightState::kFlying)
+    return refuse(std::string("cmd_vel refused: vehicle is ") + toString(state_) + ", velocity mode needs flying");
+  velocity_cmd_ = linear;
+  yaw_rate_cmd_ = std::clamp(yaw_rate, -p_.max_body_rate, p_.max_body_rate);
+  const double speed = linear.norm();
+  if (speed > p_.max_speed) velocity_cmd_ *= p_.max_speed / speed;
+  velocity_pending_ = true;
+  trajectory_.reset();
+  pending_trajectory_ = false;
+  if (speed > p_.max_speed || std::abs(yaw_rate) > p_.max_body_rate)
+    return {true, CommandMessage::format("velocity mode: limited to supervisor.max_speed %g m/s, supervisor.max_body_rate "
+                                         "%g rad/s (asked %g m/s, %g rad/s)",
+                                         p_.max_speed, p_.max_body_rate, speed, yaw_rate)};
+  return {true, "velocity mode"};
 }
 
 CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajectory> tr) {
@@ -149,13 +228,31 @@ CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajector
   if (verdict.checked != tr.get()) return refuse("trajectory refused: its envelope check is of another trajectory");
   if (!verdict.ok) return refuse(std::string("trajectory refused: ") + verdict.why.c_str() + "; nothing changed");
   const double T = tr->duration();
-  const double offset = (tr->at(0.0).position - goal_).norm();
+  const bool moving = trajectory_ || velocityMode();
+  const double offset = (tr->at(0.0).position - planStart().position).norm();
   if (offset > p_.max_trajectory_start_offset)
-    return refuse("trajectory refused: starts " + std::to_string(offset) + " m from the current goal (limit " +
+    return refuse("trajectory refused: starts " + std::to_string(offset) + " m from the " +
+                  (moving ? "reference in progress" : "current goal") + " (limit " +
                   std::to_string(p_.max_trajectory_start_offset) + " m)");
   trajectory_ = std::move(tr);
   pending_trajectory_ = true;
+  endVelocity();
   return {true, CommandMessage::format("following %s for %f s", trajectory_->name(), T)};
+}
+
+TimedPoint FlightSupervisor::planStart() const {
+  TimedPoint p;
+  if (state_ == FlightState::kFlying && (trajectory_ || velocityMode())) {
+    p.position = ref_.position;
+    p.velocity = ref_.velocity;
+    p.acceleration = ref_.acceleration;
+    p.yaw = ref_.yaw;
+    p.yaw_rate = ref_.yaw_rate;
+    return p;
+  }
+  p.position = goal_;
+  p.yaw = goal_yaw_;
+  return p;
 }
 
 CommandResult FlightSupervisor::arm() {
@@ -202,6 +299,7 @@ void FlightSupervisor::holdAt(const Eigen::Vector3d& p, double yaw) {
   at_goal_ = false;
   trajectory_.reset();
   pending_trajectory_ = false;
+  endVelocity();
 }
 
 // The in-flight monitor (see the header): acts once per breach, then the
@@ -243,16 +341,69 @@ void FlightSupervisor::monitorEnvelope(const PositionEstimate& x, double dt) {
     fast_descent_ = false;
     trajectory_.reset();
     pending_trajectory_ = false;
+    endVelocity();
     event("envelope: on the ground while flying: landing");
   }
 }
 
 CommandResult FlightSupervisor::emergencyStop() {
   trajectory_.reset();
+  endVelocity();
   state_ = FlightState::kEmergency;
   pending_takeoff_ = pending_land_ = false;
   fast_descent_ = false;
   return {true, "emergency stop: motors cut"};
+}
+
+// Velocity mode, one update: the commanded velocity (turned into the world
+// by the reference's yaw in the body frame), scaled to max_speed, limited on
+// each axis so that braking at cmd_vel_accel stops it at the fence's inner
+// margin, reached at cmd_vel_accel; the position integrates it and stays in.
+void FlightSupervisor::updateVelocity(double t, const PositionEstimate& x, double dt) {
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.1).cwiseMin(0.25 * (p_.fence_max - p_.fence_min));
+  Eigen::Vector3d lo = p_.fence_min + margin, hi = p_.fence_max - margin;
+  lo.z() = std::min(std::max(lo.z(), envelope_.min_height), hi.z());
+  if (velocity_pending_) {
+    velocity_pending_ = false;
+    velocity_last_t_ = t;
+    if (!velocity_mode_) {  // starts where the vehicle is, at its speed
+      velocity_mode_ = true;
+      velocity_p_ = x.position.cwiseMax(lo).cwiseMin(hi);
+      velocity_v_ = x.velocity;
+      if (velocity_v_.norm() > p_.max_speed) velocity_v_ *= p_.max_speed / velocity_v_.norm();
+      velocity_yaw_ = yawOf(x.attitude);
+    }
+  }
+  if (t - velocity_last_t_ > p_.cmd_vel_timeout) {  // commands stopped: hold here
+    holdAt(x.position.cwiseMax(lo).cwiseMin(hi), yawOf(x.attitude));
+    return;
+  }
+  const double a = p_.cmd_vel_accel;
+  Eigen::Vector3d cmd = velocity_cmd_;
+  if (p_.cmd_vel_frame == VelocityFrame::kBody) cmd = Eigen::AngleAxisd(velocity_yaw_, Eigen::Vector3d::UnitZ()) * cmd;
+  for (int i = 0; i < 3; ++i) {
+    const double up = std::sqrt(2.0 * a * std::max(0.0, hi[i] - velocity_p_[i]));
+    const double down = std::sqrt(2.0 * a * std::max(0.0, velocity_p_[i] - lo[i]));
+    cmd[i] = std::clamp(cmd[i], -down, up);
+  }
+  Eigen::Vector3d dv = cmd - velocity_v_;
+  if (dv.norm() > a * dt) dv *= a * dt / dv.norm();
+  const Eigen::Vector3d v0 = velocity_v_;
+  velocity_v_ += dv;
+  velocity_p_ += 0.5 * (v0 + velocity_v_) * dt;
+  for (int i = 0; i < 3; ++i)
+    if (velocity_p_[i] < lo[i] || velocity_p_[i] > hi[i]) {
+      velocity_p_[i] = std::clamp(velocity_p_[i], lo[i], hi[i]);
+      velocity_v_[i] = 0.0;
+    }
+  velocity_yaw_ = wrapAngle(velocity_yaw_ + yaw_rate_cmd_ * dt);
+  ref_.position = velocity_p_;
+  ref_.velocity = velocity_v_;
+  ref_.acceleration = (velocity_v_ - v0) / dt;
+  ref_.yaw = velocity_yaw_;
+  ref_.yaw_rate = yaw_rate_cmd_;
+  goal_ = velocity_p_;
+  goal_yaw_ = velocity_yaw_;
 }
 
 bool FlightSupervisor::trajectoryAt(double t, FlatReference& out) const {
@@ -288,7 +439,10 @@ const PositionReference& FlightSupervisor::update(double t, const PositionEstima
   ref_.jerk.setZero();
   ref_.snap.setZero();
   ref_.yaw_rate = ref_.yaw_acceleration = 0.0;
-  if (state_ != FlightState::kFlying) trajectory_.reset();
+  if (state_ != FlightState::kFlying) {
+    trajectory_.reset();
+    endVelocity();
+  }
   switch (state_) {
     case FlightState::kLanded:
     case FlightState::kArmed:
@@ -306,7 +460,7 @@ const PositionReference& FlightSupervisor::update(double t, const PositionEstima
         // Brake with exactly the deceleration that stops at the height.
         speed = std::max(0.0, climb_speed_ - climb_speed_ * climb_speed_ / (2.0 * remaining) * dt);
       } else {
-        speed = std::min(p_.climb_rate, climb_speed_ + p_.climb_accel * dt);
+        speed = std::min(climb_limit_, climb_speed_ + p_.climb_accel * dt);
       }
       const double step = 0.5 * (speed + climb_speed_) * dt;
       if (remaining > step && remaining > 1e-4) {
@@ -326,6 +480,10 @@ const PositionReference& FlightSupervisor::update(double t, const PositionEstima
       break;
     }
     case FlightState::kFlying:
+      if (velocity_mode_ || velocity_pending_) {
+        updateVelocity(t, x, dt);
+        if (velocity_mode_) break;  // else: timed out, holding (goal_ set)
+      }
       if (trajectory_) {
         const double tau = t - trajectory_start_;
         const FlatReference r = trajectory_->at(tau);

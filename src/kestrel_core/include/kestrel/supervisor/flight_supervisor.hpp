@@ -23,17 +23,26 @@
 #include <memory>
 #include <string>
 
+#include "kestrel/common/enum_names.hpp"
 #include "kestrel/common/field_table.hpp"
 #include "kestrel/common/fixed_text.hpp"
 #include "kestrel/common/param_check.hpp"
 #include "kestrel/common/loop_messages.hpp"
 #include "kestrel/supervisor/flight_envelope.hpp"
+#include "kestrel/trajectory/hermite_trajectory.hpp"
 #include "kestrel/trajectory/trajectory.hpp"
 
 namespace kestrel {
 
 enum class FlightState { kLanded = 0, kTakingOff = 1, kFlying = 2, kLanding = 3, kEmergency = 4, kArmed = 5 };
 const char* toString(FlightState s);
+
+// The frame a velocity command (cmd_vel) is in: world (ENU), or body yaw
+// (x forward, y left along the vehicle's heading, z up: the world frame
+// turned by the reference's yaw, roll and pitch left out).
+enum class VelocityFrame { kWorld = 0, kBody = 1 };
+inline constexpr EnumNames<VelocityFrame, 2> kVelocityFrameNames{
+    {{{VelocityFrame::kWorld, "world"}, {VelocityFrame::kBody, "body"}}}};
 
 struct SupervisorParams {
   double takeoff_height{1.0};     // [m] above ground
@@ -58,6 +67,20 @@ struct SupervisorParams {
   // (helix_wind, batch runner), the infeasible circle flew at 75-80.
   double monitor_max_tilt{1.3};    // [rad] (74 deg)
   double monitor_time{0.2};        // [s]
+  // Velocity mode (velocity(), the cmd_vel topic): the frame of the
+  // commands, how long after the last one the vehicle holds where it is,
+  // and the acceleration of the reference towards a new velocity (and its
+  // braking ahead of the geofence). Speed at most max_speed, yaw rate at
+  // most max_body_rate.
+  VelocityFrame cmd_vel_frame{VelocityFrame::kWorld};
+  double cmd_vel_timeout{0.5};     // [s]
+  double cmd_vel_accel{2.0};       // [m/s^2]
+  // Go-to goals of the fly action: a rest-to-rest quintic from the current
+  // goal, at most this fast (smoothGoTo); the action fails when the vehicle
+  // is not at the goal fly_settle_timeout after the plan's end.
+  double fly_speed{1.0};           // [m/s]
+  double fly_accel{1.0};           // [m/s^2]
+  double fly_settle_timeout{10.0}; // [s]
   void validate(ParamCheck& check) const;
   static FieldTable<SupervisorParams> fields();  // names, limits, units (field_table.hpp)
 };
@@ -79,6 +102,14 @@ class FlightSupervisor {
   explicit FlightSupervisor(const SupervisorParams& p, const FlightEnvelope& limits = {});
 
   CommandResult takeoff(double height);  // height <= 0: the configured default
+  // Take off to `height` above the ground (> 0, inside the fence and at
+  // least min_flight_height) with the climb reference lasting `duration`:
+  // the trapezoid at climb_accel whose cruise speed makes it that long
+  // (duration 0: at climb_rate). Refused when the duration is shorter than
+  // the climb at climb_accel allows (2 sqrt(distance / climb_accel)), needs
+  // a speed past max_speed, or is longer than kMaxTakeoffDuration.
+  CommandResult takeoffTo(double height, double duration);
+  static constexpr double kMaxTakeoffDuration = 600.0;  // [s]
   CommandResult arm();     // landed and at rest only
   CommandResult disarm();  // armed on the ground only
   CommandResult land();
@@ -87,14 +118,34 @@ class FlightSupervisor {
   // in progress ends). Emergency stop keeps its meaning: motors cut.
   CommandResult landNow();
   CommandResult goTo(const Eigen::Vector3d& target, double yaw);
+  // A go-to at the current goal's height (rviz's 2D Nav Goal): flying only.
+  CommandResult goToAtGoalHeight(double x, double y, double yaw);
+  // What goTo checks of the target alone (finite, in the fence, not below
+  // the minimum flight height): reads only what does not change after
+  // construction, so it may be called without the commands' lock.
+  CommandResult checkTarget(const Eigen::Vector3d& target, double yaw) const;
+  // Velocity mode (flying only): fly `linear` (frame supervisor.cmd_vel_frame)
+  // and turn at `yaw_rate` until the next command; cmd_vel_timeout after the
+  // last one, hold where the vehicle is. The speed is scaled down to
+  // max_speed (the yaw rate clipped to max_body_rate), the reference
+  // accelerates at cmd_vel_accel and brakes so that it stops 0.1 m inside the
+  // geofence and above the minimum flight height. A go-to, hold, trajectory
+  // or land ends it at once.
+  CommandResult velocity(const Eigen::Vector3d& linear, double yaw_rate);
+  bool velocityMode() const { return velocity_mode_ || velocity_pending_; }
   CommandResult emergencyStop();
   // A supervisor that starts while the vehicle flies (its node restarted,
   // roslaunch respawn) takes the flight over: landed (never commanded) and
   // above ground + min_flight_height, inside the fence -> flying, holding
   // at `position` with `yaw`. Refused otherwise, nothing changed.
   CommandResult resumeInFlight(const Eigen::Vector3d& position, double yaw);
+  // Where a new plan starts: the current goal at rest, or while a trajectory
+  // or the velocity mode moves the reference, the reference now (position,
+  // velocity, acceleration, yaw).
+  TimedPoint planStart() const;
   // Follow a trajectory from the next update on (flying only). Its start
-  // must be within max_trajectory_start_offset of the current goal, and
+  // must be within max_trajectory_start_offset of planStart() (the current
+  // goal, or the reference in progress), and
   // every point (every 10 ms) inside the envelope (flight_envelope.hpp).
   CommandResult followTrajectory(std::shared_ptr<const Trajectory> trajectory);
   // The same with the envelope verdict taken beforehand by check() (which
@@ -110,6 +161,10 @@ class FlightSupervisor {
   // position and heading; a trajectory in progress ends.
   CommandResult hold();
   bool followingTrajectory() const { return trajectory_ != nullptr; }
+  // The trajectory in progress (null: none) and the supervisor time it
+  // started at (< 0: it starts at the next update).
+  const Trajectory* trajectory() const { return trajectory_.get(); }
+  double trajectoryStart() const { return pending_trajectory_ ? -1.0 : trajectory_start_; }
   // The trajectory in progress sampled at any time t (the supervisor's
   // clock): false when none is being followed. Tracking metrics compare the
   // vehicle with it at the vehicle's own time, whatever time the position
@@ -140,6 +195,9 @@ class FlightSupervisor {
   bool atRestOnGround() const;
   void monitorEnvelope(const PositionEstimate& x, double dt);
   void holdAt(const Eigen::Vector3d& p, double yaw);
+  CommandResult startTakeoff(double height, double duration);
+  void updateVelocity(double t, const PositionEstimate& x, double dt);
+  void endVelocity() { velocity_mode_ = velocity_pending_ = false; }
 
   SupervisorParams p_;
   FlightEnvelope envelope_;
@@ -160,6 +218,14 @@ class FlightSupervisor {
   bool at_goal_{false};
   double still_time_{0.0};
   double climb_speed_{0.0};
+  double climb_limit_{0.0};  // cruise speed of the takeoff in progress [m/s]
+  // Velocity mode: the command (its frame) and the reference it integrates.
+  bool velocity_mode_{false}, velocity_pending_{false};
+  Eigen::Vector3d velocity_cmd_{Eigen::Vector3d::Zero()};
+  double yaw_rate_cmd_{0.0};
+  double velocity_last_t_{0.0};  // supervisor time of the last command
+  Eigen::Vector3d velocity_p_{Eigen::Vector3d::Zero()}, velocity_v_{Eigen::Vector3d::Zero()};
+  double velocity_yaw_{0.0};
   PositionEstimate last_;
 };
 
