@@ -10,5 +10,6 @@ geometry_msgs/Point reference # the position reference the controller tracks, fo
 float64 reference_time        # the time that reference is for: now + uplink delay when the predictor compensates [s]
 string mission                # idle | running | completed | failed (scripted mission, if any)
 string message                # result of the last command
+float64 trajectory_time       # [s] into the trajectory in progress, at reference_time (its start: reference_time - trajectory_time); -1: none
 bool velocity_mode            # flying cmd_vel (ends supervisor.cmd_vel_timeout after the last command)
 uint32 refused                # commands and inputs refused since start (every service, topic and action goal)

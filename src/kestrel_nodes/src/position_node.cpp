@@ -254,6 +254,7 @@ class PositionNode {
     s.position = toPoint(n.position);
     s.header.frame_id = "world";
     s.velocity_mode = n.velocity_mode;
+    s.trajectory_time = !n.trajectory ? -1.0 : n.trajectory_start < 0.0 ? 0.0 : n.reference_time - n.trajectory_start;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       s.refused = refused_;
