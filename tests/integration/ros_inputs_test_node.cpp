@@ -163,10 +163,13 @@ TEST_F(RosInputs, A_TakeoffToReachesTheHeightBadOnesRefused) {
   const double called = ros::Time::now().toSec();
   const auto r = takeoffTo(1.5, 4.0);
   ASSERT_TRUE(r.success) << r.message;
+  // 2 s in, the 4 s climb (cruising at 0.44 m/s) is at 0.78 m; a climb at
+  // the default climb_rate (0.6 m/s) would be at 1.14 m. (The call's
+  // wall-clock transit can only make it lower, never higher.)
   ASSERT_TRUE(client->waitSim(2.0));
   const double mid = client->position().z();
-  EXPECT_GT(mid, 0.4) << "2 s into a 4 s climb to 1.5 m (at most 0.47 m/s)";
-  EXPECT_LT(mid, 1.1);
+  EXPECT_LT(mid, 1.0) << "2 s into a 4 s climb to 1.5 m";
+  EXPECT_GT(mid, 0.05) << "it climbs";
   ASSERT_TRUE(client->waitState("flying", 10.0)) << "got " << client->state();
   const double flying = ros::Time::now().toSec();
   EXPECT_GT(flying - called, 3.9) << "flying after " << flying - called << " s: the climb takes 4 s";
@@ -305,9 +308,11 @@ TEST_F(RosInputs, E_CmdVelFliesTheVelocityThenHolds) {
   double t1 = 0.0;
   Eigen::Vector3d x1;
   const double start = ros::Time::now().toSec();
-  while (ros::Time::now().toSec() < start + 4.0) {  // commands every 0.1 s of sim time for 4 s
+  double sent = 0.0;  // sim time of the last command
+  while (ros::Time::now().toSec() < start + 4.0) {  // commands every 0.05 s of sim time for 4 s
+    sent = ros::Time::now().toSec();
     pub.publish(tw);
-    ASSERT_TRUE(client->waitSim(0.1));
+    ASSERT_TRUE(client->waitSim(0.05));
     if (t1 == 0.0 && ros::Time::now().toSec() > start + 1.5) {
       const auto s = client->samplesSince(0.0);
       t1 = s.back().t;
@@ -321,15 +326,24 @@ TEST_F(RosInputs, E_CmdVelFliesTheVelocityThenHolds) {
   const Eigen::Vector3d v = (x2 - x1) / (t2 - t1);
   EXPECT_LT((v - Eigen::Vector3d(0.4, -0.2, 0.0)).norm(), 0.03)
       << "mean velocity over " << t2 - t1 << " s: expected (0.4, -0.2, 0), got " << str(v);
-  // Commands stop: cmd_vel_timeout (0.5 s) later it holds where it is.
-  const Eigen::Vector3d last = client->position();
-  ASSERT_TRUE(client->waitFor([] { return !client->status().velocity_mode; }, 1.5))
-      << "still in velocity mode 1.5 s after the last command";
+  // Commands stop: cmd_vel_timeout (0.5 s) after the last one arrived it
+  // holds where it is. The command's wall-clock transit only delays that (in
+  // sim time), so the status that first says so is at least 0.5 s after the
+  // send, less its 0.1 s period.
+  ASSERT_TRUE(client->waitFor([] { return !client->status().velocity_mode; }, 2.0))
+      << "still in velocity mode 2 s after the last command";
+  const double ended = client->status().header.stamp.toSec();
+  EXPECT_GE(ended - sent, 0.5 - 0.1) << "velocity mode ended " << ended - sent << " s after the last command";
   const Eigen::Vector3d hold = goal();
-  EXPECT_LT((hold - last).norm(), 0.35) << "hold point " << str(hold) << " vs the position at the last command "
-                                        << str(last) << " (0.45 m/s for the 0.5 s timeout: 0.22 m)";
   ASSERT_TRUE(client->waitSim(3.0));
   EXPECT_EQ(goal(), hold) << "the hold goal stays";
+  // The hold point is where the vehicle was when it timed out: on the ground
+  // truth between the last command and the status that said so.
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& p : client->samplesSince(sent))
+    if (p.t <= ended + 0.05) nearest = std::min(nearest, (p.position - hold).norm());
+  EXPECT_LT(nearest, 0.02) << "hold " << str(hold) << ": nearest ground truth between the last command and the hold "
+                           << nearest << " m away";
   EXPECT_LT((client->position() - hold).norm(), 0.05) << "holding: " << str(client->position()) << " vs " << str(hold);
   // Bad velocities.
   tw.linear.x = kNan;
