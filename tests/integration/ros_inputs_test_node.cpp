@@ -326,14 +326,15 @@ TEST_F(RosInputs, E_CmdVelFliesTheVelocityThenHolds) {
   const Eigen::Vector3d v = (x2 - x1) / (t2 - t1);
   EXPECT_LT((v - Eigen::Vector3d(0.4, -0.2, 0.0)).norm(), 0.03)
       << "mean velocity over " << t2 - t1 << " s: expected (0.4, -0.2, 0), got " << str(v);
-  // Commands stop: cmd_vel_timeout (0.5 s) after the last one arrived it
-  // holds where it is. The command's wall-clock transit only delays that (in
-  // sim time), so the status that first says so is at least 0.5 s after the
-  // send, less its 0.1 s period.
-  ASSERT_TRUE(client->waitFor([] { return !client->status().velocity_mode; }, 2.0))
-      << "still in velocity mode 2 s after the last command";
+  // Commands stop: cmd_vel_timeout (the scenario's 2 s) after the last one
+  // arrived it holds where it is. The command's wall-clock transit only
+  // delays that (in sim time), so the status that first says so is at least
+  // the timeout after the send, less its 0.1 s period.
+  const double timeout = ros::NodeHandle("~").param("cmd_vel_timeout", 0.5);
+  ASSERT_TRUE(client->waitFor([] { return !client->status().velocity_mode; }, timeout + 2.0))
+      << "still in velocity mode " << timeout + 2.0 << " s after the last command";
   const double ended = client->status().header.stamp.toSec();
-  EXPECT_GE(ended - sent, 0.5 - 0.1) << "velocity mode ended " << ended - sent << " s after the last command";
+  EXPECT_GE(ended - sent, timeout - 0.1) << "velocity mode ended " << ended - sent << " s after the last command";
   const Eigen::Vector3d hold = goal();
   ASSERT_TRUE(client->waitSim(3.0));
   EXPECT_EQ(goal(), hold) << "the hold goal stays";

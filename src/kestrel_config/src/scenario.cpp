@@ -78,12 +78,13 @@ Scenario loadScenario(const std::string& path) {
   kestrel::ChainConfig& c = s.chain;
   // A motor_type switch uses the vehicle file's own parameters for that model.
   sc.read(scenarioFields(), s, true,
-          {"vehicle", "controllers", "links", "dt", "attitude_gains", "position", "latency", "predictor",
+          {"vehicle", "controllers", "links", "dt", "attitude_gains", "position", "supervisor", "latency", "predictor",
            "esc_calibration", "aerodynamics", "truth", "wind", "sensors"});
   if (const auto g = sc.optionalChild("attitude_gains")) readAttitudeGains(*g, false, c.attitude);
   // Overrides of what the controllers and links files gave: any field of the
   // struct's table, none required.
   if (const auto p = sc.optionalChild("position")) p->read(kestrel::PdPositionParams::fields(), c.position, true);
+  if (const auto p = sc.optionalChild("supervisor")) p->read(kestrel::SupervisorParams::fields(), c.supervisor, true);
   if (const auto l = sc.optionalChild("latency")) readLatency(*l, c, true);
   if (const auto p = sc.optionalChild("predictor")) p->read(kestrel::PredictorParams::fields(), c.predictor, true);
   if (c.esc_bank.mode == kestrel::EscMode::kThrust && !c.esc_thrust_model)
@@ -129,6 +130,7 @@ Scenario loadScenario(const std::string& path) {
   };
   part("truth", [&](kestrel::ParamCheck& p) { s.truth.validate(p); });
   part("position", [&](kestrel::ParamCheck& p) { c.position.validate(p); });
+  part("supervisor", [&](kestrel::ParamCheck& p) { c.supervisor.validate(p); });
   part("predictor", [&](kestrel::ParamCheck& p) { c.predictor.validate(p); });
   part("attitude", [&](kestrel::ParamCheck& p) { c.attitude.validate(p); });
   part("wind", [&](kestrel::ParamCheck& p) { c.wind.validate(p); });
