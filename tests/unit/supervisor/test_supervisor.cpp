@@ -17,6 +17,7 @@
 #include "kestrel/supervisor/mission.hpp"
 #include "kestrel/eval/step_metrics.hpp"
 #include "kestrel_config/config.hpp"
+#include "supervisor_rig.hpp"
 
 namespace {
 
@@ -29,66 +30,11 @@ using kestrel::MissionSequencer;
 using kestrel::MissionStatus;
 using kestrel::MissionStep;
 
-const std::string kConfigDir = KESTREL_CONFIG_DIR;
-constexpr double kDt = 1.0 / 64.0;
-
-kestrel::SupervisorParams supervisorParams() {
-  return kestrel_config::loadChain(kConfigDir + "/vehicles/ardrone.yaml", kConfigDir + "/controllers/ardrone.yaml",
-                                   kConfigDir + "/links.yaml")
-      .supervisor;
-}
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-// A supervisor and a fake vehicle whose estimate jumps to the last reference
-// (never below the ground, where it stops).
-struct Rig {
-  explicit Rig(const kestrel::SupervisorParams& p = supervisorParams()) : params(p), sup(p) {}
-  kestrel::SupervisorParams params;
-  FlightSupervisor sup;
-  kestrel::PositionEstimate x;
-  double t{0.0};
-
-  void tick(bool follow = true) {
-    t += kDt;
-    const kestrel::PositionReference ref = sup.update(t, x, kDt);
-    if (follow) jumpTo(ref);
-  }
-  void jumpTo(const kestrel::PositionReference& ref) {
-    x.position = ref.position;
-    x.velocity = ref.velocity;
-    if (x.position.z() <= params.ground_height) {
-      x.position.z() = params.ground_height;
-      x.velocity.setZero();
-    }
-    x.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(ref.yaw, Vector3d::UnitZ()));
-  }
-  // Brings the supervisor into `s` through the documented transitions.
-  void bringTo(FlightState s) {
-    tick();
-    if (s == FlightState::kLanded) return;
-    if (s == FlightState::kArmed) {
-      ASSERT_TRUE(sup.arm().accepted);
-      tick();
-      return;
-    }
-    if (s == FlightState::kEmergency) {
-      ASSERT_TRUE(sup.emergencyStop().accepted);
-      tick();
-      return;
-    }
-    ASSERT_TRUE(sup.takeoff(0.0).accepted);
-    tick();
-    ASSERT_EQ(sup.state(), FlightState::kTakingOff);
-    if (s == FlightState::kTakingOff) return;
-    for (int i = 0; i < 2000 && sup.state() != FlightState::kFlying; ++i) tick();
-    ASSERT_EQ(sup.state(), FlightState::kFlying) << "takeoff did not finish";
-    if (s == FlightState::kFlying) return;
-    ASSERT_TRUE(sup.land().accepted);
-    tick();
-    ASSERT_EQ(sup.state(), FlightState::kLanding);
-  }
-};
+using supervisor_rig::contains;
+using supervisor_rig::kConfigDir;
+using supervisor_rig::kDt;
+using supervisor_rig::Rig;
+using supervisor_rig::shippedSupervisor;
 
 const FlightState kAllStates[] = {FlightState::kLanded, FlightState::kTakingOff, FlightState::kFlying,
                                   FlightState::kLanding, FlightState::kEmergency, FlightState::kArmed};
@@ -731,7 +677,7 @@ TEST(FlightSupervisor, LandNowDescendsFastThenSlowsNearTheGround) {
   };
   double now_high, now_low, land_high, land_low;
   const double t_now = descent(true, now_high, now_low), t_land = descent(false, land_high, land_low);
-  const kestrel::SupervisorParams p = supervisorParams();
+  const kestrel::SupervisorParams p = shippedSupervisor();
   EXPECT_DOUBLE_EQ(now_high, p.fast_descent_rate) << "land_now: fast high up";
   EXPECT_DOUBLE_EQ(now_low, p.descent_rate) << "and touches down at the landing rate";
   EXPECT_DOUBLE_EQ(land_high, p.descent_rate);

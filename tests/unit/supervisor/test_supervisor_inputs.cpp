@@ -13,6 +13,7 @@
 #include "kestrel/supervisor/flight_supervisor.hpp"
 #include "kestrel/trajectory/polynomial_trajectories.hpp"
 #include "kestrel_config/config.hpp"
+#include "supervisor_rig.hpp"
 
 namespace {
 
@@ -20,42 +21,11 @@ using Eigen::Vector3d;
 using kestrel::FlightState;
 using kestrel::FlightSupervisor;
 
-const std::string kConfigDir = KESTREL_CONFIG_DIR;
-constexpr double kDt = 1.0 / 64.0;
 const double kNan = std::numeric_limits<double>::quiet_NaN();
-
-kestrel::SupervisorParams shipped() {
-  return kestrel_config::loadChain(kConfigDir + "/vehicles/ardrone.yaml", kConfigDir + "/controllers/ardrone.yaml",
-                                   kConfigDir + "/links.yaml")
-      .supervisor;
-}
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-struct Rig {
-  explicit Rig(const kestrel::SupervisorParams& p = shipped()) : params(p), sup(p) {}
-  kestrel::SupervisorParams params;
-  FlightSupervisor sup;
-  kestrel::PositionEstimate x;
-  double t{0.0};
-  kestrel::PositionReference ref;
-  void tick() {
-    t += kDt;
-    ref = sup.update(t, x, kDt);
-    x.position = ref.position;
-    x.velocity = ref.velocity;
-    if (x.position.z() <= params.ground_height) {
-      x.position.z() = params.ground_height;
-      x.velocity.setZero();
-    }
-    x.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(ref.yaw, Vector3d::UnitZ()));
-  }
-  void fly() {
-    tick();
-    ASSERT_TRUE(sup.takeoff(0.0).accepted);
-    for (int i = 0; i < 2000 && sup.state() != FlightState::kFlying; ++i) tick();
-    ASSERT_EQ(sup.state(), FlightState::kFlying);
-  }
-};
+using supervisor_rig::contains;
+using supervisor_rig::kDt;
+using supervisor_rig::Rig;
+using supervisor_rig::shippedSupervisor;
 
 TEST(TakeoffTo, ClimbsToTheHeightInTheDuration) {
   Rig rig;
@@ -138,7 +108,7 @@ TEST(VelocityMode, FliesTheCommandedVelocityThenHoldsAfterTheTimeout) {
 TEST(VelocityMode, LimitedToMaxSpeedAndStopsInsideTheFence) {
   // At the shipped 2 m/s^2 the 4.9 m to the fence allow only sqrt(2 * 4.9)
   // = 3.1 m/s (accelerate, then brake): at 20 m/s^2 max_speed is what binds.
-  kestrel::SupervisorParams p = shipped();
+  kestrel::SupervisorParams p = shippedSupervisor();
   p.cmd_vel_accel = 20.0;
   Rig rig(p);
   rig.fly();
@@ -166,7 +136,7 @@ TEST(VelocityMode, LimitedToMaxSpeedAndStopsInsideTheFence) {
 }
 
 TEST(VelocityMode, BodyFrameTurnsWithTheHeading) {
-  kestrel::SupervisorParams p = shipped();
+  kestrel::SupervisorParams p = shippedSupervisor();
   p.cmd_vel_frame = kestrel::VelocityFrame::kBody;
   Rig rig(p);
   rig.fly();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "kestrel/common/euler_angles.hpp"
+#include "kestrel/trajectory/piecewise_flat_output.hpp"
 #include "kestrel/trajectory/polynomial_trajectories.hpp"
 
 namespace kestrel {
@@ -85,29 +86,7 @@ HermiteTrajectory::HermiteTrajectory(const std::vector<TimedPoint>& p) {
   }
 }
 
-FlatReference HermiteTrajectory::at(double t) const {
-  const double tt = std::clamp(t, 0.0, knots_.back());
-  size_t s = static_cast<size_t>(std::upper_bound(knots_.begin(), knots_.end(), tt) - knots_.begin());
-  s = std::min(s == 0 ? 0 : s - 1, knots_.size() - 2);
-  const double u = tt - knots_[s];
-  const bool after = t > knots_.back();  // holds the last point, at rest
-  FlatReference r;
-  for (int i = 0; i < 3; ++i) {
-    const Polynomial& q = pieces_[i][s];
-    r.position[i] = q.derivative(u, 0);
-    if (after) continue;
-    r.velocity[i] = q.derivative(u, 1);
-    r.acceleration[i] = q.derivative(u, 2);
-    r.jerk[i] = q.derivative(u, 3);
-    r.snap[i] = q.derivative(u, 4);
-  }
-  r.yaw = wrapAngle(yaw_[s].derivative(u, 0));
-  if (!after) {
-    r.yaw_rate = yaw_[s].derivative(u, 1);
-    r.yaw_acceleration = yaw_[s].derivative(u, 2);
-  }
-  return r;
-}
+FlatReference HermiteTrajectory::at(double t) const { return samplePieces(knots_, pieces_, yaw_, t); }
 
 std::shared_ptr<const HermiteTrajectory> planThrough(const TimedPoint& start, const std::vector<TimedPoint>& points,
                                                      ParamCheck& check) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "kestrel/common/euler_angles.hpp"
+#include "kestrel/trajectory/piecewise_flat_output.hpp"
 
 namespace kestrel {
 
@@ -123,35 +124,8 @@ MinimumSnapTrajectory::MinimumSnapTrajectory(const std::vector<Waypoint>& w, con
   }
 }
 
-size_t MinimumSnapTrajectory::segmentAt(double t, double& local) const {
-  const double tt = std::clamp(t, 0.0, knots_.back());
-  size_t s = static_cast<size_t>(std::upper_bound(knots_.begin(), knots_.end(), tt) - knots_.begin());
-  s = std::min(s == 0 ? 0 : s - 1, segment_times_.size() - 1);
-  local = tt - knots_[s];
-  return s;
-}
 
-FlatReference MinimumSnapTrajectory::at(double t) const {
-  double u = 0.0;
-  const size_t s = segmentAt(t, u);
-  const bool after = t > knots_.back();
-  FlatReference r;
-  for (int i = 0; i < 3; ++i) {
-    const Polynomial& p = pieces_[i][s];
-    r.position[i] = p.derivative(u, 0);
-    if (after) continue;  // at rest at the end
-    r.velocity[i] = p.derivative(u, 1);
-    r.acceleration[i] = p.derivative(u, 2);
-    r.jerk[i] = p.derivative(u, 3);
-    r.snap[i] = p.derivative(u, 4);
-  }
-  r.yaw = wrapAngle(yaw_[s].derivative(u, 0));
-  if (!after) {
-    r.yaw_rate = yaw_[s].derivative(u, 1);
-    r.yaw_acceleration = yaw_[s].derivative(u, 2);
-  }
-  return r;
-}
+FlatReference MinimumSnapTrajectory::at(double t) const { return samplePieces(knots_, pieces_, yaw_, t); }
 
 double MinimumSnapTrajectory::snapCost() const {
   // Snap of a degree-7 piece is degree 3; integrate its square exactly by

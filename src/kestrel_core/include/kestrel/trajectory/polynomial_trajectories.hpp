@@ -81,7 +81,6 @@ class MinimumSnapTrajectory : public Trajectory {
   std::vector<double> segment_times_, knots_;  // knots_[i] = start time of segment i; back() = end
   std::vector<Polynomial> pieces_[3];          // per axis, per segment, in local time
   std::vector<Polynomial> yaw_;
-  size_t segmentAt(double t, double& local) const;
 };
 
 }  // namespace kestrel
