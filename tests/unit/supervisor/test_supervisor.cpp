@@ -31,7 +31,6 @@ using kestrel::MissionStatus;
 using kestrel::MissionStep;
 
 using supervisor_rig::contains;
-using supervisor_rig::kConfigDir;
 using supervisor_rig::kDt;
 using supervisor_rig::Rig;
 using supervisor_rig::shippedSupervisor;
