@@ -45,6 +45,7 @@ class PythonApi(unittest.TestCase):
     def assertAt(self, xyz, what, tol=ARRIVAL + TRUTH_MARGIN):
         p = self.v.pose
         d = dist(p, xyz)
+        print('%s: truth %.4f m from %s' % (what, d, xyz), file=sys.stderr)
         self.assertLess(d, tol, '%s: expected the truth within %.3f m of %s, got %.4f m away at (%.3f, %.3f, %.3f)'
                         % (what, tol, xyz, d, p.x, p.y, p.z))
 
@@ -65,7 +66,7 @@ class PythonApi(unittest.TestCase):
         self.assertEqual(c.exception.call, 'takeoff')
         with self.assertRaises(kestrel.Refused) as c:
             self.v.goto(1.0, 0.0, 1.0)
-        self.assertIn('goto refused: vehicle is landed, goto needs flying', c.exception.message)
+        self.assertIn('refused: only while flying (state landed)', c.exception.message)
         with self.assertRaises(kestrel.Refused) as c:
             self.v.disarm()
         self.assertIn('disarm refused: vehicle is landed', c.exception.message)
@@ -73,12 +74,13 @@ class PythonApi(unittest.TestCase):
             self.v.hold()
         self.assertIn('hold refused: only while flying', c.exception.message)
         # bad input is refused here, before anything is sent, and nothing dies
+        rospy.sleep(0.3)  # 3 status periods: the count of the refusals above is in
         refused_before = self.v.status.refused
         for bad in [lambda: self.v.takeoff(float('nan'), 3.0), lambda: self.v.goto(1.0, 'a', 1.0),
                     lambda: self.v.trajectory([(0.0, 1.0, 1.0)]), lambda: self.v.land(timeout=-1.0)]:
             with self.assertRaises(kestrel.InvalidArgument):
                 bad()
-        time.sleep(0.3)
+        rospy.sleep(0.3)
         self.assertEqual(self.v.status.refused, refused_before,
                          'InvalidArgument must not reach the node: refused counter expected %d, got %d'
                          % (refused_before, self.v.status.refused))
@@ -105,7 +107,13 @@ class PythonApi(unittest.TestCase):
                                 'got %.2f s' % took)
         self.assertLess(took, 13.0, 'takeoff(1.0, 3.0): expected flying within 13 s of ROS time, got %.2f s' % took)
         p = self.v.pose
-        self.assertLess(abs(p.z - 1.0), ARRIVAL + TRUTH_MARGIN, 'after takeoff: expected z 1 m, got %.4f m' % p.z)
+        self.assertGreaterEqual(p.stamp, s.header.stamp.to_sec(), 'takeoff: the pose expected as recent as the status')
+        self.assertLess(abs(p.z - 1.0), ARRIVAL + TRUTH_MARGIN, 'at flying: expected z 1 m, got %.4f m' % p.z)
+        # then it settles: 2 s later within 2 cm (the 1 m step settles into 5 cm in 1.8 s, the
+        # hover error is 0.6 mm: docs/benchmarks.md)
+        rospy.sleep(2.0)
+        p = self.v.pose
+        self.assertLess(abs(p.z - 1.0), 0.02, '2 s after takeoff: expected z within 0.02 m of 1 m, got %.4f m' % p.z)
         with self.assertRaises(kestrel.Refused) as c:
             self.v.takeoff(1.0, 3.0)
         self.assertIn('takeoff refused: vehicle is flying', c.exception.message)
@@ -123,7 +131,10 @@ class PythonApi(unittest.TestCase):
         self.assertGreater(len(feedback), 5, 'goto: expected progress feedback at 10 Hz, got %d' % len(feedback))
         prog = [f.progress for f in feedback]
         self.assertEqual(prog, sorted(prog), 'goto: progress expected non-decreasing, got %s' % prog)
-        self.assertEqual(prog[-1], 1.0, 'goto: the last progress expected 1.0, got %s' % prog[-1])
+        # the last feedback of the plan is at most 0.1 s (10 Hz) before its end, of a plan of
+        # about 2.4 s (1 m at fly_speed / fly_accel 1): progress >= 0.95; the feedback at 1.0
+        # may come after the result (another topic)
+        self.assertGreater(prog[-1], 0.9, 'goto: the last progress expected > 0.9, got %s' % prog[-1])
         self.assertLess(feedback[0].distance_to_go, 1.1, 'distance_to_go at start: expected ~1 m, got %.3f'
                         % feedback[0].distance_to_go)
         self.assertGreater(feedback[0].distance_to_go, 0.8)
@@ -132,7 +143,8 @@ class PythonApi(unittest.TestCase):
         refused_before = self.v.status.refused
         with self.assertRaises(kestrel.Refused) as c:
             self.v.goto(10.0, 0.0, 1.0)
-        self.assertIn('goto refused: target (10 0 1) outside the geofence', c.exception.message)
+        self.assertIn('fly goto refused: target (10  0  1) outside the geofence [-5 -5  0] .. [5 5 8]',
+                      c.exception.message)
         self.assertIn('ardrone: goto refused: fly goto refused', str(c.exception))
         self.v.wait_until(lambda v: v.status.refused > refused_before, 2.0, 'the refusal counted')
         self.assertState('flying', 'after the refused goto')
@@ -234,7 +246,7 @@ class PythonApi(unittest.TestCase):
         self.v.wait_until(lambda v: v.pose.z < 0.05, 10.0, 'the vehicle down')
         with self.assertRaises(kestrel.Refused) as c:
             self.v.goto(0.0, 0.0, 1.0)
-        self.assertIn('vehicle is emergency', c.exception.message)
+        self.assertIn('refused: only while flying (state emergency)', c.exception.message)
 
 
 if __name__ == '__main__':

@@ -57,31 +57,34 @@ class _Wait:
 
     def wait(self, timeout=None):
         t = self.timeout if timeout is None else convert.positive(timeout, 'timeout')
-        return self.vehicle._wait(self.call, self._check, t, 'state %s' % self.target)
+        status = self.vehicle._wait(self.call, self._check, t, 'state %s' % self.target)
+        self.vehicle._sync_pose(self.call, status.header.stamp)
+        return status
 
 
 class Flight:
     """A fly-action goal (goto or trajectory). .wait() returns the FlyResult once it
     succeeded; raises Refused (refused before it flew: the node's reason), Aborted
-    (stopped in flight, replaced, cancelled) or Timeout (the goal is then cancelled:
-    the vehicle holds). .feedback is the last FlyFeedback (progress 0..1, time_left,
-    tracking_error, distance_to_go), .done whether it has ended, .cancel() holds."""
+    (stopped in flight, replaced by a newer goal, cancelled) or Timeout (the goal is
+    then cancelled: the vehicle holds). .feedback is the last FlyFeedback (progress
+    0..1, time_left, tracking_error, distance_to_go), .done whether it has ended,
+    .cancel() holds."""
 
     def __init__(self, vehicle, call, goal, timeout, on_progress):
         self.vehicle, self.call, self.timeout = vehicle, call, timeout
         self.feedback = None
         self.result = None
         self.goal_state = None
+        self.status_text = ''
         self._on_progress = on_progress
         self._ended = threading.Event()
-        self._superseded = False
-        vehicle._fly.send_goal(goal, done_cb=self._on_done, feedback_cb=self._on_feedback)
+        self._gh = vehicle._fly.send_goal(goal, transition_cb=self._on_transition, feedback_cb=self._on_feedback)
 
     @property
     def done(self):
         return self._ended.is_set()
 
-    def _on_feedback(self, fb):
+    def _on_feedback(self, gh, fb):
         self.feedback = fb
         if self._on_progress is not None:
             try:
@@ -89,19 +92,18 @@ class Flight:
             except Exception as e:  # a user callback must not stop actionlib's thread
                 rospy.logerr('%s: %s: on_progress raised %r', self.vehicle.name, self.call, e)
 
-    def _on_done(self, state, result):
-        self.goal_state, self.result = state, result
-        self._ended.set()
-
-    def _supersede(self):
-        if not self._ended.is_set():
-            self._superseded = True
+    def _on_transition(self, gh):
+        if gh.get_comm_state() == actionlib.CommState.DONE and not self._ended.is_set():
+            self.goal_state = gh.get_goal_status()
+            self.result = gh.get_result()
+            self.status_text = gh.get_goal_status_text()
+            self.ended_at = rospy.get_rostime()
             self._ended.set()
 
     def cancel(self):
         """Cancels the goal: the node holds where the vehicle is (as hold)."""
-        if not self._ended.is_set() and self.vehicle._flight is self:
-            self.vehicle._fly.cancel_goal()
+        if not self._ended.is_set():
+            self._gh.cancel()
 
     def wait(self, timeout=None):
         t = self.timeout if timeout is None else convert.positive(timeout, 'timeout')
@@ -111,11 +113,10 @@ class Flight:
             self.cancel()
             raise
         name = self.vehicle.name
-        if self._superseded:
-            raise Aborted(name, self.call, 'replaced by a newer goto or trajectory of this program')
         r = self.result
-        message = r.message if r is not None else (self.vehicle._fly.get_goal_status_text() or '')
+        message = r.message if r is not None and r.message else self.status_text
         if self.goal_state == GoalStatus.SUCCEEDED:
+            self.vehicle._sync_pose(self.call, self.ended_at)
             return r
         if self.goal_state in (GoalStatus.ABORTED, GoalStatus.REJECTED) and (r is None or math.isnan(r.final_error)):
             raise Refused(name, self.call, message)
@@ -154,7 +155,6 @@ class Vehicle:
         self._seq = 0
         self._status = None
         self._odom = None
-        self._flight = None
         deadline = time.monotonic() + connect_timeout
         self._srv = {}
         for srv, kind in _SERVICES:
@@ -176,7 +176,7 @@ class Vehicle:
                     raise Timeout(self.name, 'connect', 'no %s message on %s within %g s of wall time'
                                   % (missing, self.ns, connect_timeout))
                 self._cv.wait(min(left, 0.1))
-        self._fly = actionlib.SimpleActionClient(self.ns + '/fly', FlyAction)
+        self._fly = actionlib.ActionClient(self.ns + '/fly', FlyAction)
         while not self._fly.wait_for_server(rospy.Duration(0.5)):
             if time.monotonic() > deadline or rospy.is_shutdown():
                 raise Timeout(self.name, 'connect', 'the fly action server %s/fly did not answer within %g s of wall time'
@@ -256,6 +256,15 @@ class Vehicle:
                               % (what, wall_s, ros_s, timeout))
             time.sleep(_POLL_S)
 
+    def _sync_pose(self, call, stamp):
+        """Waits until the odometry is at least as recent as `stamp` (a rospy.Time), so that
+        .pose after a call that returned is the pose of that moment or later (the odometry
+        and the status arrive on different topics)."""
+        def fresh():
+            with self._cv:
+                return self._odom.header.stamp >= stamp
+        self._wait(call, fresh, 2.0, '%s odometry at %.3f s' % (POSE_SOURCES[self.pose_source], stamp.to_sec()))
+
     def _call(self, srv, **kw):
         try:
             return self._srv[srv](**kw)
@@ -298,13 +307,7 @@ class Vehicle:
         return w.wait() if wait else w
 
     def _fly_goal(self, call, goal, wait, timeout, on_progress):
-        with self._cv:
-            previous, self._flight = self._flight, None
-        if previous is not None:
-            previous._supersede()
         f = Flight(self, call, goal, timeout, on_progress)
-        with self._cv:
-            self._flight = f
         return f.wait() if wait else f
 
     def goto(self, x, y, z, yaw=0.0, wait=True, timeout=None, on_progress=None):
