@@ -28,9 +28,11 @@ _GOAL_STATES = {v: k for k, v in vars(GoalStatus).items() if isinstance(v, int) 
 
 
 def ensure_node(name='kestrel_py'):
-    """Starts a rospy node (anonymous) unless this process already has one."""
+    """Starts a rospy node (anonymous) unless this process already has one. From a thread
+    other than the main one, without rospy's signal handlers (Python allows them only there)."""
     if not rospy.core.is_initialized():
-        rospy.init_node(name, anonymous=True)
+        rospy.init_node(name, anonymous=True,
+                        disable_signals=threading.current_thread() is not threading.main_thread())
 
 
 class _Wait:
