@@ -14,7 +14,9 @@ so the truth is asserted within 0.05 + 0.01 m. takeoff's `flying` means settled
 at the height under the same tolerance, asserted the same way.
 """
 import math
+import os
 import sys
+import tempfile
 import time
 import unittest
 
@@ -223,8 +225,20 @@ class PythonApi(unittest.TestCase):
         self.assertIn("no vehicle 'ghost' in this swarm", str(c.exception))
         with self.assertRaises(KeyError):
             s['ghost']
+        # the same vehicle from a swarm file, its pose from the predictor's estimate:
+        # within 1 cm of the truth in a hover (the prediction error is below 2 mm here)
+        path = os.path.join(tempfile.mkdtemp(), 'swarm.yaml')
+        with open(path, 'w') as fh:
+            fh.write('vehicles:\n  ardrone: {pose_source: estimate}\n')
+        s2 = kestrel.Swarm.from_yaml(path, connect_timeout=30.0)
+        self.assertEqual(s2.names, ['ardrone'])
+        est, truth = s2['ardrone'].pose, s['ardrone'].pose
+        self.assertEqual(s2['ardrone'].pose_source, 'estimate')
+        d = dist(est, (truth.x, truth.y, truth.z))
+        self.assertLess(d, 0.01, 'estimate vs truth in a hover: expected within 0.01 m, got %.4f m' % d)
         s.land()
         self.assertEqual(s.states, {'ardrone': 'landed'})
+        self.assertEqual(s2.states, {'ardrone': 'landed'})
 
     def test_13_swarm_with_a_missing_vehicle(self):
         t0 = time.monotonic()
