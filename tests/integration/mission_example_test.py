@@ -21,6 +21,14 @@ TOL = 0.06
 CORNERS = [(1.0, 0.0, 1.0), (1.0, 1.0, 1.0), (0.0, 1.0, 1.0), (0.0, 0.0, 1.0)]
 
 
+def segment_distance(c, a, b):
+    """Distance of c from the segment a-b (3-tuples)."""
+    ab = [q - p for p, q in zip(a, b)]
+    n = sum(v * v for v in ab)
+    u = 0.0 if n == 0.0 else max(0.0, min(1.0, sum((ci - p) * v for ci, p, v in zip(c, a, ab)) / n))
+    return math.sqrt(sum((p + u * v - ci) ** 2 for p, v, ci in zip(a, ab, c)))
+
+
 class MissionExample(unittest.TestCase):
     def test_mission_example_flies(self):
         rospy.init_node('mission_example_test')
@@ -55,7 +63,9 @@ class MissionExample(unittest.TestCase):
         top = max(z for _, _, z in trail_)
         self.assertGreater(top, 1.0 - TOL, 'expected the mission up to 1 m, highest %.3f m' % top)
         for c in CORNERS:
-            d = min(math.sqrt(sum((a - b) ** 2 for a, b in zip(p, c))) for p in trail_)
+            # to the polyline through the samples (the truth arrives every ~0.1 s of sim time)
+            d = min(segment_distance(c, a, b) for a, b in zip(trail_, trail_[1:]))
+            print('corner %s: truth %.4f m from it' % (c, d), file=sys.stderr)
             self.assertLess(d, TOL, 'corner %s: expected within %.2f m, closest %.3f m' % (c, TOL, d))
         for s in ('armed', 'taking_off', 'flying', 'landing', 'landed'):
             self.assertIn(s, states_, 'expected state %s during the mission, states seen: %s' % (s, states_))

@@ -21,6 +21,8 @@ import time
 import unittest
 
 import rospy
+from nav_msgs.msg import Odometry
+
 import kestrel
 
 ARRIVAL = 0.05          # supervisor.arrival_tolerance [m]
@@ -30,6 +32,18 @@ YAW_ARRIVAL = 0.1       # supervisor.yaw_arrival_tolerance [rad]
 
 def dist(pose, xyz):
     return math.sqrt(sum((a - b) ** 2 for a, b in zip((pose.x, pose.y, pose.z), xyz)))
+
+
+def closest_on_segment(c, a, b):
+    """(distance, time) of the point of the segment between samples a and b (each (t, Point))
+    closest to c, linearly interpolated."""
+    (ta, pa), (tb, pb) = a, b
+    pa, pb = (pa.x, pa.y, pa.z), (pb.x, pb.y, pb.z)
+    ab = [q - p for p, q in zip(pa, pb)]
+    n = sum(v * v for v in ab)
+    u = 0.0 if n == 0.0 else max(0.0, min(1.0, sum((ci - p) * v for ci, p, v in zip(c, pa, ab)) / n))
+    q = [p + u * v for p, v in zip(pa, ab)]
+    return math.sqrt(sum((qi - ci) ** 2 for qi, ci in zip(q, c))), ta + u * (tb - ta)
 
 
 def yaw_error(a, b):
@@ -167,16 +181,31 @@ class PythonApi(unittest.TestCase):
     def test_08_trajectory_flies(self):
         pts = [(2.0, 0.5, 0.5, 1.0), {'t': 4.0, 'x': 0.0, 'y': 0.0, 'z': 1.0, 'velocity': (0.0, -0.3, 0.0)},
                (6.0, -0.5, -0.5, 1.1, 0.3)]
-        seen = []
+        trail = []  # every ground-truth odometry (50 Hz of sim time) while it flies
+        sub = rospy.Subscriber('/ardrone/ground_truth/odometry', Odometry,
+                               lambda m: trail.append((m.header.stamp.to_sec(), m.pose.pose.position)),
+                               queue_size=10000)
+        progress = []
         t0 = rospy.get_time()
-        r = self.v.trajectory(pts, on_progress=lambda fb: seen.append((rospy.get_time(), self.v.pose)))
+        r = self.v.trajectory(pts, on_progress=lambda fb: progress.append(fb.progress))
         took = rospy.get_time() - t0
+        sub.unregister()
         self.assertTrue(r.success, 'trajectory: expected success, got %r' % (r,))
         self.assertGreaterEqual(took, 6.0, 'trajectory of 6 s: expected >= 6 s of ROS time, got %.2f' % took)
+        self.assertGreater(len(progress), 10, 'trajectory: expected progress feedback, got %d' % len(progress))
         self.assertAt((-0.5, -0.5, 1.1), 'trajectory end')
-        # it went through the middle point at t = 4 s (the Hermite curve passes every point at its time)
-        near = min(dist(p, (0.0, 0.0, 1.0)) for _, p in seen)
-        self.assertLess(near, 0.1, 'trajectory: expected to pass within 0.1 m of (0, 0, 1), closest %.3f m' % near)
+        # it passes the middle point at its time (the Hermite curve goes through every point at
+        # its time; ros_inputs measures knots within 2.3 mm). The truth arrives every ~0.1 s of
+        # sim time in lockstep (drained on the wall clock), so the distance is taken to the
+        # polyline through the samples: at <= 0.5 m/s the chords are within a few mm of the
+        # path; asserted within 3 cm, about 4 s after the start
+        self.assertGreater(len(trail), 20, 'expected the truth during the 6 s, got %d poses' % len(trail))
+        d, t = min(closest_on_segment((0.0, 0.0, 1.0), a, b) for a, b in zip(trail, trail[1:]))
+        print('trajectory: truth %.4f m from (0, 0, 1) at %.2f s after the call (%d poses)'
+              % (d, t - t0, len(trail)), file=sys.stderr)
+        self.assertLess(d, 0.03, 'trajectory: expected to pass within 0.03 m of (0, 0, 1), closest %.4f m' % d)
+        self.assertLess(abs(t - t0 - 4.0), 0.5, 'trajectory: expected at (0, 0, 1) 4 s after the start, '
+                        'got %.2f s' % (t - t0))
 
     def test_09_trajectory_refused(self):
         with self.assertRaises(kestrel.Refused) as c:
