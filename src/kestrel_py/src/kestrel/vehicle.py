@@ -228,7 +228,9 @@ class Vehicle:
     @property
     def pose(self):
         """Pose(x, y, z, yaw, stamp) from the odometry chosen by pose_source (default: the
-        simulator's ground truth), world frame ENU, 50 Hz."""
+        simulator's ground truth), world frame ENU. Odometry is published at 50 Hz of sim time;
+        in lockstep it is drained on the wall clock, so about one message every 0.1 s of sim
+        time arrives (stamp says when the pose was true)."""
         with self._cv:
             o = self._odom
         p = o.pose.pose.position
