@@ -3,11 +3,16 @@ project(kestrel_nodes CXX)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs tf2_ros diagnostic_msgs
-  kestrel_core kestrel_config kestrel_log kestrel_lcm kestrel_msgs)
+  dynamic_reconfigure kestrel_core kestrel_config kestrel_log kestrel_lcm kestrel_msgs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED lcm)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
+
+# Live tuning (live_tuning.hpp, docs/tuning.md): one dynamic_reconfigure
+# server per controller node. The .cfg files name the tunable fields only;
+# limits and values come from the core's FieldTables at start-up.
+generate_dynamic_reconfigure_options(cfg/Attitude.cfg cfg/Position.cfg cfg/Predictor.cfg)
 
 # kestrel_node_common is exported for the unit tests (tests/unit/nodes/),
 # with what its headers include; kestrel_alloc_counter for the tests that
@@ -15,7 +20,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES kestrel_node_common kestrel_alloc_counter
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs kestrel_core kestrel_config kestrel_lcm
+  CATKIN_DEPENDS roscpp dynamic_reconfigure std_msgs geometry_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs kestrel_core kestrel_config kestrel_lcm
                  kestrel_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
@@ -32,7 +37,7 @@ add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/loop_timin
             src/network_containment.cpp src/realtime_setup.cpp src/ros_callback_thread.cpp src/tick_scheduler.cpp src/timing_output.cpp
             src/visualisation.cpp)
 target_link_libraries(kestrel_node_common kestrel_udpm_socket ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
-add_dependencies(kestrel_node_common kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
+add_dependencies(kestrel_node_common kestrel_lcm_gen ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 # The allocation counter (alloc_counter.hpp): it replaces malloc & co. for
 # the process, so it is static and linked into executables only (a shared
@@ -47,7 +52,7 @@ target_link_options(kestrel_alloc_counter INTERFACE "LINKER:--undefined=kestrel_
 foreach(node simulator esc attitude predictor position)
   add_executable(${node}_node src/${node}_node.cpp)
   target_link_libraries(${node}_node kestrel_node_common kestrel_alloc_counter)
-  add_dependencies(${node}_node kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
+  add_dependencies(${node}_node kestrel_lcm_gen ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 endforeach()
 
 # The bare five-process LCM ring scripts/bench measures the lockstep chain
@@ -85,7 +90,7 @@ if(CATKIN_ENABLE_TESTING)
     add_executable(${name} EXCLUDE_FROM_ALL ${src})
     target_link_libraries(${name} kestrel_node_common kestrel_eval ${GTEST_LIBRARIES} nlohmann_json::nlohmann_json)
     target_include_directories(${name} PRIVATE ${KESTREL_IT_DIR})
-    add_dependencies(${name} kestrel_lcm_gen ${catkin_EXPORTED_TARGETS})
+    add_dependencies(${name} kestrel_lcm_gen ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
     add_dependencies(tests ${name})
   endforeach()
   file(GLOB KESTREL_IT_TESTS CONFIGURE_DEPENDS ${KESTREL_IT_DIR}/*.test)

@@ -18,6 +18,7 @@
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>kestrel_core</depend>
   <depend>kestrel_config</depend>
   <depend>kestrel_log</depend>

@@ -28,7 +28,10 @@
 #include "kestrel/links/link_ticks.hpp"
 #include "kestrel/links/uplink_delay.hpp"
 #include "kestrel_msgs/SetAttitudeLaw.h"
+#include "kestrel_nodes/AttitudeConfig.h"
 #include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/live_tuning.hpp"
+#include "kestrel_nodes/loop_handoff.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
@@ -41,7 +44,7 @@ namespace {
 
 class AttitudeNode {
  public:
-  AttitudeNode(ros::NodeHandle& nh, ros::NodeHandle&, const NodeSetup& s)
+  AttitudeNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSetup& s)
       : setup_(s),
         loop_(s.chain().nominal, s.chain().estimator, s.chain().attitude, s.dt(), s.chain().allocation),
         uplink_(s.chain().uplink_delay_s, s.chain().uplink_jitter_s, s.chain().uplink_jitter_seed, s.dt(),
@@ -71,6 +74,12 @@ class AttitudeNode {
     // The first message encoded at start-up, so the loop's encodes reuse its storage.
     out_value_.thrust.setZero(static_cast<Eigen::Index>(s.chain().nominal.rotorCount()));
     codec_.encode(TickStamp{}, out_value_, msg_);
+    // Live tuning of every law's gains (dynamic_reconfigure on ~,
+    // live_tuning.hpp): checked on the ROS thread, applied at the next tick.
+    live_ = std::make_unique<LiveTuning<kestrel_nodes::AttitudeConfig, kestrel::AttitudeLawParams>>(
+        pnh, "attitude_controller", "attitude", kestrel::AttitudeLawParams::tunableFields(), s.chain().attitude,
+        [](const kestrel::AttitudeLawParams&, kestrel::AttitudeLawParams& p, kestrel::ParamCheck& c) { p.validate(c); },
+        [this](const kestrel::AttitudeLawParams& p) { return tuning_.push(p); });
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
@@ -82,6 +91,10 @@ class AttitudeNode {
  private:
   void tick(int64_t k, double t) {
     applyRequestedLaw(k);
+    // Live tuning: the newest accepted gains, from this tick (the law keeps its state).
+    bool tuned = false;
+    while (tuning_.pop(tuned_)) tuned = true;
+    if (tuned) loop_.retune(tuned_);
     // (Dropped by failure injection, lockstep: the newest before it, held.)
     const TickMessage<ImuMessage>* sample = imus_.forTick(k);
     if (!sample) return;
@@ -185,6 +198,9 @@ class AttitudeNode {
   std::atomic<int> requested_, active_;
   ros::Publisher law_pub_;
   ros::ServiceServer set_law_;
+  LoopHandoff<kestrel::AttitudeLawParams> tuning_{8, setup_.chain().attitude};
+  kestrel::AttitudeLawParams tuned_{setup_.chain().attitude};
+  std::unique_ptr<LiveTuning<kestrel_nodes::AttitudeConfig, kestrel::AttitudeLawParams>> live_;
 };
 
 }  // namespace

@@ -38,7 +38,9 @@
 #include "kestrel_msgs/FlyAction.h"
 #include "kestrel_msgs/GoTo.h"
 #include "kestrel_msgs/Takeoff.h"
+#include "kestrel_nodes/PositionConfig.h"
 #include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/live_tuning.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/loop_handoff.hpp"
 #include "kestrel_nodes/node_main.hpp"
@@ -107,6 +109,12 @@ class PositionNode {
     ticks_.onResend([this] { out_.republish(); });
     countAllocations(ticks_, s);
     status_every_ = static_cast<int>(0.1 / s.dt());  // 10 Hz
+    // Live tuning (dynamic_reconfigure on ~, live_tuning.hpp): checked on
+    // the ROS thread, applied by the loop at its next tick.
+    live_ = std::make_unique<LiveTuning<kestrel_nodes::PositionConfig, kestrel::PdPositionParams>>(
+        pnh, "position_controller", "position", kestrel::PdPositionParams::tunableFields(), s.chain().position,
+        [](const kestrel::PdPositionParams&, kestrel::PdPositionParams& p, kestrel::ParamCheck& c) { p.validate(c); },
+        [this](const kestrel::PdPositionParams& p) { return tuning_.push(p); });
     // Every snapshot the loop handed over is published, whatever the
     // lockstep speed (a status per 0.1 s of sim time, and one per change),
     // drained every 20 ms in realtime (at most 20 ms after its tick).
@@ -133,6 +141,11 @@ class PositionNode {
 
  private:
   void tick(int64_t k, double t) {
+    // Live tuning: the newest accepted gains, from this tick (the law's
+    // integral and the disturbance filter keep their state).
+    bool tuned = false;
+    while (tuning_.pop(tuned_)) tuned = true;
+    if (tuned) loop_.retune(tuned_);
     const TickMessage<kestrel::StateEstimate>* estimate = estimates_.forTick(k);
     if (!estimate) return;
     if (estimate->tick != k) {
@@ -604,6 +617,10 @@ class PositionNode {
   Eigen::Vector3d last_position_{Eigen::Vector3d::Zero()};  // of the last snapshot (ROS thread)
   int status_every_{100};
   LoopHandoff<StatusSnapshot> to_ros_{kHandoffCapacity, StatusSnapshot{}};
+  // Live tuning: ROS thread -> loop (the accepted parameters), and the server.
+  LoopHandoff<kestrel::PdPositionParams> tuning_{8, setup_.chain().position};
+  kestrel::PdPositionParams tuned_{setup_.chain().position};
+  std::unique_ptr<LiveTuning<kestrel_nodes::PositionConfig, kestrel::PdPositionParams>> live_;
   ros::WallTimer status_timer_;
   std::string last_message_;
   std::string result_file_;

@@ -24,7 +24,9 @@
 #include "kestrel/links/link_ticks.hpp"
 #include "kestrel/links/telemetry_delay.hpp"
 #include "kestrel/predictor/predictor_loop.hpp"
+#include "kestrel_nodes/PredictorConfig.h"
 #include "kestrel_nodes/lcm_bus.hpp"
+#include "kestrel_nodes/live_tuning.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/loop_handoff.hpp"
 #include "kestrel_nodes/node_main.hpp"
@@ -53,7 +55,7 @@ constexpr const char* kEchoLink = "rotor_thrust_setpoint";
 
 class PredictorNode {
  public:
-  PredictorNode(ros::NodeHandle& nh, ros::NodeHandle&, const NodeSetup& s)
+  PredictorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSetup& s)
       : setup_(s),
         loop_(s.chain().predictor),
         telemetry_(s.chain().telemetry_delay_s, s.dt()),
@@ -105,6 +107,16 @@ class PredictorNode {
     }
     ticks_.onResend([this] { out_.republish(); });
     countAllocations(ticks_, s);
+    // Live tuning of the compensation and the filter gains
+    // (dynamic_reconfigure on ~, live_tuning.hpp; predictor/set_compensation
+    // goes the same way): checked on the ROS thread, applied at the next tick.
+    const double interval = 1.0 / s.chain().mocap.rate_hz;
+    live_ = std::make_unique<LiveTuning<kestrel_nodes::PredictorConfig, kestrel::PredictorParams>>(
+        pnh, "predictor", "predictor", kestrel::PredictorParams::tunableFields(), s.chain().predictor,
+        [interval](const kestrel::PredictorParams& before, kestrel::PredictorParams& p, kestrel::ParamCheck& c) {
+          p.checkTuning(before, interval, c);
+        },
+        [this](const kestrel::PredictorParams& p) { return tuning_.push(p); });
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
@@ -116,8 +128,10 @@ class PredictorNode {
 
  private:
   void tick(int64_t k, double t) {
-    const int request = compensate_request_.exchange(-1);
-    if (request >= 0) loop_.setCompensate(request == 1);
+    // Live tuning: the newest accepted parameters, from this tick (the filter keeps its state).
+    bool tuned = false;
+    while (tuning_.pop(tuned_)) tuned = true;
+    if (tuned) loop_.retune(tuned_);
     telemetry_.deliver(k, [this](const kestrel::ImuSample& s) { loop_.addImu(s); });
     const TickMessage<MocapMessage>* m = mocaps_.forTick(k);
     // Dropped by failure injection (lockstep): no sample this tick.
@@ -187,13 +201,13 @@ class PredictorNode {
     return l;
   }
 
-  // Compensation on/off in flight (supervisory, ROS): the service thread
-  // records the request, the loop applies it at the start of its next tick.
+  // Compensation on/off in flight (supervisory, ROS): the same change as
+  // the reconfigure server's `compensate`, through it (checked, logged, and
+  // the server's config follows); the loop applies it at its next tick.
   bool onSetCompensation(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
-    compensate_request_ = req.data ? 1 : 0;
-    res.success = true;
-    res.message = req.data ? "latency compensation on from the next tick" : "latency compensation off from the next tick";
-    ROS_INFO("predictor: %s", res.message.c_str());
+    std::string message;
+    res.success = live_->change([on = bool(req.data)](kestrel::PredictorParams& p) { p.compensate = on; }, message);
+    res.message = std::string("latency compensation ") + (req.data ? "on" : "off") + ": " + message;
     return true;
   }
 
@@ -209,7 +223,6 @@ class PredictorNode {
   const MocapMessage no_sample_{};
   Stream<kestrel::AttitudeSetpoint> commands_;
   Stream<kestrel::UplinkEcho> echoes_;
-  std::atomic<int> compensate_request_{-1};
   MocapMessage newest_;  // the newest delayed measurement (by time stamp)
   kestrel::PredictorStatus last_status_{kestrel::PredictorStatus::kNoMeasurement};
   int viz_every_;
@@ -221,6 +234,9 @@ class PredictorNode {
   ros::Publisher odom_pub_, meas_pub_, latency_pub_, horizon_pub_;
   ros::ServiceServer compensation_srv_;
   tf2_ros::TransformBroadcaster tf_;
+  LoopHandoff<kestrel::PredictorParams> tuning_{8, setup_.chain().predictor};
+  kestrel::PredictorParams tuned_{setup_.chain().predictor};
+  std::unique_ptr<LiveTuning<kestrel_nodes::PredictorConfig, kestrel::PredictorParams>> live_;
 };
 
 }  // namespace

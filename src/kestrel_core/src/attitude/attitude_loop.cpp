@@ -53,6 +53,31 @@ void AttitudeLoop::setLaw(AttitudeLawType type) {
   thrust_filters_started_ = false;
 }
 
+void AttitudeLoop::retune(const AttitudeLawParams& p) {
+  laws_.quaternion_pd = p.quaternion_pd;
+  laws_.euler_pid = p.euler_pid;
+  laws_.backstepping = p.backstepping;
+  laws_.sliding_mode = p.sliding_mode;
+  laws_.geometric = p.geometric;
+  laws_.reduced_attitude = p.reduced_attitude;
+  // The incremental law's filter and actuator settings stay those it was built with.
+  laws_.indi.natural_frequency = p.indi.natural_frequency;
+  laws_.indi.damping = p.indi.damping;
+  laws_.indi.max_rate = p.indi.max_rate;
+  AttitudeLaw* law = law_.get();
+  switch (law->type()) {
+    case AttitudeLawType::kQuaternionPd: static_cast<QuaternionPdLaw*>(law)->retune(laws_.quaternion_pd); break;
+    case AttitudeLawType::kEulerPid: static_cast<EulerPidLaw*>(law)->retune(laws_.euler_pid); break;
+    case AttitudeLawType::kBackstepping: static_cast<BacksteppingLaw*>(law)->retune(laws_.backstepping); break;
+    case AttitudeLawType::kSlidingMode: static_cast<SlidingModeLaw*>(law)->retune(laws_.sliding_mode); break;
+    case AttitudeLawType::kGeometric: static_cast<GeometricLaw*>(law)->retune(laws_.geometric); break;
+    case AttitudeLawType::kReducedAttitude:
+      static_cast<ReducedAttitudeLaw*>(law)->retune(laws_.reduced_attitude);
+      break;
+    case AttitudeLawType::kIndi: static_cast<IndiLaw*>(law)->retune(laws_.indi); break;
+  }
+}
+
 const RotorThrustSetpoint& AttitudeLoop::update(const ImuReading& imu, const AttitudeSetpoint& newest, double t,
                                                 const RigidBodyState* truth, const Eigen::VectorXd* rotor_speeds) {
   reckonAchieved(rotor_speeds);

@@ -16,6 +16,18 @@ void AttitudeLawParams::validate(ParamCheck& check) const {
   for (const ParamCheck* c : {&q, &e, &b, &s, &g, &r, &n, &l}) check.merge(*c);
 }
 
+FieldTable<AttitudeLawParams> AttitudeLawParams::tunableFields() {
+  using P = AttitudeLawParams;
+  return FieldTable<P>()
+      .nest("quaternion_pd_", &P::quaternion_pd, QuaternionPdParams::fields())
+      .nest("euler_pid_", &P::euler_pid, EulerPidParams::fields())
+      .nest("backstepping_", &P::backstepping, BacksteppingParams::fields())
+      .nest("sliding_mode_", &P::sliding_mode, SlidingModeParams::fields())
+      .nest("geometric_", &P::geometric, GeometricParams::fields())
+      .nest("reduced_attitude_", &P::reduced_attitude, ReducedAttitudeParams::fields())
+      .nest("indi_", &P::indi, IndiParams::fields().subset({"natural_frequency", "damping", "max_rate"}));
+}
+
 std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const AttitudeLawParams& p,
                                              const Eigen::Matrix3d& inertia) {
   switch (type) {

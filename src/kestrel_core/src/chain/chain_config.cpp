@@ -85,15 +85,9 @@ double ChainConfig::deliveredTotalLatency() const {
 void ChainConfig::derive() {
   ControllerConfig::derive(nominal, sim.dt);
   predictor.uplink_delay_s = meanUplinkDelay();  // the predictor acts for the mean uplink delay
-  if (predictor.gains == PredictorGains::kKalman) {
-    // The filter's gains for the motion capture's interval and the stated
-    // noise figures (validated before: all > 0).
-    const TrackerGains g = steadyStateTrackerGains(1.0 / mocap.rate_hz, predictor.measurement_sigma_m,
-                                                   predictor.disturbance_jerk_psd);
-    predictor.alpha = g.alpha;
-    predictor.beta = g.beta;
-    predictor.gamma = g.gamma;
-  }
+  // kalman: the filter's gains for the motion capture's interval and the
+  // stated noise figures (validated before: all > 0).
+  predictor.deriveGains(1.0 / mocap.rate_hz);
 }
 
 }  // namespace kestrel

@@ -31,6 +31,24 @@ PdPositionCore::PdPositionCore(const PdPositionParams& p, double mass, double gr
       kd_(derivativeGain(p)),
       drag_(drag) {}
 
+void PdPositionCore::retune(const PdPositionParams& p) {
+  for (int i = 0; i < 3; ++i) {
+    const double from = p_.integral_gain[i], to = p.integral_gain[i];
+    if (from > 0.0 && to > 0.0) integral_[i] *= from / to;
+    integral_[i] = std::clamp(integral_[i], -p.integral_limit[i], p.integral_limit[i]);
+  }
+  p_.natural_frequency = p.natural_frequency;
+  p_.damping = p.damping;
+  p_.integral_gain = p.integral_gain;
+  p_.integral_limit = p.integral_limit;
+  p_.flatness_feed_forward = p.flatness_feed_forward;
+  p_.drag_feed_forward = p.drag_feed_forward;
+  p_.disturbance_compensation = p.disturbance_compensation;
+  p_.disturbance = p.disturbance;
+  kp_ = proportionalGain(p_);
+  kd_ = derivativeGain(p_);
+}
+
 double PdPositionCore::linearDrag(const Eigen::Vector3d& a) const {
   if (!p_.drag_feed_forward) return 0.0;
   return drag_.linearCoefficient(mass_ * (a + Eigen::Vector3d(0.0, 0.0, gravity_)).norm());
@@ -85,6 +103,12 @@ FieldTable<PdPositionParams> PdPositionParams::fields() {
       .flag("drag_feed_forward", &P::drag_feed_forward, Need::kOptional)
       .flag("disturbance_compensation", &P::disturbance_compensation)
       .nest("disturbance_", &P::disturbance, DisturbanceFilterParams::fields());
+}
+
+FieldTable<PdPositionParams> PdPositionParams::tunableFields() {
+  return fields().subset({"natural_frequency", "damping", "integral_gain", "integral_limit", "flatness_feed_forward",
+                          "drag_feed_forward", "disturbance_compensation", "disturbance_time_constant",
+                          "disturbance_rate_time_constant", "disturbance_lead_s"});
 }
 
 void PdPositionParams::validate(ParamCheck& check) const { fields().check(*this, check); }

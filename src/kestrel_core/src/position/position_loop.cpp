@@ -42,6 +42,11 @@ CommandResult PositionLoop::resumeInFlight(const StateEstimate& x) {
   return r;
 }
 
+void PositionLoop::retune(const PdPositionParams& p) {
+  law_->retune(p);
+  disturbance_.retune(p.disturbance);
+}
+
 AttitudeSetpoint PositionLoop::update(int64_t tick, const StateEstimate& x) {
   const double t = static_cast<double>(tick) * dt_;
   // Between position ticks the held command is current; without a valid

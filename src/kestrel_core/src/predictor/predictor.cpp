@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kestrel/predictor/tracker_gains.hpp"
+
 namespace kestrel {
 
 FieldTable<PredictorParams> PredictorParams::fields() {
@@ -29,10 +31,48 @@ FieldTable<PredictorParams> PredictorParams::fields() {
       .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);
 }
 
+FieldTable<PredictorParams> PredictorParams::tunableFields() {
+  return fields().subset({"compensate", "gains", "alpha", "beta", "gamma", "measurement_sigma_m", "disturbance_jerk_psd",
+                          "max_horizon_s"});
+}
+
 void PredictorParams::validate(ParamCheck& check) const {
   fields().check(*this, check);
   if (attitude_feedforward_lag > attitude_time_constant)  // at most the whole lag is led
     check.inRange("attitude_feedforward_lag", attitude_feedforward_lag, 0.0, attitude_time_constant);
+}
+
+void PredictorParams::deriveGains(double measurement_interval_s) {
+  if (gains != PredictorGains::kKalman) return;
+  const TrackerGains g = steadyStateTrackerGains(measurement_interval_s, measurement_sigma_m, disturbance_jerk_psd);
+  alpha = g.alpha;
+  beta = g.beta;
+  gamma = g.gamma;
+}
+
+void PredictorParams::checkTuning(const PredictorParams& before, double interval_s, ParamCheck& check) {
+  if (gains == PredictorGains::kKalman && before.gains == PredictorGains::kKalman) {
+    const double PredictorParams::*written[3] = {&PredictorParams::alpha, &PredictorParams::beta, &PredictorParams::gamma};
+    const char* names[3] = {"alpha", "beta", "gamma"};
+    for (int i = 0; i < 3; ++i)
+      if (!(this->*written[i] == before.*written[i]))
+        check.fail(names[i], "is derived with gains: kalman (from measurement_sigma_m and disturbance_jerk_psd); "
+                             "set gains to manual to write it");
+  }
+  validate(check);
+  if (check.ok()) deriveGains(interval_s);
+}
+
+void Predictor::retune(const PredictorParams& p) {
+  p_.alpha = p.alpha;
+  p_.beta = p.beta;
+  p_.gamma = p.gamma;
+  p_.gains = p.gains;
+  p_.measurement_sigma_m = p.measurement_sigma_m;
+  p_.disturbance_jerk_psd = p.disturbance_jerk_psd;
+  p_.compensate = p.compensate;
+  p_.max_horizon_s = p.max_horizon_s;
+  cache_valid_ = false;
 }
 
 Predictor::Predictor(const PredictorParams& p)

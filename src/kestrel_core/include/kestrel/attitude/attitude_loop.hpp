@@ -44,6 +44,14 @@ class AttitudeLoop {
   // Attitude and body rate the law saw last tick (the estimate, or the truth).
   const Eigen::Quaterniond& attitude() const { return attitude_; }
   void setLaw(AttitudeLawType type);
+  // Every law's gains from the next update (live tuning): the law flying
+  // takes its new gains and keeps its state (integrals, filters), the
+  // estimator and the mixer are untouched; a law switched in later starts
+  // with them. Which law flies (laws.law) and setpoint_loss are not changed
+  // here. No allocation. The caller validates first (AttitudeLawParams::validate).
+  void retune(const AttitudeLawParams& laws);
+  // The gains retune() last set (or the loop was built with).
+  const AttitudeLawParams& lawParams() const { return laws_; }
 
   AttitudeLawType law() const { return law_->type(); }
   const ComplementaryFilter& estimator() const { return estimator_; }

@@ -26,6 +26,11 @@ struct AttitudeLawParams {
   // What the loop flies when its setpoints stop, whichever law flies (setpoint_loss.hpp).
   SetpointLossParams setpoint_loss;
   void validate(ParamCheck& check) const;  // every law's gains, whichever flies, and setpoint_loss
+  // The gains live tuning may change (AttitudeLoop::retune applies them),
+  // each law's fields() under its prefix (quaternion_pd_natural_frequency,
+  // ...): every law's whole table except indi's, whose filter and actuator
+  // settings stay as built (its natural_frequency, damping, max_rate only).
+  static FieldTable<AttitudeLawParams> tunableFields();
 };
 
 std::unique_ptr<AttitudeLaw> makeAttitudeLaw(AttitudeLawType type, const AttitudeLawParams& p,

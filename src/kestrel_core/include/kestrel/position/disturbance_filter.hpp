@@ -39,6 +39,9 @@ class DisturbanceFilter {
   // starts from zero (armed on the ground, nothing to cancel yet).
   void update(const Eigen::Vector3d& raw, double dt);
   void reset();
+  // New time constants and lead from the next update (live tuning); the
+  // filtered estimate and its rate are kept.
+  void retune(const DisturbanceFilterParams& p) { p_ = p; }
   // The estimate to cancel: low-passed and led [m/s^2].
   Eigen::Vector3d acceleration() const { return filtered_ + p_.lead_s * rate_; }
   // Its rate of change [m/s^3].

@@ -57,6 +57,9 @@ struct PdPositionParams {
   DisturbanceFilterParams disturbance;  // how the position loop conditions that estimate
   void validate(ParamCheck& check) const;
   static FieldTable<PdPositionParams> fields();  // names, limits, units (field_table.hpp)
+  // The fields live tuning may change (PdPositionCore::retune applies them):
+  // fields()'s declarations, limits included, of those keys.
+  static FieldTable<PdPositionParams> tunableFields();
 };
 
 struct ThrustCommand {
@@ -82,6 +85,8 @@ class PositionLaw {
   // dt: time since the last update (integral) [s].
   virtual ThrustCommand update(const PositionEstimate& x, const PositionReference& ref, double dt = 0.0) = 0;
   virtual void reset() {}
+  // New gains from the next update (live tuning): see PdPositionCore::retune.
+  virtual void retune(const PdPositionParams& p) = 0;
 };
 
 // What both PD laws share: gains kp = wn^2, kd = 2 zeta wn per axis, the
@@ -91,6 +96,15 @@ class PdPositionCore : public PositionLaw {
  public:
   void reset() override { integral_.setZero(); }
   const Eigen::Vector3d& integral() const { return integral_; }
+  const PdPositionParams& params() const { return p_; }
+  // The tunable gains from the next update (live tuning): natural frequency,
+  // damping, integral gain and limit, the feed-forward and disturbance
+  // compensation switches. The integral is kept, bumpless: on an axis whose
+  // integral gain changes from one non-zero value to another it is scaled by
+  // old / new, so Ki int(e) does not jump (then clamped to the new limit).
+  // The law (p.law) and the acceleration and tilt limits are not changed
+  // (the supervisor's flight envelope was built from them). No allocation.
+  void retune(const PdPositionParams& p) override;
 
  protected:
   PdPositionCore(const PdPositionParams& p, double mass, double gravity, double min_thrust, double max_thrust,

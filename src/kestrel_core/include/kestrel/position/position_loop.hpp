@@ -28,6 +28,13 @@ class PositionLoop {
   // dropped (it starts with a takeoff).
   CommandResult resumeInFlight(const StateEstimate& x);
 
+  // The position law's tunable gains and the disturbance filter's settings
+  // from the next position tick (live tuning, PdPositionCore::retune): the
+  // law's integral and the filter's state are kept, the supervisor and its
+  // envelope are untouched. No allocation. The caller validates first.
+  void retune(const PdPositionParams& p);
+  const PositionLaw& law() const { return *law_; }
+
   // Called every tick with the (predicted) state for tick k.
   AttitudeSetpoint update(int64_t tick, const StateEstimate& x);
 

@@ -85,6 +85,17 @@ struct PredictorParams {
   RotorDragModel rotor_drag;
   void validate(ParamCheck& check) const;
   static FieldTable<PredictorParams> fields();  // names, limits, units (field_table.hpp)
+  // The fields live tuning may change (Predictor::retune applies them).
+  static FieldTable<PredictorParams> tunableFields();
+  // gains: kalman: alpha, beta, gamma from the noise model at the motion
+  // capture's interval (tracker_gains.hpp; validate the noise figures
+  // first); manual: nothing. Not for the 1 kHz loop (an iteration).
+  void deriveGains(double measurement_interval_s);
+  // A tuning request's checks (live tuning): `before` the parameters flying,
+  // *this the request. The limits (validate()), and with gains: kalman in
+  // both, alpha, beta, gamma unchanged (derived, as a file may not write
+  // them); then the gains derived for the interval.
+  void checkTuning(const PredictorParams& before, double measurement_interval_s, ParamCheck& check);
   VehicleResponseParams response() const {
     return {dt, thrust_time_constant, attitude_time_constant, attitude_feedforward_lag, mass};
   }
@@ -136,6 +147,13 @@ class Predictor {
   // Latency compensation on or off in flight (an A/B comparison through the
   // same link); the filter keeps running either way.
   void setCompensate(bool on) { p_.compensate = on; cache_valid_ = false; }
+  // Live tuning, from the next update: the filter gains (alpha, beta, gamma
+  // and where they came from), compensation on or off and the horizon
+  // limit. The fused state, the model error learnt so far and the
+  // histories are kept (the next prediction starts from the fused state).
+  // The response model, depths and telemetry settings stay as built. No allocation.
+  void retune(const PredictorParams& p);
+  const PredictorParams& params() const { return p_; }
   bool compensating() const { return p_.compensate; }
   bool initialised() const { return initialised_; }
 

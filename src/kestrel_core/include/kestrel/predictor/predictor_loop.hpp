@@ -24,6 +24,7 @@ class PredictorLoop {
   PredictorStatus lastStatus() const { return status_; }
   const Predictor& predictor() const { return predictor_; }
   void setCompensate(bool on) { predictor_.setCompensate(on); }
+  void retune(const PredictorParams& p) { predictor_.retune(p); }  // Predictor::retune
   // The measured total latency (command issue -> measurement of its effect
   // arriving): uplink delay from the vehicle's echo plus the motion-capture
   // delay from the samples' stamps (latency_estimator.hpp).

@@ -11,7 +11,10 @@ FieldTable<GeometricParams> GeometricParams::fields() {
 
 void GeometricParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
-GeometricLaw::GeometricLaw(const GeometricParams& p, const Eigen::Matrix3d& inertia) : inertia_(inertia) {
+GeometricLaw::GeometricLaw(const GeometricParams& p, const Eigen::Matrix3d& inertia) : inertia_(inertia) { retune(p); }
+
+void GeometricLaw::retune(const GeometricParams& p) {
+  const Eigen::Matrix3d& inertia = inertia_;
   const Eigen::Vector3d j = inertia.diagonal();
   kp_ = j.cwiseProduct(p.natural_frequency.cwiseProduct(p.natural_frequency));
   kd_ = j.cwiseProduct(2.0 * p.damping.cwiseProduct(p.natural_frequency));

@@ -27,6 +27,13 @@ IndiLaw::IndiLaw(const IndiParams& p, const Eigen::Matrix3d& inertia)
       inertia_(inertia),
       rate_filter_(p.filter_frequency, p.filter_damping),
       torque_filter_(p.filter_frequency, p.filter_damping) {
+  retune(p);
+}
+
+void IndiLaw::retune(const IndiParams& p) {
+  p_.natural_frequency = p.natural_frequency;
+  p_.damping = p.damping;
+  p_.max_rate = p.max_rate;
   kp_ = p.natural_frequency.cwiseProduct(p.natural_frequency);
   kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
 }

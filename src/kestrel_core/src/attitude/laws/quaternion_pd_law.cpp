@@ -14,8 +14,12 @@ FieldTable<QuaternionPdParams> QuaternionPdParams::fields() {
 
 void QuaternionPdParams::validate(ParamCheck& check) const { fields().check(*this, check); }
 
-QuaternionPdLaw::QuaternionPdLaw(const QuaternionPdParams& p, const Eigen::Matrix3d& inertia)
-    : p_(p), inertia_(inertia) {
+QuaternionPdLaw::QuaternionPdLaw(const QuaternionPdParams& p, const Eigen::Matrix3d& inertia) : inertia_(inertia) {
+  retune(p);
+}
+
+void QuaternionPdLaw::retune(const QuaternionPdParams& p) {
+  p_ = p;
   kp_ = p.natural_frequency.cwiseProduct(p.natural_frequency);
   kd_ = 2.0 * p.damping.cwiseProduct(p.natural_frequency);
 }

@@ -23,6 +23,7 @@ class BacksteppingLaw : public AttitudeLaw {
  public:
   BacksteppingLaw(const BacksteppingParams& p, const Eigen::Matrix3d& inertia) : p_(p), inertia_(inertia) {}
   AttitudeLawType type() const override { return AttitudeLawType::kBackstepping; }
+  void retune(const BacksteppingParams& p) { p_ = p; }  // from the next update (live tuning)
 
  protected:
   Eigen::Vector3d compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, const AttitudeReference& ref,

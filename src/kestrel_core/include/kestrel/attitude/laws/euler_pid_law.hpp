@@ -27,6 +27,9 @@ class EulerPidLaw : public AttitudeLaw {
   EulerPidLaw(const EulerPidParams& p, const Eigen::Matrix3d& inertia) : p_(p), inertia_(inertia) {}
   AttitudeLawType type() const override { return AttitudeLawType::kEulerPid; }
   void reset() override { integral_.setZero(); }
+  // New gains from the next update (live tuning); the integral is kept
+  // (the new integral_limit bounds it from its next step).
+  void retune(const EulerPidParams& p) { p_ = p; }
   const Eigen::Vector3d& integral() const { return integral_; }
 
  protected:

@@ -24,6 +24,7 @@ class GeometricLaw : public AttitudeLaw {
  public:
   GeometricLaw(const GeometricParams& p, const Eigen::Matrix3d& inertia);
   AttitudeLawType type() const override { return AttitudeLawType::kGeometric; }
+  void retune(const GeometricParams& p);  // from the next update (live tuning)
 
  protected:
   Eigen::Vector3d compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, const AttitudeReference& ref,

@@ -58,6 +58,10 @@ class IndiLaw : public AttitudeLaw {
   IndiLaw(const IndiParams& p, const Eigen::Matrix3d& inertia);
   AttitudeLawType type() const override { return AttitudeLawType::kIndi; }
   bool usesAchievedTorque() const override { return true; }
+  // The PD gains and rate limit from the next update (live tuning): natural
+  // frequency, damping, max_rate. The filters keep their state and the
+  // settings the law was built with (filter, actuator, thrust increment).
+  void retune(const IndiParams& p);
   void reset() override {
     started_ = false;
     last_.setZero();

@@ -29,6 +29,8 @@ class QuaternionPdLaw : public AttitudeLaw {
  public:
   QuaternionPdLaw(const QuaternionPdParams& p, const Eigen::Matrix3d& inertia);
   AttitudeLawType type() const override { return AttitudeLawType::kQuaternionPd; }
+  // New gains from the next update (live tuning); the law has no state to keep.
+  void retune(const QuaternionPdParams& p);
 
  protected:
   Eigen::Vector3d compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, const AttitudeReference& ref,

@@ -30,6 +30,7 @@ class ReducedAttitudeLaw : public AttitudeLaw {
  public:
   ReducedAttitudeLaw(const ReducedAttitudeParams& p, const Eigen::Matrix3d& inertia) : p_(p), inertia_(inertia) {}
   AttitudeLawType type() const override { return AttitudeLawType::kReducedAttitude; }
+  void retune(const ReducedAttitudeParams& p) { p_ = p; }  // from the next update (live tuning)
   // The rate the outer (reduced-attitude) loop asks for, last update [rad/s].
   const Eigen::Vector3d& rateSetpoint() const { return rate_sp_; }
 

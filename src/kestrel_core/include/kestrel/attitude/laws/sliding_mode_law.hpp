@@ -25,6 +25,7 @@ class SlidingModeLaw : public AttitudeLaw {
  public:
   SlidingModeLaw(const SlidingModeParams& p, const Eigen::Matrix3d& inertia) : p_(p), inertia_(inertia) {}
   AttitudeLawType type() const override { return AttitudeLawType::kSlidingMode; }
+  void retune(const SlidingModeParams& p) { p_ = p; }  // from the next update (live tuning)
 
  protected:
   Eigen::Vector3d compute(const Eigen::Quaterniond& q, const Eigen::Vector3d& w, const AttitudeReference& ref,
