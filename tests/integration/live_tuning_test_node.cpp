@@ -6,9 +6,10 @@
 //    so it must come out about twice as long (1.5 .. 2.5x: the loop's
 //    latency and the attitude response add a lag that does not scale);
 //  - the change itself, made in hover, moves the vehicle by less than 1 cm
-//    (at the hover point the error the gain multiplies is about a
-//    millimetre; a reset of the integral or the disturbance filter would
-//    drop the vehicle by centimetres);
+//    over the next 2 s: at the hover point the error the gain multiplies is
+//    well under a millimetre, so the command cannot step (0.1 mm measured;
+//    the bound leaves room for a noisier scenario, and is 5x tighter than
+//    law_switch's 5 cm for a whole law taking over);
 //  - out of range (80 > 50 rad/s, the YAML's limit) and NaN are refused:
 //    the service returns the old value, which stays in force;
 //  - the attitude law's and the predictor's servers alike (a refused
@@ -77,10 +78,10 @@ double riseTime(double t0, double x0, double x1) {
 double stepRiseTime() {
   const double t0 = ros::Time::now().toSec();
   const auto r = client->goTo(0.5, 0.0, 1.0);
-  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.accepted) << r.message;
   EXPECT_TRUE(client->waitSim(6.0));
   const double rise = riseTime(t0, 0.0, 0.5);
-  EXPECT_TRUE(client->goTo(0.0, 0.0, 1.0).success);
+  EXPECT_TRUE(client->goTo(0.0, 0.0, 1.0).accepted);
   EXPECT_TRUE(client->waitSim(6.0));
   return rise;
 }

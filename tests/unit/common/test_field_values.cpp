@@ -75,7 +75,7 @@ TEST(FieldValues, WritesThroughTheTableAndRefusesWhatItDoesNotKnow) {
                           e, bad);
   ASSERT_EQ(bad.errors().size(), 3u) << bad.summary();
   EXPECT_EQ(bad.errors()[0], "demo.speed: is not a tunable field (expected one of gain, tilt_deg, rate, on, mode)");
-  EXPECT_EQ(bad.errors()[1], "demo.mode: 'turbo' is not one of slow, fast");
+  EXPECT_EQ(bad.errors()[1], "demo.mode: 'turbo' is not one of slow or fast");
   EXPECT_EQ(bad.errors()[2], "demo.gain: must be a number");
   EXPECT_EQ(e.mode, Mode::kSlow);
   EXPECT_EQ(e.gain, 2.0);

@@ -44,7 +44,7 @@ TEST(PredictorLiveTuning, LimitsAndDerivedGains) {
   EXPECT_FALSE(request(now, {number("alpha", 0.5)}, out, error)) << "kalman gains are derived";
   EXPECT_NE(error.find("predictor.alpha: is derived with gains: kalman"), std::string::npos) << error;
   EXPECT_FALSE(request(now, {text("gains", "lqe")}, out, error));
-  EXPECT_EQ(error, "predictor.gains: 'lqe' is not one of manual, kalman");
+  EXPECT_EQ(error, "predictor.gains: 'lqe' is not one of manual or kalman");
   // A new noise figure: the gains follow it, as from a file.
   ASSERT_TRUE(request(now, {number("measurement_sigma_m", 0.002)}, out, error)) << error;
   const kestrel::TrackerGains g = kestrel::steadyStateTrackerGains(kInterval, 0.002, now.disturbance_jerk_psd);
