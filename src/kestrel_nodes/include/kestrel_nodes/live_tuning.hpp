@@ -15,7 +15,9 @@
 // it to the loop without blocking it (a LoopHandoff the loop pops at the
 // start of its next tick).
 //
-// Everything here runs on the ROS callback thread.
+// Everything here runs on the ROS callback thread, under the server's mutex
+// (its requests and change() alike), so `accept` has one producer at a time:
+// the LoopHandoff's single-producer rule holds.
 #pragma once
 #include <dynamic_reconfigure/Config.h>
 #include <dynamic_reconfigure/server.h>
