@@ -83,7 +83,6 @@ class PredictorNode {
     // sim time, four a drain in realtime).
     ros_timer_ = nh.createWallTimer(ros::WallDuration(handoffDrainPeriod(s.lockstep(), viz_every_ * s.dt())),
                                     [this](const ros::WallTimerEvent&) { publishRos(); });
-    compensation_srv_ = nh.advertiseService("predictor/set_compensation", &PredictorNode::onSetCompensation, this);
     receive<kestrel_lcm::mocap_t>(bus_, "mocap", codec_, mocaps_);
     receive<kestrel_lcm::attitude_setpoint_t>(bus_, "attitude_setpoint", codec_, commands_);
     // The vehicle's telemetry: the whole message is checked at the door
@@ -117,6 +116,8 @@ class PredictorNode {
           p.checkTuning(before, interval, c);
         },
         [this](const kestrel::PredictorParams& p) { return tuning_.push(p); });
+    // (After the server: the service goes through it.)
+    compensation_srv_ = nh.advertiseService("predictor/set_compensation", &PredictorNode::onSetCompensation, this);
   }
 
   void run() { runTicks(bus_, ticks_, [this](int64_t k, double t) { tick(k, t); }); }
