@@ -1,66 +1,61 @@
-<!-- The five nodes of the flight stack, wired over LCM (config/links.yaml).
-     mode: lockstep (the simulator is the clock, deterministic, faster than
-     real time) or realtime (simulator on the wall clock at 1 kHz). -->
+<!-- The five nodes of the flight stack of one vehicle, wired over LCM
+     (config/links.yaml), in the namespace /NAME. mode: lockstep (the
+     simulator is the clock, deterministic, faster than real time) or
+     realtime (simulator on the wall clock at 1 kHz). Several vehicles:
+     launch/swarm.launch (docs/swarm.md). roslaunch's ros-args option lists
+     the arguments with their doc. -->
 <launch>
-  <arg name="mode" default="lockstep"/>
-  <arg name="vehicle" default="ardrone"/>
-  <arg name="config_dir" default="$(dirname)/../config"/>
-  <arg name="vehicle_file" default="$(arg config_dir)/vehicles/$(arg vehicle).yaml"/>
-  <arg name="controllers_file" default="$(arg config_dir)/controllers/$(arg vehicle).yaml"/>
-  <arg name="links_file" default="$(arg config_dir)/links.yaml"/>
-  <!-- A config/scenarios/*.yaml: vehicle, controllers, links, wind, sensor
-       noise, truth perturbation and (optionally) a mission. Empty: the three
-       files above with defaults, and no mission (fly it over ROS). -->
-  <arg name="scenario" default=""/>
-  <arg name="result_file" default=""/>
-  <arg name="exit_when_mission_ends" default="false"/>
-  <arg name="sim_log" default=""/>
-  <arg name="duration" default="0"/>
-  <arg name="rviz" default="false"/>
-  <!-- A folder: every node writes its loop timing there at exit, <node>.json (docs/realtime.md). -->
-  <arg name="timing_dir" default=""/>
-  <!-- Sim time [s] from which each node's loop counts its heap allocations
-       (reported as `allocations` in the timing file); negative: never. -->
-  <arg name="count_allocations_from_s" default="-1"/>
-  <!-- A config/realtime*.yaml: each node's scheduling (SCHED_FIFO and its
-       priority, memory lock, CPUs, timer slack; docs/realtime.md). Empty:
-       plain scheduling, nothing applied. -->
-  <arg name="realtime_file" default=""/>
-  <!-- Whether the loss of the ESC, attitude controller, predictor or
-       position controller ends the launch (true), or the others fly on with
-       their failsafes (false: fault experiments, docs/safety.md). The
-       simulator is always required. -->
-  <arg name="nodes_required" default="true"/>
-  <!-- Whether roslaunch restarts the ESC, attitude controller, predictor and
-       position controller when they die (needs nodes_required:=false: a
-       required node cannot respawn). A restarted node joins the chain at the
-       tick in flight; the position controller takes a flight in progress
-       over, holding where the vehicle is (docs/safety.md). -->
-  <arg name="respawn" default="false"/>
-  <!-- The nodes refuse to start where an interface other than loopback is up
-       (ROS 1 has no authentication: docs/safety.md, "The network"); true serves
-       ROS on those interfaces too, for a network you trust. scripts/launch runs
-       roslaunch in a loopback-only namespace instead. -->
-  <!-- Failure injection (docs/safety.md, "Link loss"): LINK[@NODE]:FROM_S:DURATION_S[,...]. -->
-  <arg name="inject_link_loss" default=""/>
-  <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)"/>
+  <arg name="mode" default="lockstep" doc="lockstep (the simulator is the clock, deterministic) or realtime (1 kHz on the wall clock)"/>
+  <arg name="vehicle" default="ardrone" doc="the vehicle type: config/vehicles/TYPE.yaml and config/controllers/TYPE.yaml (a scenario names its own)"/>
+  <arg name="name" default="$(arg vehicle)" doc="the vehicle's name: its ROS namespace, tf prefix and LCM channel prefix (a letter, then letters, digits, _)"/>
+  <arg name="slot" default="0" doc="which block of LCM ports the chain takes (every port of the links file + slot x its span): two chains on one host need different slots"/>
+  <arg name="start_position" default="" doc="the start [x, y, z] in metres (empty: the scenario's)"/>
+  <arg name="start_yaw_deg" default="" doc="the start yaw in degrees (empty: the scenario's)"/>
+  <arg name="publish_clock" default="true" doc="whether this chain's simulator publishes /clock (exactly one chain of a fleet does)"/>
+  <arg name="peers" default="" doc="the other vehicles' names, comma-separated: in lockstep no simulator runs ahead of a peer by more than ~max_lead_s, and the supervisor keeps go-to targets apart"/>
+  <arg name="config_dir" default="$(dirname)/../config" doc="where the vehicle, controllers and links files are looked up"/>
+  <arg name="vehicle_file" default="$(arg config_dir)/vehicles/$(arg vehicle).yaml" doc="the vehicle's physics (used when scenario is empty)"/>
+  <arg name="controllers_file" default="$(arg config_dir)/controllers/$(arg vehicle).yaml" doc="the controllers' gains (used when scenario is empty)"/>
+  <arg name="links_file" default="$(arg config_dir)/links.yaml" doc="the LCM links and their latencies (used when scenario is empty)"/>
+  <arg name="scenario" default="" doc="a config/scenarios/*.yaml: vehicle, controllers, links, wind, sensors, truth perturbation, mission; empty: the three files above, no mission (fly it over ROS)"/>
+  <arg name="result_file" default="" doc="where the position controller writes the mission's result (completed, or why not)"/>
+  <arg name="exit_when_mission_ends" default="false" doc="whether the position controller (a required node) ends the launch when the mission ends"/>
+  <arg name="sim_log" default="" doc="a CSV file: the simulator's log of every tick (truth, commands, wind)"/>
+  <arg name="duration" default="0" doc="sim time [s] after which the simulator stops (0: the scenario's, or run until stopped)"/>
+  <arg name="rviz" default="false" doc="whether rviz is started with a view of this vehicle"/>
+  <arg name="timing_dir" default="" doc="a folder: every node writes its loop timing there at exit, NODE.json (docs/realtime.md)"/>
+  <arg name="count_allocations_from_s" default="-1" doc="sim time [s] from which each loop counts its heap allocations (negative: never)"/>
+  <arg name="realtime_file" default="" doc="a config/realtime*.yaml: each node's scheduling (SCHED_FIFO, priority, memory lock, CPUs; empty: plain scheduling)"/>
+  <arg name="nodes_required" default="true" doc="whether the loss of the ESC, attitude controller, predictor or position controller ends the launch (false: the others fly on with their failsafes; the simulator is always required)"/>
+  <arg name="respawn" default="false" doc="whether roslaunch restarts the ESC, controllers and predictor when they die (needs nodes_required:=false; docs/safety.md)"/>
+  <arg name="inject_link_loss" default="" doc="failure injection, LINK[@NODE]:FROM_S:DURATION_S[,...] (docs/safety.md, Link loss)"/>
+  <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)" doc="false: the nodes refuse to start where an interface other than loopback is up (ROS 1 has no authentication; docs/safety.md); true: serve ROS there too, for a network you trust"/>
   <env name="KESTREL_ALLOW_NETWORK" value="$(arg allow_network)"/>
 
   <param name="/use_sim_time" value="true"/>
-  <param name="/kestrel/mode" value="$(arg mode)"/>
-  <param name="/kestrel/vehicle_file" value="$(arg vehicle_file)"/>
-  <param name="/kestrel/controllers_file" value="$(arg controllers_file)"/>
-  <param name="/kestrel/links_file" value="$(arg links_file)"/>
-  <param name="/kestrel/scenario_file" value="$(arg scenario)"/>
-  <param name="/kestrel/timing_dir" value="$(arg timing_dir)"/>
-  <param name="/kestrel/count_allocations_from_s" value="$(arg count_allocations_from_s)" type="double"/>
-  <param name="/kestrel/realtime_file" value="$(arg realtime_file)"/>
-  <param name="/kestrel/inject_link_loss" value="$(arg inject_link_loss)" type="str"/>
 
-  <group ns="$(arg vehicle)">
+  <!-- The chain's parameters live in the vehicle's namespace (kestrel/...,
+       resolved by each node in its own namespace): several chains side by
+       side never read each other's (docs/swarm.md). -->
+  <group ns="$(arg name)">
+    <param name="kestrel/mode" value="$(arg mode)"/>
+    <param name="kestrel/name" value="$(arg name)"/>
+    <param name="kestrel/slot" value="$(arg slot)" type="int"/>
+    <rosparam if="$(eval start_position != '')" param="kestrel/start_position" subst_value="true">$(arg start_position)</rosparam>
+    <param if="$(eval start_yaw_deg != '')" name="kestrel/start_yaw_deg" value="$(arg start_yaw_deg)" type="double"/>
+    <param name="kestrel/vehicle_file" value="$(arg vehicle_file)"/>
+    <param name="kestrel/controllers_file" value="$(arg controllers_file)"/>
+    <param name="kestrel/links_file" value="$(arg links_file)"/>
+    <param name="kestrel/scenario_file" value="$(arg scenario)"/>
+    <param name="kestrel/timing_dir" value="$(arg timing_dir)"/>
+    <param name="kestrel/count_allocations_from_s" value="$(arg count_allocations_from_s)" type="double"/>
+    <param name="kestrel/realtime_file" value="$(arg realtime_file)"/>
+    <param name="kestrel/inject_link_loss" value="$(arg inject_link_loss)" type="str"/>
     <node pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">
       <param name="log_file" value="$(arg sim_log)"/>
       <param name="duration" value="$(arg duration)"/>
+      <param name="publish_clock" value="$(arg publish_clock)"/>
+      <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>
     </node>
     <node pkg="kestrel_nodes" type="esc_node" name="esc" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)"/>
     <node pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)"/>
@@ -68,8 +63,12 @@
     <node pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
       <param name="result_file" value="$(arg result_file)"/>
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
+      <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>
     </node>
   </group>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/demo.rviz"/>
+  <!-- rviz/demo.rviz is written for a vehicle named ardrone; for another
+       name kestrel_rviz turns it into one for that name. -->
+  <node if="$(eval rviz and name == 'ardrone')" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/demo.rviz"/>
+  <node if="$(eval rviz and name != 'ardrone')" pkg="kestrel_py" type="kestrel_rviz" name="rviz" args="$(arg name)"/>
 </launch>

@@ -12,7 +12,7 @@ catkin_package(
 )
 
 add_library(kestrel_config src/section.cpp src/config.cpp src/scenario.cpp src/realtime.cpp src/udpm_url.cpp
-            src/link_loss.cpp)
+            src/link_loss.cpp src/vehicle_identity.cpp)
 target_include_directories(kestrel_config PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(kestrel_config PUBLIC ${catkin_LIBRARIES} yaml-cpp Eigen3::Eigen)
 set_target_properties(kestrel_config PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,5 +1,5 @@
 // One failsafe of docs/safety.md, "Links and nodes going quiet", in
-// lockstep: the chain hovers at 1 m, failure injection (/kestrel/
+// lockstep: the chain hovers at 1 m, failure injection (kestrel/
 // inject_link_loss, set by the .test file) drops one link for ~loss_s from
 // sim t = ~loss_from_s, and the documented action must happen, within its
 // bounds, and the hover come back:

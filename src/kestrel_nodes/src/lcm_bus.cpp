@@ -64,7 +64,7 @@ UdpmSocket& LcmBus::socket(const std::string& link) {
 }
 
 void LcmBus::report(TimingReport& out) const {
-  int64_t undecodable = 0, dropped = 0, refused = 0;
+  int64_t undecodable = 0, dropped = 0, refused = 0, foreign = 0;
   for (const auto& h : handlers_) {
     undecodable += h->undecodable.load(std::memory_order_relaxed);
     for (int i = 1; i < kRefusalReasons; ++i) {
@@ -76,6 +76,7 @@ void LcmBus::report(TimingReport& out) const {
   for (const auto& r : receivers_) {
     undecodable += r->malformed.load(std::memory_order_relaxed);
     dropped += std::max<int64_t>(0, r->socket->dropped());
+    foreign += r->foreign.load(std::memory_order_relaxed);
   }
   int64_t send_failures = 0;
   for (const auto& s : senders_) send_failures += s.second->failed();
@@ -83,6 +84,7 @@ void LcmBus::report(TimingReport& out) const {
   out.counters.emplace_back("undecodable", undecodable);
   out.counters.emplace_back("socket_drops", dropped);
   out.counters.emplace_back("refused", refused);
+  out.counters.emplace_back("foreign", foreign);
 }
 
 // Reads one socket dry, handing each message to the handlers of its channel.
@@ -92,12 +94,17 @@ int LcmBus::drain(size_t receiver) {
   int delivered = 0;
   s->drain([&](const char* channel, const uint8_t* data, int size, int64_t received_ns) {
     received_ns_ = received_ns;
+    bool taken = false;
     for (auto& h : handlers_) {
       if (h->socket == s && std::strcmp(h->channel.c_str(), channel) == 0) {
         h->deliver(data, size);
         ++delivered;
+        taken = true;
       }
     }
+    // Another channel on this port: a link this node does not read, or
+    // another vehicle's on a port it should not share (slots, docs/swarm.md).
+    if (!taken) LoopTiming::increment(r.foreign);
   });
   r.malformed.store(s->malformed(), std::memory_order_relaxed);
   return delivered;

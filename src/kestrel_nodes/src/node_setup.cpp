@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "kestrel_config/vehicle_identity.hpp"
+
 namespace kestrel_nodes {
 
 namespace {
@@ -14,51 +16,75 @@ std::string requiredParam(const std::string& name) {
   }
   return v;
 }
+// The vehicle's name, slot and start in its fleet (kestrel_config/vehicle_identity.hpp).
+void applyVehicleIdentity(const std::string& node_name, NodeSetup& s) {
+  kestrel_config::VehicleIdentity id;
+  ros::param::get("kestrel/name", id.name);
+  ros::param::get("kestrel/slot", id.slot);
+  std::vector<double> start;
+  if (ros::param::get("kestrel/start_position", start)) {
+    if (start.size() != 3) {
+      ROS_FATAL("%s: refusing to start: kestrel/start_position must be [x, y, z] (got %zu numbers)", node_name.c_str(),
+                start.size());
+      std::exit(2);
+    }
+    id.start_position = Eigen::Vector3d(start[0], start[1], start[2]);
+  }
+  double yaw = 0.0;
+  if (ros::param::get("kestrel/start_yaw_deg", yaw)) id.start_yaw_deg = yaw;
+  try {
+    kestrel_config::applyIdentity(id, s.scenario);
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: refusing to start: %s", node_name.c_str(), e.what());
+    std::exit(2);
+  }
+}
 }  // namespace
 
 NodeSetup loadNodeSetup(const std::string& node_name) {
   NodeSetup s;
   std::string mode = "lockstep";
-  ros::param::get("/kestrel/mode", mode);
+  ros::param::get("kestrel/mode", mode);
   if (mode == "lockstep") s.mode = TimeMode::kLockstep;
   else if (mode == "realtime") s.mode = TimeMode::kRealtime;
   else {
-    ROS_FATAL("%s: /kestrel/mode must be 'lockstep' or 'realtime' (got '%s')", node_name.c_str(), mode.c_str());
+    ROS_FATAL("%s: kestrel/mode must be 'lockstep' or 'realtime' (got '%s')", node_name.c_str(), mode.c_str());
     std::exit(2);
   }
   double from = 0.0;
-  if (ros::param::get("/kestrel/count_allocations_from_s", from)) {
+  if (ros::param::get("kestrel/count_allocations_from_s", from)) {
     if (std::isnan(from)) {
-      ROS_FATAL("%s: /kestrel/count_allocations_from_s must be a number (negative: never)", node_name.c_str());
+      ROS_FATAL("%s: kestrel/count_allocations_from_s must be a number (negative: never)", node_name.c_str());
       std::exit(2);
     }
     if (from >= 0.0) s.count_allocations_from_s = from;
   }
   double dt = 0.001;  // the tick, when no scenario file gives it
-  ros::param::get("/kestrel/dt", dt);
+  ros::param::get("kestrel/dt", dt);
   std::string scenario_file;
-  ros::param::get("/kestrel/scenario_file", scenario_file);
+  ros::param::get("kestrel/scenario_file", scenario_file);
   try {
     if (!scenario_file.empty()) {
       s.scenario = kestrel_config::loadScenario(scenario_file);
     } else {
-      s.scenario = kestrel_config::defaultScenario(requiredParam("/kestrel/vehicle_file"),
-                                                   requiredParam("/kestrel/controllers_file"),
-                                                   requiredParam("/kestrel/links_file"), dt);
+      s.scenario = kestrel_config::defaultScenario(requiredParam("kestrel/vehicle_file"),
+                                                   requiredParam("kestrel/controllers_file"),
+                                                   requiredParam("kestrel/links_file"), dt);
     }
   } catch (const std::exception& e) {
     ROS_FATAL("%s: refusing to start: %s", node_name.c_str(), e.what());
     std::exit(2);
   }
+  applyVehicleIdentity(node_name, s);
   std::string loss;
-  ros::param::get("/kestrel/inject_link_loss", loss);
+  ros::param::get("kestrel/inject_link_loss", loss);
   if (!loss.empty()) {
     std::vector<std::string> links;
     for (const auto& l : s.links().links) links.push_back(l.first);
     std::vector<kestrel_config::LinkLossWindow> all;
     const std::string error = kestrel_config::parseLinkLoss(loss, links, all);
     if (!error.empty()) {
-      ROS_FATAL("%s: refusing to start: /kestrel/%s", node_name.c_str(), error.c_str());
+      ROS_FATAL("%s: refusing to start: kestrel/%s", node_name.c_str(), error.c_str());
       std::exit(2);
     }
     for (const auto& w : all)

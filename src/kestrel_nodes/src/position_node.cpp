@@ -98,6 +98,14 @@ class PositionNode {
     subs_.push_back(nh.subscribe("command/trajectory", 10, &PositionNode::onCommandTrajectory, this));
     subs_.push_back(nh.subscribe("cmd_vel", 10, &PositionNode::onCmdVel, this));
     subs_.push_back(nh.subscribe("move_base_simple/goal", 10, &PositionNode::onNavGoal, this));
+    // A fleet (docs/swarm.md): the other vehicles' targets from their
+    // status, so that the supervisor keeps this one's apart.
+    pnh.param("peers", peer_names_, peer_names_);
+    peer_targets_.resize(peer_names_.size());
+    for (size_t i = 0; i < peer_names_.size(); ++i)
+      subs_.push_back(nh.subscribe<kestrel_msgs::FlightStatus>(
+          "/" + peer_names_[i] + "/status", 10,
+          [this, i](const kestrel_msgs::FlightStatus::ConstPtr& m) { onPeerStatus(i, *m); }));
     // The fly action: goal and cancel callbacks on the ROS callback thread
     // (no execute thread); feedback and the result from the status snapshots.
     fly_server_ = std::make_unique<FlyServer>(nh, "fly", false);
@@ -297,6 +305,21 @@ class PositionNode {
     std::string text;
     answer(r, ok, text);
   }
+  // Peer i's target: its goal while it flies or takes off, where it is
+  // otherwise (landed, landing: it occupies that place).
+  void onPeerStatus(size_t i, const kestrel_msgs::FlightStatus& m) {
+    const bool going = m.state == "flying" || m.state == "taking_off";
+    const geometry_msgs::Point& p = going ? m.goal : m.position;
+    const Eigen::Vector3d target(p.x, p.y, p.z);
+    if (!target.allFinite()) return;  // a peer's status is another process's: never trusted blindly
+    std::lock_guard<std::mutex> lock(mutex_);
+    peer_targets_[i] = kestrel::OtherVehicleTarget{peer_names_[i], target};
+    std::vector<kestrel::OtherVehicleTarget> heard;
+    for (const auto& t : peer_targets_)
+      if (t) heard.push_back(*t);
+    loop_.supervisor().setOtherTargets(heard);
+  }
+
   // An input refused before it reaches the supervisor (mutex_ not held).
   void refuseInput(const std::string& why) {
     ROS_WARN("%s", why.c_str());
@@ -601,6 +624,8 @@ class PositionNode {
   Trigger<kestrel::StateEstimate> estimates_;
   kestrel::AttitudeSetpoint last_sp_;  // the last one computed (sent again while estimates are dropped)
   std::mutex mutex_;
+  std::vector<std::string> peer_names_;
+  std::vector<std::optional<kestrel::OtherVehicleTarget>> peer_targets_;  // mutex_
   ros::Publisher status_pub_, markers_pub_;
   ros::CallbackQueue safety_queue_;  // before the services that use it
   std::vector<ros::ServiceServer> services_;

@@ -149,7 +149,7 @@ SchedulingGranted applyScheduling(const kestrel_config::NodeScheduling& want, co
 
 std::optional<kestrel_config::NodeScheduling> loadNodeScheduling(const std::string& node_name) {
   std::string file;
-  ros::param::get("/kestrel/realtime_file", file);
+  ros::param::get("kestrel/realtime_file", file);
   if (file.empty()) return std::nullopt;
   try {
     return kestrel_config::loadRealtime(file).forNode(node_name);

@@ -19,6 +19,11 @@
 // sensor sample is measured on arrival (imu_to_motor_us at the kernel's
 // receive stamp, imu_to_motor_loop_us when the loop took it in), the tick's
 // start lateness is period_jitter_us.
+//
+// In a fleet (docs/swarm.md) one simulator publishes /clock (~publish_clock)
+// and every one its own time on sim_time; in lockstep each waits before a
+// tick until no peer (~peers, their names) is more than ~max_lead_s behind
+// (peer_clock.hpp), so the fleet shares one time (peer_wait_us).
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -34,12 +39,14 @@
 
 #include "kestrel/chain/chain_config.hpp"
 #include "kestrel/sim/simulated_world.hpp"
+#include "kestrel_config/vehicle_identity.hpp"
 #include "kestrel_log/tick_log.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
 #include "kestrel_nodes/loop_handoff.hpp"
 #include "kestrel_nodes/node_main.hpp"
 #include "kestrel_nodes/node_setup.hpp"
+#include "kestrel_nodes/peer_clock.hpp"
 #include "kestrel_nodes/receive.hpp"
 #include "kestrel_nodes/ros_convert.hpp"
 #include "kestrel_nodes/tick_scheduler.hpp"
@@ -81,7 +88,9 @@ class SimulatorNode {
         steady_ticks_(ticks_.timing().counter("steady_ticks")),
         steady_wall_us_(ticks_.timing().counter("steady_wall_us")),
         resent_ticks_(ticks_.timing().counter("resent_ticks")),
-        command_timeout_ticks_count_(ticks_.timing().counter("motor_command_timeout_ticks")) {
+        command_timeout_ticks_count_(ticks_.timing().counter("motor_command_timeout_ticks")),
+        peer_wait_us_(ticks_.timing().counter("peer_wait_us")),
+        peers_(peerNames(pnh), peerOptions(pnh)) {
     // ~duration > 0 overrides the scenario's duration_s (0: run until stopped).
     pnh.param("duration", duration_, 0.0);
     if (!(duration_ > 0.0)) duration_ = s.scenario.duration_s;
@@ -129,7 +138,16 @@ class SimulatorNode {
     stopped_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.chain().truth.rotorCount()));
     feedback_.speed = stopped_;
     feedback_.power = stopped_;
-    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    pnh.param("publish_clock", publish_clock_, true);
+    if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    sim_time_pub_ = nh.advertise<rosgraph_msgs::Clock>("sim_time", 10);
+    for (size_t i = 0; i < peers_.names().size(); ++i)
+      peer_subs_.push_back(nh.subscribe<rosgraph_msgs::Clock>(
+          "/" + peers_.names()[i] + "/sim_time", 10,
+          [this, i](const rosgraph_msgs::Clock::ConstPtr& c) { peers_.heard(i, c->clock.toSec(), monotonicNs()); }));
+    if (!peers_.names().empty())
+      ROS_INFO("simulator: %zu peers; in lockstep at most %.3f s ahead of any", peers_.names().size(),
+               peers_.options().max_lead_s);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odometry", kHandoffCapacity);
     path_pub_ = nh.advertise<nav_msgs::Path>("path", 2);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 2, true);
@@ -181,6 +199,7 @@ class SimulatorNode {
 
   void runLockstep() {
     while (!done()) {
+      waitForPeers();
       publishTick(monotonicNs());
       mocap_out_.publish(mocap_msg_);
       bool resent = false;
@@ -193,6 +212,28 @@ class SimulatorNode {
       if (resent) LoopTiming::increment(resent_ticks_);
       advance(!resent);
     }
+  }
+
+  // Lockstep in a fleet: tick k starts once no live peer is more than
+  // max_lead_s behind (peer_clock.hpp). Checked every 0.2 ms: the peers
+  // publish their time at the clock rate.
+  void waitForPeers() {
+    if (peers_.names().empty()) return;
+    int64_t now = monotonicNs();
+    if (peers_.mayStart(sim_.time(), now)) return;
+    const int64_t from = now;
+    int64_t said = now;
+    const timespec nap{0, 200000};
+    while (ros::ok() && !peers_.mayStart(sim_.time(), now)) {
+      nanosleep(&nap, nullptr);
+      now = monotonicNs();
+      if (now - said > 5 * 1000000000LL) {
+        const int i = peers_.holdingBack(sim_.time(), now);
+        if (i >= 0) ROS_INFO("simulator: at %.3f s, waiting for peer '%s'", sim_.time(), peers_.names()[static_cast<size_t>(i)].c_str());
+        said = now;
+      }
+    }
+    LoopTiming::increment(peer_wait_us_, (now - from) / 1000);
   }
 
   void runRealtime() {
@@ -294,7 +335,31 @@ class SimulatorNode {
   void publishClock() {
     rosgraph_msgs::Clock c;
     c.clock = ros::Time(sim_time_.load(std::memory_order_relaxed));
-    clock_pub_.publish(c);
+    if (publish_clock_) clock_pub_.publish(c);
+    sim_time_pub_.publish(c);
+  }
+  static std::vector<std::string> peerNames(ros::NodeHandle& pnh) {
+    std::vector<std::string> names;
+    pnh.param("peers", names, names);
+    for (const auto& n : names) {
+      const std::string wrong = kestrel_config::checkVehicleName(n);
+      if (!wrong.empty()) {
+        ROS_FATAL("simulator: refusing to start: ~peers: a vehicle name %s", wrong.c_str());
+        std::exit(2);
+      }
+    }
+    return names;
+  }
+  static PeerClockOptions peerOptions(ros::NodeHandle& pnh) {
+    PeerClockOptions o;
+    pnh.param("max_lead_s", o.max_lead_s, o.max_lead_s);
+    pnh.param("peer_startup_wait_s", o.startup_wait_s, o.startup_wait_s);
+    if (!(o.max_lead_s >= 0.001 && o.max_lead_s <= 10.0) || !(o.startup_wait_s >= 0.0 && o.startup_wait_s <= 600.0)) {
+      ROS_FATAL("simulator: refusing to start: ~max_lead_s must be in [0.001, 10] s and ~peer_startup_wait_s in [0, 600] s "
+                "(got %g, %g)", o.max_lead_s, o.startup_wait_s);
+      std::exit(2);
+    }
+    return o;
   }
   void publishViz() {
     while (viz_.pop(viz_drawn_)) {
@@ -334,6 +399,9 @@ class SimulatorNode {
   std::atomic<int64_t>& steady_wall_us_;
   std::atomic<int64_t>& resent_ticks_;  // lockstep: ticks whose sensors went out again (no answer in time)
   std::atomic<int64_t>& command_timeout_ticks_count_;  // realtime ticks flown with the motors stopped (ESC quiet)
+  std::atomic<int64_t>& peer_wait_us_;  // lockstep: wall time spent waiting for peers
+  PeerClock peers_;
+  bool publish_clock_{true};
   static constexpr int64_t kSteadyFrom = 1000;
   int64_t steady_start_ns_{0};
   std::atomic<double> sim_time_{0.0};
@@ -347,7 +415,8 @@ class SimulatorNode {
   int resend_timeout_ms_{200};
   int viz_every_{20};
   std::unique_ptr<kestrel_log::TickLog> log_;
-  ros::Publisher clock_pub_, odom_pub_, path_pub_, markers_pub_, rotor_pub_;
+  std::vector<ros::Subscriber> peer_subs_;
+  ros::Publisher clock_pub_, sim_time_pub_, odom_pub_, path_pub_, markers_pub_, rotor_pub_;
   ros::WallTimer clock_timer_, viz_timer_;
   tf2_ros::TransformBroadcaster tf_;
   Trail trail_;

@@ -28,7 +28,7 @@ nlohmann::json toJson(const Histogram::Summary& h) {
 
 TimingOutput::TimingOutput(ros::NodeHandle& nh, const std::string& node, const NodeSetup& setup, Fill fill)
     : node_(node), lockstep_(setup.lockstep()), fill_(std::move(fill)), scheduling_(setup.granted) {
-  ros::param::get("/kestrel/timing_dir", timing_dir_);
+  ros::param::get("kestrel/timing_dir", timing_dir_);
   diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 2);
   timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
 }

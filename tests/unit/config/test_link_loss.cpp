@@ -1,4 +1,4 @@
-// /kestrel/inject_link_loss (kestrel_config/link_loss.hpp): what it accepts,
+// kestrel/inject_link_loss (kestrel_config/link_loss.hpp): what it accepts,
 // and that every refusal names the entry and the limit and changes nothing.
 #include <gtest/gtest.h>
 

@@ -112,6 +112,7 @@ TEST(LcmBus, ForeignDatagramsAreCountedOrIgnoredNeverDelivered) {
   for (int i = 0; i < 10; ++i) bus.poll(20);
   EXPECT_EQ(received, 0) << "neither the junk nor another channel's message reaches the handler";
   EXPECT_EQ(counter(bus, "undecodable"), 1) << "the junk on the link's channel is counted, the other channel is not";
+  EXPECT_EQ(counter(bus, "foreign"), 1) << "the other vehicle's message is counted as foreign (docs/swarm.md)";
 }
 
 // A valid-fingerprint rotor_feedback_t with a negative rotor count killed

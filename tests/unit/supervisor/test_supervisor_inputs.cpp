@@ -225,4 +225,55 @@ TEST(PlanStart, TheGoalAtRestOrTheReferenceInProgress) {
   EXPECT_TRUE(r.accepted) << r.message.c_str();
 }
 
+// A fleet (docs/swarm.md): no go-to, takeoff or trajectory end closer than
+// supervisor.min_target_separation to another vehicle's target; the
+// refusal names the vehicle, the distance and the limit, and keeps the goal.
+TEST(TargetSeparation, RefusedCloserThanTheSeparationToAnotherVehicle) {
+  Rig rig;
+  ASSERT_GT(rig.params.min_target_separation, 0.0) << "the shipped vehicle keeps targets apart";
+  const double sep = rig.params.min_target_separation;
+  rig.fly();
+  const Vector3d start_goal = rig.sup.goal();
+  rig.sup.setOtherTargets({{"b", Vector3d(1.0, 0.0, 1.0)}, {"c", Vector3d(-1.0, 0.0, 1.0)}});
+  auto r = rig.sup.goTo(Vector3d(1.0, 0.0, 1.0 + 0.9 * sep), 0.0);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_TRUE(contains(r.message.c_str(), "vehicle 'b'") && contains(r.message.c_str(), "min_target_separation"))
+      << r.message.c_str();
+  EXPECT_EQ(rig.sup.goal(), start_goal) << "a refused go-to keeps the goal";
+  r = rig.sup.goToAtGoalHeight(-1.0 + 0.5 * sep, 0.0, 0.0);
+  EXPECT_FALSE(r.accepted) << "the 2D Nav Goal too: " << r.message.c_str();
+  EXPECT_TRUE(contains(r.message.c_str(), "vehicle 'c'")) << r.message.c_str();
+  r = rig.sup.goTo(Vector3d(1.0, 0.0, 1.0 + 1.1 * sep), 0.0);
+  EXPECT_TRUE(r.accepted) << "just past the separation: " << r.message.c_str();
+  // A trajectory is judged by its end.
+  kestrel::TrajectoryEnd a, b;
+  a.position = rig.sup.goal();
+  b.position = Vector3d(-1.0, 0.2 * sep, 1.0);
+  r = rig.sup.followTrajectory(std::make_shared<kestrel::QuinticTrajectory>(a, b, 4.0));
+  EXPECT_FALSE(r.accepted);
+  EXPECT_TRUE(contains(r.message.c_str(), "trajectory refused") && contains(r.message.c_str(), "vehicle 'c'"))
+      << r.message.c_str();
+  EXPECT_FALSE(rig.sup.followingTrajectory());
+  // Without other vehicles (or with the check off) the same targets are accepted.
+  rig.sup.setOtherTargets({});
+  EXPECT_TRUE(rig.sup.goTo(Vector3d(1.0, 0.0, 1.0), 0.0).accepted);
+  kestrel::SupervisorParams off = shippedSupervisor();
+  off.min_target_separation = 0.0;
+  Rig unchecked(off);
+  unchecked.fly();
+  unchecked.sup.setOtherTargets({{"b", Vector3d(0.0, 0.0, 1.0)}});
+  EXPECT_TRUE(unchecked.sup.goTo(Vector3d(0.0, 0.0, 1.0), 0.0).accepted) << "min_target_separation 0: no check";
+}
+
+TEST(TargetSeparation, TakeoffAboveAnotherVehiclesTargetIsRefused) {
+  Rig rig;
+  rig.bringTo(FlightState::kArmed);
+  rig.sup.setOtherTargets({{"b", Vector3d(rig.x.position.x(), rig.x.position.y(), 1.0)}});
+  const auto r = rig.sup.takeoffTo(1.0, 0.0);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_TRUE(contains(r.message.c_str(), "takeoff refused") && contains(r.message.c_str(), "vehicle 'b'"))
+      << r.message.c_str();
+  EXPECT_EQ(rig.sup.state(), FlightState::kArmed);
+}
+
 }  // namespace

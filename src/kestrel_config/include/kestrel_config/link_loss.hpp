@@ -2,7 +2,7 @@
 // `failure` command injects sensor failures: the receivers of a link drop
 // its messages whose sim time falls in a window, so a failsafe can be tried
 // in lockstep (deterministic: by the messages' own time) and in realtime
-// alike, with no network tool. Off unless /kestrel/inject_link_loss is set:
+// alike, with no network tool. Off unless kestrel/inject_link_loss is set:
 //   "LINK[@NODE]:FROM_S:DURATION_S[,...]"
 // e.g. "rotor_thrust_setpoint:6:1" (every receiver of the link, from sim
 // t = 6 s for 1 s) or "attitude_setpoint@attitude_controller:6:1" (the

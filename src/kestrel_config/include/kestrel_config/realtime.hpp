@@ -3,7 +3,7 @@
 // loop thread, locking its memory, the CPUs it may run on and the timer
 // slack. A `defaults` block, then one optional block per node whose keys
 // override the defaults one by one. Read by the nodes through
-// /kestrel/realtime_file; applying it is kestrel_nodes/realtime_setup.hpp.
+// kestrel/realtime_file; applying it is kestrel_nodes/realtime_setup.hpp.
 #pragma once
 #include <map>
 #include <string>

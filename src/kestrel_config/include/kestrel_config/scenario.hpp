@@ -4,7 +4,7 @@
 //              initial_position, initial_yaw_deg, constrained_rig,
 //              truth: {perturbation factors}, wind: {...}, sensors: {...}}
 //   mission:  {start_delay_s, steps: [...]}     (optional)
-// The nodes (through /kestrel/scenario_file) and the batch runner load it
+// The nodes (through kestrel/scenario_file) and the batch runner load it
 // with this one function, so both run exactly the same configuration.
 #pragma once
 #include <optional>

@@ -48,6 +48,7 @@ FieldTable<SupervisorParams> SupervisorParams::fields() {
       .number("fly_speed", &P::fly_speed, between(0.05, 10.0), Need::kOptional)
       .number("fly_accel", &P::fly_accel, between(0.05, 10.0), Need::kOptional)
       .number("fly_settle_timeout", &P::fly_settle_timeout, between(0.1, 600.0), Need::kOptional)
+      .number("min_target_separation", &P::min_target_separation, between(0.0, 50.0), Need::kOptional)
       .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);
 }
 
@@ -124,6 +125,8 @@ CommandResult FlightSupervisor::startTakeoff(double h, double duration) {
                                            duration, cruise, p_.max_speed)
                         .c_str());
   }
+  const CommandResult apart = checkSeparation(target, "takeoff");
+  if (!apart.accepted) return apart;
   pending_takeoff_ = true;
   climb_limit_ = cruise;
   goal_ = target;
@@ -173,11 +176,28 @@ CommandResult FlightSupervisor::checkTarget(const Eigen::Vector3d& target, doubl
   return {true, "target accepted"};
 }
 
+CommandResult FlightSupervisor::checkSeparation(const Eigen::Vector3d& target, const char* what) const {
+  if (p_.min_target_separation > 0.0)
+    for (const auto& o : others_) {
+      const double d = (target - o.target).norm();
+      if (d < p_.min_target_separation) {
+        std::ostringstream os;
+        os << what << " refused: target (" << target.transpose() << ") is " << d << " m from vehicle '" << o.name
+           << "' target (" << o.target.transpose() << "), closer than supervisor.min_target_separation "
+           << p_.min_target_separation << " m; goal unchanged";
+        return refuse(os.str());
+      }
+    }
+  return {true, ""};
+}
+
 CommandResult FlightSupervisor::goTo(const Eigen::Vector3d& target, double yaw) {
   CommandResult r = checkTarget(target, yaw);
   if (!r.accepted) return r;
   if (state_ != FlightState::kFlying)
     return refuse(std::string("goto refused: vehicle is ") + toString(state_) + ", goto needs flying");
+  const CommandResult apart = checkSeparation(target, "goto");
+  if (!apart.accepted) return apart;
   goal_ = target;
   goal_yaw_ = std::remainder(yaw, 2.0 * M_PI);  // (-pi, pi]: the status shows the heading, not the turns
   at_goal_ = false;
@@ -234,6 +254,8 @@ CommandResult FlightSupervisor::followTrajectory(std::shared_ptr<const Trajector
     return refuse("trajectory refused: starts " + std::to_string(offset) + " m from the " +
                   (moving ? "reference in progress" : "current goal") + " (limit " +
                   std::to_string(p_.max_trajectory_start_offset) + " m)");
+  const CommandResult apart = checkSeparation(tr->at(T).position, "trajectory");
+  if (!apart.accepted) return apart;
   trajectory_ = std::move(tr);
   pending_trajectory_ = true;
   endVelocity();

@@ -123,7 +123,10 @@ class LcmBus {
   // that LCM could not decode), socket_drops (datagrams that overflowed a
   // receive buffer), refused (every message the bus or its handler refused;
   // the scheduler counts refused ticks apart, refused_<link>_tick)
-  // and refused_<link>_<reason> for each reason that occurred.
+  // and refused_<link>_<reason> for each reason that occurred;
+  // foreign: messages on a subscribed socket whose channel no handler takes
+  // (links sharing a port that this node does not read, or another
+  // vehicle's traffic: 0 when every vehicle has its own slot).
   void report(TimingReport& out) const;
 
   std::string channel(const std::string& link) const;
@@ -174,6 +177,7 @@ class LcmBus {
   struct Receiver {
     std::unique_ptr<UdpmSocket> socket;
     std::atomic<int64_t> malformed{0};  // the socket's count, copied for the ROS thread
+    std::atomic<int64_t> foreign{0};    // well-formed messages on a channel no handler takes
   };
   UdpmSender& sender(const std::string& link);
   void announceInjectedLoss(const std::string& link) const;  // a WARN per window on this link  // opened at the first outlet on its URL

@@ -25,7 +25,7 @@ namespace kestrel_nodes {
 //
 // Which thread runs how (docs/realtime.md "Scheduling"): the first
 // NodeHandle (and a first wall timer) start roscpp's threads while the
-// process is still as it was started; the node's realtime settings (/kestrel/realtime_file) then go on
+// process is still as it was started; the node's realtime settings (kestrel/realtime_file) then go on
 // the main thread, before the node is built (the node's LCM sockets are
 // read by that thread: there is no LCM receive thread); the ROS callback
 // thread, started last, puts itself back to what roscpp's threads have.
@@ -52,7 +52,7 @@ int nodeMain(int argc, char** argv, const char* name) {
   return 0;
 }
 
-// The node's loop counts its allocations from /kestrel/count_allocations_from_s
+// The node's loop counts its allocations from kestrel/count_allocations_from_s
 // of sim time on (tick_scheduler.hpp), with the counter linked into this executable.
 inline void countAllocations(TickScheduler& ticks, const NodeSetup& setup) {
   ticks.countAllocationsFrom(setup.count_allocations_from_s, &alloc::arm, &alloc::count);

@@ -1,7 +1,7 @@
-// What every node reads at start: the time mode (/kestrel/mode) and the
-// scenario: /kestrel/scenario_file when set (a config/scenarios/*.yaml, the
+// What every node reads at start: the time mode (kestrel/mode) and the
+// scenario: kestrel/scenario_file when set (a config/scenarios/*.yaml, the
 // same file the batch runner takes), else the three files
-// /kestrel/{vehicle_file, controllers_file, links_file} with defaults for the
+// kestrel/{vehicle_file, controllers_file, links_file} with defaults for the
 // rest. Loading goes through kestrel_config, which validates; a bad value
 // stops the node with the field and the limit named.
 #pragma once
@@ -23,17 +23,17 @@ struct NodeSetup {
   TimeMode mode{TimeMode::kLockstep};
   kestrel_config::Scenario scenario;
   // The loop thread's scheduling as the kernel granted it
-  // (/kestrel/realtime_file, realtime_setup.hpp); set by nodeMain before
+  // (kestrel/realtime_file, realtime_setup.hpp); set by nodeMain before
   // the node is built.
   SchedulingGranted granted;
   // What roscpp's threads run with (read before the loop's settings): for a
   // thread of the node's own that runs ROS callbacks. Set by nodeMain.
   ThreadScheduling callbacks{ThreadScheduling::ofCallingThread()};
   // Sim time from which the loop counts its heap allocations
-  // (/kestrel/count_allocations_from_s; unset: never).
+  // (kestrel/count_allocations_from_s; unset: never).
   double count_allocations_from_s{1e300};
   // Failure injection: link losses this node's receivers act out
-  // (/kestrel/inject_link_loss, kestrel_config/link_loss.hpp; none by default).
+  // (kestrel/inject_link_loss, kestrel_config/link_loss.hpp; none by default).
   std::vector<kestrel_config::LinkLossWindow> injected_loss;
   bool lockstep() const { return mode == TimeMode::kLockstep; }
   // The parts of the scenario every node reads.

@@ -1,4 +1,4 @@
-// A node's scheduling (config/realtime.yaml through /kestrel/realtime_file,
+// A node's scheduling (config/realtime.yaml through kestrel/realtime_file,
 // docs/realtime.md "Scheduling") applied to its loop thread: scheduling
 // class and priority, CPU pinning and timer slack for the calling thread,
 // memory locking for the process. What the kernel refuses (EPERM without
@@ -58,7 +58,7 @@ SchedulingGranted readGranted(bool memory_locked);
 // is a ROS_WARN "<node>: ..." and a line of refused.
 SchedulingGranted applyScheduling(const kestrel_config::NodeScheduling& want, const std::string& node_name);
 
-// The node's block of /kestrel/realtime_file; nullopt when the parameter is
+// The node's block of kestrel/realtime_file; nullopt when the parameter is
 // unset or empty (plain scheduling, nothing applied, no warning). A file
 // that does not load stops the node (status 2) with the field and the limit
 // named, as a bad scenario does.

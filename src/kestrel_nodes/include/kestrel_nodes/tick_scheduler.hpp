@@ -175,7 +175,7 @@ class TickScheduler {
   // From the first tick at sim time >= t_s on, the loop thread counts its
   // heap allocations (alloc_counter.hpp; reported as `allocations`): the
   // proof that the 1 kHz path allocates nothing after start-up. Set from
-  // /kestrel/count_allocations_from_s by node_main.hpp's countAllocations()
+  // kestrel/count_allocations_from_s by node_main.hpp's countAllocations()
   // (never by default), which hands in the counter's arm and count: the
   // counter lives in the executable (it replaces malloc there).
   void countAllocationsFrom(double t_s, void (*arm)(), uint64_t (*count)()) {

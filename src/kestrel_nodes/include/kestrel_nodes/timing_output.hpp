@@ -1,7 +1,7 @@
 // Where a node's loop timing goes (loop_timing.hpp): diagnostic_msgs on
 // /diagnostics once a second (wall clock, from the ROS spinner thread, so
 // the loop never builds a ROS message), and at exit a one-line summary in
-// the log and, when /kestrel/timing_dir is set, <timing_dir>/<node>.json
+// the log and, when kestrel/timing_dir is set, <timing_dir>/<node>.json
 // (schema in docs/realtime.md; read by scripts/bench).
 #pragma once
 #include <ros/ros.h>

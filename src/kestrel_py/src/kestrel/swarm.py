@@ -3,6 +3,7 @@ import yaml
 
 from . import convert
 from .errors import InvalidArgument, KestrelError, SwarmError
+from .fleet import LAUNCH_KEYS
 from .vehicle import Vehicle
 
 _VEHICLE_OPTIONS = {'pose_source', 'connect_timeout', 'wall_guard_factor', 'wall_guard_min'}
@@ -33,6 +34,8 @@ def parse_swarm_yaml(text, source='<yaml>'):
         opts = {} if opts is None else opts
         if not isinstance(opts, dict):
             raise InvalidArgument('%s: vehicles.%s: expected a mapping of options, got %r' % (source, name, opts))
+        # A fleet file's launch keys (kestrel/fleet.py: type, start, ...) are the launch's, not ours.
+        opts = {k: v for k, v in opts.items() if k not in LAUNCH_KEYS}
         unknown = set(opts) - _VEHICLE_OPTIONS
         if unknown:
             raise InvalidArgument('%s: vehicles.%s: unknown option(s) %s (expected %s)'

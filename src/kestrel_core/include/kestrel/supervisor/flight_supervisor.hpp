@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "kestrel/common/enum_names.hpp"
 #include "kestrel/common/field_table.hpp"
@@ -81,6 +82,10 @@ struct SupervisorParams {
   double fly_speed{1.0};           // [m/s]
   double fly_accel{1.0};           // [m/s^2]
   double fly_settle_timeout{10.0}; // [s]
+  // In a fleet (docs/swarm.md): a go-to, takeoff or trajectory whose target
+  // (its end) comes closer than this to another vehicle's target is refused
+  // (setOtherTargets). 0: no check.
+  double min_target_separation{0.5};  // [m]
   void validate(ParamCheck& check) const;
   static FieldTable<SupervisorParams> fields();  // names, limits, units (field_table.hpp)
 };
@@ -92,6 +97,13 @@ using CommandMessage = FixedText<256>;
 struct CommandResult {
   bool accepted{false};
   CommandMessage message;
+};
+
+// Where another vehicle of the fleet is going (its goal while it flies,
+// where it is otherwise), as its status last said.
+struct OtherVehicleTarget {
+  std::string name;
+  Eigen::Vector3d target{Eigen::Vector3d::Zero()};
 };
 
 class FlightSupervisor {
@@ -134,6 +146,11 @@ class FlightSupervisor {
   CommandResult velocity(const Eigen::Vector3d& linear, double yaw_rate);
   bool velocityMode() const { return velocity_mode_ || velocity_pending_; }
   CommandResult emergencyStop();
+  // The other vehicles' targets (in a fleet; none by default): every target
+  // this vehicle accepts afterwards keeps min_target_separation from each.
+  // Assigning the same number of vehicles again allocates nothing.
+  void setOtherTargets(const std::vector<OtherVehicleTarget>& others) { others_ = others; }
+  const std::vector<OtherVehicleTarget>& otherTargets() const { return others_; }
   // A supervisor that starts while the vehicle flies (its node restarted,
   // roslaunch respawn) takes the flight over: landed (never commanded) and
   // above ground + min_flight_height, inside the fence -> flying, holding
@@ -191,6 +208,9 @@ class FlightSupervisor {
 
  private:
   CommandResult refuse(const std::string& why) const { return {false, why}; }
+  // Accepted (message empty) or the refusal of `what` (goto, takeoff,
+  // trajectory) whose target comes too close to another vehicle's.
+  CommandResult checkSeparation(const Eigen::Vector3d& target, const char* what) const;
   bool inFence(const Eigen::Vector3d& p) const;
   bool atRestOnGround() const;
   void monitorEnvelope(const PositionEstimate& x, double dt);
@@ -227,6 +247,7 @@ class FlightSupervisor {
   Eigen::Vector3d velocity_p_{Eigen::Vector3d::Zero()}, velocity_v_{Eigen::Vector3d::Zero()};
   double velocity_yaw_{0.0};
   PositionEstimate last_;
+  std::vector<OtherVehicleTarget> others_;
 };
 
 }  // namespace kestrel
