@@ -2,19 +2,19 @@
      (config/scenarios/demo.yaml), in real time, with rviz. The launch ends
      when the mission ends; result_file then says "completed" or why not. -->
 <launch>
-  <arg name="mode" default="realtime"/>
-  <arg name="rviz" default="true"/>
-  <arg name="scenario" default="$(dirname)/../config/scenarios/demo.yaml"/>
-  <arg name="result_file" default="/tmp/kestrel_demo_result.txt"/>
-  <arg name="sim_log" default=""/>
-  <arg name="timing_dir" default=""/>
-  <arg name="realtime_file" default=""/>
+  <arg name="mode" default="realtime" doc="realtime (1 kHz on the wall clock, as a vehicle flies) or lockstep (deterministic)"/>
+  <arg name="rviz" default="true" doc="whether rviz shows the flight (scripts/demo captures it when there is no display)"/>
+  <arg name="scenario" default="$(dirname)/../config/scenarios/demo.yaml" doc="the mission and everything it flies with (config/scenarios/*.yaml)"/>
+  <arg name="result_file" default="/tmp/kestrel_demo_result.txt" doc="where the position controller writes the mission result (completed, or why not)"/>
+  <arg name="sim_log" default="" doc="a CSV file: the simulator's log of every tick"/>
+  <arg name="timing_dir" default="" doc="a folder: every node writes its loop timing there at exit (docs/realtime.md)"/>
+  <arg name="realtime_file" default="" doc="a config/realtime*.yaml: each node's scheduling (empty: plain scheduling)"/>
   <!-- true: the position controller ends the launch when the mission ends
        (roslaunch then reports the required node's exit in red); scripts/demo
        leaves it false and ends roslaunch with a SIGINT once the result is
        written, as Ctrl-C does. -->
-  <arg name="exit_when_mission_ends" default="false"/>
-  <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)"/>
+  <arg name="exit_when_mission_ends" default="false" doc="whether the position controller ends the launch when the mission ends (scripts/demo leaves it false and stops roslaunch itself)"/>
+  <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)" doc="as chain.launch: false refuses to start where an interface other than loopback is up"/>
   <include file="$(dirname)/chain.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="rviz" value="$(arg rviz)"/>

@@ -10,5 +10,5 @@
   <arg name="timing_dir" default="" doc="a folder: each chain writes its loop timing to DIR/NAME/"/>
   <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)" doc="as chain.launch's allow_network"/>
   <node pkg="kestrel_py" type="kestrel_swarm" name="swarm" output="screen" required="true"
-        args="$(arg fleet) --mode $(arg mode) $(eval '--rviz' if rviz else '') $(eval ('--timing-dir ' + timing_dir) if timing_dir else '') --arg allow_network:=$(arg allow_network)"/>
+        args="$(arg fleet) --mode $(arg mode) --rviz=$(arg rviz) --timing-dir=$(arg timing_dir) --arg allow_network:=$(arg allow_network)"/>
 </launch>

@@ -103,6 +103,7 @@ class Swarm(unittest.TestCase):
         cls.rec = Recorder(cls.names)
         cls.swarm = kestrel.Swarm.from_yaml(FLEET_FILE, connect_timeout=240.0)
         cls.goto = {n: rospy.ServiceProxy('/%s/goto' % n, GoTo) for n in cls.names}
+        cls.start = (time.time(), rospy.get_time())
 
     def goal(self, i):
         v = self.fleet[i]
@@ -211,6 +212,9 @@ class Swarm(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
+        wall, sim = time.time() - cls.start[0], rospy.get_time() - cls.start[1]
+        FIGURES['flight_sim_s'], FIGURES['flight_wall_s'] = round(sim, 2), round(wall, 2)
+        FIGURES['speed_x_real_time'] = round(sim / wall, 2) if wall > 0 else None
         if FIGURES_FILE:
             with open(FIGURES_FILE, 'w') as f:
                 json.dump(FIGURES, f, indent=1, sort_keys=True)
