@@ -23,7 +23,8 @@
 // In a fleet (docs/swarm.md) one simulator publishes /clock (~publish_clock)
 // and every one its own time on sim_time; in lockstep each waits before a
 // tick until no peer (~peers, their names) is more than ~max_lead_s behind
-// (peer_clock.hpp), so the fleet shares one time (peer_wait_us).
+// (peer_clock.hpp), so the fleet shares one time (peer_wait_us); in
+// realtime they only start together (then each follows the wall clock).
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -237,6 +238,10 @@ class SimulatorNode {
   }
 
   void runRealtime() {
+    // A fleet starts together: each simulator's first tick waits until every
+    // peer is heard (at most ~peer_startup_wait_s), so their wall-clock
+    // schedules, and so their sim times, start within a clock message apart.
+    waitForPeers();
     int64_t start = monotonicNs();  // when the current tick is due to start
     while (!done()) {
       const int64_t now = monotonicNs();
