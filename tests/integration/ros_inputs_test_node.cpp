@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "flight_client.hpp"
+#include "kestrel_msgs/FlightStatus.h"
 #include "kestrel_msgs/FlyAction.h"
 #include "kestrel_msgs/Takeoff.h"
 
@@ -299,6 +300,49 @@ TEST_F(RosInputs, D_TrajectoryThroughItsPointsBadOnesRefused) {
   ASSERT_TRUE(client->waitFor([] { return client->status().at_goal; }, 8.0));
 }
 
+// Five points, flown as the smooth trajectory through them (piecewise quintic
+// Hermite, the node's): the truth against that trajectory, sampled from the
+// status (the reference the controller tracks, for reference_time), RMSE
+// under 3 cm (the bound).
+TEST_F(RosInputs, D2_FivePointTrajectoryFlownWithinThreeCentimetresRmse) {
+  auto pub = publisher<trajectory_msgs::MultiDOFJointTrajectory>("command/trajectory");
+  ASSERT_TRUE(client->waitFor([] { return client->status().at_goal; }, 10.0));
+  std::mutex m;
+  std::vector<std::pair<double, Eigen::Vector3d>> reference;  // (reference_time, reference) while it follows
+  ros::Subscriber sub = client->nh().subscribe<kestrel_msgs::FlightStatus>(
+      "status", 1000, [&](const kestrel_msgs::FlightStatus::ConstPtr& st) {
+        if (st->trajectory_time < 0.0) return;
+        std::lock_guard<std::mutex> l(m);
+        reference.emplace_back(st->reference_time, Eigen::Vector3d(st->reference.x, st->reference.y, st->reference.z));
+      });
+  const Eigen::Vector3d g0 = goal();
+  trajectory_msgs::MultiDOFJointTrajectory tr;
+  tr.header.frame_id = "world";
+  tr.points = {tpoint(1.5, g0 + Eigen::Vector3d(0.5, 0.0, 0.1), {0.2, 0.2, 0.0}, 0.0),
+               tpoint(3.0, g0 + Eigen::Vector3d(0.5, 0.5, 0.2), {-0.2, 0.2, 0.0}, 0.3),
+               tpoint(4.5, g0 + Eigen::Vector3d(0.0, 0.6, 0.1), {-0.2, -0.2, 0.0}, 0.6),
+               tpoint(6.0, g0 + Eigen::Vector3d(-0.3, 0.3, 0.0), {0.1, -0.2, 0.0}, 0.3),
+               tpoint(7.5, g0 + Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d::Zero(), 0.0)};
+  pub.publish(tr);
+  ASSERT_TRUE(client->waitFor([] { return client->status().trajectory_time >= 0.0; }, 2.0)) << "not following it";
+  ASSERT_TRUE(client->waitFor([] { return client->status().trajectory_time < 0.0; }, 12.0)) << "did not end";
+  ASSERT_TRUE(client->waitSim(0.5));  // the truth of the last reference times is in
+  sub.shutdown();
+  std::lock_guard<std::mutex> l(m);
+  ASSERT_GT(reference.size(), 60u) << "status samples of the reference over 7.5 s (10 Hz)";
+  double sum = 0.0, worst = 0.0;
+  for (const auto& r : reference) {
+    const double e = (truthAt(r.first) - r.second).norm();
+    sum += e * e;
+    worst = std::max(worst, e);
+  }
+  const double rmse = std::sqrt(sum / static_cast<double>(reference.size()));
+  std::cout << "[ros_inputs] five-point trajectory: RMSE " << rmse * 1000 << " mm, max " << worst * 1000 << " mm over "
+            << reference.size() << " samples\n";
+  EXPECT_LT(rmse, 0.03) << "RMSE of the truth against the smooth trajectory through the five points [m]";
+  EXPECT_LT((goal() - g0).norm(), 1e-9) << "holds the last point";
+}
+
 TEST_F(RosInputs, E_CmdVelFliesTheVelocityThenHolds) {
   auto pub = publisher<geometry_msgs::Twist>("cmd_vel");
   ASSERT_TRUE(client->waitSim(1.0));
@@ -354,6 +398,41 @@ TEST_F(RosInputs, E_CmdVelFliesTheVelocityThenHolds) {
   expectRefused([&] { pub.publish(tw); }, "angular.z must be a finite number", "infinite yaw rate");
 }
 
+// cmd_vel at 0.5 m/s for 2 s, then a stop (a zero command, as a teleop
+// sends when released): the vehicle moves 1 m (the reference accelerates
+// and brakes at supervisor.cmd_vel_accel, symmetric, so the distance is
+// speed x time) within 5 cm, and once the commands stop (cmd_vel_timeout)
+// it holds there. Run by cmd_vel_realtime.test in realtime: the commands'
+// 2 s are wall-clock seconds, as a user's are (in lockstep a command's
+// wall-clock transit is ~14x longer in sim time, which blurs the 2 s).
+TEST_F(RosInputs, G_CmdVelHalfMetrePerSecondForTwoSecondsMovesOneMetreThenHolds) {
+  if (!ros::NodeHandle("~").param("realtime", false)) GTEST_SKIP() << "run in realtime (cmd_vel_realtime.test)";
+  auto pub = publisher<geometry_msgs::Twist>("cmd_vel");
+  ASSERT_TRUE(client->waitFor([] { return client->status().at_goal; }, 10.0));
+  ASSERT_TRUE(client->waitSim(1.0));
+  const Eigen::Vector3d start = client->position();
+  geometry_msgs::Twist tw;
+  tw.linear.x = 0.5;
+  const ros::WallTime from = ros::WallTime::now();
+  while ((ros::WallTime::now() - from).toSec() < 2.0) {  // 50 Hz, as a teleop
+    pub.publish(tw);
+    ros::WallDuration(0.02).sleep();
+  }
+  tw.linear.x = 0.0;
+  pub.publish(tw);
+  const double timeout = ros::NodeHandle("~").param("cmd_vel_timeout", 0.5);
+  ASSERT_TRUE(client->waitFor([] { return !client->status().velocity_mode; }, timeout + 3.0)) << "still in velocity mode";
+  const Eigen::Vector3d hold = goal();
+  ASSERT_TRUE(client->waitSim(3.0));
+  const Eigen::Vector3d moved = client->position() - start;
+  std::cout << "[ros_inputs] cmd_vel 0.5 m/s for 2 s: moved " << str(moved) << " m; holding "
+            << (client->position() - hold).norm() * 1000 << " mm from the hold point\n";
+  EXPECT_LT((moved - Eigen::Vector3d(1.0, 0.0, 0.0)).norm(), 0.05) << "expected to move (1, 0, 0) m, moved " << str(moved);
+  EXPECT_EQ(goal(), hold) << "the hold goal stays";
+  EXPECT_LT((client->position() - hold).norm(), 0.05) << "holding: " << str(client->position()) << " vs " << str(hold);
+  EXPECT_EQ(client->state(), "flying");
+}
+
 TEST_F(RosInputs, F_FlyActionFeedbackResultAndCancel) {
   actionlib::SimpleActionClient<kestrel_msgs::FlyAction> ac(client->nh(), "fly", false);
   ASSERT_TRUE(client->waitFor([&] { return ac.isServerConnected(); }, 30.0)) << "no fly action server";
@@ -380,6 +459,13 @@ TEST_F(RosInputs, F_FlyActionFeedbackResultAndCancel) {
   {
     std::lock_guard<std::mutex> l(m);
     ASSERT_GT(feedback.size(), 5u) << "feedback at 10 Hz over a 2 s plan";
+    // At least 10 Hz of sim time: one per status, every 0.1 s and at each
+    // change, from the first (time_left: the whole plan) to the end.
+    const double plan = feedback.front().time_left;
+    std::cout << "[ros_inputs] fly action: " << feedback.size() << " feedback messages over a " << plan
+              << " s plan (" << (feedback.size() - 1) / plan << " per s)\n";
+    EXPECT_GE(static_cast<double>(feedback.size() - 1), 10.0 * plan - 1.0)
+        << "feedback at 10 Hz or more: " << feedback.size() << " messages over " << plan << " s";
     double last = -1.0;
     for (const auto& f : feedback) {
       EXPECT_GE(f.progress, last) << "progress goes forward";
