@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """rostest node (mission_example.test): runs scripts/mission_example.py against the
 lockstep chain and checks, from the ground truth and the status it recorded
-meanwhile, that the mission flew: exit status 0, up to 1 m, every corner of the
-square visited (within the arrival tolerance 0.05 m + 0.01 m estimate vs truth,
-as python_api_test.py), landed at the end."""
+meanwhile, that the mission flew: exit status 0, up to 1.5 m, the three go-to
+points visited (within the arrival tolerance 0.05 m + 0.01 m estimate vs truth,
+as python_api_test.py), the circle's quarter points passed within the same
+0.06 m, landed at the end."""
 import math
 import os
 import subprocess
@@ -18,7 +19,10 @@ from nav_msgs.msg import Odometry
 HERE = os.path.dirname(os.path.realpath(__file__))
 SCRIPT = os.path.join(HERE, '..', '..', 'scripts', 'mission_example.py')
 TOL = 0.06
-CORNERS = [(1.0, 0.0, 1.0), (1.0, 1.0, 1.0), (0.0, 1.0, 1.0), (0.0, 0.0, 1.0)]
+CORNERS = [(1.0, 0.0, 1.5), (1.0, 1.0, 1.5), (0.0, 1.0, 1.5)]
+# mission_example.py's circle: radius 0.5 from (0, 1, 1.5), centre (-0.5, 1, 1.5)
+CIRCLE = [(-0.5, 1.5, 1.5), (-1.0, 1.0, 1.5), (-0.5, 0.5, 1.5)]
+HEIGHT = 1.5
 
 
 def segment_distance(c, a, b):
@@ -61,8 +65,8 @@ class MissionExample(unittest.TestCase):
             trail_, states_ = list(trail), list(states)
         self.assertGreater(len(trail_), 100, 'expected ground truth during the mission, got %d poses' % len(trail_))
         top = max(z for _, _, z in trail_)
-        self.assertGreater(top, 1.0 - TOL, 'expected the mission up to 1 m, highest %.3f m' % top)
-        for c in CORNERS:
+        self.assertGreater(top, HEIGHT - TOL, 'expected the mission up to %.1f m, highest %.3f m' % (HEIGHT, top))
+        for c in CORNERS + CIRCLE:
             # to the polyline through the samples (the truth arrives every ~0.1 s of sim time)
             d = min(segment_distance(c, a, b) for a, b in zip(trail_, trail_[1:]))
             print('corner %s: truth %.4f m from it' % (c, d), file=sys.stderr)

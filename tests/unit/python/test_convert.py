@@ -186,6 +186,36 @@ class Errors(unittest.TestCase):
         self.assertIn('b: connect: service /b/arm did not appear', str(s))
 
 
+class Circle(unittest.TestCase):
+    def test_points_lie_on_the_circle_with_tangent_velocity(self):
+        pts = convert.circle_points((1.0, 2.0, 1.5), 0.3, 0.5, 6.0)
+        self.assertEqual(len(pts), 8)
+        w = 2 * math.pi / 6.0
+        for p in pts:
+            self.assertAlmostEqual(math.hypot(p['x'] - 0.5, p['y'] - 2.0), 0.5, places=12)
+            self.assertEqual(p['z'], 1.5)
+            self.assertEqual(p['yaw'], 0.3)
+        for p in pts[:-1]:
+            self.assertAlmostEqual(math.hypot(*p['velocity'][:2]), 0.5 * w, places=12)
+            # tangent: orthogonal to the radius
+            self.assertAlmostEqual((p['x'] - 0.5) * p['velocity'][0] + (p['y'] - 2.0) * p['velocity'][1], 0.0, places=12)
+        last = pts[-1]
+        self.assertNotIn('velocity', last, 'the last point is at rest')
+        self.assertAlmostEqual(last['x'], 1.0, places=12)
+        self.assertAlmostEqual(last['y'], 2.0, places=12)
+        # a turn takes the period, plus one segment for the speed-up and one for the slow-down
+        self.assertAlmostEqual(last['t'], 6.0 + 2 * 6.0 / 8, places=9)
+        self.assertTrue(all(b['t'] > a['t'] for a, b in zip(pts, pts[1:])))
+        convert.to_trajectory(pts)  # what trajectory() sends
+
+    def test_refusals(self):
+        for args, says in [((0.0, 6.0), 'radius'), ((0.5, -1.0), 'period'), ((11.0, 6.0), 'at most 10 m'),
+                           ((0.5, 6.0, 0.1), 'turns'), ((0.5, float('nan')), 'period')]:
+            with self.assertRaises(InvalidArgument) as c:
+                convert.circle_points((0.0, 0.0, 1.0), 0.0, *args)
+            self.assertIn(says, str(c.exception), args)
+
+
 if __name__ == '__main__':
     import rosunit
     rosunit.unitrun('kestrel_py', 'test_convert', '__main__')

@@ -167,3 +167,35 @@ def to_trajectory(values):
         q.time_from_start = rospy.Duration.from_sec(p['t'])
         msg.points.append(q)
     return msg
+
+
+def circle_points(start, yaw, radius, period, turns=1.0, per_turn=8):
+    """Timed points (dicts, as trajectory() takes them) of `turns` counter-clockwise turns of
+    a circle of `radius` [m] in `period` [s] per turn, in the horizontal plane of `start`
+    (x, y, z), which is on the circle at angle 0 (the centre is start - (radius, 0, 0)).
+    Between the points the node's quintic Hermite meets each point's tangential velocity
+    (radius x rate) and centripetal acceleration; the first segment speeds up from rest and
+    the last slows down to rest at the start again, each over twice the time of the others."""
+    radius = positive(radius, 'radius')
+    period = positive(period, 'period')
+    turns = positive(turns, 'turns')
+    if radius > 10.0:
+        raise InvalidArgument('radius: expected at most 10 m, got %r' % (radius,))
+    k_total = int(round(turns * per_turn))
+    if k_total < 2 or abs(k_total - turns * per_turn) > 1e-9:
+        raise InvalidArgument('turns: expected a multiple of 1/%d of a turn (at least 2/%d), got %r'
+                              % (per_turn, per_turn, turns))
+    x0, y0, z0 = target(tuple(start) + (yaw,))[:3]
+    cx, cy = x0 - radius, y0
+    w = 2.0 * math.pi / period
+    step = 2.0 * math.pi / per_turn
+    out, t = [], 0.0
+    for k in range(1, k_total + 1):
+        a = k * step
+        t += (2.0 if k in (1, k_total) else 1.0) * step / w
+        p = {'t': t, 'x': cx + radius * math.cos(a), 'y': cy + radius * math.sin(a), 'z': z0, 'yaw': yaw}
+        if k < k_total:
+            p['velocity'] = [-radius * w * math.sin(a), radius * w * math.cos(a), 0.0]
+            p['acceleration'] = [-radius * w * w * math.cos(a), -radius * w * w * math.sin(a), 0.0]
+        out.append(p)
+    return out

@@ -184,6 +184,10 @@ class Swarm:
         return self._each('trajectory', lambda v: v.trajectory(points[v.name], wait=False, timeout=timeout),
                           vehicles=list(points), wait=wait)
 
+    def circle(self, radius, period, turns=1.0, wait=True, timeout=None):
+        """Every vehicle flies a circle from its own goal (see Vehicle.circle)."""
+        return self._each('circle', lambda v: v.circle(radius, period, turns, wait=False, timeout=timeout), wait=wait)
+
     def hold(self):
         return self._each('hold', lambda v: v.hold())
 

@@ -343,6 +343,15 @@ class Vehicle:
         goal = FlyGoal(type=FlyGoal.TRAJECTORY, trajectory=msg)
         return self._fly_goal('trajectory', goal, wait, timeout, on_progress)
 
+    def circle(self, radius, period, turns=1.0, wait=True, timeout=None, on_progress=None):
+        """Flies `turns` counter-clockwise turns of a circle of `radius` m, `period` s a turn,
+        from the current goal (on the circle; the centre is the goal - (radius, 0, 0)) at its
+        height and yaw, starting and ending at rest there (convert.circle_points; flown as
+        trajectory()). wait and timeout as trajectory()."""
+        g = self.status
+        pts = convert.circle_points((g.goal.x, g.goal.y, g.goal.z), g.goal_yaw, radius, period, turns)
+        return self.trajectory(pts, wait=wait, timeout=timeout, on_progress=on_progress)
+
     def hold(self):
         """Stops where the vehicle is (flying only); ends a goto or trajectory in progress
         (its wait raises Aborted). Returns the node's message."""
