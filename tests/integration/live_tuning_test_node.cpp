@@ -16,10 +16,13 @@
 //    request, an accepted one, no jump), and predictor/set_compensation
 //    goes through the predictor's server.
 #include <dynamic_reconfigure/Reconfigure.h>
+#include <rosgraph_msgs/Log.h>
 #include <std_srvs/SetBool.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 
 #include "flight_client.hpp"
 
@@ -63,6 +66,37 @@ bool flag(const dynamic_reconfigure::Config& c, const std::string& name) {
   ADD_FAILURE() << "no parameter " << name << " in the returned config";
   return false;
 }
+
+// The dynparam command line, as a user types it (docs/tuning.md): its exit status.
+int dynparam(const std::string& args) {
+  const std::string cmd = "rosrun dynamic_reconfigure dynparam " + args + " > /dev/null 2>&1";
+  return std::system(cmd.c_str());
+}
+
+// What the nodes log (/rosout, as rosconsole sends it): the refusals name the field and its limit there.
+struct LogWatch {
+  std::mutex m;
+  std::vector<std::string> lines;
+  ros::Subscriber sub;
+  LogWatch() {
+    sub = client->nh().subscribe<rosgraph_msgs::Log>("/rosout", 1000, [this](const rosgraph_msgs::Log::ConstPtr& l) {
+      std::lock_guard<std::mutex> g(m);
+      lines.push_back(l->name + ": " + l->msg);
+    });
+  }
+  std::string last(size_t n) {
+    std::lock_guard<std::mutex> g(m);
+    std::string out;
+    for (size_t i = lines.size() > n ? lines.size() - n : 0; i < lines.size(); ++i) out += "\n  " + lines[i];
+    return out;
+  }
+  bool saw(const std::string& part) {
+    std::lock_guard<std::mutex> g(m);
+    for (const auto& l : lines)
+      if (l.find(part) != std::string::npos) return true;
+    return false;
+  }
+};
 
 // 10-90 % rise time [s] of the step from x0 to x1 along x in the samples since t0 (NaN if not reached).
 double riseTime(double t0, double x0, double x1) {
@@ -110,10 +144,15 @@ TEST_F(LiveTuning, GainsChangeInFlightWithinTheYamlLimits) {
 
   const double rise_shipped = stepRiseTime();
 
-  // In hover: natural_frequency_x 2.2 -> 1.1.
+  // In hover: natural_frequency_x 2.2 -> 1.1 with the dynparam command.
+  LogWatch log;
   dynamic_reconfigure::Config got;
-  const double jump = deviationAfter([&] { got = reconfigure("position_controller", {{"natural_frequency_x", 1.1}}); }, 2.0);
-  EXPECT_EQ(number(got, "natural_frequency_x"), 1.1) << "expected the request accepted";
+  int status = -1;
+  const double jump = deviationAfter(
+      [&] { status = dynparam("set " + client->nh().getNamespace() + "/position_controller natural_frequency_x 1.1"); }, 2.0);
+  EXPECT_EQ(status, 0) << "rosrun dynamic_reconfigure dynparam set ... natural_frequency_x 1.1";
+  got = reconfigure("position_controller", {});
+  EXPECT_EQ(number(got, "natural_frequency_x"), 1.1) << "expected the dynparam request accepted";
   std::printf("position change in hover: max deviation %.4f m\n", jump);
   EXPECT_LT(jump, 0.01) << "max |p - p(change)| over 2 s after natural_frequency_x 2.2 -> 1.1 [m]";
 
@@ -125,6 +164,13 @@ TEST_F(LiveTuning, GainsChangeInFlightWithinTheYamlLimits) {
   EXPECT_LT(rise_soft / rise_shipped, 2.5) << "expected about 2x slower at half the natural frequency";
 
   // Out of the YAML's range [0.05, 50], and NaN: refused, the old value stays.
+  // With dynparam the node's log says why, naming the field and its limit.
+  dynparam("set " + client->nh().getNamespace() + "/position_controller natural_frequency_x 80");
+  const std::string why = "natural_frequency.x: must be in [0.05, 50] (got 80)";
+  EXPECT_TRUE(client->waitFor([&] { return log.saw(why); }, 30.0))
+      << "expected the node to log the refusal '" << why << "'; the last lines logged:" << log.last(8);
+  EXPECT_EQ(number(reconfigure("position_controller", {}), "natural_frequency_x"), 1.1)
+      << "80 through dynparam: expected the old value kept";
   got = reconfigure("position_controller", {{"natural_frequency_x", 80.0}});
   EXPECT_EQ(number(got, "natural_frequency_x"), 1.1) << "80 is outside [0.05, 50]: expected the old value back";
   got = reconfigure("position_controller", {{"natural_frequency_x", std::nan("")}});
