@@ -2,8 +2,12 @@
      (config/links.yaml), in the namespace /NAME. mode: lockstep (the
      simulator is the clock, deterministic, faster than real time) or
      realtime (simulator on the wall clock at 1 kHz). Several vehicles:
-     launch/swarm.launch (docs/swarm.md). roslaunch's ros-args option lists
-     the arguments with their doc. -->
+     launch/swarm.launch (docs/swarm.md). Two hosts, the onboard half
+     (simulator, ESC, attitude controller) on one, the offboard half (the
+     ROS master, predictor, position controller, rviz) on the other:
+     part:=onboard / part:=offboard with lcm_interface:=NAME and
+     allow_network:=true (docs/two_hosts.md). roslaunch's ros-args option
+     lists the arguments with their doc. -->
 <launch>
   <arg name="mode" default="lockstep" doc="lockstep (the simulator is the clock, deterministic) or realtime (1 kHz on the wall clock)"/>
   <arg name="vehicle" default="ardrone" doc="the vehicle type: config/vehicles/TYPE.yaml and config/controllers/TYPE.yaml (a scenario names its own)"/>
@@ -30,6 +34,12 @@
   <arg name="respawn" default="false" doc="whether roslaunch restarts the ESC, controllers and predictor when they die (needs nodes_required:=false; docs/safety.md)"/>
   <arg name="inject_link_loss" default="" doc="failure injection, LINK[@NODE]:FROM_S:DURATION_S[,...] (docs/safety.md, Link loss)"/>
   <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)" doc="false: the nodes refuse to start where an interface other than loopback is up (ROS 1 has no authentication; docs/safety.md); true: serve ROS there too, for a network you trust"/>
+  <arg name="part" default="all" doc="which nodes this launch starts: all (the five), onboard (simulator, esc, attitude_controller) or offboard (predictor, position_controller, rviz): two hosts, docs/two_hosts.md"/>
+  <arg name="lcm_interface" default="" doc="the network interface every LCM link is sent and joined on, with ttl 1 (two hosts: the interface to the other one; needs allow_network:=true); empty: each link as its links file says (loopback)"/>
+  <!-- part must be one of the three: anything else stops the launch here, naming the arg -->
+  <arg name="_part_checked" value="$(eval part if part in ('all', 'onboard', 'offboard') else arg('part_must_be_all_onboard_or_offboard'))"/>
+  <arg name="_onboard" value="$(eval part in ('all', 'onboard'))"/>
+  <arg name="_offboard" value="$(eval part in ('all', 'offboard'))"/>
   <env name="KESTREL_ALLOW_NETWORK" value="$(arg allow_network)"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -51,16 +61,26 @@
     <param name="kestrel/count_allocations_from_s" value="$(arg count_allocations_from_s)" type="double"/>
     <param name="kestrel/realtime_file" value="$(arg realtime_file)"/>
     <param name="kestrel/inject_link_loss" value="$(arg inject_link_loss)" type="str"/>
-    <node pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">
+    <!-- lcm_interface is each node's own (~lcm_interface), not kestrel/...: the
+         interface is the host's, and the two hosts' launches share one master. -->
+    <node if="$(arg _onboard)" pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">
+      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
       <param name="log_file" value="$(arg sim_log)"/>
       <param name="duration" value="$(arg duration)"/>
       <param name="publish_clock" value="$(arg publish_clock)"/>
       <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>
     </node>
-    <node pkg="kestrel_nodes" type="esc_node" name="esc" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)"/>
-    <node pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)"/>
-    <node pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)"/>
-    <node pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
+    <node if="$(arg _onboard)" pkg="kestrel_nodes" type="esc_node" name="esc" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
+      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
+    </node>
+    <node if="$(arg _onboard)" pkg="kestrel_nodes" type="attitude_node" name="attitude_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
+      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
+    </node>
+    <node if="$(arg _offboard)" pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
+      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
+    </node>
+    <node if="$(arg _offboard)" pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
+      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
       <param name="result_file" value="$(arg result_file)"/>
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
       <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>
@@ -69,6 +89,6 @@
 
   <!-- rviz/demo.rviz is written for a vehicle named ardrone; for another
        name kestrel_rviz turns it into one for that name. -->
-  <node if="$(eval rviz and name == 'ardrone')" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/demo.rviz"/>
-  <node if="$(eval rviz and name != 'ardrone')" pkg="kestrel_py" type="kestrel_rviz" name="rviz" args="$(arg name)"/>
+  <node if="$(eval rviz and _offboard and name == 'ardrone')" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../rviz/demo.rviz"/>
+  <node if="$(eval rviz and _offboard and name != 'ardrone')" pkg="kestrel_py" type="kestrel_rviz" name="rviz" args="$(arg name)"/>
 </launch>

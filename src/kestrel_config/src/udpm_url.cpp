@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 
@@ -18,6 +19,23 @@ bool wholeNumber(const std::string& text, long lo, long hi, long& v) {
 }
 
 }  // namespace
+
+std::string checkInterfaceName(const std::string& name) {
+  if (name.empty() || name.size() > 15)
+    return "'" + name + "' must be a network interface name of 1 to 15 characters (e.g. eth0, enp3s0, veth0)";
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.' && c != '@')
+      return "'" + name + "' must be a network interface name: letters, digits, '_', '-', '.', '@' only";
+  return {};
+}
+
+std::string formatUdpmUrl(const UdpmUrl& u) {
+  std::string url = "udpm://" + u.group + ":" + std::to_string(u.port) + "?ttl=" + std::to_string(u.ttl) +
+                    "&recv_buf_size=" + std::to_string(u.recv_buf_size);
+  if (u.iface != "lo") url += "&iface=" + u.iface;
+  if (u.transmit_only) url += "&transmit_only=true";
+  return url;
+}
 
 std::string parseUdpmUrl(const std::string& url, UdpmUrl& out) {
   const std::string scheme = "udpm://";
@@ -48,8 +66,14 @@ std::string parseUdpmUrl(const std::string& url, UdpmUrl& out) {
       const std::string key = pair.substr(0, eq), value = eq == std::string::npos ? "" : pair.substr(eq + 1);
       long v = 0;
       if (key == "ttl") {
-        if (!wholeNumber(value, 0, 255, v)) return "ttl '" + value + "' must be a whole number in [0, 255]";
+        if (!wholeNumber(value, 0, kMaxTtl, v))
+          return "ttl '" + value + "' must be 0 (this host only) or 1 (the link of iface; at most 1: " +
+                 "multicast TTL 1 never leaves the link, nothing of Kestrel's is routed)";
         u.ttl = static_cast<int>(v);
+      } else if (key == "iface") {
+        const std::string wrong = checkInterfaceName(value);
+        if (!wrong.empty()) return "iface " + wrong;
+        u.iface = value;
       } else if (key == "recv_buf_size") {
         if (!wholeNumber(value, 0, 1L << 30, v))
           return "recv_buf_size '" + value + "' must be a whole number of bytes in [0, 2^30]";
@@ -58,12 +82,15 @@ std::string parseUdpmUrl(const std::string& url, UdpmUrl& out) {
         if (value != "true" && value != "false") return "transmit_only '" + value + "' must be true or false";
         u.transmit_only = value == "true";
       } else {
-        return "unknown option '" + key + "' (udpm options: ttl, recv_buf_size, transmit_only)";
+        return "unknown option '" + key + "' (udpm options: ttl, recv_buf_size, transmit_only, iface)";
       }
       if (amp == std::string::npos) break;
       at = amp + 1;
     }
   }
+  if (u.ttl > 0 && u.iface == "lo")
+    return "ttl " + std::to_string(u.ttl) +
+           " needs iface=NAME, a network interface other than lo (on loopback the links stay on this host: ttl=0)";
   out = u;
   return {};
 }

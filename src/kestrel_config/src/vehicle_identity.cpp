@@ -47,6 +47,27 @@ std::string moveLinksToSlot(LinksConfig& links, int slot) {
   return "";
 }
 
+std::string moveLinksToInterface(LinksConfig& links, const std::string& iface) {
+  const std::string bad = checkInterfaceName(iface);
+  if (!bad.empty()) return bad;
+  if (iface == "lo")
+    return "'lo': the links are on loopback without it (leave it empty); it names the interface to the other host";
+  LinksConfig moved = links;
+  for (auto& l : moved.links) {
+    Link& k = l.second;
+    if (k.udpm.iface != "lo" && k.udpm.iface != iface)
+      return "'" + iface + "': link '" + l.first + "' is on iface " + k.udpm.iface + " already (" + k.url + ")";
+    k.udpm.iface = iface;
+    k.udpm.ttl = 1;
+    k.url = formatUdpmUrl(k.udpm);
+    UdpmUrl check;
+    const std::string wrong = parseUdpmUrl(k.url, check);
+    if (!wrong.empty()) return "link '" + l.first + "': " + wrong;
+  }
+  links = std::move(moved);
+  return "";
+}
+
 void applyIdentity(const VehicleIdentity& id, Scenario& s) {
   Scenario out = s;
   if (!id.name.empty()) {
@@ -57,6 +78,10 @@ void applyIdentity(const VehicleIdentity& id, Scenario& s) {
   }
   const std::string wrong = moveLinksToSlot(out.links, id.slot);
   if (!wrong.empty()) throw std::invalid_argument("kestrel/slot: " + wrong);
+  if (!id.lcm_interface.empty()) {
+    const std::string bad = moveLinksToInterface(out.links, id.lcm_interface);
+    if (!bad.empty()) throw std::invalid_argument("~lcm_interface " + bad);
+  }
   if (id.start_position) {
     if (!id.start_position->allFinite()) throw std::invalid_argument("kestrel/start_position must be three finite numbers [m]");
     out.chain.sim.initial_position = *id.start_position;

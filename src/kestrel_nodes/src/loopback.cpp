@@ -12,4 +12,13 @@ int loopbackIndex() {
   return static_cast<int>(index);
 }
 
+int interfaceIndex(const std::string& name) {
+  if (name == "lo") return loopbackIndex();
+  const unsigned index = if_nametoindex(name.c_str());
+  if (index == 0)
+    throw std::runtime_error("LCM: this network namespace has no interface '" + name +
+                             "' (the link's iface, ~lcm_interface; `ip link` lists them)");
+  return static_cast<int>(index);
+}
+
 }  // namespace kestrel_nodes

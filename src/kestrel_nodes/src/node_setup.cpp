@@ -21,6 +21,9 @@ void applyVehicleIdentity(const std::string& node_name, NodeSetup& s) {
   kestrel_config::VehicleIdentity id;
   ros::param::get("kestrel/name", id.name);
   ros::param::get("kestrel/slot", id.slot);
+  // The node's own (~lcm_interface), not the chain's: the interface belongs
+  // to the host the node runs on, and two hosts' launches share one master.
+  ros::param::get("~lcm_interface", id.lcm_interface);
   std::vector<double> start;
   if (ros::param::get("kestrel/start_position", start)) {
     if (start.size() != 3) {
@@ -91,6 +94,10 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
       if (w.node.empty() || w.node == node_name) s.injected_loss.push_back(w);
   }
   ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle().c_str(), mode.c_str(), s.dt());
+  std::string iface;
+  if (ros::param::get("~lcm_interface", iface) && !iface.empty())
+    ROS_INFO("%s: every LCM link on interface %s, ttl 1 (~lcm_interface: docs/two_hosts.md)", node_name.c_str(),
+             iface.c_str());
   return s;
 }
 

@@ -19,7 +19,7 @@ constexpr uint32_t kShortMagic = 0x4c433032;  // "LC02"
 
 UdpmSender::UdpmSender(const kestrel_config::UdpmUrl& url) {
   static_assert(sizeof(sockaddr_in) <= sizeof(address_), "room for the address");
-  const std::string where = " (udpm://" + url.group + ":" + std::to_string(url.port) + ")";
+  const std::string where = " (udpm://" + url.group + ":" + std::to_string(url.port) + " on " + url.iface + ")";
   auto fail = [&](const std::string& step) {
     const std::string why = std::strerror(errno);
     if (fd_ >= 0) ::close(fd_);
@@ -35,12 +35,14 @@ UdpmSender::UdpmSender(const kestrel_config::UdpmUrl& url) {
   std::memcpy(address_, &to, sizeof to);
   fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (fd_ < 0) fail("socket()");
-  ip_mreqn on_lo{};
-  on_lo.imr_ifindex = loopbackIndex();
-  if (setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_IF, &on_lo, sizeof on_lo) < 0) fail("IP_MULTICAST_IF lo");
+  // On the link's interface only (loopback.hpp): lo unless the URL names another.
+  ip_mreqn on_iface{};
+  on_iface.imr_ifindex = interfaceIndex(url.iface);
+  if (setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_IF, &on_iface, sizeof on_iface) < 0)
+    fail("IP_MULTICAST_IF " + url.iface);
   const unsigned char ttl = static_cast<unsigned char>(url.ttl);
   if (setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof ttl) < 0) fail("IP_MULTICAST_TTL");
-  const unsigned char loop = 1;  // the receivers are on this host
+  const unsigned char loop = 1;  // receivers on this host take it too (joined on the same interface)
   if (setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) < 0) fail("IP_MULTICAST_LOOP");
 }
 

@@ -40,7 +40,7 @@ UdpmSocket::UdpmSocket(const kestrel_config::UdpmUrl& url)
     headers_[i].msg_hdr.msg_iov = &iovecs_[i];
     headers_[i].msg_hdr.msg_iovlen = 1;
   }
-  const std::string where = " (udpm://" + url.group + ":" + std::to_string(url.port) + ")";
+  const std::string where = " (udpm://" + url.group + ":" + std::to_string(url.port) + " on " + url.iface + ")";
   auto fail = [&](const std::string& step) {
     const std::string why = std::strerror(errno);
     if (fd_ >= 0) ::close(fd_);
@@ -57,14 +57,15 @@ UdpmSocket::UdpmSocket(const kestrel_config::UdpmUrl& url)
     fail("SO_RCVBUF " + std::to_string(requested_));
   socklen_t len = sizeof granted_;
   getsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &granted_, &len);
-  // On loopback only (loopback.hpp): bound to the group's address, the
-  // group joined on lo, no other group's traffic handed over.
+  // On the link's interface only (loopback.hpp; lo unless the URL names
+  // another): bound to the group's address, the group joined on that
+  // interface, no other group's traffic handed over.
   ip_mreqn group{};
   if (inet_pton(AF_INET, url.group.c_str(), &group.imr_multiaddr) != 1) {
     errno = EINVAL;
     fail("group address");
   }
-  group.imr_ifindex = loopbackIndex();
+  group.imr_ifindex = interfaceIndex(url.iface);
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_addr = group.imr_multiaddr;
@@ -72,7 +73,7 @@ UdpmSocket::UdpmSocket(const kestrel_config::UdpmUrl& url)
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) < 0) fail("bind");
   const int off = 0;
   if (setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_ALL, &off, sizeof off) < 0) fail("IP_MULTICAST_ALL 0");
-  if (setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &group, sizeof group) < 0) fail("IP_ADD_MEMBERSHIP on lo");
+  if (setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &group, sizeof group) < 0) fail("IP_ADD_MEMBERSHIP on " + url.iface);
   const int flags = fcntl(fd_, F_GETFL, 0);
   if (flags < 0 || fcntl(fd_, F_SETFL, flags | O_NONBLOCK) < 0) fail("O_NONBLOCK");
 }

@@ -40,7 +40,7 @@ TEST(VehicleIdentity, NamesAreRosNamesAndLcmPrefixes) {
 TEST(VehicleIdentity, NameIsAppliedApartFromTheType) {
   kestrel_config::Scenario s = shipped();
   const double mass = s.chain.truth.mass;
-  kestrel_config::applyIdentity({"b", 1, Eigen::Vector3d(1.0, -2.0, 0.0), 90.0}, s);
+  kestrel_config::applyIdentity({"b", 1, Eigen::Vector3d(1.0, -2.0, 0.0), 90.0, ""}, s);
   EXPECT_EQ(s.chain.truth.name, "b");
   EXPECT_EQ(s.chain.nominal.name, "b");
   EXPECT_EQ(s.chain.truth.mass, mass) << "the type (its physics) is the vehicle file's";
@@ -54,7 +54,7 @@ TEST(VehicleIdentity, SlotsNeverShareAPort) {
   std::set<std::string> urls;
   for (int slot = 0; slot < 4; ++slot) {
     kestrel_config::Scenario s = base;
-    kestrel_config::applyIdentity({"v" + std::to_string(slot), slot, {}, {}}, s);
+    kestrel_config::applyIdentity({"v" + std::to_string(slot), slot, {}, {}, ""}, s);
     ASSERT_EQ(s.links.links.size(), base.links.links.size());
     for (const auto& l : s.links.links) {
       const kestrel_config::Link& b = base.links.links.at(l.first);
@@ -79,12 +79,15 @@ TEST(VehicleIdentity, RefusalsNameTheParameterAndChangeNothing) {
     std::string names;
   };
   const std::vector<Bad> bad = {
-      {{"2b", 0, {}, {}}, "kestrel/name"},
-      {{"a", -1, {}, {}}, "kestrel/slot"},
-      {{"a", 1000, {}, {}}, "[0, 999]"},
-      {{"a", 9000, {}, {}}, "kestrel/slot"},
-      {{"a", 0, Eigen::Vector3d(0.0, std::nan(""), 0.0), {}}, "kestrel/start_position"},
-      {{"a", 0, {}, std::nan("")}, "kestrel/start_yaw_deg"},
+      {{"2b", 0, {}, {}, ""}, "kestrel/name"},
+      {{"a", -1, {}, {}, ""}, "kestrel/slot"},
+      {{"a", 1000, {}, {}, ""}, "[0, 999]"},
+      {{"a", 9000, {}, {}, ""}, "kestrel/slot"},
+      {{"a", 0, Eigen::Vector3d(0.0, std::nan(""), 0.0), {}, ""}, "kestrel/start_position"},
+      {{"a", 0, {}, std::nan(""), ""}, "kestrel/start_yaw_deg"},
+      {{"a", 0, {}, {}, "lo"}, "~lcm_interface 'lo': the links are on loopback without it"},
+      {{"a", 0, {}, {}, "e/th0"}, "~lcm_interface 'e/th0' must be a network interface name"},
+      {{"a", 1, {}, {}, std::string(16, 'e')}, "~lcm_interface"},
   };
   for (const auto& b : bad) {
     kestrel_config::Scenario s = base;
@@ -93,7 +96,53 @@ TEST(VehicleIdentity, RefusalsNameTheParameterAndChangeNothing) {
     EXPECT_EQ(s.chain.truth.name, base.chain.truth.name) << why;
     EXPECT_EQ(s.links.links.at("imu").udpm.port, base.links.links.at("imu").udpm.port) << why;
     EXPECT_EQ(s.chain.sim.initial_position, base.chain.sim.initial_position) << why;
+    EXPECT_EQ(s.links.links.at("imu").url, base.links.links.at("imu").url) << why;
   }
+}
+
+// Two hosts (docs/two_hosts.md): every link on the interface to the other
+// host, ttl 1, the rest of each URL as written; in a slot, the moved ports.
+TEST(VehicleIdentity, AnInterfacePutsEveryLinkOnItWithTtlOne) {
+  const kestrel_config::Scenario base = shipped();
+  for (const int slot : {0, 2}) {
+    kestrel_config::Scenario s = base;
+    kestrel_config::VehicleIdentity id;
+    id.slot = slot;
+    id.lcm_interface = "veth_on";
+    kestrel_config::applyIdentity(id, s);
+    kestrel_config::Scenario ports = base;  // the same slot without the interface
+    kestrel_config::VehicleIdentity only_slot;
+    only_slot.slot = slot;
+    kestrel_config::applyIdentity(only_slot, ports);
+    ASSERT_EQ(s.links.links.size(), base.links.links.size());
+    ASSERT_GE(s.links.links.size(), 7u);
+    for (const auto& l : s.links.links) {
+      const kestrel_config::Link& b = ports.links.links.at(l.first);
+      EXPECT_EQ(b.udpm.iface, "lo") << "the shipped links are on loopback";
+      EXPECT_EQ(b.udpm.ttl, 0);
+      EXPECT_EQ(l.second.udpm.iface, "veth_on") << l.first;
+      EXPECT_EQ(l.second.udpm.ttl, 1) << l.first;
+      EXPECT_EQ(l.second.udpm.port, b.udpm.port) << l.first;
+      EXPECT_EQ(l.second.udpm.group, b.udpm.group) << l.first;
+      EXPECT_EQ(l.second.udpm.recv_buf_size, b.udpm.recv_buf_size) << l.first;
+      EXPECT_EQ(l.second.channel, b.channel);
+      EXPECT_EQ(l.second.url, "udpm://" + b.udpm.group + ":" + std::to_string(b.udpm.port) +
+                                  "?ttl=1&recv_buf_size=" + std::to_string(b.udpm.recv_buf_size) + "&iface=veth_on");
+      kestrel_config::UdpmUrl back;
+      EXPECT_EQ(kestrel_config::parseUdpmUrl(l.second.url, back), "") << "the URL must read back: " << l.second.url;
+    }
+  }
+  // A link already on another interface is refused, naming it; the links unchanged.
+  kestrel_config::LinksConfig links = base.links;
+  links.links.at("mocap").udpm.iface = "eth1";
+  const kestrel_config::LinksConfig before = links;
+  const std::string why = kestrel_config::moveLinksToInterface(links, "veth_on");
+  EXPECT_NE(why.find("link 'mocap' is on iface eth1 already"), std::string::npos) << why;
+  EXPECT_EQ(links.links.at("imu").url, before.links.at("imu").url);
+  EXPECT_EQ(links.links.at("imu").udpm.iface, "lo");
+  // Already on the same interface: fine.
+  links.links.at("mocap").udpm.iface = "veth_on";
+  EXPECT_EQ(kestrel_config::moveLinksToInterface(links, "veth_on"), "");
 }
 
 }  // namespace

@@ -19,6 +19,10 @@ struct VehicleIdentity {
   int slot{0};                      // 0: the links file's ports as written
   std::optional<Eigen::Vector3d> start_position;  // world [m]; none: the scenario's
   std::optional<double> start_yaw_deg;
+  // The network interface every LCM link is sent and joined on, with ttl 1
+  // (the onboard and offboard halves on two hosts: docs/two_hosts.md);
+  // empty: each link's URL as written (loopback for the shipped links).
+  std::string lcm_interface;
 };
 
 inline constexpr size_t kMaxVehicleNameLength = 32;
@@ -35,9 +39,17 @@ std::string checkVehicleName(const std::string& name);
 // of [0, kMaxSlot], a port past 65535); links is unchanged then.
 std::string moveLinksToSlot(LinksConfig& links, int slot);
 
+// Puts every link on the network interface iface (udpm_url.hpp): its URL
+// gets iface=NAME and ttl=1 (multicast TTL 1: the hosts on that interface's
+// link, never past a router), all else as written. Returns "" or what is
+// wrong (not an interface name; lo, where ttl 1 is refused: leave it empty
+// for loopback; a link whose URL names another interface); links is
+// unchanged then.
+std::string moveLinksToInterface(LinksConfig& links, const std::string& iface);
+
 // Applies identity to s (name, links, start); throws std::invalid_argument
-// naming the field ("kestrel/name", "kestrel/slot", "kestrel/start_position")
-// and its limit, s unchanged.
+// naming the field ("kestrel/name", "kestrel/slot", "~lcm_interface",
+// "kestrel/start_position") and its limit, s unchanged.
 void applyIdentity(const VehicleIdentity& identity, Scenario& s);
 
 }  // namespace kestrel_config

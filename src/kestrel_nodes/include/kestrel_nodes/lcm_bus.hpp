@@ -4,7 +4,8 @@
 // that keep the last message published on each link, encoded, so it can be
 // sent again as it was (the lockstep resend).
 //
-// Sending and receiving are on loopback only (loopback.hpp): each URL a
+// Sending and receiving are on each link's interface only, loopback unless
+// its URL names another (loopback.hpp): each URL a
 // node sends on gets a UdpmSender, each subscribed URL a UdpmSocket that the
 // node's own thread reads (udpm_socket.hpp says why: LCM's receive thread
 // costs two wake-ups a message). The wire format is LCM's, so LCM tools see

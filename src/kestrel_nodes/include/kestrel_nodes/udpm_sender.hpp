@@ -1,8 +1,11 @@
-// The send side of one LCM udpm group:port, on loopback only (loopback.hpp).
-// LCM 1.3.1's own sender sends by the routing table (out of the LAN
-// interface outside a private namespace, ttl 0 keeping it on the host
-// there), and a datagram looped back from the LAN interface is not one the
-// loopback-joined receivers take; so the nodes send through this instead.
+// The send side of one LCM udpm group:port, on the URL's interface only
+// (loopback.hpp): lo unless the URL says iface=NAME. LCM 1.3.1's own sender
+// sends by the routing table (out of the LAN interface outside a private
+// namespace, ttl 0 keeping it on the host there), and a datagram looped
+// back from another interface is not one the receivers joined on the
+// link's interface take; so the nodes send through this instead. The
+// multicast loop is on: receivers on this host, joined on the same
+// interface, take the datagram as the other hosts of the link do.
 // The datagram is LCM's short message (udpm_socket.hpp: "LC02", a sequence
 // number, the channel and its NUL, the encoded message), so LCM's tools
 // read it as LCM's own.

@@ -4,9 +4,10 @@
 // message where one would do, on each of the 3 hops from IMU to motor
 // command (the bench's relay measures both ways: docs/benchmarks.md,
 // "realtime"). This socket shares the port as the provider
-// does (SO_REUSEADDR), joins the group on loopback only (loopback.hpp: what
-// comes from another host is never taken) and parses LCM's wire format
-// itself, so LCM publishers sending on lo, lcm-logger and lcm-spy see the
+// does (SO_REUSEADDR), joins the group on the URL's interface only
+// (loopback.hpp: lo unless the URL says iface=NAME; what arrives on any
+// other interface is never taken) and parses LCM's wire format itself, so
+// LCM publishers sending on that interface, lcm-logger and lcm-spy see the
 // same traffic as before.
 //
 // LCM's short message (one datagram): the magic "LC02" (big-endian uint32),
@@ -25,7 +26,8 @@
 // Each datagram carries the kernel's receive time (SO_TIMESTAMPNS): on
 // loopback that is the moment the sender's sendmsg delivered it, whatever
 // this process was doing then, so a latency taken from it is the chain's,
-// not the reader's wake-up.
+// not the reader's wake-up; from another host it is when the datagram came
+// off the wire here (two hosts' clocks are never compared).
 #pragma once
 #include <sys/socket.h>
 #include <sys/uio.h>

@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Two hosts (docs/two_hosts.md): the onboard half (simulator, ESC, attitude
+# controller) and the offboard half (ROS master, predictor, position
+# controller) in two network namespaces joined by a veth pair
+# (scripts/twohost), every LCM link and all of ROS across the veth.
+#  a. lockstep across the veth gives the simulator log of the one-host
+#     lockstep run of the same scenario, every column of every tick of the
+#     mission (the batch run's tick count: both runs must have at least
+#     that many, lockstep_run_check.py), and the mission completes in both;
+#  b. a realtime run across the veth completes the mission.
+# Needs root (namespaces and the veth); scripts/test runs it inside its own
+# loopback namespace, which the one-host run uses.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../../scripts/env.sh"
+if [ "$(id -u)" -ne 0 ]; then echo "two_hosts: needs root for the namespaces and the veth pair (skipped: not run as root)"; exit 0; fi
+[ "${KESTREL_NETNS:-}" = loopback ] || { echo "two_hosts: run it inside scripts/test's namespace (KESTREL_NETNS=loopback)"; exit 1; }
+scenario="${1:-$ROOT/config/scenarios/demo.yaml}"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+export ROSCONSOLE_STDOUT_LINE_BUFFERED=1
+
+# Every node of a half says it put its links on the veth.
+on_the_veth() {  # on_the_veth LOG IFACE NODE...
+  local log="$1" iface="$2" n; shift 2
+  for n in "$@"; do
+    grep -q "$n: every LCM link on interface $iface, ttl 1" "$log" ||
+      { echo "$n did not say its links are on $iface ($log)"; fail=1; }
+  done
+}
+check_two_host_run() {  # check_two_host_run WHAT DIR STATUS SIM_LOG RESULT
+  local what="$1" dir="$2" rc="$3"
+  on_the_veth "$dir/onboard.log" kestrel_on simulator esc attitude_controller
+  on_the_veth "$dir/offboard.log" kestrel_off predictor position_controller
+  if grep -q "process\[ardrone/\(predictor\|position_controller\)-[0-9]*\]: started" "$dir/onboard.log"; then
+    echo "$what: the onboard launch started an offboard node"; fail=1
+  fi
+  if grep -q "process\[ardrone/\(simulator\|esc\|attitude_controller\)-[0-9]*\]: started" "$dir/offboard.log"; then
+    echo "$what: the offboard launch started an onboard node"; fail=1
+  fi
+  [ "$rc" = 0 ] || { echo "$what: scripts/twohost exited with status $rc (expected 0)"; fail=1; }
+}
+
+# a. One host, then two, in lockstep.
+lockstep_mission "$scenario" "$work/one.result" "$work/one.csv" "$work/one.log" ||
+  { echo "a: the one-host lockstep run was rejected (above)"; exit 1; }
+rc=0
+"$ROOT/scripts/twohost" --scenario "$scenario" --mode lockstep --sim-log "$work/two.csv" --result "$work/two.result" \
+  --out "$work/two" --timeout 600 >"$work/two.out" 2>&1 || rc=$?
+cat "$work/two.out"
+check_two_host_run a "$work/two" "$rc" "$work/two.csv" "$work/two.result"
+cat "$work/two/offboard.log" "$work/two/onboard.log" >"$work/two.log"
+# The same checks as the one-host run: full length (the batch run's ticks,
+# from its metrics beside one.csv), mission completed, no node died.
+/usr/bin/python3 "$ROOT/tests/integration/lockstep_run_check.py" --scenario "$scenario" \
+  --batch-metrics "$work/one.batch.json" --batch-status 0 --sim-log "$work/two.csv" --result "$work/two.result" \
+  --launch-log "$work/two.log" --launch-status "$rc" || { echo "a: the two-host lockstep run was rejected"; fail=1; }
+/usr/bin/python3 - "$work/one.csv" "$work/two.csv" "$work/one.batch.json" "$work/one.result" "$work/two.result" <<'PY' || fail=1
+import csv, json, sys
+with open(sys.argv[1]) as f: a = list(csv.reader(f))
+with open(sys.argv[2]) as f: b = list(csv.reader(f))
+with open(sys.argv[3]) as f: expected = json.load(f)['ticks']
+results = []
+for p in sys.argv[4:6]:
+    try:
+        with open(p) as f: results.append(f.read().strip())
+    except OSError:
+        results.append('no result')
+if results != ['completed', 'completed']:
+    print("a: mission one host %s, two hosts %s (expected completed in both)" % tuple(results)); sys.exit(1)
+if not a or not b or a[0] != b[0]:
+    print("a: the two simulator logs have different columns (or one is empty)"); sys.exit(1)
+if expected <= 0 or len(a) - 1 < expected or len(b) - 1 < expected:
+    print("a: expected at least %d ticks in both runs, got one host %d, two hosts %d rows"
+          % (expected, len(a) - 1, len(b) - 1)); sys.exit(1)
+head = a[0]
+for k in range(1, expected + 1):
+    if a[k] != b[k]:
+        if len(a[k]) != len(head) or len(b[k]) != len(head):
+            print("a: tick row %d has %d / %d columns, expected %d" % (k - 1, len(a[k]), len(b[k]), len(head))); sys.exit(1)
+        for c, x, y in zip(head, a[k], b[k]):
+            if x != y:
+                print("a: tick row %d differs first in column %s: one host %s, two hosts %s (expected identical)"
+                      % (k - 1, c, x, y)); break
+        sys.exit(1)
+print("a: identical: %d ticks x %d columns (%s ... %s), the whole mission; rows one host %d, two hosts %d; "
+      "mission completed in both" % (expected, len(head), head[0], head[-1], len(a) - 1, len(b) - 1))
+PY
+
+# b. Realtime across the veth.
+mkdir -p "$work/timing"
+rc=0
+"$ROOT/scripts/twohost" --scenario "$scenario" --mode realtime --sim-log "$work/rt.csv" --result "$work/rt.result" \
+  --timing-dir "$work/timing" --out "$work/rt" --timeout 300 >"$work/rt.out" 2>&1 || rc=$?
+cat "$work/rt.out"
+check_two_host_run b "$work/rt" "$rc" "$work/rt.csv" "$work/rt.result"
+rt_result="$(cat "$work/rt.result" 2>/dev/null || echo "no result")"
+if [ "$rt_result" != completed ]; then echo "b: realtime mission across the veth: $rt_result (expected completed)"; fail=1; fi
+/usr/bin/python3 - "$work/timing" "$work/rt.csv" "$rt_result" <<'PY' || fail=1
+import json, os, sys
+d, log, result = sys.argv[1], sys.argv[2], sys.argv[3]
+rows = sum(1 for _ in open(log)) - 1 if os.path.exists(log) else 0
+print("b: realtime across the veth: mission %s, %d ticks logged" % (result, rows))
+missing = []
+for n in ('simulator', 'esc', 'attitude_controller', 'predictor', 'position_controller'):
+    p = os.path.join(d, n + '.json')
+    if not os.path.exists(p):
+        missing.append(n); continue
+    c = json.load(open(p)).get('counters', {})
+    keys = ['ticks', 'zoh_ticks', 'missed_ticks', 'socket_drops', 'refused', 'undecodable', 'send_failures']
+    keys += sorted(k for k in c if k.startswith(('late_', 'lost_', 'stale_')))
+    print("   %-19s %s" % (n, ', '.join('%s %s' % (k, c[k]) for k in keys if k in c)))
+if missing:
+    print("b: no timing report from %s (did they run to the end?)" % ', '.join(missing)); sys.exit(1)
+PY
+if [ "$fail" != 0 ]; then
+  for f in two/offboard two/onboard rt/offboard rt/onboard; do
+    [ -f "$work/$f.log" ] && { echo "--- $f.log (last 20 lines)"; tail -20 "$work/$f.log"; }
+  done
+  exit 1
+fi
+echo "two_hosts: lockstep across the veth = one host tick for tick; realtime across the veth completed"
