@@ -78,9 +78,11 @@
     </node>
     <node if="$(arg _offboard)" pkg="kestrel_nodes" type="predictor_node" name="predictor" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
       <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
+      <param name="simulator_on_this_host" value="$(eval part != 'offboard')" type="bool"/>
     </node>
     <node if="$(arg _offboard)" pkg="kestrel_nodes" type="position_node" name="position_controller" output="screen" required="$(arg nodes_required)" respawn="$(arg respawn)">
       <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
+      <param name="simulator_on_this_host" value="$(eval part != 'offboard')" type="bool"/>
       <param name="result_file" value="$(arg result_file)"/>
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
       <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>

@@ -49,7 +49,7 @@ class AttitudeNode {
         loop_(s.chain().nominal, s.chain().estimator, s.chain().attitude, s.dt(), s.chain().allocation),
         uplink_(s.chain().uplink_delay_s, s.chain().uplink_jitter_s, s.chain().uplink_jitter_seed, s.dt(),
                 static_cast<size_t>(kestrel::linkTicks(s.chain().uplink_delay_s, s.dt()))),
-        bus_(s.links(), s.vehicle(), s.injected_loss),
+        bus_(s.links(), s.vehicle(), s.injected_loss, s.simulator_on_this_host),
         out_(bus_.outlet("rotor_thrust_setpoint")),
         codec_(s.chain().nominal.rotorCount()),
         ticks_(s.lockstep(), s.dt()),

@@ -44,7 +44,7 @@ class EscNode {
       : setup_(s),
         rotors_(s.chain().nominal.rotorCount()),
         bank_(s.chain().esc, s.chain().esc_thrust, s.chain().esc_bank, rotors_, s.dt()),
-        bus_(s.links(), s.vehicle(), s.injected_loss),
+        bus_(s.links(), s.vehicle(), s.injected_loss, s.simulator_on_this_host),
         out_(bus_.outlet("motor_command")),
         codec_(rotors_),
         ticks_(s.lockstep(), s.dt()),

@@ -10,8 +10,8 @@
 namespace kestrel_nodes {
 
 LcmBus::LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle,
-               std::vector<kestrel_config::LinkLossWindow> injected_loss)
-    : links_(links), vehicle_(vehicle), injected_(std::move(injected_loss)) {}
+               std::vector<kestrel_config::LinkLossWindow> injected_loss, bool origins_comparable)
+    : links_(links), vehicle_(vehicle), origins_comparable_(origins_comparable), injected_(std::move(injected_loss)) {}
 
 std::string LcmBus::channel(const std::string& link) const {
   return kestrel_config::channelName(vehicle_, links_.at(link));

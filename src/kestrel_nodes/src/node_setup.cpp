@@ -93,11 +93,15 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
     for (const auto& w : all)
       if (w.node.empty() || w.node == node_name) s.injected_loss.push_back(w);
   }
+  ros::param::get("~simulator_on_this_host", s.simulator_on_this_host);
   ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle().c_str(), mode.c_str(), s.dt());
   std::string iface;
   if (ros::param::get("~lcm_interface", iface) && !iface.empty())
     ROS_INFO("%s: every LCM link on interface %s, ttl 1 (~lcm_interface: docs/two_hosts.md)", node_name.c_str(),
              iface.c_str());
+  if (!s.simulator_on_this_host)
+    ROS_INFO("%s: the simulator runs on another host: its origin stamps are not compared with this host's clock",
+             node_name.c_str());
   return s;
 }
 

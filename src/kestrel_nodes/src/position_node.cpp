@@ -63,7 +63,7 @@ class PositionNode {
       : setup_(s),
         loop_(s.chain().nominal, s.chain().position, s.chain().supervisor, s.dt(),
               static_cast<int>(std::lround(1.0 / (s.chain().position_rate_hz * s.dt())))),
-        bus_(s.links(), s.vehicle(), s.injected_loss),
+        bus_(s.links(), s.vehicle(), s.injected_loss, s.simulator_on_this_host),
         out_(bus_.outlet("attitude_setpoint")),
         codec_(s.chain().nominal.rotorCount()),
         ticks_(s.lockstep(), s.dt()),

@@ -59,7 +59,7 @@ class PredictorNode {
       : setup_(s),
         loop_(s.chain().predictor),
         telemetry_(s.chain().telemetry_delay_s, s.dt()),
-        bus_(s.links(), s.vehicle(), s.injected_loss),
+        bus_(s.links(), s.vehicle(), s.injected_loss, s.simulator_on_this_host),
         out_(bus_.outlet("state_estimate")),
         codec_(s.chain().nominal.rotorCount()),
         ticks_(s.lockstep(), s.dt()),

@@ -69,7 +69,7 @@ class SimulatorNode {
       : setup_(s),
         world_(s.chain()),  // its world part (WorldConfig)
         sim_(world_.sim()),
-        bus_(s.links(), s.vehicle(), s.injected_loss),
+        bus_(s.links(), s.vehicle(), s.injected_loss, s.simulator_on_this_host),
         imu_out_(bus_.outlet("imu")),
         feedback_out_(bus_.outlet("rotor_feedback")),
         mocap_out_(bus_.outlet("mocap")),

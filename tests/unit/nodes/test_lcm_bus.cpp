@@ -18,6 +18,7 @@
 #include "kestrel_lcm/imu_t.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
+#include "kestrel_nodes/receive.hpp"
 
 namespace {
 
@@ -157,6 +158,35 @@ TEST(LcmBus, MalformedAndNonFiniteMessagesAreRefusedAndCountedNeverThrown) {
   EXPECT_EQ(counter(bus, "refused_in_not_finite"), 1) << "the NaN rotor speed, refused by the codec";
   EXPECT_EQ(counter(bus, "refused"), 2);
   EXPECT_EQ(counter(bus, "undecodable"), 1) << "only the one that never decoded";
+}
+
+}  // namespace
+
+namespace {
+
+// Two hosts (docs/two_hosts.md): a node whose simulator runs on another host
+// gets every message unstamped (origin 0: the stamp is that host's clock);
+// otherwise the origin stamp as sent. Sent through the bus's own outlet.
+TEST(LcmBus, OriginStampsOfAnotherHostsClockAreHandedOnAsUnstamped) {
+  for (const bool comparable : {true, false}) {
+    kestrel_config::LinksConfig links;
+    links.links["in"] = link("in", "udpm://239.255.76.67:7693?ttl=0&recv_buf_size=2097152");
+    kestrel_nodes::LcmBus bus(links, "test_bus", {}, comparable);
+    EXPECT_EQ(bus.originsComparable(), comparable);
+    const kestrel_nodes::LcmCodec codec(4);
+    int64_t origin = -1, tick = -1;
+    kestrel_nodes::receiveInto<kestrel_lcm::imu_t, kestrel_nodes::ImuMessage>(
+        bus, "in", codec, [&](int64_t k, double, const kestrel_nodes::ImuMessage&, int64_t o) {
+          tick = k;
+          origin = o;
+        });
+    kestrel_lcm::imu_t m{};
+    codec.encode(kestrel_nodes::TickStamp{7, 0.007, 123456789, 0}, kestrel_nodes::ImuMessage{}, m);
+    bus.publish("in", m);
+    for (int i = 0; i < 50 && tick < 0; ++i) bus.poll(20);
+    ASSERT_EQ(tick, 7) << "the message must arrive (loopback multicast)";
+    EXPECT_EQ(origin, comparable ? 123456789 : 0);
+  }
 }
 
 }  // namespace

@@ -44,8 +44,9 @@ namespace kestrel_nodes {
 class LcmBus {
  public:
   // injected_loss: failure injection (kestrel_config/link_loss.hpp), none by default.
+  // origins_comparable: see setOriginsComparable.
   LcmBus(const kestrel_config::LinksConfig& links, const std::string& vehicle,
-         std::vector<kestrel_config::LinkLossWindow> injected_loss = {});
+         std::vector<kestrel_config::LinkLossWindow> injected_loss = {}, bool origins_comparable = true);
   LcmBus(const LcmBus&) = delete;
   LcmBus& operator=(const LcmBus&) = delete;
 
@@ -145,6 +146,17 @@ class LcmBus {
   // message reached this process, not when the loop got round to it.
   int64_t receivedNs() const { return received_ns_; }
 
+  // Whether the origin stamps of the messages this node receives are on
+  // this host's clock (receive.hpp hands them on, or 0: unstamped). Every
+  // origin is the simulator's CLOCK_MONOTONIC (each node stamps its output
+  // with its trigger's), which on another host counts from that host's
+  // boot: a node there cannot compare it with its own clock (a stamp ahead
+  // of it by more than 1 ms is refused as from the future), so it treats
+  // the messages as unstamped (the scheduler then judges by receive times;
+  // docs/two_hosts.md). Set before the loop starts (~simulator_on_this_host).
+  void setOriginsComparable(bool comparable) { origins_comparable_ = comparable; }
+  bool originsComparable() const { return origins_comparable_; }
+
  private:
   struct HandlerBase {
     virtual ~HandlerBase() = default;
@@ -197,6 +209,7 @@ class LcmBus {
   std::vector<std::string> receiver_urls_;
   std::vector<pollfd> fds_;
   int64_t received_ns_{0};
+  bool origins_comparable_{true};
   std::vector<kestrel_config::LinkLossWindow> injected_;
 };
 

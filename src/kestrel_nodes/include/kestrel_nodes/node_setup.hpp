@@ -35,6 +35,11 @@ struct NodeSetup {
   // Failure injection: link losses this node's receivers act out
   // (kestrel/inject_link_loss, kestrel_config/link_loss.hpp; none by default).
   std::vector<kestrel_config::LinkLossWindow> injected_loss;
+  // Whether the simulator runs on this node's host (~simulator_on_this_host,
+  // default true; chain.launch: false for the offboard half, part:=offboard):
+  // if not, the origin stamps it receives are another host's clock
+  // (LcmBus::setOriginsComparable).
+  bool simulator_on_this_host{true};
   bool lockstep() const { return mode == TimeMode::kLockstep; }
   // The parts of the scenario every node reads.
   const kestrel::ChainConfig& chain() const { return scenario.chain; }

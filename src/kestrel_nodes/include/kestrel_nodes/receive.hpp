@@ -16,7 +16,8 @@
 namespace kestrel_nodes {
 
 // Lcm: the LCM type of the link; Content: what decode fills; sink(tick, t,
-// content, origin_ns).
+// content, origin_ns); origin_ns is 0 where the bus says the stamps are
+// another host's clock (LcmBus::originsComparable).
 // wake: whether the node should wake for this link now (LcmBus::subscribe;
 // none: always).
 template <typename Lcm, typename Content, typename Sink>
@@ -24,14 +25,15 @@ void receiveInto(LcmBus& bus, const std::string& link, const LcmCodec& codec, Si
                  std::function<bool()> wake = {}) {
   bus.subscribe<Lcm>(
       link,
-      [&codec, link, sink = std::move(sink), content = Content{}](const Lcm& m) mutable {
+      [&bus, &codec, link, sink = std::move(sink), content = Content{}](const Lcm& m) mutable {
         const Decoded d = codec.decode(m, content);
         if (!d.ok()) {
           ROS_ERROR_THROTTLE(1.0, "%s: %s of tick %lld refused: %s", ros::this_node::getName().c_str(), link.c_str(),
                              static_cast<long long>(m.tick), d.what().c_str());
           return d;
         }
-        sink(m.tick, m.t, content, m.origin_ns);
+        // (0: unstamped, when the stamp is another host's clock: LcmBus::originsComparable)
+        sink(m.tick, m.t, content, bus.originsComparable() ? m.origin_ns : 0);
         return d;
       },
       std::move(wake), codec.shape<Lcm>());
