@@ -1,5 +1,7 @@
 # The LCM fast path. Each hot link has its own multicast port; ttl=0 keeps
-# traffic on this host. A subscriber's queue is its socket's receive buffer,
+# traffic on this host (on loopback: no iface option). Two hosts: the launch
+# argument lcm_interface:=NAME puts every link on that interface with ttl=1
+# (docs/two_hosts.md); no copy of this file is needed. A subscriber's queue is its socket's receive buffer,
 # read by the node's loop thread (kestrel_nodes/udpm_socket.hpp):
 # recv_buf_size (2 MB) holds about a second of 1 kHz messages while a process
 # is descheduled on a busy machine (what overflows is counted, socket_drops).

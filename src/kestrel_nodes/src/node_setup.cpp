@@ -1,5 +1,7 @@
 #include "kestrel_nodes/node_setup.hpp"
 
+#include <net/if.h>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -96,7 +98,14 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
   ros::param::get("~simulator_on_this_host", s.simulator_on_this_host);
   ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle().c_str(), mode.c_str(), s.dt());
   std::string iface;
-  if (ros::param::get("~lcm_interface", iface) && !iface.empty())
+  ros::param::get("~lcm_interface", iface);
+  if (!iface.empty() && if_nametoindex(iface.c_str()) == 0) {  // (the name itself was checked above)
+    ROS_FATAL("%s: refusing to start: ~lcm_interface '%s': this network namespace has no such interface (`ip link` "
+              "lists them; docs/two_hosts.md)",
+              node_name.c_str(), iface.c_str());
+    std::exit(2);
+  }
+  if (!iface.empty())
     ROS_INFO("%s: every LCM link on interface %s, ttl 1 (~lcm_interface: docs/two_hosts.md)", node_name.c_str(),
              iface.c_str());
   if (!s.simulator_on_this_host)
