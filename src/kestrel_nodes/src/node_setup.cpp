@@ -1,5 +1,7 @@
 #include "kestrel_nodes/node_setup.hpp"
 
+#include <net/if.h>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -21,6 +23,9 @@ void applyVehicleIdentity(const std::string& node_name, NodeSetup& s) {
   kestrel_config::VehicleIdentity id;
   ros::param::get("kestrel/name", id.name);
   ros::param::get("kestrel/slot", id.slot);
+  // The node's own (~lcm_interface), not the chain's: the interface belongs
+  // to the host the node runs on, and two hosts' launches share one master.
+  ros::param::get("~lcm_interface", id.lcm_interface);
   std::vector<double> start;
   if (ros::param::get("kestrel/start_position", start)) {
     if (start.size() != 3) {
@@ -90,7 +95,22 @@ NodeSetup loadNodeSetup(const std::string& node_name) {
     for (const auto& w : all)
       if (w.node.empty() || w.node == node_name) s.injected_loss.push_back(w);
   }
+  ros::param::get("~simulator_on_this_host", s.simulator_on_this_host);
   ROS_INFO("%s: vehicle '%s', %s mode, dt %.4f s", node_name.c_str(), s.vehicle().c_str(), mode.c_str(), s.dt());
+  std::string iface;
+  ros::param::get("~lcm_interface", iface);
+  if (!iface.empty() && if_nametoindex(iface.c_str()) == 0) {  // (the name itself was checked above)
+    ROS_FATAL("%s: refusing to start: ~lcm_interface '%s': this network namespace has no such interface (`ip link` "
+              "lists them; docs/two_hosts.md)",
+              node_name.c_str(), iface.c_str());
+    std::exit(2);
+  }
+  if (!iface.empty())
+    ROS_INFO("%s: every LCM link on interface %s, ttl 1 (~lcm_interface: docs/two_hosts.md)", node_name.c_str(),
+             iface.c_str());
+  if (!s.simulator_on_this_host)
+    ROS_INFO("%s: the simulator runs on another host: its origin stamps are not compared with this host's clock",
+             node_name.c_str());
   return s;
 }
 
