@@ -60,6 +60,10 @@ class Recorder:
         self.truth = {n: [] for n in names}
         self.sim_time = {n: None for n in names}
         self.spread = 0.0
+        # The resolution of that view: how far a simulator's time moves between two of
+        # its sim_time messages (100 Hz of wall time: more sim time when the lockstep
+        # runs fast, and more when the host is loaded).
+        self.gap = 0.0
         self.diag = {}
         self.subs = [rospy.Subscriber('/%s/ground_truth/odometry' % n, Odometry, self.on_odom, n, queue_size=1000)
                      for n in names]
@@ -73,7 +77,10 @@ class Recorder:
 
     def on_time(self, m, n):
         with self.lock:
-            self.sim_time[n] = m.clock.to_sec()
+            t = m.clock.to_sec()
+            if self.sim_time[n] is not None and t > 1.0:
+                self.gap = max(self.gap, t - self.sim_time[n])
+            self.sim_time[n] = t
             known = [t for t in self.sim_time.values() if t is not None]
             if len(known) == len(self.sim_time) and min(known) > 1.0:
                 self.spread = max(self.spread, max(known) - min(known))
@@ -184,9 +191,16 @@ class Swarm(unittest.TestCase):
         self.assertLess(math.dist((g.x, g.y, g.z), (a_goal.x, a_goal.y, a_goal.z)), 1e-9, '%s\'s goal moved' % a)
 
     def test_5_one_time(self):
+        # What this node sees is each simulator's last sim_time message: each may be
+        # one message gap old, so the spread it sees may exceed the true one (at most
+        # max lead: the waiting side only ever sees the others' times late) by a gap.
         FIGURES['sim_time_spread_s'] = round(self.rec.spread, 4)
-        self.assertLessEqual(self.rec.spread, MAX_LEAD + 0.15,
-                             'the simulators\' sim times were %.3f s apart (max lead %.1f s)' % (self.rec.spread, MAX_LEAD))
+        FIGURES['sim_time_message_gap_s'] = round(self.rec.gap, 4)
+        bound = MAX_LEAD + self.rec.gap + 0.05
+        self.assertLessEqual(self.rec.spread, bound,
+                             'the simulators\' sim times were %.3f s apart, expected at most %.3f s (max lead %.1f s + '
+                             'the largest step between two sim_time messages %.3f s + 0.05 s)'
+                             % (self.rec.spread, bound, MAX_LEAD, self.rec.gap))
 
     def test_6_links_do_not_mix(self):
         deadline = time.time() + 30.0

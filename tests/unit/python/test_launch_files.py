@@ -20,8 +20,8 @@ class LaunchFiles(unittest.TestCase):
         for path in LAUNCH:
             doc = xml.dom.minidom.parse(path)
             for arg in doc.documentElement.getElementsByTagName('arg'):
-                if arg.parentNode is not doc.documentElement:
-                    continue  # an <include>'s <arg value=...>: passed on, not declared
+                if arg.parentNode is not doc.documentElement or arg.hasAttribute('value'):
+                    continue  # an <include>'s <arg value=...> (passed on), or one the file computes
                 self.assertTrue(arg.getAttribute('doc').strip(), '%s: argument %s has no doc='
                                 % (os.path.basename(path), arg.getAttribute('name')))
 
@@ -33,7 +33,7 @@ class LaunchFiles(unittest.TestCase):
             self.assertEqual(out.returncode, 0, 'roslaunch kestrel_nodes %s --ros-args: %s' % (name, out.stderr))
             self.assertNotIn('undocumented', out.stdout, name)
             declared = [a.getAttribute('name') for a in xml.dom.minidom.parse(path).documentElement.getElementsByTagName('arg')
-                        if a.parentNode.tagName == 'launch']
+                        if a.parentNode.tagName == 'launch' and not a.hasAttribute('value')]
             for a in declared:
                 self.assertIn('  %s' % a, out.stdout, '%s: --ros-args does not list %s' % (name, a))
 
