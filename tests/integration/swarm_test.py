@@ -12,7 +12,8 @@ A fleet of N chains launched from one fleet file (kestrel_swarm) flies in lockst
   4. a go-to closer than supervisor.min_target_separation to another vehicle's target
      is refused with the vehicle and the limit named (service and Python API), and
      the goal stays;
-  5. the simulators' sim times stay within their max lead of each other (one time);
+  5. one time: no simulator ran more than its max lead ahead of its slowest peer
+     (its own figure, peer_max_lead_us);
   6. no LCM traffic mixes: every node of every vehicle reports `foreign` 0 on its
      diagnostics (no message of another channel on its sockets: vehicle a's motor
      commands never reach b's simulator), and every simulator ticked;
@@ -190,21 +191,10 @@ class Swarm(unittest.TestCase):
         g = self.swarm[a].status.goal
         self.assertLess(math.dist((g.x, g.y, g.z), (a_goal.x, a_goal.y, a_goal.z)), 1e-9, '%s\'s goal moved' % a)
 
-    def test_5_one_time(self):
-        # What this node sees is each simulator's last sim_time message: each may be
-        # one message gap old, so the spread it sees may exceed the true one (at most
-        # max lead: the waiting side only ever sees the others' times late) by a gap.
-        FIGURES['sim_time_spread_s'] = round(self.rec.spread, 4)
-        FIGURES['sim_time_message_gap_s'] = round(self.rec.gap, 4)
-        bound = MAX_LEAD + self.rec.gap + 0.05
-        self.assertLessEqual(self.rec.spread, bound,
-                             'the simulators\' sim times were %.3f s apart, expected at most %.3f s (max lead %.1f s + '
-                             'the largest step between two sim_time messages %.3f s + 0.05 s)'
-                             % (self.rec.spread, bound, MAX_LEAD, self.rec.gap))
-
-    def test_6_links_do_not_mix(self):
+    def diagnostics(self, nodes):
+        """{status name: {key: value}} once every node in `nodes` has reported (30 s at most)."""
+        want = ['/%s/%s: loop timing' % (n, node) for n in self.names for node in nodes]
         deadline = time.time() + 30.0
-        want = ['/%s/%s: loop timing' % (n, node) for n in self.names for node in NODES]
         while time.time() < deadline:
             with self.rec.lock:
                 if all(w in self.rec.diag for w in want):
@@ -214,6 +204,28 @@ class Swarm(unittest.TestCase):
             diag = dict(self.rec.diag)
         for w in want:
             self.assertIn(w, diag, 'no diagnostics from %s' % w)
+        return want, diag
+
+    def test_5_one_time(self):
+        # Each simulator's own figure: its largest lead over the slowest peer at a tick
+        # start, by the peers' reported times (which are never ahead of the true ones):
+        # at most the max lead while every peer stays in the barrier. What this node sees
+        # of the sim_time topics is printed beside it, not judged: under load its own
+        # view of each simulator lags by more than the simulators do.
+        want, diag = self.diagnostics(('simulator',))
+        FIGURES['sim_time_spread_seen_by_test_s'] = round(self.rec.spread, 4)
+        leads = {w.split(':')[0]: int(diag[w].get('peer_max_lead_us', '-1')) for w in want}
+        FIGURES['peer_max_lead_us'] = leads
+        if len(self.names) < 2:
+            return
+        for w, lead in leads.items():
+            self.assertGreater(lead, 0, '%s: no lead over its peers measured (peer_max_lead_us %d)' % (w, lead))
+            self.assertLessEqual(lead, MAX_LEAD * 1e6 + 1000, '%s: ran %d us of sim time ahead of its slowest peer, '
+                                 'expected at most the max lead %.0f us (+ one tick)' % (w, lead, MAX_LEAD * 1e6))
+
+    def test_6_links_do_not_mix(self):
+        want, diag = self.diagnostics(NODES)
+        for w in want:
             self.assertEqual(diag[w].get('foreign'), '0', '%s: foreign LCM messages on its sockets: %s'
                              % (w, diag[w].get('foreign')))
         FIGURES['foreign'] = {w.split(':')[0]: int(diag[w].get('foreign', -1)) for w in want}

@@ -91,6 +91,7 @@ class SimulatorNode {
         resent_ticks_(ticks_.timing().counter("resent_ticks")),
         command_timeout_ticks_count_(ticks_.timing().counter("motor_command_timeout_ticks")),
         peer_wait_us_(ticks_.timing().counter("peer_wait_us")),
+        peer_max_lead_us_(ticks_.timing().counter("peer_max_lead_us")),
         peers_(peerNames(pnh), peerOptions(pnh)) {
     // ~duration > 0 overrides the scenario's duration_s (0: run until stopped).
     pnh.param("duration", duration_, 0.0);
@@ -201,6 +202,7 @@ class SimulatorNode {
   void runLockstep() {
     while (!done()) {
       waitForPeers();
+      notePeerLead();
       publishTick(monotonicNs());
       mocap_out_.publish(mocap_msg_);
       bool resent = false;
@@ -235,6 +237,15 @@ class SimulatorNode {
       }
     }
     LoopTiming::increment(peer_wait_us_, (now - from) / 1000);
+  }
+
+  // The largest lead over the slowest peer at a tick start, as the peers
+  // last reported (peer_max_lead_us): the fleet's one time, measured where
+  // it is kept (lockstep).
+  void notePeerLead() {
+    if (peers_.names().empty()) return;
+    const int64_t lead_us = static_cast<int64_t>(std::llround(peers_.leadOverSlowest(sim_.time()) * 1e6));
+    if (lead_us > peer_max_lead_us_.load(std::memory_order_relaxed)) peer_max_lead_us_.store(lead_us, std::memory_order_relaxed);
   }
 
   void runRealtime() {
@@ -405,6 +416,7 @@ class SimulatorNode {
   std::atomic<int64_t>& resent_ticks_;  // lockstep: ticks whose sensors went out again (no answer in time)
   std::atomic<int64_t>& command_timeout_ticks_count_;  // realtime ticks flown with the motors stopped (ESC quiet)
   std::atomic<int64_t>& peer_wait_us_;  // lockstep: wall time spent waiting for peers
+  std::atomic<int64_t>& peer_max_lead_us_;  // lockstep: the largest lead over the slowest peer at a tick start
   PeerClock peers_;
   bool publish_clock_{true};
   static constexpr int64_t kSteadyFrom = 1000;

@@ -51,6 +51,18 @@ TEST(PeerClock, WaitsForAPeerNotYetHeardUpToTheStartupWait) {
   EXPECT_TRUE(c.mayStart(0.0, t0 + 30 * kSecond + 1)) << "c never came: the fleet flies without it";
 }
 
+TEST(PeerClock, TheLeadOverTheSlowestPeerAsReported) {
+  PeerClock c({"b", "c"}, options());
+  EXPECT_EQ(c.leadOverSlowest(5.0), 0.0) << "no peer heard yet";
+  c.heard(0, 4.9, kSecond);
+  c.heard(1, 4.75, kSecond);
+  EXPECT_NEAR(c.leadOverSlowest(5.0), 0.25, 1e-12);
+  EXPECT_NEAR(c.leadOverSlowest(4.7), 0.0, 1e-12) << "behind every peer: no lead";
+  // A peer gone quiet still counts here: a simulator that let it go shows the lead it took.
+  EXPECT_TRUE(c.mayStart(9.0, 4 * kSecond));
+  EXPECT_NEAR(c.leadOverSlowest(9.0), 4.25, 1e-12);
+}
+
 TEST(PeerClock, APeerGoneQuietHoldsNoOneBack) {
   PeerClock c({"b"}, options());
   c.heard(0, 3.0, kSecond);
@@ -93,6 +105,8 @@ TEST(PeerClock, AFleetNeverDeadlocksAndStaysTogether) {
           anyone = true;
         }
     ASSERT_TRUE(anyone) << "round " << round << ": every simulator waits (deadlock)";
+    for (int i = 0; i < n; ++i)
+      EXPECT_LE(clocks[i].leadOverSlowest(t[i]), 0.2 + 8 * dt + 1e-9) << "simulator " << i << " round " << round;
     widest = std::max(widest, *std::max_element(t.begin(), t.end()) - *std::min_element(t.begin(), t.end()));
   }
   EXPECT_GT(*std::min_element(t.begin(), t.end()), 19.0) << "the slowest ran every round";

@@ -16,6 +16,7 @@
 //
 // Thread use: heard() from the ROS thread, mayStart() from the loop.
 #pragma once
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -60,6 +61,19 @@ class PeerClock {
       if (peers_[i]->time.load(std::memory_order_relaxed) < t - options_.max_lead_s) return false;
     }
     return true;
+  }
+
+  // How far a simulator at t is ahead of the slowest peer heard, by what
+  // the peers last said (their reported times are never ahead of their
+  // true ones, so this bounds the true lead from above): at most max_lead_s
+  // at every tick start while every peer stays live; more when one went
+  // quiet and was let go. 0 before any peer is heard.
+  double leadOverSlowest(double t) const {
+    double lead = 0.0;
+    for (const auto& p : peers_)
+      if (p->heard_ns.load(std::memory_order_acquire) != 0)
+        lead = std::max(lead, t - p->time.load(std::memory_order_relaxed));
+    return lead;
   }
 
   // The peer that holds a simulator at t back (for a log line), or -1.
