@@ -61,10 +61,6 @@ class Recorder:
         self.truth = {n: [] for n in names}
         self.sim_time = {n: None for n in names}
         self.spread = 0.0
-        # The resolution of that view: how far a simulator's time moves between two of
-        # its sim_time messages (100 Hz of wall time: more sim time when the lockstep
-        # runs fast, and more when the host is loaded).
-        self.gap = 0.0
         self.diag = {}
         self.subs = [rospy.Subscriber('/%s/ground_truth/odometry' % n, Odometry, self.on_odom, n, queue_size=1000)
                      for n in names]
@@ -78,10 +74,7 @@ class Recorder:
 
     def on_time(self, m, n):
         with self.lock:
-            t = m.clock.to_sec()
-            if self.sim_time[n] is not None and t > 1.0:
-                self.gap = max(self.gap, t - self.sim_time[n])
-            self.sim_time[n] = t
+            self.sim_time[n] = m.clock.to_sec()
             known = [t for t in self.sim_time.values() if t is not None]
             if len(known) == len(self.sim_time) and min(known) > 1.0:
                 self.spread = max(self.spread, max(known) - min(known))

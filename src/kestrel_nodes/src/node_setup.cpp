@@ -46,6 +46,19 @@ void applyVehicleIdentity(const std::string& node_name, NodeSetup& s) {
 }
 }  // namespace
 
+std::vector<std::string> loadPeerNames(ros::NodeHandle& pnh, const std::string& node_name) {
+  std::vector<std::string> names;
+  pnh.param("peers", names, names);
+  for (const auto& n : names) {
+    const std::string wrong = kestrel_config::checkVehicleName(n);
+    if (!wrong.empty()) {
+      ROS_FATAL("%s: refusing to start: ~peers: a vehicle name %s", node_name.c_str(), wrong.c_str());
+      std::exit(2);
+    }
+  }
+  return names;
+}
+
 NodeSetup loadNodeSetup(const std::string& node_name) {
   NodeSetup s;
   std::string mode = "lockstep";

@@ -100,7 +100,7 @@ class PositionNode {
     subs_.push_back(nh.subscribe("move_base_simple/goal", 10, &PositionNode::onNavGoal, this));
     // A fleet (docs/swarm.md): the other vehicles' targets from their
     // status, so that the supervisor keeps this one's apart.
-    pnh.param("peers", peer_names_, peer_names_);
+    peer_names_ = loadPeerNames(pnh, "position_controller");
     peer_targets_.resize(peer_names_.size());
     for (size_t i = 0; i < peer_names_.size(); ++i)
       subs_.push_back(nh.subscribe<kestrel_msgs::FlightStatus>(
@@ -312,12 +312,14 @@ class PositionNode {
     const geometry_msgs::Point& p = going ? m.goal : m.position;
     const Eigen::Vector3d target(p.x, p.y, p.z);
     if (!target.allFinite()) return;  // a peer's status is another process's: never trusted blindly
-    std::lock_guard<std::mutex> lock(mutex_);
+    // Peer statuses arrive on the ROS thread alone: the list is built
+    // without the loop's lock, which is held only for the hand-over.
     peer_targets_[i] = kestrel::OtherVehicleTarget{peer_names_[i], target};
-    std::vector<kestrel::OtherVehicleTarget> heard;
+    heard_.clear();
     for (const auto& t : peer_targets_)
-      if (t) heard.push_back(*t);
-    loop_.supervisor().setOtherTargets(heard);
+      if (t) heard_.push_back(*t);
+    std::lock_guard<std::mutex> lock(mutex_);
+    loop_.supervisor().setOtherTargets(heard_);
   }
 
   // An input refused before it reaches the supervisor (mutex_ not held).
@@ -625,7 +627,8 @@ class PositionNode {
   kestrel::AttitudeSetpoint last_sp_;  // the last one computed (sent again while estimates are dropped)
   std::mutex mutex_;
   std::vector<std::string> peer_names_;
-  std::vector<std::optional<kestrel::OtherVehicleTarget>> peer_targets_;  // mutex_
+  std::vector<std::optional<kestrel::OtherVehicleTarget>> peer_targets_;  // ROS thread
+  std::vector<kestrel::OtherVehicleTarget> heard_;                         // ROS thread, reused
   ros::Publisher status_pub_, markers_pub_;
   ros::CallbackQueue safety_queue_;  // before the services that use it
   std::vector<ros::ServiceServer> services_;

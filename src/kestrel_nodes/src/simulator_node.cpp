@@ -40,7 +40,6 @@
 
 #include "kestrel/chain/chain_config.hpp"
 #include "kestrel/sim/simulated_world.hpp"
-#include "kestrel_config/vehicle_identity.hpp"
 #include "kestrel_log/tick_log.hpp"
 #include "kestrel_nodes/lcm_bus.hpp"
 #include "kestrel_nodes/lcm_codec.hpp"
@@ -92,7 +91,7 @@ class SimulatorNode {
         command_timeout_ticks_count_(ticks_.timing().counter("motor_command_timeout_ticks")),
         peer_wait_us_(ticks_.timing().counter("peer_wait_us")),
         peer_max_lead_us_(ticks_.timing().counter("peer_max_lead_us")),
-        peers_(peerNames(pnh), peerOptions(pnh)) {
+        peers_(loadPeerNames(pnh, "simulator"), peerOptions(pnh)) {
     // ~duration > 0 overrides the scenario's duration_s (0: run until stopped).
     pnh.param("duration", duration_, 0.0);
     if (!(duration_ > 0.0)) duration_ = s.scenario.duration_s;
@@ -353,18 +352,6 @@ class SimulatorNode {
     c.clock = ros::Time(sim_time_.load(std::memory_order_relaxed));
     if (publish_clock_) clock_pub_.publish(c);
     sim_time_pub_.publish(c);
-  }
-  static std::vector<std::string> peerNames(ros::NodeHandle& pnh) {
-    std::vector<std::string> names;
-    pnh.param("peers", names, names);
-    for (const auto& n : names) {
-      const std::string wrong = kestrel_config::checkVehicleName(n);
-      if (!wrong.empty()) {
-        ROS_FATAL("simulator: refusing to start: ~peers: a vehicle name %s", wrong.c_str());
-        std::exit(2);
-      }
-    }
-    return names;
   }
   static PeerClockOptions peerOptions(ros::NodeHandle& pnh) {
     PeerClockOptions o;

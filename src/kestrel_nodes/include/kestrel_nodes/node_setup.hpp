@@ -52,4 +52,9 @@ struct NodeSetup {
 // Exits the process with status 2 and a clear message on any error.
 NodeSetup loadNodeSetup(const std::string& node_name);
 
+// The other vehicles of a fleet, ~peers (their names, docs/swarm.md; none by
+// default), each checked as a vehicle name; a bad one stops the node with
+// status 2 and the name's fault.
+std::vector<std::string> loadPeerNames(ros::NodeHandle& pnh, const std::string& node_name);
+
 }  // namespace kestrel_nodes

@@ -48,19 +48,11 @@ class PeerClock {
     peers_[i]->heard_ns.store(now_ns, std::memory_order_release);
   }
 
-  // Whether a simulator at sim time t may start its tick at wall time now_ns.
+  // Whether a simulator at sim time t may start its tick at wall time now_ns
+  // (the first call starts the startup wait).
   bool mayStart(double t, int64_t now_ns) {
     if (first_ns_ < 0) first_ns_ = now_ns;
-    for (size_t i = 0; i < peers_.size(); ++i) {
-      const int64_t heard = peers_[i]->heard_ns.load(std::memory_order_acquire);
-      if (heard == 0) {
-        if (static_cast<double>(now_ns - first_ns_) * 1e-9 < options_.startup_wait_s) return false;
-        continue;  // never came: fly without it
-      }
-      if (static_cast<double>(now_ns - heard) * 1e-9 > options_.stale_after_s) continue;  // gone quiet
-      if (peers_[i]->time.load(std::memory_order_relaxed) < t - options_.max_lead_s) return false;
-    }
-    return true;
+    return holdingBack(t, now_ns) < 0;
   }
 
   // How far a simulator at t is ahead of the slowest peer heard, by what
@@ -76,14 +68,19 @@ class PeerClock {
     return lead;
   }
 
-  // The peer that holds a simulator at t back (for a log line), or -1.
+  // The first peer that holds a simulator at t back at now_ns, or -1: one
+  // not heard yet while the startup wait lasts, or a live one (heard within
+  // stale_after_s) more than max_lead_s behind.
   int holdingBack(double t, int64_t now_ns) const {
     for (size_t i = 0; i < peers_.size(); ++i) {
       const int64_t heard = peers_[i]->heard_ns.load(std::memory_order_acquire);
-      if (heard == 0) return static_cast<int>(i);
-      if (static_cast<double>(now_ns - heard) * 1e-9 <= options_.stale_after_s &&
-          peers_[i]->time.load(std::memory_order_relaxed) < t - options_.max_lead_s)
-        return static_cast<int>(i);
+      if (heard == 0) {
+        const int64_t since = first_ns_ < 0 ? 0 : now_ns - first_ns_;
+        if (static_cast<double>(since) * 1e-9 < options_.startup_wait_s) return static_cast<int>(i);
+        continue;  // never came: fly without it
+      }
+      if (static_cast<double>(now_ns - heard) * 1e-9 > options_.stale_after_s) continue;  // gone quiet
+      if (peers_[i]->time.load(std::memory_order_relaxed) < t - options_.max_lead_s) return static_cast<int>(i);
     }
     return -1;
   }

@@ -35,6 +35,14 @@ class FleetVehicle:
         return 'FleetVehicle(%s, %s, %s, slot %d)' % (self.name, self.type, self.start, self.slot)
 
 
+def check_name(name, where):
+    """InvalidArgument unless name can be a vehicle's name (a ROS namespace, tf prefix and
+    LCM channel prefix at once; as kestrel_config::checkVehicleName)."""
+    if not isinstance(name, str) or not _NAME.match(name):
+        raise InvalidArgument('%s: the name must be a letter, then letters, digits or _ (at most 32), got %r'
+                              % (where, name))
+
+
 def _finite(v):
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
@@ -55,8 +63,7 @@ def parse_fleet(text, source='<yaml>', config_dir=None, min_start_separation=0.3
     fleet = []
     for slot, (name, opts) in enumerate(entries.items()):
         where = '%s: vehicles.%s' % (source, name)
-        if not isinstance(name, str) or not _NAME.match(name):
-            raise InvalidArgument('%s: the name must be a letter, then letters, digits or _ (at most 32)' % where)
+        check_name(name, where)
         opts = {} if opts is None else opts
         if not isinstance(opts, dict):
             raise InvalidArgument('%s: expected a mapping (type, start, start_yaw_deg, scenario), got %r' % (where, opts))
