@@ -211,6 +211,8 @@ class Swarm(unittest.TestCase):
         FIGURES['peer_max_lead_us'] = leads
         if len(self.names) < 2:
             return
+        if rospy.get_param('/%s/kestrel/mode' % self.names[0], 'lockstep') != 'lockstep':
+            self.skipTest('realtime: the simulators only start together, then each follows the wall clock')
         for w, lead in leads.items():
             self.assertGreater(lead, 0, '%s: no lead over its peers measured (peer_max_lead_us %d)' % (w, lead))
             self.assertLessEqual(lead, MAX_LEAD * 1e6 + 1000, '%s: ran %d us of sim time ahead of its slowest peer, '
