@@ -186,9 +186,13 @@ class PythonApi(unittest.TestCase):
                                lambda m: trail.append((m.header.stamp.to_sec(), m.pose.pose.position)),
                                queue_size=10000)
         progress = []
-        t0 = rospy.get_time()
+        # Timed on the status stamps (the node's sim time at a tick), not on
+        # rospy's clock: in lockstep /clock comes at 100 Hz of wall time, so
+        # rospy.get_time() may lag the sim by a tenth of a second (5.99 s was
+        # once read for a call that did wait the whole 6 s).
+        t0 = self.v.status.header.stamp.to_sec()
         r = self.v.trajectory(pts, on_progress=lambda fb: progress.append(fb.progress))
-        took = rospy.get_time() - t0
+        took = self.v.status.header.stamp.to_sec() - t0
         sub.unregister()
         self.assertTrue(r.success, 'trajectory: expected success, got %r' % (r,))
         self.assertGreaterEqual(took, 6.0, 'trajectory of 6 s: expected >= 6 s of ROS time, got %.2f' % took)
