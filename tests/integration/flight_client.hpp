@@ -109,6 +109,18 @@ class FlightClient {
     std::lock_guard<std::mutex> l(m_);
     return samples_.empty() ? Eigen::Vector3d::Zero() : samples_.back().position;
   }
+  // Waits until the ground truth has a sample stamped at or after t (sim
+  // time). On a loaded machine the odometry can arrive well behind /clock
+  // (seen in CI: 0.5 s of sim time), so "ros time is past t" does not mean
+  // the truth at t is in.
+  bool waitTruthPast(double t, double sim_timeout) {
+    return waitFor(
+        [&] {
+          std::lock_guard<std::mutex> l(m_);
+          return !samples_.empty() && samples_.back().t >= t;
+        },
+        sim_timeout);
+  }
   // Ground-truth samples with t >= since.
   std::vector<kestrel::TrajectorySample> samplesSince(double since) {
     std::lock_guard<std::mutex> l(m_);

@@ -229,7 +229,7 @@ TEST_F(RosInputs, D_TrajectoryThroughItsPointsBadOnesRefused) {
   ASSERT_TRUE(client->waitFor([] { return client->status().trajectory_time >= 0.0; }, 2.0)) << "not following it";
   const auto s = client->status();
   const double t0 = s.reference_time - s.trajectory_time;  // the trajectory's start, sim time
-  ASSERT_TRUE(client->waitFor([&] { return ros::Time::now().toSec() > t0 + 6.5; }, 10.0));
+  ASSERT_TRUE(client->waitTruthPast(t0 + 6.5, 10.0)) << "no ground truth past the trajectory's end";
   // The truth at each knot's time, against the point. Tolerance 1 cm: the
   // chain tracked these knots within 2.4 mm (measured, lockstep, the
   // AR.Drone's shipped gains; the tracking error at up to 0.5 m/s and 1 m/s^2
@@ -326,8 +326,13 @@ TEST_F(RosInputs, D2_FivePointTrajectoryFlownWithinThreeCentimetresRmse) {
   pub.publish(tr);
   ASSERT_TRUE(client->waitFor([] { return client->status().trajectory_time >= 0.0; }, 2.0)) << "not following it";
   ASSERT_TRUE(client->waitFor([] { return client->status().trajectory_time < 0.0; }, 12.0)) << "did not end";
-  ASSERT_TRUE(client->waitSim(0.5));  // the truth of the last reference times is in
   sub.shutdown();
+  double last = 0.0;
+  {
+    std::lock_guard<std::mutex> l(m);
+    if (!reference.empty()) last = reference.back().first;
+  }
+  ASSERT_TRUE(client->waitTruthPast(last + 0.1, 5.0)) << "the truth of the last reference times is not in";
   std::lock_guard<std::mutex> l(m);
   ASSERT_GT(reference.size(), 60u) << "status samples of the reference over 7.5 s (10 Hz)";
   double sum = 0.0, worst = 0.0;
