@@ -79,7 +79,9 @@ TEST(RotorInflow, PowerSlopeIsTheDerivativeOfThePower) {
       const double h = 1e-3;
       const double numeric = (m.at(w, vc + h).power - m.at(w, vc - h).power) / (2.0 * h);
       EXPECT_NEAR(slope, numeric, 1e-7) << "dP/dv_c at w " << w << " rad/s, v_c " << vc << " m/s";
-      if (f.thrust > 0.0) EXPECT_LT(slope, 0.0) << "power falls as the rotor climbs, w " << w << " v_c " << vc;
+      if (f.thrust > 0.0) {
+        EXPECT_LT(slope, 0.0) << "power falls as the rotor climbs, w " << w << " v_c " << vc;
+      }
     }
   }
   double slope = 1.0;

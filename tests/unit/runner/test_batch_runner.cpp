@@ -342,7 +342,9 @@ TEST(Batch, MeasuredLatencyIsTheConfiguredTotalFrom5sInEveryScenario) {
     const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
     const double expected = s.chain.deliveredTotalLatency();
     EXPECT_EQ(r.latency_delivered_s, expected) << f;
-    if (s.chain.uplink_jitter_s == 0.0) EXPECT_EQ(expected, s.chain.meanTotalLatency()) << f << ": no jitter, nothing overtaken";
+    if (s.chain.uplink_jitter_s == 0.0) {
+      EXPECT_EQ(expected, s.chain.meanTotalLatency()) << f << ": no jitter, nothing overtaken";
+    }
     // The largest |estimate - expected| over the samples from 5 s on.
     const double error =
         std::max(std::abs(r.latency_estimate_min_s - expected), std::abs(r.latency_estimate_max_s - expected));

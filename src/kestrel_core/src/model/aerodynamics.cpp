@@ -73,8 +73,10 @@ void AeroParams::validate(ParamCheck& check, double thrust_coefficient, double t
 
 double groundEffectGain(const GroundEffectParams& p, double height) {
   if (!(height > 0.25 * p.rotor_radius)) return p.max_gain;  // at or inside the pole (also NaN)
-  const double r = p.rotor_radius / (4.0 * height);
-  return std::min(1.0 / (1.0 - r * r), p.max_gain);
+  // 1 / (1 - (R / 4z)^2), written with one division (it runs for every
+  // rotor in every RK4 stage).
+  const double z2 = 16.0 * height * height;
+  return std::min(z2 / (z2 - p.rotor_radius * p.rotor_radius), p.max_gain);
 }
 
 void computeAerodynamics(const AeroParams& aero, const VehicleParams& vehicle, const RigidBodyState& state,

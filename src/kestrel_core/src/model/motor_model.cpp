@@ -48,18 +48,6 @@ double electromechanicalStaticSpeed(const MotorParams& m, double voltage) {
 
 }  // namespace
 
-double MotorParams::linearSteadySpeed(double command) const {
-  if (!(command >= command_min)) return 0.0;  // also catches NaN
-  const double c = std::min(command, command_max);
-  return speed_per_command * c + speed_at_zero_command;
-}
-
-double MotorParams::voltage(double command) const {
-  if (!(command >= command_min)) return 0.0;  // stopped (also NaN)
-  const double c = std::min(command, command_max);
-  return std::clamp(c * electromechanical.volts_per_command, 0.0, electromechanical.voltage_max);
-}
-
 double MotorParams::steadySpeed(double command) const {
   if (type == MotorType::kElectromechanical) return electromechanicalStaticSpeed(*this, voltage(command));
   return linearSteadySpeed(command);
@@ -106,7 +94,8 @@ void MotorParams::validate(ParamCheck& check) const {
   }
 }
 
-MotorModel::MotorModel(const MotorParams& p) : p_(p) {
+MotorModel::MotorModel(const MotorParams& p)
+    : p_(p), inverse_resistance_(1.0 / p.electromechanical.resistance), inverse_rotor_inertia_(1.0 / p.rotor_inertia) {
   const ElectromechanicalParams& e = p.electromechanical;
   if (p.type == MotorType::kElectromechanical && p.rotor_inertia > 0.0 && e.resistance > 0.0) {
     // d(w_dot)/dw = -(k_e^2 / R + 2 k_M w + b) / J_r, largest at speed_max.
@@ -114,14 +103,6 @@ MotorModel::MotorModel(const MotorParams& p) : p_(p) {
                      2.0 * p.load_torque_coefficient * e.speed_max + e.friction) /
                     p.rotor_inertia;
   }
-}
-
-double MotorModel::acceleration(double speed, double voltage, double extra_load) const {
-  const ElectromechanicalParams& e = p_.electromechanical;
-  const double current = (voltage - e.back_emf_constant * speed) / e.resistance;
-  return (e.back_emf_constant * current - p_.load_torque_coefficient * speed * speed - e.friction * speed -
-          extra_load) /
-         p_.rotor_inertia;
 }
 
 int MotorModel::substeps(double dt) const {
@@ -132,31 +113,11 @@ int MotorModel::substeps(double dt) const {
   return static_cast<int>(std::clamp(n, 2.0, 100000.0));
 }
 
-double MotorModel::speedRate(double speed, double command, double extra_load) const {
-  switch (p_.type) {
-    case MotorType::kIdeal:
-      return 0.0;
-    case MotorType::kFirstOrder: {
-      const double target = p_.steadySpeed(command);
-      const double tau = target >= speed ? p_.time_constant_up : p_.time_constant_down;
-      return (target - speed) / tau;
-    }
-    case MotorType::kElectromechanical:
-      break;
-  }
-  return acceleration(speed, p_.voltage(command), extra_load);
-}
-
 int MotorModel::coupledSubsteps(double dt) const {
   double rate = fastest_rate_;
   if (p_.type == MotorType::kFirstOrder) rate = 1.0 / std::min(p_.time_constant_up, p_.time_constant_down);
   const double n = std::ceil(rate * dt / 0.5);
   return static_cast<int>(std::clamp(n, 1.0, 100000.0));
-}
-
-double MotorModel::clampSpeed(double speed) const {
-  if (p_.type == MotorType::kElectromechanical) return std::clamp(speed, 0.0, p_.electromechanical.speed_max);
-  return speed;
 }
 
 MotorOutput MotorModel::output(double speed0, double speed1, double command, double dt, double extra_load) const {

@@ -3,12 +3,12 @@
 namespace kestrel {
 
 RigidBody::RigidBody(double mass, const Eigen::Matrix3d& inertia, double gravity)
-    : mass_(mass), inertia_(inertia), inertia_inv_(inertia.inverse()), gravity_(gravity) {}
+    : mass_(mass), inverse_mass_(1.0 / mass), inertia_(inertia), inertia_inv_(inertia.inverse()), gravity_(gravity) {}
 
 RigidBodyDerivative RigidBody::derivative(const RigidBodyState& s, const BodyWrench& w) const {
   RigidBodyDerivative d;
   d.velocity = s.velocity;
-  d.acceleration = s.attitude * w.force_body / mass_ - Eigen::Vector3d(0.0, 0.0, gravity_);
+  d.acceleration = s.attitude * w.force_body * inverse_mass_ - Eigen::Vector3d(0.0, 0.0, gravity_);
   // q_dot = 1/2 q (x) (0, omega)
   const Eigen::Quaterniond omega_q(0.0, s.angular_velocity.x(), s.angular_velocity.y(), s.angular_velocity.z());
   const Eigen::Quaterniond qd = s.attitude * omega_q;

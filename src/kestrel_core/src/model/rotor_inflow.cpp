@@ -34,41 +34,6 @@ RotorInflowModel::RotorInflowModel(const RotorInflowParams& p)
   kp_ = p.torque_coefficient - p.induced_power_factor * p.thrust_coefficient * vi_per_w;
 }
 
-RotorAxialFlow RotorInflowModel::at(double speed, double axial_velocity) const {
-  double unused;
-  return at(speed, axial_velocity, unused);
-}
-
-RotorAxialFlow RotorInflowModel::at(double speed, double axial_velocity, double& power_slope) const {
-  RotorAxialFlow f;
-  const double w = std::max(speed, 0.0);
-  const double vc = axial_velocity;
-  // 2 rho A u^2 + (K w - 2 rho A v_c) u - a w^2 = 0, the root with u > 0
-  // (written without cancellation when b > 0).
-  const double b = p_.blade_lift_constant * w - 2.0 * rho_a_ * vc;
-  const double c = a_ * w * w;
-  const double disc = std::sqrt(b * b + 8.0 * rho_a_ * c);
-  const double u = b > 0.0 ? 2.0 * c / (b + disc) : (disc - b) / (4.0 * rho_a_);
-  f.thrust = a_ * w * w - p_.blade_lift_constant * w * u;
-  if (f.thrust < 0.0) {
-    // Climbing faster than the blades can push: no thrust, no induced flow.
-    f.thrust = 0.0;
-    f.induced_velocity = 0.0;
-    power_slope = 0.0;
-  } else {
-    f.induced_velocity = u - vc;
-    // d/dv_c of the quadratic: (4 rho A u + b) du = 2 rho A u dv_c, and
-    // 4 rho A u + b is the root's discriminant term.
-    const double du = 2.0 * rho_a_ * u / disc;
-    const double dthrust = -p_.blade_lift_constant * w * du;
-    power_slope = dthrust * (p_.induced_power_factor * f.induced_velocity + vc) +
-                  f.thrust * (p_.induced_power_factor * (du - 1.0) + 1.0);
-  }
-  f.power = kp_ * w * w * w + f.thrust * (p_.induced_power_factor * f.induced_velocity + vc);
-  f.torque = w > 0.0 ? f.power / w : 0.0;
-  return f;
-}
-
 double RotorInflowModel::speedForThrust(double thrust, double axial_velocity) const {
   const double t = std::max(thrust, 0.0);
   if (t == 0.0) return 0.0;

@@ -26,6 +26,7 @@
 // inverts the static map of every type.
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 
 #include "kestrel/common/enum_names.hpp"
@@ -139,6 +140,54 @@ class MotorModel {
  private:
   MotorParams p_;
   double fastest_rate_{0.0};  // |d w_dot / d w| at speed_max [1/s]
+  // 1 / R and 1 / J_r (inf when zero, as the divisions were; validation
+  // refuses those for the electromechanical motor).
+  double inverse_resistance_;
+  double inverse_rotor_inertia_;
 };
+
+// The per-stage functions are defined here, inline: the simulator calls them
+// for every rotor in every RK4 stage from another library, where an
+// out-of-line call costs more than their arithmetic.
+
+inline double MotorParams::linearSteadySpeed(double command) const {
+  if (!(command >= command_min)) return 0.0;  // also catches NaN
+  const double c = std::min(command, command_max);
+  return speed_per_command * c + speed_at_zero_command;
+}
+
+inline double MotorParams::voltage(double command) const {
+  if (!(command >= command_min)) return 0.0;  // stopped (also NaN)
+  const double c = std::min(command, command_max);
+  return std::clamp(c * electromechanical.volts_per_command, 0.0, electromechanical.voltage_max);
+}
+
+inline double MotorModel::acceleration(double speed, double voltage, double extra_load) const {
+  const ElectromechanicalParams& e = p_.electromechanical;
+  const double current = (voltage - e.back_emf_constant * speed) * inverse_resistance_;
+  return (e.back_emf_constant * current - p_.load_torque_coefficient * speed * speed - e.friction * speed -
+          extra_load) *
+         inverse_rotor_inertia_;
+}
+
+inline double MotorModel::speedRate(double speed, double command, double extra_load) const {
+  switch (p_.type) {
+    case MotorType::kIdeal:
+      return 0.0;
+    case MotorType::kFirstOrder: {
+      const double target = p_.steadySpeed(command);
+      const double tau = target >= speed ? p_.time_constant_up : p_.time_constant_down;
+      return (target - speed) / tau;
+    }
+    case MotorType::kElectromechanical:
+      break;
+  }
+  return acceleration(speed, p_.voltage(command), extra_load);
+}
+
+inline double MotorModel::clampSpeed(double speed) const {
+  if (p_.type == MotorType::kElectromechanical) return std::clamp(speed, 0.0, p_.electromechanical.speed_max);
+  return speed;
+}
 
 }  // namespace kestrel

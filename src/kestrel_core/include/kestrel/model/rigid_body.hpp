@@ -65,6 +65,7 @@ class RigidBody {
 
  private:
   double mass_;
+  double inverse_mass_;  // multiplied, not divided: derivative() runs in every RK4 stage
   Eigen::Matrix3d inertia_;
   Eigen::Matrix3d inertia_inv_;
   double gravity_;

@@ -24,6 +24,8 @@
 // ESC inverts it with its own, identified constants ([multicopter_tutorial]: "computes
 // C_T in real time on the electronic speed controller").
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "kestrel/common/param_check.hpp"
@@ -58,11 +60,13 @@ class RotorInflowModel {
 
   // Thrust, induced velocity and power at rotor speed w >= 0 [rad/s] and
   // axial velocity relative to the air v_c [m/s].
-  RotorAxialFlow at(double speed, double axial_velocity) const;
+  RotorAxialFlow at(double speed, double axial_velocity) const { return solve<false>(speed, axial_velocity, nullptr); }
   // The same, and dP/dv_c at fixed w [W per m/s] (<= 0: the power falls as
   // the rotor climbs), differentiated in closed form through the induced-
   // velocity root (what the ESC's inflow observer divides its residual by).
-  RotorAxialFlow at(double speed, double axial_velocity, double& power_slope) const;
+  RotorAxialFlow at(double speed, double axial_velocity, double& power_slope) const {
+    return solve<true>(speed, axial_velocity, &power_slope);
+  }
   // Rotor speed that gives `thrust` at axial velocity v_c (closed form).
   double speedForThrust(double thrust, double axial_velocity) const;
   // Axial velocity in [-limit, limit] at which the rotor at speed w draws
@@ -75,10 +79,48 @@ class RotorInflowModel {
   const RotorInflowParams& params() const { return p_; }
 
  private:
+  // Inline, and the slope only where asked for: the simulator evaluates every
+  // rotor in every RK4 stage (20 calls a tick), the ESC's estimator a few more.
+  template <bool kSlope>
+  RotorAxialFlow solve(double speed, double axial_velocity, double* power_slope) const;
+
   RotorInflowParams p_;
   double rho_a_;  // rho A
   double a_;
   double kp_;
 };
+
+template <bool kSlope>
+RotorAxialFlow RotorInflowModel::solve(double speed, double axial_velocity, double* power_slope) const {
+  RotorAxialFlow f;
+  const double w = std::max(speed, 0.0);
+  const double vc = axial_velocity;
+  // 2 rho A u^2 + (K w - 2 rho A v_c) u - a w^2 = 0, the root with u > 0
+  // (written without cancellation when b > 0).
+  const double b = p_.blade_lift_constant * w - 2.0 * rho_a_ * vc;
+  const double c = a_ * w * w;
+  const double disc = std::sqrt(b * b + 8.0 * rho_a_ * c);
+  const double u = b > 0.0 ? 2.0 * c / (b + disc) : (disc - b) / (4.0 * rho_a_);
+  f.thrust = a_ * w * w - p_.blade_lift_constant * w * u;
+  if (f.thrust < 0.0) {
+    // Climbing faster than the blades can push: no thrust, no induced flow.
+    f.thrust = 0.0;
+    f.induced_velocity = 0.0;
+    if (kSlope) *power_slope = 0.0;
+  } else {
+    f.induced_velocity = u - vc;
+    if (kSlope) {
+      // d/dv_c of the quadratic: (4 rho A u + b) du = 2 rho A u dv_c, and
+      // 4 rho A u + b is the root's discriminant term.
+      const double du = 2.0 * rho_a_ * u / disc;
+      const double dthrust = -p_.blade_lift_constant * w * du;
+      *power_slope = dthrust * (p_.induced_power_factor * f.induced_velocity + vc) +
+                     f.thrust * (p_.induced_power_factor * (du - 1.0) + 1.0);
+    }
+  }
+  f.power = kp_ * w * w * w + f.thrust * (p_.induced_power_factor * f.induced_velocity + vc);
+  f.torque = w > 0.0 ? f.power / w : 0.0;
+  return f;
+}
 
 }  // namespace kestrel
