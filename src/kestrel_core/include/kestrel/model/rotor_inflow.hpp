@@ -118,8 +118,11 @@ RotorAxialFlow RotorInflowModel::solve(double speed, double axial_velocity, doub
                      f.thrust * (p_.induced_power_factor * (du - 1.0) + 1.0);
     }
   }
-  f.power = kp_ * w * w * w + f.thrust * (p_.induced_power_factor * f.induced_velocity + vc);
-  f.torque = w > 0.0 ? f.power / w : 0.0;
+  const double flow = p_.induced_power_factor * f.induced_velocity + vc;
+  f.power = kp_ * w * w * w + f.thrust * flow;
+  // P / w without dividing: T / w = a w - K u while T > 0 (blade element),
+  // and P = k_P w^3 alone when the thrust is clipped to zero.
+  f.torque = kp_ * w * w + (f.thrust > 0.0 ? (a_ * w - p_.blade_lift_constant * u) * flow : 0.0);
   return f;
 }
 
