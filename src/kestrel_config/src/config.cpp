@@ -217,8 +217,9 @@ kestrel::ControllerConfig loadControllers(const std::string& path, const kestrel
   return c;
 }
 
-kestrel::MissionParams loadMission(const std::string& path) {
-  const Section mission = Section::load(path).child("mission");
+kestrel::MissionParams loadMission(const std::string& path) { return readMission(Section::load(path).child("mission")); }
+
+kestrel::MissionParams readMission(const Section& mission) {
   kestrel::MissionParams m;
   mission.onlyKeys({"start_delay_s", "steps"});
   m.start_delay_s = mission.number("start_delay_s", m.start_delay_s);

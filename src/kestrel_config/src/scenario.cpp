@@ -6,6 +6,8 @@
 namespace kestrel_config {
 namespace {
 
+Scenario readScenario(const Section& root);
+
 
 std::string dirOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -62,8 +64,23 @@ Scenario defaultScenario(const std::string& vehicle_file, const std::string& con
   return s;
 }
 
-Scenario loadScenario(const std::string& path) {
-  const Section root = Section::load(path);
+Scenario loadScenario(const std::string& path) { return readScenario(Section::load(path)); }
+
+Scenario loadScenarioText(const std::string& yaml, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": cannot read YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw ConfigError(path + ": must be a map with 'scenario' and 'mission'");
+  return readScenario(Section(path, root, ""));
+}
+
+namespace {
+
+Scenario readScenario(const Section& root) {
+  const std::string& path = root.file();
   root.onlyKeys({"scenario", "mission"});
   const Section sc = root.has("scenario") ? root.child("scenario") : Section(path, YAML::Node(YAML::NodeType::Map), "scenario");
   const double dt = sc.number("dt", 0.001);
@@ -158,9 +175,11 @@ Scenario loadScenario(const std::string& path) {
                              "electrical power, which only that motor model has)");
   c.derive();
 
-  if (root.has("mission")) s.mission = loadMission(path);
+  if (root.has("mission")) s.mission = readMission(root.child("mission"));
   if (s.duration_s <= 0.0 && !s.mission) sc.fail("duration_s", "must be > 0 when there is no mission");
   return s;
 }
+
+}  // namespace
 
 }  // namespace kestrel_config

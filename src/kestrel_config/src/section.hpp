@@ -162,4 +162,7 @@ void readAttitudeGains(const Section& att, bool all, kestrel::AttitudeLawParams&
 // A latency block (links file, or a scenario's override) into the chain, checked.
 void readLatency(const Section& lat, kestrel::ChainConfig& c, bool override_only);
 
+// A scenario's `mission:` block (loadMission reads it from a file).
+kestrel::MissionParams readMission(const Section& mission);
+
 }  // namespace kestrel_config

@@ -14,6 +14,7 @@
 #include "kestrel/sim/simulator.hpp"
 #include "kestrel_log/tick_log.hpp"
 #include "kestrel_runner/bench_io.hpp"
+#include "kestrel_runner/scenario_run.hpp"
 
 namespace kestrel_runner {
 
@@ -32,99 +33,111 @@ constexpr double kLatencyJudgedFromS = 5.0;
 
 }  // namespace
 
+ScenarioRun::ScenarioRun(const kestrel_config::Scenario& s)
+    : scenario_(s),
+      chain_(s.chain),
+      rotors_(s.chain.truth.rotorCount()),
+      last_tick_(static_cast<int64_t>(std::llround(
+          (s.duration_s > 0.0 ? std::min(s.duration_s, s.max_duration_s) : s.max_duration_s) / s.chain.sim.dt))),
+      hover_share_(s.chain.nominal.mass * s.chain.nominal.gravity / static_cast<double>(rotors_)),
+      delivered_latency_(s.chain.deliveredTotalLatency()),
+      // The wind step is the disturbance whose recovery mishra2017's table judges.
+      tracking_(s.chain.wind.step_time >= 0.0 && s.chain.wind.step.norm() > 0.0 ? s.chain.wind.step_time : -1.0),
+      latency_(std::nan("")),
+      latency_min_(std::nan("")),
+      latency_max_(std::nan("")) {
+  if (s.mission) chain_.position().setMission(*s.mission);
+}
+
+void ScenarioRun::step(TickRecord* rec) {
+  const double dt = scenario_.chain.sim.dt;
+  const kestrel::Simulator& sim = chain_.sim();
+  const kestrel::RigidBodyState before = sim.state();
+  const int64_t tick = sim.tick();
+  const double t = sim.time();
+  if (rec) *rec = simulatorRecord(sim, Eigen::VectorXd(), chain_.wind());
+  chain_.step();
+  const kestrel::PositionReference& ref = chain_.position().supervisor().reference();
+  const kestrel::AttitudeSetpoint& sp = chain_.attitudeSetpoint();
+  metrics_.add(t, dt, sp.armed, before.position, ref.position, before.attitude, sp.attitude,
+               chain_.thrustSetpoint().thrust, hover_share_, chain_.thrustSetpoint().unallocated.norm() > 1e-6);
+  // Tracking is judged against the trajectory at the vehicle's own time
+  // (the loop's held reference may be for a later time: the predictor's).
+  kestrel::FlatReference planned;
+  if (chain_.position().supervisor().trajectoryAt(t, planned))
+    tracking_.add(t, dt, before.position, planned.position, kestrel::yawOf(before.attitude), planned.yaw);
+  // The measured latency, judged from 5 s into the run to its end, on the
+  // ground and in flight alike. (Sampled every 0.1 s, as the predictor
+  // node publishes it; the log holds the last sample.)
+  if (tick % 100 == 0) {
+    if (!chain_.predictor().latencyEstimate(latency_)) latency_ = std::nan("");
+    if (t >= kLatencyJudgedFromS) {
+      if (std::isfinite(latency_)) {
+        latency_error_ = std::max(latency_error_, std::abs(latency_ - delivered_latency_));
+        latency_min_ = std::isnan(latency_min_) ? latency_ : std::min(latency_min_, latency_);
+        latency_max_ = std::isnan(latency_max_) ? latency_ : std::max(latency_max_, latency_);
+      } else {
+        ++latency_missing_;
+      }
+      latency_judged_ = true;
+    }
+  }
+  if (rec) {
+    rec->tick = tick;
+    rec->motor_commands = chain_.motorCommands();
+    rec->armed = sp.armed;
+    rec->estimate_position = chain_.estimate().position;
+    rec->estimate_velocity = chain_.estimate().velocity;
+    rec->estimate_external_acceleration = chain_.estimate().external_acceleration;
+    rec->latency_estimate = latency_;
+    rec->reference_position = ref.position;
+    rec->reference_yaw = ref.yaw;
+    rec->thrust_setpoints = chain_.thrustSetpoint().thrust;
+  }
+  if (scenario_.duration_s <= 0.0 && chain_.position().mission()) {
+    const kestrel::MissionStatus st = chain_.position().mission()->status();
+    if (st == kestrel::MissionStatus::kCompleted || st == kestrel::MissionStatus::kFailed) ended_ = true;
+  }
+}
+
+BatchResult ScenarioRun::result() const {
+  BatchResult r;
+  r.ticks = chain_.sim().tick();
+  r.sim_time = chain_.sim().time();
+  r.metrics = metrics_.summary();
+  r.tracking = tracking_.summary();
+  if (!chain_.predictor().latencyEstimate(r.latency_estimate_s)) r.latency_estimate_s = std::nan("");
+  r.latency_configured_s = scenario_.chain.meanTotalLatency();
+  r.latency_delivered_s = delivered_latency_;
+  r.latency_estimate_max_error_s = latency_judged_ ? latency_error_ : std::nan("");
+  r.latency_estimate_missing = latency_missing_;
+  r.latency_estimate_min_s = latency_min_;
+  r.latency_estimate_max_s = latency_max_;
+  if (const kestrel::MissionSequencer* m = chain_.position().mission()) {
+    r.mission = m->status() == kestrel::MissionStatus::kCompleted ? "completed"
+                : m->status() == kestrel::MissionStatus::kFailed  ? "failed: " + m->message()
+                                                                   : "still " + std::string(kestrel::toString(m->status())) + " when the duration ended";
+  }
+  return r;
+}
+
 BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o) {
-  kestrel::InProcessChain chain(s.chain);
-  if (s.mission) chain.position().setMission(*s.mission);
+  ScenarioRun run(s);
   std::unique_ptr<TickLog> log;
-  const size_t rotors = s.chain.truth.rotorCount();
   if (!o.log_path.empty()) {
-    log = std::make_unique<TickLog>(o.log_path, rotors, true);
+    log = std::make_unique<TickLog>(o.log_path, run.rotors(), true);
     if (!log->good()) throw std::runtime_error("cannot write log " + o.log_path);
   }
-  const double dt = s.chain.sim.dt;
-  const double end = s.duration_s > 0.0 ? std::min(s.duration_s, s.max_duration_s) : s.max_duration_s;
-  const int64_t last_tick = static_cast<int64_t>(std::llround(end / dt));
-  const double hover_share = s.chain.nominal.mass * s.chain.nominal.gravity / static_cast<double>(rotors);
-  kestrel::FlightMetrics metrics;
-  // The wind step is the disturbance whose recovery mishra2017's table judges.
-  kestrel::TrackingMetrics tracking(s.chain.wind.step_time >= 0.0 && s.chain.wind.step.norm() > 0.0 ? s.chain.wind.step_time
-                                                                                                     : -1.0);
-  BatchResult result;
   TickRecord rec;
-  const double configured_latency = s.chain.meanTotalLatency();
-  const double delivered_latency = s.chain.deliveredTotalLatency();
-  double latency_error = 0.0, latency = std::nan(""), latency_min = std::nan(""), latency_max = std::nan("");
-  bool latency_judged = false;
   const auto t0 = Clock::now();
-  while (chain.sim().tick() < last_tick) {
-    const kestrel::Simulator& sim = chain.sim();
-    const kestrel::RigidBodyState before = sim.state();
-    const int64_t tick = sim.tick();
-    const double t = sim.time();
-    if (log) rec = simulatorRecord(sim, Eigen::VectorXd(), chain.wind());
-    chain.step();
-    const kestrel::PositionReference& ref = chain.position().supervisor().reference();
-    const kestrel::AttitudeSetpoint& sp = chain.attitudeSetpoint();
-    metrics.add(t, dt, sp.armed, before.position, ref.position, before.attitude, sp.attitude,
-                chain.thrustSetpoint().thrust, hover_share, chain.thrustSetpoint().unallocated.norm() > 1e-6);
-    // Tracking is judged against the trajectory at the vehicle's own time
-    // (the loop's held reference may be for a later time: the predictor's).
-    kestrel::FlatReference planned;
-    const bool flying_trajectory = chain.position().supervisor().trajectoryAt(t, planned);
-    if (flying_trajectory) {
-      tracking.add(t, dt, before.position, planned.position, kestrel::yawOf(before.attitude), planned.yaw);
-    }
-    // The measured latency, judged from 5 s into the run to its end, on the
-    // ground and in flight alike. (Sampled every 0.1 s, as the predictor
-    // node publishes it; the log holds the last sample.)
-    if (tick % 100 == 0) {
-      if (!chain.predictor().latencyEstimate(latency)) latency = std::nan("");
-      if (t >= kLatencyJudgedFromS) {
-        if (std::isfinite(latency)) {
-          latency_error = std::max(latency_error, std::abs(latency - delivered_latency));
-          latency_min = std::isnan(latency_min) ? latency : std::min(latency_min, latency);
-          latency_max = std::isnan(latency_max) ? latency : std::max(latency_max, latency);
-        } else {
-          ++result.latency_estimate_missing;
-        }
-        latency_judged = true;
-      }
-    }
-    if (log) {
-      rec.tick = tick;
-      rec.motor_commands = chain.motorCommands();
-      rec.armed = sp.armed;
-      rec.estimate_position = chain.estimate().position;
-      rec.estimate_velocity = chain.estimate().velocity;
-      rec.estimate_external_acceleration = chain.estimate().external_acceleration;
-      rec.latency_estimate = latency;
-      rec.reference_position = ref.position;
-      rec.reference_yaw = ref.yaw;
-      rec.thrust_setpoints = chain.thrustSetpoint().thrust;
-      log->write(rec);
-    }
-    if (s.duration_s <= 0.0 && chain.position().mission()) {
-      const kestrel::MissionStatus st = chain.position().mission()->status();
-      if (st == kestrel::MissionStatus::kCompleted || st == kestrel::MissionStatus::kFailed) break;
-    }
+  while (!run.done()) {
+    run.step(log ? &rec : nullptr);
+    if (log) log->write(rec);
   }
   if (log) log->flush();
-  result.wall_time = seconds(t0, Clock::now());
-  result.ticks = chain.sim().tick();
-  result.sim_time = chain.sim().time();
-  result.metrics = metrics.summary();
-  result.tracking = tracking.summary();
-  if (!chain.predictor().latencyEstimate(result.latency_estimate_s)) result.latency_estimate_s = std::nan("");
-  result.latency_configured_s = configured_latency;
-  result.latency_delivered_s = delivered_latency;
-  result.latency_estimate_max_error_s = latency_judged ? latency_error : std::nan("");
-  result.latency_estimate_min_s = latency_min;
-  result.latency_estimate_max_s = latency_max;
-  if (const kestrel::MissionSequencer* m = chain.position().mission()) {
-    result.mission = m->status() == kestrel::MissionStatus::kCompleted ? "completed"
-                     : m->status() == kestrel::MissionStatus::kFailed  ? "failed: " + m->message()
-                                                                        : "still " + std::string(kestrel::toString(m->status())) + " when the duration ended";
-  }
+  const double wall = seconds(t0, Clock::now());
+  BatchResult result = run.result();
+  result.wall_time = wall;
   if (!o.metrics_path.empty()) writeMetricsJson(o.metrics_path, s.name, result);
   return result;
 }
@@ -189,7 +202,9 @@ BatchResult replay(const kestrel::VehicleParams& vehicle, const kestrel::Simulat
   return result;
 }
 
-void writeMetricsJson(const std::string& path, const std::string& scenario, const BatchResult& r) {
+namespace {
+
+Json metricsJson(const std::string& scenario, const BatchResult& r) {
   const kestrel::FlightMetricsSummary& m = r.metrics;
   const kestrel::TrackingSummary& k = r.tracking;
   auto v3 = [](const Eigen::Vector3d& v) { return Json::array({finiteOrNull(v.x()), finiteOrNull(v.y()), finiteOrNull(v.z())}); };
@@ -226,6 +241,15 @@ void writeMetricsJson(const std::string& path, const std::string& scenario, cons
                   {"missing_after_5s", r.latency_estimate_missing},
                   {"min_after_5s_s", finiteOrNull(r.latency_estimate_min_s)},
                   {"max_after_5s_s", finiteOrNull(r.latency_estimate_max_s)}};
+  return j;
+}
+
+}  // namespace
+
+std::string metricsJsonText(const std::string& scenario, const BatchResult& r) { return metricsJson(scenario, r).dump(); }
+
+void writeMetricsJson(const std::string& path, const std::string& scenario, const BatchResult& r) {
+  const Json j = metricsJson(scenario, r);
   try {
     writeJsonFile(path, j);
   } catch (const std::runtime_error&) {

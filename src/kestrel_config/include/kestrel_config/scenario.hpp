@@ -29,6 +29,10 @@ struct Scenario {
 };
 
 Scenario loadScenario(const std::string& path);
+// The same from YAML text; `path` is where its relative file names resolve
+// from (as for a file at that path: relative to its folder's parent, config/)
+// and what its errors name. The file need not exist.
+Scenario loadScenarioText(const std::string& yaml, const std::string& path);
 
 // The scenario of a flight without a scenario file: the three files as
 // given, defaults for everything else.

@@ -62,6 +62,16 @@ void InProcessChain::step(ChainStageObserver* observer) {
   {
     StageScope s(observer, ChainStage::kPosition);
     setpoint_ = position_.update(f->tick, estimate_);
+    if (override_) {
+      // The injected command, issued now, with the motion-capture attitude
+      // the position loop forwards for the onboard estimator.
+      AttitudeSetpoint sp = *override_;
+      sp.stamp = setpoint_.stamp;
+      sp.mocap_valid = setpoint_.mocap_valid;
+      sp.mocap_stamp = setpoint_.mocap_stamp;
+      sp.mocap_attitude = setpoint_.mocap_attitude;
+      setpoint_ = sp;
+    }
   }
   {
     StageScope s(observer, ChainStage::kPredictor);

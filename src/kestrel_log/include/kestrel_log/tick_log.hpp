@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "kestrel/sim/simulator.hpp"
 
@@ -37,6 +38,13 @@ struct TickRecord {
 // the commands applied over it, the wind).
 TickRecord simulatorRecord(const kestrel::Simulator& sim, const Eigen::VectorXd& commands, const Eigen::Vector3d& wind);
 
+// The log's columns in order: the CSV header, and the columns of the Python
+// module's log arrays (tick, t, px ... thrust_sp<N-1>).
+std::vector<std::string> tickColumns(size_t rotors, bool controller_columns);
+// One record as those columns (the tick and `armed` as exact doubles); `out`
+// holds tickColumns(...).size() values.
+void flattenTick(const TickRecord& r, size_t rotors, bool controller_columns, double* out);
+
 class TickLog {
  public:
   // controller_columns: also write the estimate, reference and setpoints.
@@ -49,6 +57,7 @@ class TickLog {
   std::ofstream out_;
   size_t rotors_;
   bool controller_;
+  std::vector<double> row_;  // the record flattened, reused
 };
 
 }  // namespace kestrel_log

@@ -51,5 +51,7 @@ BatchResult replay(const kestrel::VehicleParams& vehicle, const kestrel::Simulat
                    const std::string& speed_csv, double duration, const BatchOptions& o);
 
 void writeMetricsJson(const std::string& path, const std::string& scenario, const BatchResult& r);
+// The same metrics as JSON text (the Python module's metrics dict).
+std::string metricsJsonText(const std::string& scenario, const BatchResult& r);
 
 }  // namespace kestrel_runner

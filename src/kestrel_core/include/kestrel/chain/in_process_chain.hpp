@@ -33,6 +33,7 @@ class InProcessChain {
   const Simulator& sim() const { return world_.sim(); }
   const SimulatedWorld& world() const { return world_; }
   PositionLoop& position() { return position_; }
+  const PositionLoop& position() const { return position_; }
   const AttitudeLoop& attitude() const { return attitude_; }
   const StateEstimate& estimate() const { return estimate_; }
   const PredictorLoop& predictor() const { return predictor_; }
@@ -40,6 +41,16 @@ class InProcessChain {
   const RotorThrustSetpoint& thrustSetpoint() const { return thrusts_; }
   const Eigen::VectorXd& motorCommands() const { return commands_; }
   const Eigen::Vector3d& wind() const { return world_.wind(); }
+
+  // Setpoint injection at the attitude level (the Python module's and the
+  // learning environment's "attitude-setpoint" action): from the next tick
+  // this setpoint (its armed flag, thrust, attitude, rates, mode) goes up
+  // the uplink in place of the position loop's, stamped now and carrying the
+  // motion-capture attitude the loop forwards; the loop keeps running, so
+  // its supervisor still follows the vehicle. Until cleared. The caller validates it (finite, unit quaternion, thrust >= 0).
+  void overrideAttitudeSetpoint(const AttitudeSetpoint& sp) { override_ = sp; }
+  void clearAttitudeOverride() { override_.reset(); }
+  bool attitudeOverridden() const { return override_.has_value(); }
 
  private:
   SimulatedWorld world_;
@@ -55,6 +66,7 @@ class InProcessChain {
   AttitudeSetpoint setpoint_;
   RotorThrustSetpoint thrusts_;
   Eigen::VectorXd commands_;
+  std::optional<AttitudeSetpoint> override_;
 };
 
 }  // namespace kestrel
