@@ -1,6 +1,7 @@
 # Installed by catkin_python_setup() (do not run it by hand): puts the module
-# `kestrel` on the devel space's PYTHONPATH.
+# `kestrel` (rospy API) and `kestrel_gym` (Gymnasium environments over
+# kestrel_sim) on the devel space's PYTHONPATH.
 from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=['kestrel'], package_dir={'': 'src'}))
+setup(**generate_distutils_setup(packages=['kestrel', 'kestrel_gym'], package_dir={'': 'src'}))

@@ -71,6 +71,11 @@ Eigen::VectorXd finiteVector(const char* field, const Eigen::VectorXd& v, Eigen:
   return v;
 }
 
+// The rotor speed at which the rotors carry the weight at rest, w = sqrt(m g / (N k_F)).
+double hoverSpeedOf(const kestrel::VehicleParams& v) {
+  return std::sqrt(v.mass * v.gravity / (static_cast<double>(v.rotorCount()) * v.thrust_coefficient));
+}
+
 void acceptOrRaise(const kestrel::CommandResult& r) {
   if (!r.accepted) throw py::value_error("refused: " + r.message.str());
 }
@@ -174,20 +179,26 @@ class Chain {
 // the rigid body, motors, aerodynamics and sensors' truth out.
 class Plant {
  public:
-  Plant(const std::string& vehicle_file, double dt, bool ideal_motors, bool log)
+  Plant(const std::string& vehicle_file, double dt, bool ideal_motors, bool log, const Eigen::VectorXd& initial_position,
+        double initial_yaw, double initial_rotor_speed)
       : vehicle_(loadVehicle(vehicle_file, ideal_motors)),
-        sim_(vehicle_, options(dt)),
+        sim_(vehicle_, options(dt, initial_position, initial_yaw, initial_rotor_speed)),
         columns_(kestrel_log::tickColumns(vehicle_.rotorCount(), false)) {
     if (log) log_.emplace(columns_.size());
   }
 
-  void step(const Eigen::VectorXd& motor_commands) {
+  // `ticks` ticks with these commands held.
+  void step(const Eigen::VectorXd& motor_commands, long ticks) {
     const Eigen::VectorXd c =
         finiteVector("motor_commands", motor_commands, static_cast<Eigen::Index>(vehicle_.rotorCount()));
-    if (log_)
-      kestrel_log::flattenTick(kestrel_log::simulatorRecord(sim_, c, Eigen::Vector3d::Zero()), vehicle_.rotorCount(),
-                               false, log_->append());
-    sim_.step(c);
+    if (ticks < 0) throw py::value_error("ticks: must be >= 0 (got " + std::to_string(ticks) + ")");
+    py::gil_scoped_release unlocked;
+    for (long i = 0; i < ticks; ++i) {
+      if (log_)
+        kestrel_log::flattenTick(kestrel_log::simulatorRecord(sim_, c, Eigen::Vector3d::Zero()), vehicle_.rotorCount(),
+                                 false, log_->append());
+      sim_.step(c);
+    }
   }
   // The vehicle's own command map, inverted (what kestrel_batch --replay
   // turns its speeds into).
@@ -206,6 +217,9 @@ class Plant {
   double time() const { return sim_.time(); }
   int64_t tickCount() const { return sim_.tick(); }
   size_t rotors() const { return vehicle_.rotorCount(); }
+  std::pair<double, double> commandRange() const { return {vehicle_.motor.command_min, vehicle_.motor.command_max}; }
+  double mass() const { return vehicle_.mass; }
+  double hoverSpeed() const { return hoverSpeedOf(vehicle_); }
 
  private:
   static kestrel::VehicleParams loadVehicle(const std::string& file, bool ideal) {
@@ -213,9 +227,13 @@ class Plant {
     if (ideal) v.motor.type = kestrel::MotorType::kIdeal;
     return v;
   }
-  static kestrel::SimulatorOptions options(double dt) {
+  static kestrel::SimulatorOptions options(double dt, const Eigen::VectorXd& initial_position, double initial_yaw,
+                                           double initial_rotor_speed) {
     kestrel::SimulatorOptions o;
+    o.initial_rotor_speed = finiteIn("initial_rotor_speed", initial_rotor_speed, 0.0, 1e4);
     o.dt = finiteIn("dt", dt, 1e-5, 0.02);
+    o.initial_position = finiteVector("initial_position", initial_position, 3);
+    o.initial_yaw = finiteIn("initial_yaw", initial_yaw, -1e3, 1e3);
     return o;
   }
 
@@ -262,7 +280,11 @@ PYBIND11_MODULE(kestrel_sim, m) {
       .def_readonly("path", &Scenario::path)
       .def_readonly("duration_s", &Scenario::duration_s)
       .def_property_readonly("dt", [](const Scenario& s) { return s.chain.sim.dt; })
-      .def_property_readonly("rotors", [](const Scenario& s) { return s.chain.truth.rotorCount(); });
+      .def_property_readonly("rotors", [](const Scenario& s) { return s.chain.truth.rotorCount(); })
+      .def_property_readonly("mass", [](const Scenario& s) { return s.chain.nominal.mass; }, "the nominal mass [kg]")
+      .def_property_readonly("gravity", [](const Scenario& s) { return s.chain.nominal.gravity; }, "[m/s^2]")
+      .def_property_readonly("hover_speed", [](const Scenario& s) { return hoverSpeedOf(s.chain.truth); },
+                             "rotor speed that carries the (true) weight [rad/s]");
 
   py::class_<Chain>(m, "Chain", "The whole hierarchy on one scenario, a tick at a time (as kestrel_batch flies it)")
       .def(py::init<const Scenario&, bool>(), "scenario"_a, "log"_a = false)
@@ -288,14 +310,18 @@ PYBIND11_MODULE(kestrel_sim, m) {
       .def("clear_attitude_setpoint", &Chain::clearAttitudeSetpoint);
 
   py::class_<Plant>(m, "Plant", "The simulator alone: motor commands in, the state out")
-      .def(py::init<const std::string&, double, bool, bool>(), "vehicle"_a, "dt"_a = 0.001, "ideal_motors"_a = false,
-           "log"_a = false)
-      .def("step", &Plant::step, "motor_commands"_a)
+      .def(py::init<const std::string&, double, bool, bool, const Eigen::VectorXd&, double, double>(), "vehicle"_a,
+           "dt"_a = 0.001, "ideal_motors"_a = false, "log"_a = false, "initial_position"_a = Eigen::VectorXd::Zero(3),
+           "initial_yaw"_a = 0.0, "initial_rotor_speed"_a = 0.0)
+      .def("step", &Plant::step, "motor_commands"_a, "ticks"_a = 1, "Fly `ticks` ticks with these motor commands")
       .def("command_for_speed", &Plant::commandForSpeed, "speeds"_a)
       .def("state", &Plant::state)
       .def("log", &Plant::log)
       .def_property_readonly("columns", &Plant::columns)
       .def_property_readonly("t", &Plant::time)
       .def_property_readonly("tick", &Plant::tickCount)
-      .def_property_readonly("rotors", &Plant::rotors);
+      .def_property_readonly("rotors", &Plant::rotors)
+      .def_property_readonly("command_range", &Plant::commandRange, "(command_min, command_max) of the motor map")
+      .def_property_readonly("mass", &Plant::mass, "[kg]")
+      .def_property_readonly("hover_speed", &Plant::hoverSpeed, "rotor speed that carries the weight [rad/s]");
 }

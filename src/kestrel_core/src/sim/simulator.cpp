@@ -15,6 +15,7 @@ FieldTable<SimulatorOptions> SimulatorOptions::fields() {
       .number("initial_yaw_deg", &P::initial_yaw, finiteOnly(), Need::kOptional, kDegrees)
       .number("initial_roll_deg", &P::initial_roll, between(-180.0, 180.0), Need::kOptional, kDegrees)
       .number("initial_pitch_deg", &P::initial_pitch, between(-90.0, 90.0), Need::kOptional, kDegrees)
+      .number("initial_rotor_speed", &P::initial_rotor_speed, between(0.0, 1e4), Need::kOptional)
       .flag("constrained_rig", &P::constrained_rig)
       .number("dt", &P::dt, between(1e-5, 0.02), Need::kDerived)
       .number("ground_height", &P::ground_height, finiteOnly(), Need::kDerived);
@@ -35,7 +36,7 @@ Simulator::Simulator(const VehicleParams& truth, const SimulatorOptions& options
       inflow_(inflowParams(truth.aero.axial_inflow, truth.thrust_coefficient, truth.torque_coefficient)) {
   truth_.syncMotorLoad();
   const Eigen::Index n = static_cast<Eigen::Index>(truth.rotors.size());
-  rotor_speeds_.setZero(n);
+  rotor_speeds_.setConstant(n, options.initial_rotor_speed);
   rotor_accel_.setZero(n);
   rotor_power_.setZero(n);
   rotor_current_.setZero(n);

@@ -44,6 +44,9 @@ struct SimulatorOptions {
   double initial_yaw{0.0};       // [rad]
   double initial_roll{0.0};      // [rad] (ZYX with initial_yaw, initial_pitch)
   double initial_pitch{0.0};     // [rad]
+  // Every rotor's speed at the start [rad/s]: 0, stopped (on the ground);
+  // a start in the air at the hover speed is a hover already under way.
+  double initial_rotor_speed{0.0};
   // [ardrone_backstepping]'s test stand: translation locked (position stays at
   // initial_position, velocity zero), rotation free about the centre of
   // mass; no ground contact. The accelerometer then reads R^T (0, 0, g).
