@@ -23,6 +23,7 @@
 #include <std_srvs/Trigger.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -224,6 +225,15 @@ class PositionNode {
     bool velocity_mode{false};
     const kestrel::Trajectory* trajectory{nullptr};  // identity only (never dereferenced on the ROS side)
     double trajectory_start{-1.0};
+    // The plan ahead, for rviz: the trajectory in progress sampled every
+    // kAheadStep over kAheadPoints steps from the reference time, or else
+    // (go-to, hold, takeoff, landing: the reference steps to the goal, the
+    // controller flies there) the line from the predicted position to the
+    // goal; none in velocity mode (no plan to show) or on the ground.
+    static constexpr int kAheadPoints = 31;
+    static constexpr double kAheadStep = 0.1;  // [s]: 3 s ahead
+    std::array<Eigen::Vector3d, kAheadPoints> ahead{};
+    int ahead_count{0};
     uint64_t commands{0};  // commands accepted up to this tick
     int64_t envelope_events{0};
     kestrel::CommandMessage envelope_event;
@@ -247,6 +257,14 @@ class PositionNode {
     n.velocity_mode = sup.velocityMode();
     n.trajectory = sup.trajectory();
     n.trajectory_start = sup.trajectoryStart();
+    kestrel::FlatReference r;
+    if (n.trajectory && sup.trajectoryAt(n.reference_time, r)) {
+      for (int i = 0; i < StatusSnapshot::kAheadPoints; ++i)
+        if (sup.trajectoryAt(n.reference_time + i * StatusSnapshot::kAheadStep, r)) n.ahead[n.ahead_count++] = r.position;
+    } else if (!n.velocity_mode && n.armed) {
+      n.ahead[n.ahead_count++] = n.position;
+      n.ahead[n.ahead_count++] = n.goal;
+    }
     n.commands = commands_;
     return n;
   }
@@ -281,7 +299,7 @@ class PositionNode {
       s.refused = refused_;
     }
     status_pub_.publish(s);
-    markers_pub_.publish(referenceMarkers(s));
+    markers_pub_.publish(referenceMarkers(s, std::vector<Eigen::Vector3d>(n.ahead.begin(), n.ahead.begin() + n.ahead_count)));
   }
 
   // A command's answer (mutex_ held): counted (accepted: commands_,

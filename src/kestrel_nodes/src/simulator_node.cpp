@@ -3,7 +3,7 @@
 // and rotor feedback every tick, delayed motion capture at its own rate). It
 // is the clock of the whole system: /clock on ROS, and in lockstep mode it
 // integrates k -> k+1 only once the motor command for tick k has arrived.
-// Ground truth, tf, trail and vehicle markers on ROS, built on the ROS
+// Ground truth, tf, trail, vehicle and rotor markers on ROS, built on the ROS
 // thread from snapshots the loop hands over (loop_handoff.hpp).
 //
 // Realtime (docs/realtime.md): tick k starts on the wall clock, its sensors
@@ -128,6 +128,15 @@ class SimulatorNode {
       std::exit(2);
     }
     viz_every_ = std::max(1, static_cast<int>(std::lround(1.0 / (viz_rate * s.dt()))));
+    // The trail shows the last seconds flown, not the whole flight: a long
+    // flight's path would hide where the vehicle is going.
+    double trail_s = kDefaultTrailWindow;
+    pnh.param("trail_s", trail_s, trail_s);
+    if (!(trail_s >= 0.1 && trail_s <= 3600.0)) {
+      ROS_FATAL("simulator: ~trail_s must be in [0.1, 3600] s (got %g)", trail_s);
+      std::exit(2);
+    }
+    trail_ = Trail(trail_s);
     std::string log_file;
     if (pnh.getParam("log_file", log_file) && !log_file.empty()) {
       log_ = std::make_unique<kestrel_log::TickLog>(log_file, s.chain().truth.rotorCount(), false);
@@ -152,6 +161,7 @@ class SimulatorNode {
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odometry", kHandoffCapacity);
     path_pub_ = nh.advertise<nav_msgs::Path>("path", 2);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 2, true);
+    rotor_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("rotor_markers", 2);
     rotor_pub_ = nh.advertise<std_msgs::Float64MultiArray>("rotor_speeds", kHandoffCapacity);
     // /clock at a wall-clock rate and the viz at its sim-time rate, both
     // from the ROS thread: the loop only stores the time and hands snapshots
@@ -374,6 +384,7 @@ class SimulatorNode {
       std_msgs::Float64MultiArray r;
       r.data = toStd(viz_drawn_.rotor_speeds);
       rotor_pub_.publish(r);
+      rotor_markers_pub_.publish(rotorMarkers(sim_.vehicle(), frame, viz_drawn_.rotor_speeds));
       path_pub_.publish(trail_.add(t, x.position, x.attitude));
     }
   }
@@ -420,10 +431,11 @@ class SimulatorNode {
   int viz_every_{20};
   std::unique_ptr<kestrel_log::TickLog> log_;
   std::vector<ros::Subscriber> peer_subs_;
-  ros::Publisher clock_pub_, sim_time_pub_, odom_pub_, path_pub_, markers_pub_, rotor_pub_;
+  ros::Publisher clock_pub_, sim_time_pub_, odom_pub_, path_pub_, markers_pub_, rotor_pub_,
+      rotor_markers_pub_;
   ros::WallTimer clock_timer_, viz_timer_;
   tf2_ros::TransformBroadcaster tf_;
-  Trail trail_;
+  Trail trail_{kDefaultTrailWindow};
 };
 
 }  // namespace

@@ -105,6 +105,11 @@ class Rviz(unittest.TestCase):
             self.assertIn('%s/base_link' % n, text)
         tools = yaml.safe_dump(doc['Visualization Manager']['Tools'])
         self.assertIn('/a/move_base_simple/goal', tools)
+        view = doc['Visualization Manager']['Views']['Current']
+        self.assertEqual(view['Target Frame'], 'a/base_link',
+                         'the camera should follow the first vehicle (got %r)' % view['Target Frame'])
+        for n in ('a', 'b'):
+            self.assertIn('/%s/rotor_markers' % n, text)
 
 
 if __name__ == '__main__':

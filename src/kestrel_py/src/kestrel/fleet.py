@@ -163,7 +163,7 @@ def _renamed(value, name):
 def rviz_config(template_text, names):
     """rviz/demo.rviz (written for a vehicle named ardrone) for the vehicles `names`:
     the shared displays (grid, tf) once, each vehicle's displays once per vehicle
-    (named "NAME: ..."), rviz's 2D Nav Goal tool on the first vehicle."""
+    (named "NAME: ..."), rviz's 2D Nav Goal tool and the camera on the first vehicle."""
     doc = yaml.safe_load(template_text)
     vm = doc['Visualization Manager']
     displays = []
@@ -178,4 +178,6 @@ def rviz_config(template_text, names):
             displays.append(copy)
     vm['Displays'] = displays
     vm['Tools'] = [_renamed(t, names[0]) for t in vm['Tools']]
+    # The camera follows the first vehicle's frame (ThirdPersonFollower).
+    vm['Views'] = _renamed(vm['Views'], names[0])
     return yaml.safe_dump(doc, default_flow_style=False, sort_keys=False)
