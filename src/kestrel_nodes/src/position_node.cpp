@@ -261,7 +261,7 @@ class PositionNode {
     if (n.trajectory && sup.trajectoryAt(n.reference_time, r)) {
       for (int i = 0; i < StatusSnapshot::kAheadPoints; ++i)
         if (sup.trajectoryAt(n.reference_time + i * StatusSnapshot::kAheadStep, r)) n.ahead[n.ahead_count++] = r.position;
-    } else if (!n.velocity_mode && n.armed) {
+    } else if (!n.velocity_mode && n.armed && n.state != kestrel::FlightState::kArmed) {
       n.ahead[n.ahead_count++] = n.position;
       n.ahead[n.ahead_count++] = n.goal;
     }

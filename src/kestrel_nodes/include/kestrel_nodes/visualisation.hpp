@@ -49,7 +49,6 @@ class Trail {
   explicit Trail(double window_s) : window_s_(window_s) { path_.header.frame_id = "world"; }
   // The pose at time t; returns the path to publish.
   const nav_msgs::Path& add(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& attitude);
-  double window() const { return window_s_; }
 
  private:
   double window_s_;
