@@ -17,6 +17,7 @@ import numpy as np
 from PIL import Image, PngImagePlugin
 
 from kestrel.plot import PLOTS, load
+from png_checks import axes_count, png_problems
 
 ROOT = os.path.realpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', '..'))
 BATCH = os.path.join(ROOT, 'devel', 'lib', 'kestrel_runner', 'kestrel_batch')
@@ -30,45 +31,10 @@ BATCH_PLOTS = {'position': 3, 'tracking_error': 2, 'attitude': 3, 'body_rates': 
                'rotor_speeds': 1, 'motor_commands': 1, 'predictor': 1}
 # A simulator-shaped log (no controller columns).
 SIM_PLOTS = {'position': 3, 'attitude': 3, 'body_rates': 3, 'rotor_speeds': 1, 'motor_commands': 1}
-DRAWN_MIN_PIXELS = 50     # a line across an axes is thousands; a blank axes has none
-INSET_PX = 3              # the spines and tick marks lie on the box's edge
 
 
 def run(cmd):
     return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
-
-
-def png_problems(path):
-    """What is wrong with one plot PNG: [] when it is not one colour and every
-    axes its metadata lists has drawn pixels inside its box (outside the legend)."""
-    image = Image.open(path)
-    meta = image.text
-    if 'kestrel_axes' not in meta or 'kestrel_axes_count' not in meta:
-        return ['%s: no kestrel_axes metadata (keys %s)' % (path, sorted(meta))]
-    pixels = np.asarray(image.convert('RGB')).astype(int)
-    problems = []
-    if (pixels == pixels[0, 0]).all():
-        problems.append('%s: the whole image is one colour %s' % (path, pixels[0, 0]))
-    boxes = json.loads(meta['kestrel_axes'])
-    if len(boxes) != int(meta['kestrel_axes_count']):
-        problems.append('%s: kestrel_axes_count %s but %d boxes' % (path, meta['kestrel_axes_count'], len(boxes)))
-    for i, a in enumerate(boxes):
-        x0, y0, x1, y1 = a['box']
-        bg = np.array([int(a['background'][k:k + 2], 16) for k in (1, 3, 5)])
-        inside = pixels[y0 + INSET_PX:y1 - INSET_PX, x0 + INSET_PX:x1 - INSET_PX]
-        drawn = (np.abs(inside - bg).max(axis=2) > 30)
-        if a['legend'] is not None:
-            lx0, ly0, lx1, ly1 = a['legend']
-            drawn[max(ly0 - y0 - INSET_PX, 0):max(ly1 - y0 - INSET_PX, 0),
-                  max(lx0 - x0 - INSET_PX, 0):max(lx1 - x0 - INSET_PX, 0)] = False
-        if drawn.sum() < DRAWN_MIN_PIXELS:
-            problems.append('%s: axes %d (box %s) has %d drawn pixels, expected at least %d'
-                            % (path, i, a['box'], drawn.sum(), DRAWN_MIN_PIXELS))
-    return problems
-
-
-def axes_count(path):
-    return int(Image.open(path).text['kestrel_axes_count'])
 
 
 def read_rows(path):
