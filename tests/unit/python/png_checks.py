@@ -9,6 +9,7 @@ from PIL import Image
 
 DRAWN_MIN_PIXELS = 50     # a line across an axes is thousands of pixels; a blank axes has none
 INSET_PX = 3              # the spines and tick marks lie on the box's edge
+LEGEND_PAD_PX = 3
 
 
 def png_problems(path):
@@ -31,9 +32,11 @@ def png_problems(path):
         inside = pixels[y0 + INSET_PX:y1 - INSET_PX, x0 + INSET_PX:x1 - INSET_PX]
         drawn = (np.abs(inside - bg).max(axis=2) > 30)
         if a['legend'] is not None:
+            # The legend's frame is anti-aliased a pixel or two past its box.
             lx0, ly0, lx1, ly1 = a['legend']
-            drawn[max(ly0 - y0 - INSET_PX, 0):max(ly1 - y0 - INSET_PX, 0),
-                  max(lx0 - x0 - INSET_PX, 0):max(lx1 - x0 - INSET_PX, 0)] = False
+            top, left = y0 + INSET_PX, x0 + INSET_PX
+            drawn[max(ly0 - LEGEND_PAD_PX - top, 0):max(ly1 + LEGEND_PAD_PX - top, 0),
+                  max(lx0 - LEGEND_PAD_PX - left, 0):max(lx1 + LEGEND_PAD_PX - left, 0)] = False
         if drawn.sum() < DRAWN_MIN_PIXELS:
             problems.append('%s: axes %d (box %s) has %d drawn pixels, expected at least %d'
                             % (path, i, a['box'], drawn.sum(), DRAWN_MIN_PIXELS))

@@ -17,6 +17,8 @@ EPILOG = """INPUT is any of:
   one link CSV        e.g. motor_command.csv of kestrel_lcm_to_csv
 Plots (a plot whose data the input lacks is skipped; the index says why):
 %s
+Exit status: 0 plots written, 1 the input has the data of none of the plots,
+2 bad input or option (nothing written).
 Examples:
   scripts/batch demo --log /tmp/demo.csv && scripts/plot /tmp/demo.csv --out /tmp/demo_plots
   roslaunch launch/demo.launch timing_dir:=/tmp/timing ... ; scripts/plot /tmp/timing --out /tmp/timing_plots
