@@ -248,7 +248,7 @@ class BadInput(PlotCase):
         cells[5] = 'x'
         with open(bad, 'w') as f:
             f.write('\n'.join(lines[:3] + [','.join(cells)] + lines[4:10]))
-        self.refused([bad], "line 4, column 6: 'x' is not a number")
+        self.refused([bad], "line 4, column 6 (vx): 'x' is not a number")
         short = os.path.join(self.work, 'short_middle.csv')
         with open(short, 'w') as f:
             f.write('\n'.join(lines[:3] + [lines[3].rsplit(',', 2)[0]] + lines[4:10]))

@@ -112,13 +112,15 @@ def workspace_root():
 
 
 def read_csv(path, required=()):
-    """(column names, float rows (N, k)) of a CSV with a header line. Empty cells
-    (a variable-length array shorter than the longest) read as NaN; a last line
-    cut short (a run killed while writing) is dropped with a note in the error
-    text's place; any other malformed line is an InputError naming it."""
+    """(column names, float rows (N, k), the line number of a dropped last line
+    or None) of a CSV with a header line. Empty cells (a variable-length array
+    shorter than the longest) read as NaN; a last line cut short (a run
+    stopped while writing) is dropped; any other malformed line is an
+    InputError naming the line and the column."""
     try:
         with open(path, newline='') as f:
             header = f.readline().strip()
+            lines = f.read().splitlines()
     except OSError as e:
         raise InputError('%s: cannot read: %s' % (path, e.strerror))
     except UnicodeDecodeError:
@@ -130,57 +132,43 @@ def read_csv(path, required=()):
     if missing:
         raise InputError('%s: not a Kestrel log: missing columns %s (its header starts %s)'
                          % (path, ', '.join(missing), ','.join(names[:6])))
-    dropped = None
-    try:
-        rows = _load_rows(path, len(names))
-    except _ShortLastLine as e:
-        rows, dropped = e.rows, e.line
+    while lines and not lines[-1].strip():
+        lines.pop()
+    rows, dropped = _parse_rows(path, names, lines)
     if rows.shape[0] == 0:
         raise InputError('%s: header only, no rows' % path)
     return names, rows, dropped
 
 
-class _ShortLastLine(Exception):
-    def __init__(self, rows, line):
-        super().__init__('line %d cut short' % line)
-        self.rows = rows
-        self.line = line
-
-
-def _load_rows(path, width):
-    with open(path, newline='') as f:
-        f.readline()
-        lines = f.read().splitlines()
-    while lines and not lines[-1].strip():
-        lines.pop()
+def _parse_rows(path, names, lines):
     if not lines:
-        return np.zeros((0, width))
-    rows = np.full((len(lines), width), np.nan)
+        return np.zeros((0, len(names))), None
     try:
         # The fast path: numpy's C reader on the whole file.
         parsed = np.loadtxt(lines, delimiter=',', ndmin=2)
-        if parsed.shape[1] == width:
-            return parsed
+        if parsed.shape[1] == len(names):
+            return parsed, None
     except ValueError:
         pass
     # The careful path, line by line: says where a file is malformed.
+    rows = np.full((len(lines), len(names)), np.nan)
     for i, line in enumerate(lines):
         cells = line.split(',')
-        if len(cells) != width:
-            if i == len(lines) - 1 and len(cells) < width:
-                raise _ShortLastLine(rows[:i], i + 2)
-            raise InputError('%s: line %d has %d columns, the header has %d' % (path, i + 2, len(cells), width))
+        if len(cells) != len(names):
+            if i == len(lines) - 1 and len(cells) < len(names):
+                return rows[:i], i + 2
+            raise InputError('%s: line %d has %d columns, the header has %d' % (path, i + 2, len(cells), len(names)))
         for j, c in enumerate(cells):
             if c == '':
                 continue
             try:
                 rows[i, j] = float(c)
             except ValueError:
-                raise InputError('%s: line %d, column %d: %r is not a number' % (path, i + 2, j + 1, c))
-    return rows
+                raise InputError('%s: line %d, column %d (%s): %r is not a number' % (path, i + 2, j + 1, names[j], c))
+    return rows, None
 
 
-def _columns(names, rows, spec, path):
+def _columns(names, rows, spec):
     """The columns of a signal: a list of names (all or nothing), or a prefix numbered 0, 1, ..."""
     if isinstance(spec, list):
         if not all(c in names for c in spec):
@@ -195,19 +183,21 @@ def _columns(names, rows, spec, path):
     return rows[:, [names.index(c) for c in cols]], cols
 
 
+def note_cut_short(data, path, line):
+    if line:
+        data.notes.append('%s: line %d, the last, was cut short (a run stopped while writing): left out' % (path, line))
+
+
 def read_tick_log(data, path):
     names, rows, dropped = read_csv(path, TICK_LOG_COLUMNS)
     t = rows[:, names.index('t')]
-    got = []
     for signal, spec in TICK_SIGNALS.items():
-        values, cols = _columns(names, rows, spec, path)
+        values, cols = _columns(names, rows, spec)
         if values is not None:
             data.add(signal, Signal(t, values, cols, path))
-            got.append(signal)
     kind = 'batch log (controller columns)' if 'ref_px' in names else 'simulator tick log'
     data.files.append((path, '%s: %d ticks, t %.3f-%.3f s, %d columns' % (kind, rows.shape[0], t[0], t[-1], len(names))))
-    if dropped:
-        data.notes.append('%s: line %d, the last, was cut short (a run stopped while writing): left out' % (path, dropped))
+    note_cut_short(data, path, dropped)
 
 
 def read_link_csv(data, path, link):
@@ -220,7 +210,7 @@ def read_link_csv(data, path, link):
             if flag not in names:
                 continue
             keep = rows[:, names.index(flag)] == 1
-        values, cols = _columns(names, rows, spec, path)
+        values, cols = _columns(names, rows, spec)
         if values is None or not keep.any():
             continue
         data.add(signal, Signal(rows[keep, names.index(time_col)], values[keep], cols, path))
@@ -230,18 +220,22 @@ def read_link_csv(data, path, link):
         data.add('interval_' + link, Signal(rows[1:, names.index('t')], np.diff(utime)[:, None], ['log_utime'], path))
     data.files.append((path, 'LCM link %s: %d messages, t %.3f-%.3f s' % (link, rows.shape[0], rows[0, names.index('t')],
                                                                         rows[-1, names.index('t')])))
-    if dropped:
-        data.notes.append('%s: line %d, the last, was cut short (a run stopped while writing): left out' % (path, dropped))
+    note_cut_short(data, path, dropped)
 
 
-def read_timing_file(data, path):
+def read_json(path, what):
+    """The JSON document of a file, or an InputError saying it is not `what`."""
     try:
         with open(path) as f:
-            j = json.load(f)
+            return json.load(f)
     except (OSError, UnicodeDecodeError) as e:
         raise InputError('%s: cannot read: %s' % (path, e))
     except json.JSONDecodeError as e:
-        raise InputError('%s: not a timing file: malformed JSON (%s)' % (path, e))
+        raise InputError('%s: not %s: malformed JSON (%s)' % (path, what, e))
+
+
+def read_timing_file(data, path):
+    j = read_json(path, 'a timing file')
     if not isinstance(j, dict) or not all(k in j for k in TIMING_FILE_KEYS):
         raise InputError('%s: not a timing file: missing keys %s (docs/realtime.md)'
                          % (path, ', '.join(k for k in TIMING_FILE_KEYS if not isinstance(j, dict) or k not in j)))
@@ -316,11 +310,7 @@ def read_bag(data, path):
 
 
 def read_manifest(data, path):
-    try:
-        with open(path) as f:
-            m = json.load(f)
-    except (OSError, ValueError) as e:
-        raise InputError('%s: not a run manifest: %s' % (path, e))
+    m = read_json(path, 'a run manifest')
     if not isinstance(m, dict):
         raise InputError('%s: not a run manifest: expected a JSON object, got %s' % (path, type(m).__name__))
     for key, value in m.items():
