@@ -15,8 +15,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 AXES_HEIGHT_IN = 2.2
-WIDTH_IN = 10.0
+WIDTH_IN = 11.0
 DPI = 100
+SUPTITLE_IN = 0.25      # height kept for the figure's title [in]
 BACKGROUND = '#ffffff'   # inside every axes: what the PNG test calls "not drawn"
 
 # Where each signal comes from, for the index's "skipped: ..." lines.
@@ -82,9 +83,11 @@ def _finish(fig, axes, xlabel='sim time [s]'):
     for ax in axes:
         if ax.get_yscale() == 'linear':
             _readable_y(ax)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(loc='upper right', fontsize='small')
-    fig.tight_layout()
+        handles = ax.get_legend_handles_labels()[0]
+        if handles:
+            # Beside the axes, not over the data.
+            ax.legend(loc='upper left', bbox_to_anchor=(1.005, 1.0), fontsize='small', borderaxespad=0.0)
+    fig.tight_layout(rect=(0, 0, 1, 1 - SUPTITLE_IN / fig.get_figheight()))   # the title's strip kept free
     return fig, axes
 
 
@@ -197,9 +200,30 @@ def plot_predictor(d):
     fig, axes = _figure(len(present), 'Predictor: horizon and latency estimate')
     for ax, (name, label) in zip(axes, present):
         s = d.signals[name]
-        ax.plot(s.t, 1e3 * s.values[:, 0], color='C4', label=name)
+        ax.plot(s.t, 1e3 * s.values[:, 0], color='C4', linewidth=0.5, label='%s, every sample' % name)
+        # The horizon saws between motion-capture samples (5 ms at 200 Hz):
+        # over a whole flight that is a band; its window mean shows the trend.
+        t_mean, v_mean = window_mean(s.t, s.values[:, 0], MEAN_WINDOW_S)
+        if t_mean.size > 1:
+            ax.plot(t_mean, 1e3 * v_mean, color='k', linewidth=1.2, label='mean over %.1f s' % MEAN_WINDOW_S)
         ax.set_ylabel(label)
     return _finish(fig, axes)
+
+
+MEAN_WINDOW_S = 0.1
+
+
+def window_mean(t, v, window):
+    """(window centres, mean of the finite values in each) over consecutive windows of `window` seconds."""
+    ok = np.isfinite(t) & np.isfinite(v)
+    t, v = t[ok], v[ok]
+    if t.size == 0:
+        return t, v
+    k = np.floor((t - t[0]) / window).astype(int)
+    counts = np.bincount(k)
+    sums = np.bincount(k, weights=v)
+    used = counts > 0
+    return t[0] + (np.nonzero(used)[0] + 0.5) * window, sums[used] / counts[used]
 
 
 def timing_nodes(d, metric):
