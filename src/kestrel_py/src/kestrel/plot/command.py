@@ -11,8 +11,8 @@ DESCRIPTION = 'Turns a flight into a folder of PNG plots and an index page (inde
 EPILOG = """INPUT is any of:
   a tick log CSV      scripts/batch SCENARIO --log FILE.csv, or the simulator's sim_log:=FILE
   a run folder        scripts/record's folder: tick log CSV, <link>.csv of the LCM links
-                      (kestrel_lcm_to_csv; an lcm.log alone is converted into DIR/lcm_csv
-                      when the converter is built), ros.bag, manifest.json, NODE.json
+                      (kestrel_lcm_to_csv; an lcm.log alone is converted into the --out folder
+                      lcm_csv/ when the converter is built), ros.bag, manifest.json, NODE.json
   a timing folder     timing_dir:=DIR of the launch files (NODE.json per node), or one NODE.json
   one link CSV        e.g. motor_command.csv of kestrel_lcm_to_csv
 Plots (a plot whose data the input lacks is skipped; the index says why):

@@ -49,7 +49,8 @@ QUANTILES = (('p50', 'p50'), ('p99', 'p99'), ('p999', 'p99.9'), ('max', 'max'))
 def quaternion_to_euler(q):
     """Roll, pitch, yaw [rad] of (w, x, y, z) body -> world quaternions (N, 4):
     the Z-Y-X (yaw, pitch, roll) sequence; yaw unwrapped for plotting."""
-    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    with np.errstate(invalid='ignore', divide='ignore'):   # an all-zero row (no setpoint yet) becomes NaN
+        q = q / np.linalg.norm(q, axis=1, keepdims=True)
     w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
     roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
     pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
@@ -118,8 +119,11 @@ def plot_tracking_error(d):
     t, e = tracking_error(d)
     norm = np.linalg.norm(e, axis=1)
     fig, axes = _figure(2, 'Tracking error (true position - reference)')
-    rms = np.sqrt(np.nanmean(norm ** 2)) if np.isfinite(norm).any() else float('nan')
-    axes[0].plot(t, norm, color='C3', label='|e|, RMS %.3f m, max %.3f m' % (rms, np.nanmax(norm)))
+    if np.isfinite(norm).any():
+        label = '|e|, RMS %.3f m, max %.3f m' % (np.sqrt(np.nanmean(norm ** 2)), np.nanmax(norm))
+    else:
+        label = '|e|: the reference does not overlap the position in time'
+    axes[0].plot(t, norm, color='C3', label=label)
     axes[0].set_ylabel('|e| [m]')
     for i, name in enumerate('xyz'):
         axes[1].plot(t, e[:, i], color='C%d' % i, label='e_%s' % name)
@@ -250,7 +254,7 @@ def plot_loop_timing(d):
             ax.bar(np.arange(len(nodes)) + (k - 1.5) * width, values, width, color='C%d' % k, label=label)
         ax.set_xticks(np.arange(len(nodes)))
         ax.set_xticklabels(['%s\n(n %d)' % (n, d.timing[n][metric]['count']) for n in nodes], fontsize='small')
-        ax.set_xlim(-0.5, len(nodes) - 0.5 + 0.6)   # room on the right for the legend
+        ax.set_xlim(-0.5, len(nodes) - 0.5)
         ax.set_yscale('symlog', linthresh=1.0)
         ax.set_ylim(0.0, top * 3.0)
         ax.set_ylabel(metric)
@@ -268,7 +272,7 @@ def plot_link_intervals(d):
     fig, axes = _figure(len(links), 'LCM link arrival intervals at the recorder (log_utime)', sharex=False)
     for ax, link in zip(axes, links):
         dt = d.signals['interval_' + link].values[:, 0]
-        dt = dt[np.isfinite(dt)]
+        dt = dt[np.isfinite(dt)] if np.isfinite(dt).any() else np.zeros(1)
         ax.hist(dt, bins=100, color='C0', label='%s: p50 %.0f us, max %.0f us' % (link, np.median(dt), dt.max()))
         ax.set_yscale('log')
         ax.set_ylabel('messages')
