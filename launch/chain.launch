@@ -25,6 +25,7 @@
   <arg name="result_file" default="" doc="where the position controller writes the mission's result (completed, or why not)"/>
   <arg name="exit_when_mission_ends" default="false" doc="whether the position controller (a required node) ends the launch when the mission ends"/>
   <arg name="sim_log" default="" doc="a CSV file: the simulator's log of every tick (truth, commands, wind)"/>
+  <arg name="record" default="" doc="a folder: the run recorded there (docs/recording.md): lcm.log (every LCM link, lcm_recorder), recorder.json, ros.bag (rosbag record -a) and sim.csv (the simulator's log, unless sim_log names a file); empty: no recording"/>
   <arg name="duration" default="0" doc="sim time [s] after which the simulator stops (0: the scenario's, or run until stopped)"/>
   <arg name="rviz" default="false" doc="whether rviz is started with a view of this vehicle"/>
   <arg name="timing_dir" default="" doc="a folder: every node writes its loop timing there at exit, NODE.json (docs/realtime.md)"/>
@@ -65,7 +66,7 @@
          interface is the host's, and the two hosts' launches share one master. -->
     <node if="$(arg _onboard)" pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">
       <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
-      <param name="log_file" value="$(arg sim_log)"/>
+      <param name="log_file" value="$(eval sim_log if sim_log != '' or record == '' else record + '/sim.csv')"/>
       <param name="duration" value="$(arg duration)"/>
       <param name="publish_clock" value="$(arg publish_clock)"/>
       <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>
@@ -87,6 +88,16 @@
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
       <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>
     </node>
+    <!-- Recording (record:=DIR): the fast links from the chain's own
+         configuration (links file, name, slot, interface), the ROS side with
+         rosbag. Neither is required: a recorder that fails leaves the flight
+         alone. -->
+    <node if="$(eval record != '')" pkg="kestrel_record" type="lcm_recorder" name="lcm_recorder" output="screen">
+      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
+      <param name="log_file" value="$(arg record)/lcm.log"/>
+      <param name="summary_file" value="$(arg record)/recorder.json"/>
+    </node>
+    <node if="$(eval record != '')" pkg="rosbag" type="record" name="rosbag_record" args="--all --output-name=$(arg record)/ros.bag"/>
   </group>
 
   <!-- rviz/demo.rviz is written for a vehicle named ardrone; for another

@@ -11,4 +11,5 @@
   <depend>kestrel_eval</depend>
   <depend>kestrel_runner</depend>
   <depend>kestrel_nodes</depend>
+  <depend>kestrel_record</depend>
 </package>
