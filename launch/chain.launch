@@ -64,6 +64,17 @@
     <param name="kestrel/inject_link_loss" value="$(arg inject_link_loss)" type="str"/>
     <!-- lcm_interface is each node's own (~lcm_interface), not kestrel/...: the
          interface is the host's, and the two hosts' launches share one master. -->
+    <!-- Recording (record:=DIR): the fast links from the chain's own
+         configuration (links file, name, slot, interface), the ROS side with
+         rosbag. Neither is required: a recorder that fails leaves the flight
+         alone. First in the group: roslaunch starts the nodes in this order, so
+         the recorder is up early (a log's first tick: kestrel_lcm_to_csv's summary). -->
+    <node if="$(eval record != '')" pkg="kestrel_record" type="lcm_recorder" name="lcm_recorder" output="screen">
+      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
+      <param name="log_file" value="$(arg record)/lcm.log"/>
+      <param name="summary_file" value="$(arg record)/recorder.json"/>
+    </node>
+    <node if="$(eval record != '')" pkg="rosbag" type="record" name="rosbag_record" args="--all --output-name=$(arg record)/ros.bag"/>
     <node if="$(arg _onboard)" pkg="kestrel_nodes" type="simulator_node" name="simulator" output="screen" required="true">
       <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
       <param name="log_file" value="$(eval sim_log if sim_log != '' or record == '' else record + '/sim.csv')"/>
@@ -88,16 +99,6 @@
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
       <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>
     </node>
-    <!-- Recording (record:=DIR): the fast links from the chain's own
-         configuration (links file, name, slot, interface), the ROS side with
-         rosbag. Neither is required: a recorder that fails leaves the flight
-         alone. -->
-    <node if="$(eval record != '')" pkg="kestrel_record" type="lcm_recorder" name="lcm_recorder" output="screen">
-      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
-      <param name="log_file" value="$(arg record)/lcm.log"/>
-      <param name="summary_file" value="$(arg record)/recorder.json"/>
-    </node>
-    <node if="$(eval record != '')" pkg="rosbag" type="record" name="rosbag_record" args="--all --output-name=$(arg record)/ros.bag"/>
   </group>
 
   <!-- rviz/demo.rviz is written for a vehicle named ardrone; for another

@@ -33,7 +33,12 @@ lost=$(/usr/bin/python3 -c "import json; s = json.load(open('$work/gap/summary.j
 strict=0
 "$convert" "$work/gap.log" --out "$work/gap" --strict >/dev/null || strict=$?
 [ "$strict" = 1 ] || { echo "--strict on a log with a lost tick exited $strict (expected 1)"; fail=1; }
-"$convert" "$run/lcm.log" --out "$work/whole" --strict >/dev/null || { echo "--strict on the whole log failed (expected 0)"; fail=1; }
+# The whole log is clean unless the simulator repeated a tick (a duplicate):
+# --strict says which, as the summary does.
+clean=$(/usr/bin/python3 -c "import json; print(int(json.load(open('$run/csv/summary.json'))['clean']))")
+strict=0
+"$convert" "$run/lcm.log" --out "$work/whole" --strict >/dev/null || strict=$?
+[ "$strict" = $((1 - clean)) ] || { echo "--strict on the whole log (clean $clean) exited $strict (expected $((1 - clean)))"; fail=1; }
 
 # Cut short 100 bytes into the middle of an event: the whole events are converted.
 bytes=$(stat -c %s "$run/lcm.log")

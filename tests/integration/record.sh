@@ -7,13 +7,19 @@
 # links between its first and last (0 lost, 0 duplicated, 0 out of order),
 # the recorder saw no socket drop; and the truth the IMU and motion capture
 # carried equals the simulator's own log at the same tick, bit for bit.
+# The chain runs with config/realtime_fifo.yaml (SCHED_FIFO as root): on a
+# busy shared machine a plainly scheduled ESC misses ticks of its own (the
+# simulator counts them, lost_motor_command), which no recorder can hold.
+# The recorder itself stays plainly scheduled, so its 0 socket drops are
+# measured under whatever else the machine runs.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../../scripts/env.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 run="$work/run"
 rc=0
-"$ROOT/scripts/record" --out "$run" --duration 20 --mode realtime --convert --timeout 240 >"$work/record.log" 2>&1 || rc=$?
+"$ROOT/scripts/record" --out "$run" --duration 20 --mode realtime --realtime-file "$ROOT/config/realtime_fifo.yaml" \
+    --convert --timeout 240 >"$work/record.log" 2>&1 || rc=$?
 tail -15 "$work/record.log"
 [ "$rc" = 0 ] || { echo "scripts/record exited $rc (expected 0)"; tail -30 "$run/roslaunch.log" 2>/dev/null; exit 1; }
 fail=0

@@ -40,34 +40,37 @@ const lcm::LogEvent* CheckedLogReader::next() {
     unsigned char header[kHeaderBytes];
     const size_t got = std::fread(header, 1, sizeof(header), f);
     if (got == 0) return end(0, "");
-    if (got < sizeof(header) || bigEndian32(header) != kSyncWord) {
-      // Not an event here: look for the next sync word, as LCM's reader
-      // would, but so that its header is checked below before LCM reads it.
-      std::fseek(f, at + 1, SEEK_SET);
-      uint32_t window = 0;
-      int64_t read = 0;
-      for (int c; (c = std::fgetc(f)) != EOF;) {
-        window = (window << 8) | static_cast<uint32_t>(c);
-        if (++read >= 4 && window == kSyncWord) break;
-      }
-      if (!(read >= 4 && window == kSyncWord))
-        return end(left, "the last " + std::to_string(left) + " bytes (from byte " + std::to_string(at) +
-                             ") hold no whole event (a log cut short, or not an LCM log)");
-      const int64_t sync_at = at + 1 + read - 4;
-      skipped_bytes_ += sync_at - at;
-      std::fseek(f, sync_at, SEEK_SET);
-      continue;
+    if (got == sizeof(header) && bigEndian32(header) == kSyncWord) {
+      const int64_t channel = static_cast<int32_t>(bigEndian32(header + 20));
+      const int64_t data = static_cast<int32_t>(bigEndian32(header + 24));
+      if (channel <= 0 || channel >= 1000 || data < 0 || kHeaderBytes + channel + data > left)
+        return end(left, "the event at byte " + std::to_string(at) + " claims " + std::to_string(channel) + " + " +
+                             std::to_string(data) + " bytes of channel and data, the file has " +
+                             std::to_string(left - kHeaderBytes) + " left (a log cut short, or a corrupted header)");
+      std::fseek(f, at, SEEK_SET);
+      const lcm::LogEvent* e = log_->readNextEvent();  // a whole event, its header checked
+      if (e != nullptr) return e;
+      // LCM 1.3.1 also refuses an event followed by neither a sync word nor
+      // the end of the file ("Invalid header after log data"): that event
+      // goes with the bytes after it, skipped below.
+      ++refused_events_;
     }
-    const int64_t channel = static_cast<int32_t>(bigEndian32(header + 20));
-    const int64_t data = static_cast<int32_t>(bigEndian32(header + 24));
-    if (channel <= 0 || channel >= 1000 || data < 0 || kHeaderBytes + channel + data > left)
-      return end(left, "the event at byte " + std::to_string(at) + " claims " + std::to_string(channel) + " + " +
-                           std::to_string(data) + " bytes of channel and data, the file has " +
-                           std::to_string(left - kHeaderBytes) + " left (a log cut short, or a corrupted header)");
-    std::fseek(f, at, SEEK_SET);
-    const lcm::LogEvent* e = log_->readNextEvent();  // a whole event, its header checked
-    if (e == nullptr) return end(left, "LCM could not read the event at byte " + std::to_string(at));
-    return e;
+    // No event here: skip to the next sync word (as LCM's reader would, but
+    // so that its header is checked above before LCM reads it).
+    std::fseek(f, at + 1, SEEK_SET);
+    uint32_t window = 0;
+    int64_t read = 0;
+    bool found = false;
+    for (int c; !found && (c = std::fgetc(f)) != EOF;) {
+      window = (window << 8) | static_cast<uint32_t>(c);
+      found = ++read >= 4 && window == kSyncWord;
+    }
+    if (!found)
+      return end(left, "the last " + std::to_string(left) + " bytes (from byte " + std::to_string(at) +
+                           ") hold no whole event (a log cut short, or not an LCM log)");
+    const int64_t sync_at = at + 1 + read - 4;
+    skipped_bytes_ += sync_at - at;
+    std::fseek(f, sync_at, SEEK_SET);
   }
 }
 

@@ -40,6 +40,7 @@ nlohmann::json ConversionSummary::toJson() const {
   j["bytes"] = file_bytes;
   j["unread_bytes"] = unread_bytes;
   j["skipped_bytes"] = skipped_bytes;
+  j["refused_events"] = refused_events;
   if (!stopped_because.empty()) j["stopped_because"] = stopped_because;
   j["other_vehicles_events"] = other_vehicles;
   j["clean"] = clean();
@@ -146,6 +147,7 @@ ConversionSummary convertLog(const std::string& log_path, const std::string& out
     s.file_bytes = reader.fileBytes();
     s.unread_bytes = reader.unreadBytes();
     s.skipped_bytes = reader.skippedBytes();
+    s.refused_events = reader.refusedEvents();
     s.stopped_because = reader.stoppedBecause();
     if (!vehicle.empty()) {
       if (vehicles.count(vehicle) == 0)

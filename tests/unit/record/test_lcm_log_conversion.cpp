@@ -287,7 +287,7 @@ TEST(LogToCsv, ACorruptedLengthStopsReadingWithoutAllocatingIt) {
   EXPECT_EQ(s.unread_bytes, static_cast<int64_t>(5 * event_bytes));
 }
 
-TEST(LogToCsv, GarbageBetweenEventsIsSkippedAndCounted) {
+TEST(LogToCsv, GarbageBetweenEventsIsSkippedAndCountedWithTheEventBeforeIt) {
   Workdir w;
   writeImuLog(w / "a.log", range(0, 5));
   writeImuLog(w / "b.log", range(5, 10));
@@ -299,9 +299,15 @@ TEST(LogToCsv, GarbageBetweenEventsIsSkippedAndCounted) {
     out << std::ifstream(w / "b.log", std::ios::binary).rdbuf();
   }
   const auto s = convertLog(w / "g.log", w / "csv");
-  EXPECT_EQ(s.links.at("imu").ticks.messages(), 10);
-  EXPECT_EQ(s.links.at("imu").ticks.lost(), 0);
-  EXPECT_EQ(s.skipped_bytes, static_cast<int64_t>(garbage.size()));
+  // LCM's reader refuses an event followed by garbage ("Invalid header
+  // after log data"): tick 4 goes with the garbage, the events after it
+  // are read.
+  const auto event_bytes = static_cast<int64_t>(fs::file_size(w / "a.log") / 5);
+  EXPECT_EQ(s.links.at("imu").ticks.messages(), 9);
+  EXPECT_EQ(s.links.at("imu").ticks.lost(), 1) << "tick 4, the event before the garbage";
+  EXPECT_EQ(s.links.at("imu").ticks.lastTick(), 9);
+  EXPECT_EQ(s.skipped_bytes, event_bytes + static_cast<int64_t>(garbage.size()));
+  EXPECT_EQ(s.unread_bytes, 0);
   EXPECT_FALSE(s.clean());
 }
 

@@ -30,6 +30,9 @@ class CheckedLogReader {
   // Bytes between events that were not an event (corruption LCM's reader
   // skipped to find the next sync word).
   int64_t skippedBytes() const { return skipped_bytes_; }
+  // Events whose header was whole but LCM's reader refused (one followed
+  // by garbage): counted in skippedBytes with the garbage.
+  int64_t refusedEvents() const { return refused_events_; }
   // Why reading stopped before the end ("" when it did not).
   const std::string& stoppedBecause() const { return stopped_because_; }
 
@@ -39,6 +42,7 @@ class CheckedLogReader {
   int64_t file_bytes_{0};
   int64_t unread_bytes_{0};
   int64_t skipped_bytes_{0};
+  int64_t refused_events_{0};
   std::string stopped_because_;
   bool ended_{false};
 };

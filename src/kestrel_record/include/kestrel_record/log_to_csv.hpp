@@ -12,7 +12,8 @@
 //   OUT/summary.json  per link: channel, type, messages, first and last
 //                     tick, lost, duplicated and out-of-order ticks
 //                     (tick_account.hpp), undecodable events; and the log's
-//                     events, bytes, unread and skipped bytes.
+//                     events, bytes, unread and skipped bytes, events
+//                     LCM's reader refused.
 // Two passes over the log: the first sizes the columns and counts, the
 // second writes the rows.
 #pragma once
@@ -41,6 +42,7 @@ struct ConversionSummary {
   int64_t file_bytes{0};
   int64_t unread_bytes{0};   // after the last whole event (a log cut short)
   int64_t skipped_bytes{0};  // corruption between events
+  int64_t refused_events{0};  // whole events LCM's reader refused (followed by garbage), in skipped_bytes
   std::string stopped_because;
   int64_t other_vehicles{0};  // events of other vehicles' channels (--vehicle)
   std::map<std::string, LinkSummary> links;  // by link name
