@@ -4,11 +4,12 @@ project(kestrel_tests CXX)
 # The unit tests live in the workspace's tests/unit/<folder>/, one folder per
 # library: a core subsystem (kestrel_<folder>), eval, config, runner, or
 # nodes (what the nodes share, kestrel_node_common; no ROS master, no LCM
-# traffic), or record (kestrel_record: the LCM log converter). Each test links the library of its folder; a test that loads the
-# shipped YAML (includes kestrel_config/) also links the loader, one that
-# measures a flight (includes kestrel/eval/) the evaluation library, one that
-# counts allocations (includes kestrel_nodes/alloc_counter.hpp) the counter,
-# whose malloc replaces the process's.
+# traffic), or record (kestrel_record: the LCM log converter). Each test
+# links the library of its folder; a test that loads the shipped YAML
+# (includes kestrel_config/) also links the loader, one that measures a
+# flight (includes kestrel/eval/) the evaluation library, one that counts
+# allocations (includes kestrel_nodes/alloc_counter.hpp) the counter, whose
+# malloc replaces the process's.
 find_package(catkin REQUIRED COMPONENTS kestrel_core kestrel_config kestrel_eval kestrel_runner kestrel_nodes kestrel_record)
 catkin_package()
 

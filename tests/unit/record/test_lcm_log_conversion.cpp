@@ -40,10 +40,7 @@ class Workdir {
   std::string path_;
 };
 
-template <typename Msg>
-void append(lcm::LogFile& log, const std::string& channel, const Msg& m, int64_t utime) {
-  std::vector<uint8_t> bytes(static_cast<size_t>(m.getEncodedSize()));
-  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+void appendRaw(lcm::LogFile& log, const std::string& channel, std::vector<uint8_t> bytes, int64_t utime) {
   lcm::LogEvent e;
   e.eventnum = 0;
   e.timestamp = utime;
@@ -53,14 +50,11 @@ void append(lcm::LogFile& log, const std::string& channel, const Msg& m, int64_t
   ASSERT_EQ(log.writeEvent(&e), 0);
 }
 
-void appendRaw(lcm::LogFile& log, const std::string& channel, std::vector<uint8_t> bytes, int64_t utime) {
-  lcm::LogEvent e;
-  e.eventnum = 0;
-  e.timestamp = utime;
-  e.channel = channel;
-  e.datalen = static_cast<int32_t>(bytes.size());
-  e.data = bytes.data();
-  ASSERT_EQ(log.writeEvent(&e), 0);
+template <typename Msg>
+void append(lcm::LogFile& log, const std::string& channel, const Msg& m, int64_t utime) {
+  std::vector<uint8_t> bytes(static_cast<size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  appendRaw(log, channel, std::move(bytes), utime);
 }
 
 kestrel_lcm::imu_t imu(int64_t tick) {
