@@ -27,6 +27,10 @@ R"(Usage:
 --metrics   metrics JSON (position RMSE and max error per axis and overall,
             attitude error, settling time, control effort, saturation count)
 --duration  override the run length [s]
+
+On a terminal, a progress line on stderr (sim time done / total, wall time,
+speed), redrawn at most 5 times a second and erased at the end; piped or
+redirected, nothing of it.
 )";
 }
 
@@ -69,11 +73,15 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    kestrel_runner::BatchOptions o{log, metrics};
+    // On a terminal, a progress line on stderr (erased before the results); piped, nothing.
+    kestrel_runner::ProgressLine progress;
+    kestrel_runner::BatchOptions o{log, metrics, &progress};
     if (!scenario.empty()) {
       kestrel_config::Scenario s = kestrel_config::loadScenario(scenario);
       if (duration > 0.0) s.duration_s = duration;
+      progress.label(s.name);
       const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, o);
+      progress.clear();
       std::printf("scenario %s: %.3f s simulated in %.3f s (%.0fx real time), mission %s\n", s.name.c_str(), r.sim_time,
                   r.wall_time, r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0, r.mission.c_str());
       std::printf("position RMSE %.4f m, max error %.4f m, attitude RMSE %.3f deg, saturated ticks %ld\n",
@@ -88,7 +96,9 @@ int main(int argc, char** argv) {
       kestrel::VehicleParams v = kestrel_config::loadVehicle(vehicle);
       if (ideal) v.motor.type = kestrel::MotorType::kIdeal;
       kestrel::SimulatorOptions sim;
+      progress.label("replay");
       const kestrel_runner::BatchResult r = kestrel_runner::replay(v, sim, replay_csv, duration, o);
+      progress.clear();
       if (!metrics.empty()) kestrel_runner::writeMetricsJson(metrics, "replay", r);
       std::printf("replay: %.3f s simulated in %.4f s (%.0fx real time)\n", r.sim_time, r.wall_time,
                   r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0);

@@ -55,9 +55,11 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
   const double delivered_latency = s.chain.deliveredTotalLatency();
   double latency_error = 0.0, latency = std::nan(""), latency_min = std::nan(""), latency_max = std::nan("");
   bool latency_judged = false;
+  if (o.progress) o.progress->beginRun(static_cast<double>(last_tick) * dt);
   const auto t0 = Clock::now();
   while (chain.sim().tick() < last_tick) {
     const kestrel::Simulator& sim = chain.sim();
+    if (o.progress) o.progress->update(sim.time());
     const kestrel::RigidBodyState before = sim.state();
     const int64_t tick = sim.tick();
     const double t = sim.time();
@@ -174,8 +176,10 @@ BatchResult replay(const kestrel::VehicleParams& vehicle, const kestrel::Simulat
   Eigen::VectorXd commands(static_cast<Eigen::Index>(n));
   size_t row = 0;
   BatchResult result;
+  if (o.progress) o.progress->beginRun(static_cast<double>(last_tick) * sim_options.dt);
   const auto t0 = Clock::now();
   while (sim.tick() < last_tick) {
+    if (o.progress) o.progress->update(sim.time());
     while (row + 1 < times.size() && times[row + 1] <= sim.time() + 1e-12) ++row;
     for (size_t i = 0; i < n; ++i)
       commands[static_cast<Eigen::Index>(i)] = vehicle.motor.commandForSpeed(speeds[row][static_cast<Eigen::Index>(i)]);

@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
     const kestrel::ControllerConfig c = kestrel_config::loadControllers(controllers, v, 1e-3);
     kestrel::RotorFeedbackParams feedback;  // the sensor model's default noise: 2 rad/s, 0.1 W
     feedback.enabled = true;
-    const kestrel_runner::EscBenchmarkResult r = kestrel_runner::runEscBenchmark(v, c, feedback);
+    kestrel_runner::ProgressLine progress;  // a terminal only (progress_line.hpp)
+    const kestrel_runner::EscBenchmarkResult r = kestrel_runner::runEscBenchmark(v, c, feedback, &progress);
     kestrel_runner::writeEscBenchmarkJson(json, r);
     if (!traces.empty()) kestrel_runner::writeEscStepTracesCsv(traces, r);
   } catch (const std::exception& e) {

@@ -14,6 +14,7 @@ using kestrel::EscMode;
 
 constexpr double kStepFrom = 0.6, kStepTo = 0.9;  // [N] per rotor
 constexpr double kDt = 1e-3;
+constexpr double kMeasureS = 2.0 + 2.0 + 3.0 + 3.0;  // the sim time of one measure(): the step, the two updrafts
 
 double pct(double measured, double target) { return 100.0 * std::abs(measured / target - 1.0); }
 
@@ -52,7 +53,7 @@ EscModeFigures measure(const kestrel::VehicleParams& truth, const kestrel::EscSp
 
 EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& vehicle,
                                    const kestrel::ControllerConfig& controllers,
-                                   const kestrel::RotorFeedbackParams& feedback) {
+                                   const kestrel::RotorFeedbackParams& feedback, ProgressLine* progress) {
   if (!controllers.esc_thrust_model)
     throw std::invalid_argument("esc benchmark: the controllers file has no esc.thrust_model");
   kestrel::VehicleParams truth = vehicle;
@@ -73,8 +74,19 @@ EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& vehicle,
 
   const std::vector<std::pair<std::string, EscMode>> modes = {
       {"open_loop", EscMode::kOpenLoop}, {"speed", EscMode::kSpeed}, {"thrust", EscMode::kThrust}};
+  // The measurements below: each mode, each mode with k_F off, the thrust mode with each of 5 constants off.
+  int measured = 0;
+  const int measurements = 2 * static_cast<int>(modes.size()) + 5;
+  if (progress) {
+    progress->label("ESC stand tests");
+    progress->beginRun(kMeasureS * measurements);
+  }
+  const auto next = [&] {
+    if (progress) progress->show(kMeasureS * measured++);
+  };
   for (const auto& [name, mode] : modes) {
     kestrel::EscStandTrace trace;
+    next();
     r.modes.emplace_back(name, measure(truth, speed, thrust, mode, feedback, r.hover_thrust, &trace));
     r.step_traces.emplace_back(name, std::move(trace));
   }
@@ -83,9 +95,11 @@ EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& vehicle,
   kestrel::EscThrustParams thrust_off = thrust;
   speed_off.thrust_coefficient *= 1.1;
   thrust_off.estimator.rotor.thrust_coefficient *= 1.1;
-  for (const auto& [name, mode] : modes)
+  for (const auto& [name, mode] : modes) {
+    next();
     r.thrust_coefficient_10pct_off.emplace_back(
         name, measure(truth, speed_off, thrust_off, mode, feedback, r.hover_thrust, nullptr));
+  }
   // The thrust mode with one estimator constant 10 % high at a time.
   const std::vector<std::pair<std::string, double kestrel::RotorInflowParams::*>> constants = {
       {"thrust_coefficient", &kestrel::RotorInflowParams::thrust_coefficient},
@@ -98,9 +112,11 @@ EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& vehicle,
     t.estimator.rotor.*member *= 1.1;
     kestrel::EscSpeedParams s = speed;
     if (member == &kestrel::RotorInflowParams::thrust_coefficient) s.thrust_coefficient *= 1.1;
+    next();
     r.thrust_mode_constant_10pct_off.emplace_back(
         name, measure(truth, s, t, EscMode::kThrust, feedback, r.hover_thrust, nullptr));
   }
+  if (progress) progress->clear();
   return r;
 }
 

@@ -50,13 +50,23 @@ Json flightRow(const kestrel_runner::BatchResult& r) {
   return o;
 }
 
+// The program's progress line (a terminal only, progress_line.hpp): every flight below draws on it.
+kestrel_runner::ProgressLine& progress() {
+  static kestrel_runner::ProgressLine line;
+  return line;
+}
+
 kestrel_runner::BatchResult fly(const std::string& path, const std::function<void(kestrel::ChainConfig&)>& change) {
   kestrel_config::Scenario s = kestrel_config::loadScenario(path);
   if (change) {
     change(s.chain);
     s.chain.derive();  // the predictor follows the position law's drag switch
   }
-  return kestrel_runner::runScenario(s, kestrel_runner::BatchOptions{});
+  static int flights = 0;
+  progress().label(s.name + (change ? " (changed)" : "") + ", flight " + std::to_string(++flights));
+  kestrel_runner::BatchOptions options;
+  options.progress = &progress();
+  return kestrel_runner::runScenario(s, options);
 }
 
 }  // namespace

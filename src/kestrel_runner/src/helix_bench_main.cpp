@@ -68,6 +68,8 @@ int main(int argc, char** argv) {
     Json o;
     o["laws"] = laws;
     o["cases"] = cases;
+    kestrel_runner::ProgressLine progress;  // a terminal only (progress_line.hpp)
+    size_t run = 0;
     for (const std::string& cs : cases) {
       Json by_law = Json::object();
       for (const std::string& law : laws) {
@@ -78,7 +80,10 @@ int main(int argc, char** argv) {
           s.truth.mass = 1.2;
           s.chain.truth = kestrel::perturbTruth(s.chain.nominal, s.truth);
         }
-        const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
+        progress.label(cs + ", " + law + " (" + std::to_string(++run) + " of " + std::to_string(cases.size() * laws.size()) + ")");
+        kestrel_runner::BatchOptions options;
+        options.progress = &progress;
+        const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, options);
         const kestrel::TrackingSummary& t = r.tracking;
         const bool tracked = t.duration > 0.0;
         const SeedRow seed = seedRow(law, cs == "wind");

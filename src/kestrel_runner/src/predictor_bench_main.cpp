@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
     using kestrel_runner::finiteOrNull;
     kestrel_runner::Json o;
     o["latencies_ms"] = latencies_ms;
+    kestrel_runner::ProgressLine progress;  // a terminal only (progress_line.hpp)
+    size_t run = 0;
     for (const int total : latencies_ms) {
       kestrel_runner::Json row = kestrel_runner::Json::object();
       for (const bool compensate : {true, false}) {
@@ -36,7 +38,11 @@ int main(int argc, char** argv) {
         s.chain.uplink_delay_s = uplink;
         s.chain.derive();  // the predictor acts for the new mean uplink delay
         s.chain.predictor.compensate = compensate;
-        const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, {});
+        progress.label(std::to_string(total) + " ms, " + (compensate ? "compensated" : "uncompensated") + " (" +
+                       std::to_string(++run) + " of " + std::to_string(2 * latencies_ms.size()) + ")");
+        kestrel_runner::BatchOptions options;
+        options.progress = &progress;
+        const kestrel_runner::BatchResult r = kestrel_runner::runScenario(s, options);
         const bool diverged = r.mission != "completed" || !(r.tracking.duration > 0.0) || r.tracking.max_axis.maxCoeff() > 1.0;
         const std::string with = compensate ? "with" : "without";
         row["rmse_" + with + "_m"] = finiteOrNull(diverged ? std::nan("") : r.tracking.rmse);

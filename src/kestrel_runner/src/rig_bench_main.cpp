@@ -12,6 +12,7 @@
 #include "kestrel/eval/rig_experiment.hpp"
 #include "kestrel_config/scenario.hpp"
 #include "kestrel_runner/bench_io.hpp"
+#include "kestrel_runner/progress_line.hpp"
 
 namespace {
 // The key of a law in bench.json: ardrone_backstepping calls the Euler PID "PID".
@@ -47,8 +48,15 @@ int main(int argc, char** argv) {
     const kestrel::ChainConfig& c = sc.chain;
     const kestrel::RigExperimentParams p;
     std::vector<std::pair<kestrel::AttitudeLawType, kestrel::RigExperimentResult>> results;
-    for (const kestrel::AttitudeLawType law : kestrel::allAttitudeLaws())
+    // The experiments run inside the evaluation library: the line moves once per law.
+    kestrel_runner::ProgressLine progress;  // a terminal only (progress_line.hpp)
+    progress.label("rig experiments, one per law");
+    progress.beginRun(p.duration * static_cast<double>(kestrel::allAttitudeLaws().size()));
+    for (const kestrel::AttitudeLawType law : kestrel::allAttitudeLaws()) {
+      progress.show(p.duration * static_cast<double>(results.size()));
       results.emplace_back(law, kestrel::runRigExperiment(c, law, p));
+    }
+    progress.clear();
     kestrel_runner::Json o;
     o["initial_pitch_deg"] = kestrel_runner::finiteOrNull(c.sim.initial_pitch * 180.0 / M_PI);
     o["band_pct"] = kestrel_runner::finiteOrNull(100.0 * p.band_fraction);

@@ -7,12 +7,14 @@
 #include "kestrel/eval/tracking_metrics.hpp"
 #include "kestrel/model/vehicle_params.hpp"
 #include "kestrel_config/scenario.hpp"
+#include "kestrel_runner/progress_line.hpp"
 
 namespace kestrel_runner {
 
 struct BatchOptions {
   std::string log_path;      // per-tick CSV; empty: no log
   std::string metrics_path;  // metrics JSON; empty: none
+  ProgressLine* progress{nullptr};  // the caller's progress line (a terminal only); none: quiet
 };
 
 struct BatchResult {

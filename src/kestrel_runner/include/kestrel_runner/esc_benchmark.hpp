@@ -15,6 +15,7 @@
 #include "kestrel/eval/esc_stand_test.hpp"
 #include "kestrel/calibration/static_thrust_test.hpp"
 #include "kestrel_config/config.hpp"
+#include "kestrel_runner/progress_line.hpp"
 
 namespace kestrel_runner {
 
@@ -37,10 +38,11 @@ struct EscBenchmarkResult {
 };
 
 // truth: the vehicle (its motor is run as electromechanical, axial inflow on);
-// controllers: the ESC configuration before identification.
+// controllers: the ESC configuration before identification; progress: the
+// caller's progress line (moved once per stand measurement), or none.
 EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& truth,
                                    const kestrel::ControllerConfig& controllers,
-                                   const kestrel::RotorFeedbackParams& feedback);
+                                   const kestrel::RotorFeedbackParams& feedback, ProgressLine* progress = nullptr);
 
 void writeEscBenchmarkJson(const std::string& path, const EscBenchmarkResult& r);
 // t, then per mode: thrust setpoint, thrust, thrust estimate, speed, axial
