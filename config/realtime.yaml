@@ -4,8 +4,8 @@
 # see realtime_fifo.yaml.
 #
 # `defaults` applies to every node; a node's block (simulator, esc,
-# attitude_controller, predictor, position_controller) overrides it key by
-# key. Every key is optional:
+# attitude_controller, predictor, position_controller, bridge) overrides it
+# key by key. Every key is optional:
 #   scheduler       other | fifo (SCHED_FIFO, needs root or CAP_SYS_NICE)
 #   priority        1..99, the SCHED_FIFO priority (unused with other)
 #   lock_memory     mlockall(MCL_CURRENT | MCL_FUTURE): no page faults in

@@ -22,3 +22,5 @@ esc: {priority: 60, cpus: [0]}
 attitude_controller: {priority: 60, cpus: [0]}
 predictor: {priority: 50}
 position_controller: {priority: 50}
+# The ROS bridge (bridge:=true) is no loop: it must never preempt one.
+bridge: {scheduler: other, lock_memory: false, cpus: []}

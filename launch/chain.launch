@@ -35,6 +35,8 @@
   <arg name="inject_link_loss" default="" doc="failure injection, LINK[@NODE]:FROM_S:DURATION_S[,...] (docs/safety.md, Link loss)"/>
   <arg name="allow_network" default="$(optenv KESTREL_ALLOW_NETWORK false)" doc="false: the nodes refuse to start where an interface other than loopback is up (ROS 1 has no authentication; docs/safety.md); true: serve ROS there too, for a network you trust"/>
   <arg name="part" default="all" doc="which nodes this launch starts: all (the five), onboard (simulator, esc, attitude_controller) or offboard (predictor, position_controller, rviz): two hosts, docs/two_hosts.md"/>
+  <arg name="bridge" default="false" doc="whether the bridge node republishes the fast LCM links as standard ROS messages (imu, rotor_speeds/measured, motor_commands, wrench_setpoint; docs/bridge.md)"/>
+  <arg name="bridge_decimation" default="10" doc="the bridge republishes one message in this many ticks, 1..1000 (10: 100 Hz of sim time)"/>
   <arg name="lcm_interface" default="" doc="the network interface every LCM link is sent and joined on, with ttl 1 (two hosts: the interface to the other one; needs allow_network:=true); empty: each link as its links file says (loopback)"/>
   <!-- part must be one of the three: anything else stops the launch here, naming the arg -->
   <arg name="_part_checked" value="$(eval part if part in ('all', 'onboard', 'offboard') else arg('part_must_be_all_onboard_or_offboard'))"/>
@@ -86,6 +88,12 @@
       <param name="result_file" value="$(arg result_file)"/>
       <param name="exit_when_mission_ends" value="$(arg exit_when_mission_ends)"/>
       <rosparam param="peers" subst_value="true">[$(arg peers)]</rosparam>
+    </node>
+    <!-- Only listens on LCM: neither time mode waits for it. On the host of
+         the onboard half when the chain is split (it reads the onboard links). -->
+    <node if="$(eval bridge and _onboard)" pkg="kestrel_nodes" type="bridge_node" name="bridge" output="screen">
+      <param name="lcm_interface" value="$(arg lcm_interface)" type="str"/>
+      <param name="decimation" value="$(arg bridge_decimation)" type="int"/>
     </node>
   </group>
 

@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(kestrel_nodes CXX)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs tf2_ros diagnostic_msgs
+  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs sensor_msgs tf2_ros diagnostic_msgs
   dynamic_reconfigure kestrel_core kestrel_config kestrel_log kestrel_lcm kestrel_msgs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED lcm)
@@ -20,7 +20,7 @@ generate_dynamic_reconfigure_options(cfg/Attitude.cfg cfg/Position.cfg cfg/Predi
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES kestrel_node_common kestrel_alloc_counter
-  CATKIN_DEPENDS roscpp dynamic_reconfigure std_msgs geometry_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs kestrel_core kestrel_config kestrel_lcm
+  CATKIN_DEPENDS roscpp dynamic_reconfigure std_msgs geometry_msgs sensor_msgs trajectory_msgs actionlib actionlib_msgs nav_msgs visualization_msgs kestrel_core kestrel_config kestrel_lcm
                  kestrel_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS})
@@ -35,7 +35,7 @@ set_target_properties(kestrel_udpm_socket PROPERTIES POSITION_INDEPENDENT_CODE O
 # the realtime scheduling and the ROS callback thread.
 add_library(kestrel_node_common src/lcm_bus.cpp src/lcm_codec.cpp src/loop_timing.cpp src/node_setup.cpp
             src/network_containment.cpp src/realtime_setup.cpp src/ros_callback_thread.cpp src/tick_scheduler.cpp src/timing_output.cpp
-            src/visualisation.cpp)
+            src/visualisation.cpp src/diagnostic_status.cpp)
 target_link_libraries(kestrel_node_common kestrel_udpm_socket ${catkin_LIBRARIES} ${LCM_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(kestrel_node_common kestrel_lcm_gen ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
@@ -49,7 +49,8 @@ add_library(kestrel_alloc_counter STATIC src/alloc_counter.cpp)
 set_target_properties(kestrel_alloc_counter PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_options(kestrel_alloc_counter INTERFACE "LINKER:--undefined=kestrel_alloc_counter_anchor")
 
-foreach(node simulator esc attitude predictor position)
+# bridge: the fast links republished as standard ROS messages (not one of the five loops).
+foreach(node simulator esc attitude predictor position bridge)
   add_executable(${node}_node src/${node}_node.cpp)
   target_link_libraries(${node}_node kestrel_node_common kestrel_alloc_counter)
   add_dependencies(${node}_node kestrel_lcm_gen ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})

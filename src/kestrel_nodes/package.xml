@@ -16,6 +16,7 @@
   <depend>actionlib_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>diagnostic_msgs</depend>
   <depend>dynamic_reconfigure</depend>

@@ -52,7 +52,7 @@ void NodeScheduling::validate(kestrel::ParamCheck& c) const {
 
 const std::vector<std::string>& realtimeNodeNames() {
   static const std::vector<std::string> names = {"simulator", "esc", "attitude_controller", "predictor",
-                                                 "position_controller"};
+                                                 "position_controller", "bridge"};
   return names;
 }
 

@@ -86,6 +86,7 @@ class AttitudeNode {
   void report(TimingReport& r) const {
     ticks_.report(r);
     bus_.report(r);
+    r.watchdog = watchdog_state_.load(std::memory_order_relaxed);
   }
 
  private:
@@ -109,6 +110,12 @@ class AttitudeNode {
     // (Missing, which only failure injection or realtime lateness does: the newest before, or the model.)
     const TickMessage<RotorFeedback>* fb = feedback_.forTick(k);
     out_value_ = loop_.update(imu.reading, arrived, t, &imu.truth, fb ? &fb->value.speed : nullptr);  // (same length: no allocation)
+    // The watchdog: the setpoint-loss failsafe, guarding the uplink once a setpoint has come over it.
+    if (arrived.stamp > 0.0) setpoints_started_ = true;
+    watchdog_state_.store(!setpoints_started_                ? WatchdogState::kWaiting
+                          : loop_.setpointLoss().active() ? WatchdogState::kTripped
+                                                          : WatchdogState::kArmed,
+                          std::memory_order_relaxed);
     out_value_.echo = uplink_.echo(t);  // telemetry: the stamp of the setpoint this tick flies
     codec_.encode(ticks_.current(), out_value_, msg_);
     out_.publish(msg_);
@@ -190,6 +197,8 @@ class AttitudeNode {
   std::array<double, TickScheduler::kSilentTicks> pending_ages_{};
   int pending_{0};
   bool silent_{false};
+  bool setpoints_started_{false};
+  std::atomic<WatchdogState> watchdog_state_{WatchdogState::kWaiting};  // for the diagnostics (ROS thread)
   double dt_;
   int64_t first_tick_{-1};
   const kestrel::AttitudeSetpoint none_{};

@@ -80,6 +80,7 @@ class EscNode {
     ticks_.report(r);
     bus_.report(r);
     r.counters.emplace_back("telemetry_dropped", telemetry_.dropped());
+    r.watchdog = watchdog_state_.load(std::memory_order_relaxed);
   }
 
  private:
@@ -98,6 +99,11 @@ class EscNode {
     codec_.encode(ticks_.current(), command_, msg_);
     out_.publish(msg_);
     reportWatchdog(age);
+    if (sp) setpoints_started_ = true;
+    watchdog_state_.store(!setpoints_started_      ? WatchdogState::kWaiting
+                          : bank_.watchdogTripped() ? WatchdogState::kTripped
+                                                    : WatchdogState::kArmed,
+                          std::memory_order_relaxed);
     if (k % telemetry_every_ == 0) handTelemetry(setpoint.value, *fb);
   }
 
@@ -187,6 +193,8 @@ class EscNode {
   TelemetrySnapshot telemetry_snapshot_, telemetry_drawn_;
   ros::WallTimer telemetry_timer_;
   bool tripped_{false};
+  bool setpoints_started_{false};  // the watchdog guards the setpoint stream once it has started
+  std::atomic<WatchdogState> watchdog_state_{WatchdogState::kWaiting};  // for the diagnostics (ROS thread)
 };
 
 }  // namespace

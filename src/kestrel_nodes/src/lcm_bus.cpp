@@ -78,6 +78,10 @@ void LcmBus::report(TimingReport& out) const {
     dropped += std::max<int64_t>(0, r->socket->dropped());
     foreign += r->foreign.load(std::memory_order_relaxed);
   }
+  std::map<std::string, int64_t> in;
+  for (const auto& h : handlers_) in[h->link] += h->accepted.load(std::memory_order_relaxed);
+  for (const auto& l : in) out.counters.emplace_back("in_" + l.first, l.second);
+  for (const auto& o : outlets_) out.counters.emplace_back("out_" + o.first, o.second->sent_.load(std::memory_order_relaxed));
   int64_t send_failures = 0;
   for (const auto& s : senders_) send_failures += s.second->failed();
   out.counters.emplace_back("send_failures", send_failures);

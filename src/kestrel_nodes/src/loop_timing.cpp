@@ -4,6 +4,16 @@
 
 namespace kestrel_nodes {
 
+const char* toString(WatchdogState s) {
+  switch (s) {
+    case WatchdogState::kNone: return "none";
+    case WatchdogState::kWaiting: return "waiting";
+    case WatchdogState::kArmed: return "armed";
+    case WatchdogState::kTripped: return "tripped";
+  }
+  return "?";
+}
+
 double Histogram::quantile(double q, int64_t count) const {
   const int64_t rank = static_cast<int64_t>(std::ceil(q * static_cast<double>(count)));
   int64_t seen = 0;

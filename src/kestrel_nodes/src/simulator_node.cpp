@@ -192,6 +192,7 @@ class SimulatorNode {
     ticks_.report(r);
     bus_.report(r);
     r.counters.emplace_back("viz_dropped", viz_.dropped());
+    r.watchdog = watchdog_state_.load(std::memory_order_relaxed);
   }
 
  private:
@@ -289,10 +290,14 @@ class SimulatorNode {
     ticks_.armAllocationCount(sim_.time());
     ticks_.prepare();
     const TickMessage<MotorCommand>* c = command_.forTick(sim_.tick());
+    // The watchdog: the motor-command timeout, once a command has come.
+    WatchdogState watchdog = c ? WatchdogState::kArmed : watchdog_state_.load(std::memory_order_relaxed);
     if (c && sim_.tick() - c->tick > command_timeout_ticks_) {
       c = nullptr;  // the ESC has gone quiet: motors stopped
       LoopTiming::increment(command_timeout_ticks_count_);
+      watchdog = WatchdogState::kTripped;
     }
+    watchdog_state_.store(watchdog, std::memory_order_relaxed);
     const Eigen::VectorXd& commands = c ? c->value.command : stopped_;
     if (log_) log_->write(kestrel_log::simulatorRecord(sim_, commands, world_.wind()));
     world_.step(commands);
@@ -389,6 +394,7 @@ class SimulatorNode {
   int64_t period_ns_;
   int64_t max_behind_ns_{10000000};
   int64_t command_timeout_ticks_{250};
+  std::atomic<WatchdogState> watchdog_state_{WatchdogState::kWaiting};  // for the diagnostics (ROS thread)
   LoopHandoff<VizSnapshot> viz_;
   VizSnapshot viz_snapshot_, viz_drawn_;
   Histogram& tick_lateness_;  // realtime: how late each tick started [us]

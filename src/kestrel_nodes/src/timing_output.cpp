@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "kestrel_nodes/diagnostic_status.hpp"
+
 namespace kestrel_nodes {
 
 namespace {
@@ -45,35 +47,12 @@ void TimingOutput::loopStarted() {
 void TimingOutput::publishDiagnostics() {
   TimingReport r;
   fill_(r);
+  const double now = wallSeconds();
+  previous_.span_s = previous_wall_ > 0.0 ? now - previous_wall_ : 0.0;  // the last second, as the timer kept it
+  previous_wall_ = now;
   diagnostic_msgs::DiagnosticArray a;
   a.header.stamp = ros::Time::now();
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = ros::this_node::getNamespace() + "/" + node_ + ": loop timing";
-  st.hardware_id = node_;
-  int64_t trouble = 0, refused = 0;
-  for (const auto& c : r.counters) {
-    if (c.first.rfind("late_", 0) == 0 || c.first.rfind("lost_", 0) == 0 || c.first.rfind("stale_", 0) == 0 ||
-        c.first == "missed_ticks")
-      trouble += c.second;
-    if (c.first.rfind("refused_", 0) == 0) refused += c.second;
-    diagnostic_msgs::KeyValue kv;
-    kv.key = c.first;
-    kv.value = std::to_string(c.second);
-    st.values.push_back(kv);
-  }
-  for (const auto& h : r.histograms) {
-    char text[160];
-    std::snprintf(text, sizeof text, "p50 %.0f p99 %.0f p99.9 %.0f max %.0f (n %lld)", h.second.p50, h.second.p99,
-                  h.second.p999, h.second.max, static_cast<long long>(h.second.count));
-    diagnostic_msgs::KeyValue kv;
-    kv.key = h.first;
-    kv.value = text;
-    st.values.push_back(kv);
-  }
-  st.level = trouble > 0 || refused > 0 ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK;
-  st.message = trouble > 0 ? std::to_string(trouble) + " late, lost, stale or missed messages/ticks so far" : "on time";
-  if (refused > 0) st.message += ", " + std::to_string(refused) + " messages refused (refused_<link>_<reason>)";
-  a.status.push_back(st);
+  a.status.push_back(diagnosticStatus(r, ros::this_node::getNamespace() + "/" + node_ + ": loop timing", node_, previous_));
   diagnostics_pub_.publish(a);
 }
 

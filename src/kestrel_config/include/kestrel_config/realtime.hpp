@@ -54,8 +54,9 @@ struct RealtimeConfig {
   const NodeScheduling& forNode(const std::string& node) const;
 };
 
-// simulator, esc, attitude_controller, predictor, position_controller: the
-// ROS node names, and the blocks a realtime file may have beside `defaults`.
+// simulator, esc, attitude_controller, predictor, position_controller and
+// bridge (bridge:=true, docs/bridge.md): the ROS node names, and the blocks a
+// realtime file may have beside `defaults`.
 const std::vector<std::string>& realtimeNodeNames();
 
 // Throws ConfigError naming the file, the field and the limit.

@@ -67,8 +67,12 @@ class LcmBus {
 
    private:
     friend class LcmBus;
-    void send() { sender_->send(channel_, bytes_.data(), static_cast<int>(bytes_.size())); }
+    void send() {
+      sender_->send(channel_, bytes_.data(), static_cast<int>(bytes_.size()));
+      LoopTiming::increment(sent_);
+    }
     UdpmSender* sender_{nullptr};
+    std::atomic<int64_t> sent_{0};  // messages sent (resends too), for the report's out_<link>
     std::string channel_;
     std::vector<uint8_t> bytes_;  // the last message, encoded
   };
@@ -120,6 +124,8 @@ class LcmBus {
   int pollUntil(int64_t deadline_ns);
 
   // Counters for the node's timing report (read from the ROS thread):
+  // in_<link> (messages of each subscribed link that passed the door and the
+  // handler) and out_<link> (messages sent on each link, resends included),
   // send_failures (messages the kernel refused or too big for a datagram),
   // undecodable (not an LCM datagram, or a message of the wrong shape or
   // that LCM could not decode), socket_drops (datagrams that overflowed a
@@ -171,6 +177,7 @@ class LcmBus {
     std::function<bool()> wake;  // empty: always
     WireShape shape;
     std::atomic<int64_t> undecodable{0};
+    std::atomic<int64_t> accepted{0};  // messages the handler took, for the report's in_<link>
     std::atomic<int64_t> refused[kRefusalReasons] = {};
   };
   template <typename Msg>
@@ -182,7 +189,8 @@ class LcmBus {
       const Decoded door = admitAndDecode(shape, data, size, msg);
       if (!door.ok()) return refuse(door.reason);
       const Decoded d = fn(msg);
-      if (!d.ok()) refuse(d.reason == Refusal::kNone ? Refusal::kOutOfRange : d.reason);
+      if (!d.ok()) return refuse(d.reason == Refusal::kNone ? Refusal::kOutOfRange : d.reason);
+      LoopTiming::increment(accepted);
     }
     std::function<Decoded(const Msg&)> fn;
     Msg msg;  // decoded into, message after message

@@ -58,10 +58,18 @@ class Histogram {
   std::atomic<double> max_{0.0};
 };
 
-// A loop's histograms and counters by name, as reported.
+// The state of a node's watchdog (the failsafe that acts when the stream it
+// guards stops): kNone, the node has none; kWaiting, the stream has not
+// started (nothing to guard yet); kArmed, watching a live stream; kTripped,
+// the failsafe acts now.
+enum class WatchdogState { kNone, kWaiting, kArmed, kTripped };
+const char* toString(WatchdogState s);
+
+// A loop's histograms and counters by name, and its watchdog, as reported.
 struct TimingReport {
   std::vector<std::pair<std::string, Histogram::Summary>> histograms;
   std::vector<std::pair<std::string, int64_t>> counters;
+  WatchdogState watchdog{WatchdogState::kNone};
 };
 
 class LoopTiming {

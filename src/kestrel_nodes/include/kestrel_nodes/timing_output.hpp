@@ -1,6 +1,7 @@
 // Where a node's loop timing goes (loop_timing.hpp): diagnostic_msgs on
 // /diagnostics once a second (wall clock, from the ROS spinner thread, so
-// the loop never builds a ROS message), and at exit a one-line summary in
+// the loop never builds a ROS message; the status: diagnostic_status.hpp),
+// and at exit a one-line summary in
 // the log and, when kestrel/timing_dir is set, <timing_dir>/<node>.json
 // (schema in docs/realtime.md; read by scripts/bench).
 #pragma once
@@ -9,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "kestrel_nodes/diagnostic_status.hpp"
 #include "kestrel_nodes/loop_timing.hpp"
 #include "kestrel_nodes/node_setup.hpp"
 #include "kestrel_nodes/realtime_setup.hpp"
@@ -33,6 +35,10 @@ class TimingOutput {
   ros::WallTimer timer_;
   SchedulingGranted scheduling_;  // the loop thread's, from the kernel, at loop start
   double wall_start_{0.0}, cpu_start_{0.0};
+  // The counters at the previous diagnostics and when (wall [s]; 0: none
+  // yet): the rates and the level are of the last second.
+  PreviousCounters previous_;
+  double previous_wall_{0.0};
 };
 
 }  // namespace kestrel_nodes
