@@ -74,9 +74,16 @@ EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& vehicle,
 
   const std::vector<std::pair<std::string, EscMode>> modes = {
       {"open_loop", EscMode::kOpenLoop}, {"speed", EscMode::kSpeed}, {"thrust", EscMode::kThrust}};
-  // The measurements below: each mode, each mode with k_F off, the thrust mode with each of 5 constants off.
+  // The thrust mode with one estimator constant 10 % high at a time.
+  const std::vector<std::pair<std::string, double kestrel::RotorInflowParams::*>> constants = {
+      {"thrust_coefficient", &kestrel::RotorInflowParams::thrust_coefficient},
+      {"torque_coefficient", &kestrel::RotorInflowParams::torque_coefficient},
+      {"air_density", &kestrel::RotorInflowParams::air_density},
+      {"blade_lift_constant", &kestrel::RotorInflowParams::blade_lift_constant},
+      {"induced_power_factor", &kestrel::RotorInflowParams::induced_power_factor}};
+  // The measurements below: each mode, each mode with k_F off, the thrust mode with each constant off.
   int measured = 0;
-  const int measurements = 2 * static_cast<int>(modes.size()) + 5;
+  const int measurements = static_cast<int>(2 * modes.size() + constants.size());
   if (progress) {
     progress->label("ESC stand tests");
     progress->beginRun(kMeasureS * measurements);
@@ -100,13 +107,6 @@ EscBenchmarkResult runEscBenchmark(const kestrel::VehicleParams& vehicle,
     r.thrust_coefficient_10pct_off.emplace_back(
         name, measure(truth, speed_off, thrust_off, mode, feedback, r.hover_thrust, nullptr));
   }
-  // The thrust mode with one estimator constant 10 % high at a time.
-  const std::vector<std::pair<std::string, double kestrel::RotorInflowParams::*>> constants = {
-      {"thrust_coefficient", &kestrel::RotorInflowParams::thrust_coefficient},
-      {"torque_coefficient", &kestrel::RotorInflowParams::torque_coefficient},
-      {"air_density", &kestrel::RotorInflowParams::air_density},
-      {"blade_lift_constant", &kestrel::RotorInflowParams::blade_lift_constant},
-      {"induced_power_factor", &kestrel::RotorInflowParams::induced_power_factor}};
   for (const auto& [name, member] : constants) {
     kestrel::EscThrustParams t = thrust;
     t.estimator.rotor.*member *= 1.1;
