@@ -41,6 +41,12 @@ TEST(RealtimeConfig, ShippedFifoPutsTheFastLoopAboveTheOuterLoop) {
   const kestrel_config::RealtimeConfig r = kestrel_config::loadRealtime(kConfig + "/realtime_fifo.yaml");
   for (const std::string& node : kestrel_config::realtimeNodeNames()) {
     const NodeScheduling& s = r.forNode(node);
+    if (node == "bridge") {  // no loop: it must never preempt one
+      EXPECT_EQ(s.scheduler, SchedulerPolicy::kOther) << node;
+      EXPECT_FALSE(s.lock_memory) << node;
+      EXPECT_TRUE(s.cpus.empty()) << node;
+      continue;
+    }
     EXPECT_EQ(s.scheduler, SchedulerPolicy::kFifo) << node;
     EXPECT_TRUE(s.lock_memory) << node;
     EXPECT_EQ(s.timerSlackForPrctl(), 1UL) << node << ": timer_slack_ns 0 asks prctl for 1 ns, not its reset-to-default 0";
@@ -111,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"position_controller: {cpus: [1, 1]}\n", "position_controller.cpus[1]: CPU 1 is listed twice"},
         Case{"defaults: {cpus: 1}\n", "field 'defaults.cpus' must be a list"},
         Case{"defaults: {prio: 50}\n", "field 'defaults.prio' is not known (expected one of scheduler, priority, lock_memory, timer_slack_ns, cpus)"},
-        Case{"simulater: {}\n", "field 'simulater' is not known (expected one of defaults, simulator, esc, attitude_controller, predictor, position_controller)"},
+        Case{"simulater: {}\n", "field 'simulater' is not known (expected one of defaults, simulator, esc, attitude_controller, predictor, position_controller, bridge)"},
         Case{"esc: fifo\n", "field 'esc' must be a map"}));
 
 }  // namespace
