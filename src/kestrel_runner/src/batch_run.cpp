@@ -129,8 +129,10 @@ BatchResult runScenario(const kestrel_config::Scenario& s, const BatchOptions& o
     if (!log->good()) throw std::runtime_error("cannot write log " + o.log_path);
   }
   TickRecord rec;
+  if (o.progress) o.progress->beginRun(static_cast<double>(run.lastTick()) * s.chain.sim.dt);
   const auto t0 = Clock::now();
   while (!run.done()) {
+    if (o.progress) o.progress->update(run.chain().sim().time());
     run.step(log ? &rec : nullptr);
     if (log) log->write(rec);
   }
@@ -187,8 +189,10 @@ BatchResult replay(const kestrel::VehicleParams& vehicle, const kestrel::Simulat
   Eigen::VectorXd commands(static_cast<Eigen::Index>(n));
   size_t row = 0;
   BatchResult result;
+  if (o.progress) o.progress->beginRun(static_cast<double>(last_tick) * sim_options.dt);
   const auto t0 = Clock::now();
   while (sim.tick() < last_tick) {
+    if (o.progress) o.progress->update(sim.time());
     while (row + 1 < times.size() && times[row + 1] <= sim.time() + 1e-12) ++row;
     for (size_t i = 0; i < n; ++i)
       commands[static_cast<Eigen::Index>(i)] = vehicle.motor.commandForSpeed(speeds[row][static_cast<Eigen::Index>(i)]);
