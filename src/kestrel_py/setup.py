@@ -4,4 +4,4 @@
 from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=['kestrel', 'kestrel.plot', 'kestrel_gym'], package_dir={'': 'src'}))
+setup(**generate_distutils_setup(packages=['kestrel', 'kestrel.plot', 'kestrel_gym', 'kestrel_sweep'], package_dir={'': 'src'}))
