@@ -105,6 +105,22 @@ class Environments(unittest.TestCase):
             env.step(np.array([0.0, np.inf, 0.0, 0.0]))
 
 
+class Example(unittest.TestCase):
+    def test_the_example_runs_and_its_hover_law_holds_the_target(self):
+        import os
+        import re
+        import subprocess
+        root = os.path.realpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', '..'))
+        r = subprocess.run(['/usr/bin/python3', os.path.join(root, 'scripts', 'gym_example.py'), '--steps', '4000'],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        m = re.search(r'x 4: (\d+) steps in .* s: (\d+) steps/s .*; (\d+) episodes, mean return ([-\d.]+)', r.stdout)
+        self.assertIsNotNone(m, r.stdout)
+        self.assertEqual(int(m.group(1)), 4000)
+        self.assertGreaterEqual(int(m.group(3)), 4, 'four 500-step episodes at least')
+        self.assertGreater(float(m.group(4)), 300.0, 'the hover law keeps the reward up (of at most 500): %s' % r.stdout)
+
+
 if __name__ == '__main__':
     import rosunit
     rosunit.unitrun('kestrel_py', 'test_gym_env', '__main__')
