@@ -71,11 +71,6 @@ Eigen::VectorXd finiteVector(const char* field, const Eigen::VectorXd& v, Eigen:
   return v;
 }
 
-// The rotor speed at which the rotors carry the weight at rest, w = sqrt(m g / (N k_F)).
-double hoverSpeedOf(const kestrel::VehicleParams& v) {
-  return std::sqrt(v.mass * v.gravity / (static_cast<double>(v.rotorCount()) * v.thrust_coefficient));
-}
-
 void acceptOrRaise(const kestrel::CommandResult& r) {
   if (!r.accepted) throw py::value_error("refused: " + r.message.str());
 }
@@ -219,7 +214,8 @@ class Plant {
   size_t rotors() const { return vehicle_.rotorCount(); }
   std::pair<double, double> commandRange() const { return {vehicle_.motor.command_min, vehicle_.motor.command_max}; }
   double mass() const { return vehicle_.mass; }
-  double hoverSpeed() const { return hoverSpeedOf(vehicle_); }
+  double hoverSpeed() const { return vehicle_.hoverRotorSpeed(); }
+  double maxSpeed() const { return vehicle_.motor.maxSpeed(); }
 
  private:
   static kestrel::VehicleParams loadVehicle(const std::string& file, bool ideal) {
@@ -283,7 +279,7 @@ PYBIND11_MODULE(kestrel_sim, m) {
       .def_property_readonly("rotors", [](const Scenario& s) { return s.chain.truth.rotorCount(); })
       .def_property_readonly("mass", [](const Scenario& s) { return s.chain.nominal.mass; }, "the nominal mass [kg]")
       .def_property_readonly("gravity", [](const Scenario& s) { return s.chain.nominal.gravity; }, "[m/s^2]")
-      .def_property_readonly("hover_speed", [](const Scenario& s) { return hoverSpeedOf(s.chain.truth); },
+      .def_property_readonly("hover_speed", [](const Scenario& s) { return s.chain.truth.hoverRotorSpeed(); },
                              "rotor speed that carries the (true) weight [rad/s]");
 
   py::class_<Chain>(m, "Chain", "The whole hierarchy on one scenario, a tick at a time (as kestrel_batch flies it)")
@@ -323,5 +319,6 @@ PYBIND11_MODULE(kestrel_sim, m) {
       .def_property_readonly("rotors", &Plant::rotors)
       .def_property_readonly("command_range", &Plant::commandRange, "(command_min, command_max) of the motor map")
       .def_property_readonly("mass", &Plant::mass, "[kg]")
-      .def_property_readonly("hover_speed", &Plant::hoverSpeed, "rotor speed that carries the weight [rad/s]");
+      .def_property_readonly("hover_speed", &Plant::hoverSpeed, "rotor speed that carries the weight [rad/s]")
+      .def_property_readonly("max_speed", &Plant::maxSpeed, "the motor map's speed at command_max [rad/s]");
 }

@@ -153,7 +153,7 @@ class HoverMotorsEnv(_HoverEnv):
         probe = ks.Plant(vehicle, dt=dt, ideal_motors=ideal_motors)
         self._rotors = probe.rotors
         self._low, self._high = probe.command_range
-        self._top_speed = self._speed_at_max(probe)  # what the rotor speeds are scaled by
+        self._top_speed = probe.max_speed  # what the rotor speeds are scaled by
         self._hover_speed = probe.hover_speed
         self._ticks = self._ticks_per_step(dt)
         n_obs = 18 + self._rotors
@@ -161,17 +161,6 @@ class HoverMotorsEnv(_HoverEnv):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(self._rotors,), dtype=np.float64)
         self._commands = np.zeros(self._rotors)
         self._plant = None
-
-    def _speed_at_max(self, probe):
-        # Bisection on the inverse map: the smallest speed whose command is command_max.
-        lo, hi = 0.0, 1e5
-        for _ in range(80):
-            mid = 0.5 * (lo + hi)
-            if probe.command_for_speed(np.full(self._rotors, mid))[0] >= self._high:
-                hi = mid
-            else:
-                lo = mid
-        return hi
 
     def _start(self, position):
         self._plant = ks.Plant(self.vehicle, dt=self.dt, ideal_motors=self.ideal_motors, initial_position=position,
